@@ -1,0 +1,29 @@
+// glint/core/math.h — the one place GLM is configured; every glint header includes this.
+#pragma once
+
+#define GLM_FORCE_XYZW_ONLY
+#define GLM_FORCE_SIZE_T_LENGTH
+#include <glm/glm.hpp>
+#include <glm/gtc/constants.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace glint {
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kInvPi = 0.31830988618379067154;
+inline constexpr float kPiF = 3.14159265358979323846f;
+
+template <class T>
+constexpr T sqr(T x) { return x * x; }
+
+// 2D cross product (signed parallelogram area).
+template <class T>
+constexpr T cross2(glm::vec<2, T> a, glm::vec<2, T> b) { return a.x * b.y - a.y * b.x; }
+
+// A 2x2 matrix stored by columns: m[0] = first column. GLM's mat2 is column-major too.
+using Mat2 = glm::dmat2;
+
+}  // namespace glint

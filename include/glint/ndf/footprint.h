@@ -1,0 +1,99 @@
+// glint/ndf/footprint.h — the Gaussian pixel footprint in texture space and its discrete
+// normalization over the normal map's texel triangles (DESIGN §6, "Footprint").
+#pragma once
+
+#include <glint/core/math.h>
+
+#include <cstdint>
+
+namespace glint {
+
+// A Gaussian kernel W(t) over texture space (uv in [0,1)², maps tile), truncated at
+// `truncation` standard deviations (Mahalanobis radius).
+struct Footprint {
+  glm::dvec2 center{0.5};                  // uv
+  glm::dmat2 covariance{1e-6, 0, 0, 1e-6};  // uv² (symmetric, positive semi-definite)
+  double truncation = 3.0;
+
+  // From one-pixel uv differentials (Igehy 1999): covariance = σ² J Jᵀ with
+  // J = [duv_dx, duv_dy] and σ the footprint's standard deviation in pixels (a standard
+  // deviation, not a filter radius; DESIGN §6 uses σ = 0.5/√2 for a Gaussian pixel filter
+  // of σ = 0.5 split into jitter and footprint).
+  static Footprint from_differentials(glm::dvec2 uv, glm::dvec2 duv_dx, glm::dvec2 duv_dy,
+                                      double sigma_pixels, double truncation = 3.0);
+  // An isotropic footprint of standard deviation `sigma_texels` on a map `width` texels wide.
+  static Footprint isotropic_texels(glm::dvec2 uv, double sigma_texels, int width, int height,
+                                    double truncation = 3.0);
+};
+
+// One triangle of the texel grid. Texel centres are the grid vertices: in texel
+// coordinates t = (u·width − 0.5, v·height − 0.5) texel (x, y) sits at (x, y). Cell (i, j)
+// spans [i, i+1] × [j, j+1] and splits along its diagonal into
+//   k = 0: (i, j), (i+1, j), (i+1, j+1)   centroid (i + 2/3, j + 1/3)
+//   k = 1: (i, j), (i+1, j+1), (i, j+1)   centroid (i + 1/3, j + 2/3)
+// each of texel-space area 1/2. i, j are unwrapped (may lie outside the map: tiling).
+struct TexelTriangle {
+  int64_t i = 0, j = 0;
+  int k = 0;
+};
+
+// A point drawn from the discrete footprint distribution.
+struct FootprintSample {
+  TexelTriangle triangle;
+  glm::dvec2 t{0.0};  // texel coordinates, unwrapped, inside `triangle`
+};
+
+// The footprint in a map's texel coordinates, with the weights the NDF query uses:
+// W is treated as constant over each texel triangle, W_i = exp(−d_i²/2) at the centroid
+// (d = Mahalanobis distance), 0 when d_i > truncation, and normalized discretely,
+// Z = Σ_i W_i · area_i, so Σ_i (W_i/Z) area_i = 1 exactly (DESIGN §6).
+// Close-ups: the covariance is clamped from below to σ ≥ 1 texel in every direction
+// (eigenvalues of the texel-space covariance raised to at least 1), see was_clamped().
+class FootprintKernel {
+ public:
+  FootprintKernel(const Footprint& footprint, int width, int height);
+
+  // Unnormalized weight W_i (0 outside the truncation).
+  double weight(const TexelTriangle& tri) const;
+  bool contains(const TexelTriangle& tri) const { return weight_exponent(tri) >= 0.0; }
+  double normalization() const { return m_z; }  // Z
+
+  // Draws a triangle with probability W_i·area_i/Z and a uniform point inside it, from three
+  // uniforms in [0,1): u.x selects, (u.y, u.z) place. The density of t (texel-area measure)
+  // is W_i/Z — see pdf(). Cost: O(rows + row length) of the footprint.
+  FootprintSample sample(glm::dvec3 u) const;
+  double pdf(const TexelTriangle& tri) const { return weight(tri) / m_z; }
+
+  // Cells that may hold a triangle of positive weight: [cell_lo, cell_hi] inclusive.
+  glm::i64vec2 cell_lo() const { return m_cell_lo; }
+  glm::i64vec2 cell_hi() const { return m_cell_hi; }
+  glm::dvec2 center() const { return m_center; }            // texel coordinates
+  glm::dmat2 covariance() const { return m_covariance; }    // texel², after clamping
+  glm::dmat2 precision() const { return m_precision; }      // inverse covariance
+  double truncation() const { return m_truncation; }
+  bool was_clamped() const { return m_clamped; }
+  int width() const { return m_width; }
+  int height() const { return m_height; }
+  double texel_count() const;  // number of triangles / 2 inside the truncation
+
+  // The texel triangle holding the (unwrapped) texel-space point t.
+  static TexelTriangle triangle_at(glm::dvec2 t);
+  static glm::dvec2 centroid(const TexelTriangle& tri);
+
+ private:
+  // k² − d² at the centroid: >= 0 inside the truncation. The single membership test.
+  double weight_exponent(const TexelTriangle& tri) const;
+  // Inclusive range of i with triangle (i, j, k) inside; false when the row is empty.
+  bool row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const;
+  double row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const;
+
+  int m_width, m_height;
+  glm::dvec2 m_center;
+  glm::dmat2 m_covariance, m_precision;
+  double m_truncation;
+  double m_z = 0.0;
+  bool m_clamped = false;
+  glm::i64vec2 m_cell_lo, m_cell_hi;
+};
+
+}  // namespace glint

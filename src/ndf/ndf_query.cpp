@@ -1,0 +1,448 @@
+// Filtered NDF queries: tree traversal, per-triangle tests and contributions, residual,
+// sampling (DESIGN §6; paper §5.2–5.5).
+#include <glint/ndf/ndf_query.h>
+
+#include <glint/ndf/slope.h>
+#include <glint/ndf/smooth_solve.h>
+#include <glint/ndf/triangle_integral.h>
+#include <glint/ndf/triangle_sampling.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint {
+
+const char* to_string(NdfMode mode) {
+  switch (mode) {
+    case NdfMode::Rough: return "rough";
+    case NdfMode::Conservative: return "conservative";
+    case NdfMode::Smooth: return "smooth";
+    case NdfMode::BruteForce: return "brute";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kTexelTriangleArea = 0.5;
+
+// How a triangle is tested and what it contributes.
+enum class Test { Clamp, Solve, All };
+
+// Everything a traversal needs, in texel coordinates. The slope triangle of texel
+// triangle (t0, t1, t2) is s_j = g(t_j) − n~(t_j) with g(t) = h~_c + A (t − c) (Eq. 23–24).
+struct Geometry {
+  const NormalMap* map;
+  const FootprintKernel* kernel;
+  glm::dvec2 g_center;  // h~_c
+  glm::dmat2 A;         // ∂(h~ − n~_s)/∂t per texel
+  glm::dvec2 center;    // c (texel coordinates)
+  glm::dvec2 alpha, inv_alpha;
+  Test test;
+  double radius2 = 0.0;  // clamp radius² in unit-roughness (u) space
+  bool flat = false;
+
+  glm::dvec2 g(glm::dvec2 t) const { return g_center + A * (t - center); }
+};
+
+Geometry make_geometry(const SlopeTree& tree, const FootprintKernel& kernel, const NdfQuery& q) {
+  const NormalMap& map = tree.map();
+  Geometry geo{};
+  geo.map = &map;
+  geo.kernel = &kernel;
+  geo.g_center = q.half_slope;
+  // Per-uv derivatives to per-texel: column u divided by width, column v by height.
+  glm::dmat2 d = q.dhalf_duv - q.dnormal_duv;
+  geo.A = glm::dmat2(d[0] / double(map.width()), d[1] / double(map.height()));
+  geo.center = kernel.center();
+  geo.alpha = q.alpha;
+  bool smooth = !(q.alpha.x > 0.0 && q.alpha.y > 0.0);
+  geo.inv_alpha = smooth ? glm::dvec2(0.0) : 1.0 / q.alpha;
+  geo.flat = q.flat;
+  if (smooth) {
+    geo.test = Test::Solve;
+  } else if (q.mode == NdfMode::BruteForce) {
+    geo.test = Test::All;
+  } else {
+    geo.test = Test::Clamp;
+    double r = q.mode == NdfMode::Conservative ? kClampRadius999 : kClampRadius95;
+    geo.radius2 = r * r;
+  }
+  return geo;
+}
+
+int wrap64(int64_t i, int n) {
+  int64_t r = i % n;
+  return int(r < 0 ? r + n : r);
+}
+
+struct SlopeTriangle {
+  glm::dvec2 t[3];  // texel-space vertices (unwrapped)
+  glm::dvec2 s[3];  // slope-space vertices
+};
+
+SlopeTriangle slope_triangle(const Geometry& geo, const TexelTriangle& tri) {
+  SlopeTriangle st;
+  double x = double(tri.i), y = double(tri.j);
+  st.t[0] = {x, y};
+  st.t[1] = tri.k == 0 ? glm::dvec2(x + 1, y) : glm::dvec2(x + 1, y + 1);
+  st.t[2] = tri.k == 0 ? glm::dvec2(x + 1, y + 1) : glm::dvec2(x, y + 1);
+  for (int m = 0; m < 3; ++m) {
+    glm::vec2 n = geo.map->slope_at(wrap64(int64_t(st.t[m].x), geo.map->width()),
+                                    wrap64(int64_t(st.t[m].y), geo.map->height()));
+    st.s[m] = geo.g(st.t[m]) - glm::dvec2(n);
+  }
+  return st;
+}
+
+// Does the triangle (in u space) meet the disk |u| <= r? Exact: origin inside, or an
+// edge closer than r.
+bool triangle_meets_disk(const glm::dvec2 u[3], double r2) {
+  double c0 = cross2(u[1] - u[0], -u[0]);
+  double c1 = cross2(u[2] - u[1], -u[1]);
+  double c2 = cross2(u[0] - u[2], -u[2]);
+  // Inside (a degenerate triangle has all three zero: its edges decide below).
+  bool any = c0 != 0.0 || c1 != 0.0 || c2 != 0.0;
+  if (any && ((c0 >= 0 && c1 >= 0 && c2 >= 0) || (c0 <= 0 && c1 <= 0 && c2 <= 0))) return true;
+  for (int e = 0; e < 3; ++e) {
+    glm::dvec2 p = u[e], d = u[(e + 1) % 3] - u[e];
+    double dd = glm::dot(d, d);
+    double tt = dd > 0.0 ? std::clamp(-glm::dot(p, d) / dd, 0.0, 1.0) : 0.0;
+    glm::dvec2 c = p + tt * d;
+    if (glm::dot(c, c) <= r2) return true;
+  }
+  return false;
+}
+
+// Per-triangle test (the one both the deterministic sum and the residual use) and the
+// triangle's contribution without W/Z: area_tex · ⟨P⟩ (rough) or area_tex / area(Δ~)
+// (smooth). Returns false when the triangle is excluded.
+bool triangle_contribution(const Geometry& geo, const SlopeTriangle& st, double* value) {
+  if (geo.test == Test::Solve) {
+    SmoothSolution sol;
+    if (!solve_smooth_triangle(st.s[0], st.s[1], st.s[2], &sol) || !(sol.slope_area > 0.0))
+      return false;
+    *value = kTexelTriangleArea / sol.slope_area;
+    return true;
+  }
+  if (geo.test == Test::Clamp) {
+    glm::dvec2 u[3] = {st.s[0] * geo.inv_alpha, st.s[1] * geo.inv_alpha, st.s[2] * geo.inv_alpha};
+    if (!triangle_meets_disk(u, geo.radius2)) return false;
+  }
+  *value = kTexelTriangleArea * ggx_triangle_mean_density(st.s[0], st.s[1], st.s[2], geo.alpha);
+  return true;
+}
+
+// Conservative box test of a slope box [lo, hi] against the clamp region (or 0 for the
+// smooth solve). `margin` (slope units) absorbs single-precision error in the box.
+bool box_may_contribute(const Geometry& geo, glm::dvec2 lo, glm::dvec2 hi, double margin) {
+  lo -= margin;
+  hi += margin;
+  if (geo.test == Test::All) return true;
+  if (geo.test == Test::Solve) return lo.x <= 0.0 && hi.x >= 0.0 && lo.y <= 0.0 && hi.y >= 0.0;
+  // Closest point of the box to the origin, in u space.
+  double cx = std::max({lo.x, -hi.x, 0.0}) * geo.inv_alpha.x;
+  double cy = std::max({lo.y, -hi.y, 0.0}) * geo.inv_alpha.y;
+  return cx * cx + cy * cy <= geo.radius2;
+}
+
+// Visits every contributing triangle of the footprint: visit(tri, st, W_i · value).
+// Returns false if the visitor stopped the walk.
+template <class Visitor>
+class Traversal {
+ public:
+  Traversal(const SlopeTree& tree, const Geometry& geo, NdfStats* stats, Visitor& visit)
+      : m_tree(tree), m_geo(geo), m_stats(stats), m_visit(visit) {}
+
+  void run() {
+    const FootprintKernel& k = *m_geo.kernel;
+    const int w = m_geo.map->width(), h = m_geo.map->height();
+    glm::i64vec2 lo = k.cell_lo(), hi = k.cell_hi();
+    auto floor_div = [](int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); };
+    // Maps tile: visit each periodic copy of the map that the footprint overlaps.
+    for (int64_t ty = floor_div(lo.y, h); ty <= floor_div(hi.y, h); ++ty)
+      for (int64_t tx = floor_div(lo.x, w); tx <= floor_div(hi.x, w); ++tx) {
+        m_offset = {tx * w, ty * h};
+        m_lo = glm::max(lo - m_offset, glm::i64vec2(0));
+        m_hi = glm::min(hi - m_offset, glm::i64vec2(w - 1, h - 1));
+        if (m_lo.x > m_hi.x || m_lo.y > m_hi.y) continue;
+        if (m_geo.flat) {
+          if (!scan_cells(m_lo, m_hi, false)) return;
+          continue;
+        }
+        int top = m_tree.top_level();
+        for (int y = 0; y < m_tree.level_height(top); ++y)
+          for (int x = 0; x < m_tree.level_width(top); ++x)
+            if (!visit_node(top, x, y)) return;
+      }
+  }
+
+ private:
+  bool visit_node(int level, int nx, int ny) {
+    const int w = m_geo.map->width(), h = m_geo.map->height();
+    glm::i64vec2 c0(int64_t(nx) << level, int64_t(ny) << level);
+    glm::i64vec2 c1 = glm::min(c0 + glm::i64vec2((int64_t(1) << level) - 1), glm::i64vec2(w - 1, h - 1));
+    c0 = glm::max(c0, m_lo);
+    c1 = glm::min(c1, m_hi);
+    if (c0.x > c1.x || c0.y > c1.y) return true;
+    ++m_stats->nodes_visited;
+    // Bound g over the vertices of the cells [c0, c1] (affine: its corners), minus the
+    // node's slope box.
+    const SlopeBox& box = m_tree.node(level, nx, ny);
+    glm::dvec2 t0 = glm::dvec2(c0 + m_offset) - m_geo.center;
+    glm::dvec2 t1 = glm::dvec2(c1 + m_offset) + 1.0 - m_geo.center;
+    glm::dvec2 gx_a = m_geo.A[0] * t0.x, gx_b = m_geo.A[0] * t1.x;
+    glm::dvec2 gy_a = m_geo.A[1] * t0.y, gy_b = m_geo.A[1] * t1.y;
+    glm::dvec2 g_lo = m_geo.g_center + glm::min(gx_a, gx_b) + glm::min(gy_a, gy_b);
+    glm::dvec2 g_hi = m_geo.g_center + glm::max(gx_a, gx_b) + glm::max(gy_a, gy_b);
+    glm::dvec2 s_lo = g_lo - glm::dvec2(box.hi_x, box.hi_y);
+    glm::dvec2 s_hi = g_hi - glm::dvec2(box.lo_x, box.lo_y);
+    if (!box_may_contribute(m_geo, s_lo, s_hi, 0.0)) return true;
+    if (level == SlopeTree::kLeafLevel) return scan_cells(c0, c1, true);
+    int cl = level - 1;
+    int cw = cl >= SlopeTree::kLeafLevel ? m_tree.level_width(cl) : 0;
+    int ch = cl >= SlopeTree::kLeafLevel ? m_tree.level_height(cl) : 0;
+    for (int y = 2 * ny; y < std::min(2 * ny + 2, ch); ++y)
+      for (int x = 2 * nx; x < std::min(2 * nx + 2, cw); ++x)
+        if (!visit_node(cl, x, y)) return false;
+    return true;
+  }
+
+  // Cells [c0, c1] (local map coordinates, inclusive). With `prefilter`, a float box
+  // test per triangle skips most of them before the exact double-precision test.
+  bool scan_cells(glm::i64vec2 c0, glm::i64vec2 c1, bool prefilter) {
+    const NormalMap& map = *m_geo.map;
+    const int w = map.width(), h = map.height();
+    const int64_t nvx = c1.x - c0.x + 2;
+    if (prefilter && nvx <= kMaxVertices && c1.y - c0.y + 2 <= kMaxVertices) {
+      // Slope-space vertices of the block in single precision.
+      const int64_t nvy = c1.y - c0.y + 2;
+      glm::dvec2 g0 = m_geo.g(glm::dvec2(c0 + m_offset));
+      float smax = 0.0f;
+      for (int64_t vy = 0; vy < nvy; ++vy) {
+        int yy = NormalMap::wrap(int(c0.y + vy), h);
+        for (int64_t vx = 0; vx < nvx; ++vx) {
+          int xx = NormalMap::wrap(int(c0.x + vx), w);
+          glm::dvec2 gv = g0 + m_geo.A[0] * double(vx) + m_geo.A[1] * double(vy);
+          glm::vec2 s = glm::vec2(gv) - map.slope_at(xx, yy);
+          m_sv[vy][vx] = s;
+          smax = std::max({smax, std::abs(s.x), std::abs(s.y)});
+        }
+      }
+      const double margin = 4e-6 * (1.0 + double(smax));
+      for (int64_t cy = 0; cy <= c1.y - c0.y; ++cy)
+        for (int64_t cx = 0; cx <= c1.x - c0.x; ++cx)
+          for (int k = 0; k < 2; ++k) {
+            glm::vec2 a = m_sv[cy][cx], b = k == 0 ? m_sv[cy][cx + 1] : m_sv[cy + 1][cx + 1];
+            glm::vec2 c = k == 0 ? m_sv[cy + 1][cx + 1] : m_sv[cy + 1][cx];
+            glm::dvec2 lo(glm::min(a, glm::min(b, c))), hi(glm::max(a, glm::max(b, c)));
+            if (!box_may_contribute(m_geo, lo, hi, margin)) continue;
+            if (!test_triangle({c0.x + cx + m_offset.x, c0.y + cy + m_offset.y, k})) return false;
+          }
+      return true;
+    }
+    for (int64_t y = c0.y; y <= c1.y; ++y)
+      for (int64_t x = c0.x; x <= c1.x; ++x)
+        for (int k = 0; k < 2; ++k)
+          if (!test_triangle({x + m_offset.x, y + m_offset.y, k})) return false;
+    return true;
+  }
+
+  bool test_triangle(const TexelTriangle& tri) {
+    double w = m_geo.kernel->weight(tri);
+    if (w <= 0.0) return true;
+    ++m_stats->triangles_tested;
+    SlopeTriangle st = slope_triangle(m_geo, tri);
+    double value;
+    if (!triangle_contribution(m_geo, st, &value)) return true;
+    ++m_stats->triangles_integrated;
+    return m_visit(tri, st, w * value);
+  }
+
+  static constexpr int64_t kMaxVertices = (int64_t(1) << SlopeTree::kLeafLevel) + 1;
+  const SlopeTree& m_tree;
+  const Geometry& m_geo;
+  NdfStats* m_stats;
+  Visitor& m_visit;
+  glm::i64vec2 m_offset{0}, m_lo{0}, m_hi{0};
+  glm::vec2 m_sv[kMaxVertices][kMaxVertices];
+};
+
+template <class Visitor>
+void traverse(const SlopeTree& tree, const Geometry& geo, NdfStats* stats, Visitor& visit) {
+  Traversal<Visitor> t(tree, geo, stats, visit);
+  t.run();
+}
+
+// Barycentrics (b1, b2) of texel point t in its triangle (see TexelTriangle).
+glm::dvec2 texel_barycentric(const TexelTriangle& tri, glm::dvec2 t) {
+  double x = t.x - double(tri.i), y = t.y - double(tri.j);
+  return tri.k == 0 ? glm::dvec2(x - y, y) : glm::dvec2(x, y - x);
+}
+
+glm::dvec2 interpolate(const glm::dvec2 v[3], glm::dvec2 b) {
+  return v[0] + b.x * (v[1] - v[0]) + b.y * (v[2] - v[0]);
+}
+
+glm::dvec2 wrap_uv(glm::dvec2 t, int w, int h) {
+  glm::dvec2 uv((t.x + 0.5) / w, (t.y + 0.5) / h);
+  return uv - glm::floor(uv);
+}
+
+// Unwrapped texel coordinates of uv nearest the footprint centre.
+glm::dvec2 texel_near(glm::dvec2 uv, const FootprintKernel& k) {
+  glm::dvec2 t(uv.x * k.width() - 0.5, uv.y * k.height() - 0.5);
+  glm::dvec2 size(k.width(), k.height());
+  return t + size * glm::round((k.center() - t) / size);
+}
+
+}  // namespace
+
+NdfResult evaluate_ndf(const SlopeTree& tree, const NdfQuery& query) {
+  FootprintKernel kernel(query.footprint, tree.map().width(), tree.map().height());
+  return evaluate_ndf(tree, kernel, query);
+}
+
+NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, const NdfQuery& query) {
+  NdfResult result;
+  Geometry geo = make_geometry(tree, kernel, query);
+  double sum = 0.0;
+  auto accumulate = [&sum](const TexelTriangle&, const SlopeTriangle&, double c) {
+    sum += c;
+    return true;
+  };
+  traverse(tree, geo, &result.stats, accumulate);
+  const double z = kernel.normalization();
+  result.deterministic = z > 0.0 ? sum / z : 0.0;
+
+  // Residual (§5.3, Fig. 11): t drawn from the discrete footprint density W_i/Z, so the
+  // estimate P(s(t)) of a triangle the clamp rejected has the expectation of exactly the
+  // term the deterministic sum left out.
+  if (geo.test == Test::Clamp && query.mode == NdfMode::Rough && z > 0.0) {
+    FootprintSample fs = kernel.sample(query.residual_u);
+    SlopeTriangle st = slope_triangle(geo, fs.triangle);
+    glm::dvec2 u[3] = {st.s[0] * geo.inv_alpha, st.s[1] * geo.inv_alpha, st.s[2] * geo.inv_alpha};
+    if (!triangle_meets_disk(u, geo.radius2)) {
+      glm::dvec2 s = interpolate(st.s, texel_barycentric(fs.triangle, fs.t));
+      result.residual = ggx_slope_pdf(s, geo.alpha);
+    }
+  }
+  result.value = result.deterministic + result.residual;
+  return result;
+}
+
+bool sample_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
+                         const NdfQuery& query, glm::dvec4 u, NdfPositionSample* out) {
+  Geometry geo = make_geometry(tree, kernel, query);
+  NdfStats stats;
+  double total = 0.0;
+  auto accumulate = [&total](const TexelTriangle&, const SlopeTriangle&, double c) {
+    total += c;
+    return true;
+  };
+  traverse(tree, geo, &stats, accumulate);
+  if (!(total > 0.0)) return false;
+  // Second walk, same order: stop at the triangle where the running sum passes u.x·total.
+  const double target = u.x * total;
+  double acc = 0.0, chosen_c = 0.0;
+  bool found = false;
+  TexelTriangle chosen{};
+  SlopeTriangle chosen_st{};
+  auto pick = [&](const TexelTriangle& tri, const SlopeTriangle& st, double c) {
+    chosen = tri;
+    chosen_st = st;
+    chosen_c = c;
+    found = true;
+    acc += c;
+    return acc <= target;
+  };
+  NdfStats stats2;
+  traverse(tree, geo, &stats2, pick);
+  if (!found) return false;
+  const double p_tri = chosen_c / total;
+  const int w = tree.map().width(), h = tree.map().height();
+  glm::dvec2 b;
+  if (geo.test == Test::Solve) {
+    SmoothSolution sol;
+    solve_smooth_triangle(chosen_st.s[0], chosen_st.s[1], chosen_st.s[2], &sol);
+    b = sol.barycentric;
+    out->pdf = p_tri;
+    out->discrete = true;
+  } else {
+    TriangleSlopeSample ts;
+    if (sample_ggx_triangle(chosen_st.s[0], chosen_st.s[1], chosen_st.s[2], geo.alpha,
+                            glm::dvec2(u.y, u.z), &ts)) {
+      b = ts.barycentric;
+      double slope_area = 0.5 * std::abs(cross2(chosen_st.s[1] - chosen_st.s[0],
+                                                chosen_st.s[2] - chosen_st.s[0]));
+      out->pdf = p_tri * ts.pdf * slope_area / kTexelTriangleArea;
+    } else {
+      // Degenerate Δ~ (no density over slopes): uniform over the texel triangle.
+      double a = std::max(u.y, u.z), c = std::min(u.y, u.z);
+      b = glm::dvec2(a - c, c);
+      out->pdf = p_tri / kTexelTriangleArea;
+    }
+    out->pdf *= double(w) * double(h);  // texel area -> uv area
+    out->discrete = false;
+  }
+  out->triangle = chosen;
+  out->uv = wrap_uv(interpolate(chosen_st.t, b), w, h);
+  return true;
+}
+
+double pdf_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
+                        const NdfQuery& query, glm::dvec2 uv) {
+  Geometry geo = make_geometry(tree, kernel, query);
+  if (geo.test == Test::Solve) return 0.0;  // discrete: no density over uv
+  NdfStats stats;
+  double total = 0.0;
+  auto accumulate = [&total](const TexelTriangle&, const SlopeTriangle&, double c) {
+    total += c;
+    return true;
+  };
+  traverse(tree, geo, &stats, accumulate);
+  if (!(total > 0.0)) return 0.0;
+  glm::dvec2 t = texel_near(uv, kernel);
+  TexelTriangle tri = FootprintKernel::triangle_at(t);
+  double w = kernel.weight(tri);
+  if (w <= 0.0) return 0.0;
+  SlopeTriangle st = slope_triangle(geo, tri);
+  double value;
+  if (!triangle_contribution(geo, st, &value)) return 0.0;
+  double p_tri = w * value / total;
+  double slope_area = 0.5 * std::abs(cross2(st.s[1] - st.s[0], st.s[2] - st.s[0]));
+  glm::dvec2 s = interpolate(st.s, texel_barycentric(tri, t));
+  double pdf_s = pdf_ggx_triangle(st.s[0], st.s[1], st.s[2], geo.alpha, s);
+  TriangleSlopeSample probe;
+  bool has_density = sample_ggx_triangle(st.s[0], st.s[1], st.s[2], geo.alpha,
+                                         glm::dvec2(0.5), &probe);
+  double pdf_tex = has_density ? p_tri * pdf_s * slope_area / kTexelTriangleArea
+                               : p_tri / kTexelTriangleArea;
+  return pdf_tex * double(kernel.width()) * double(kernel.height());
+}
+
+glm::dvec2 sample_microfacet_slope(const SlopeTree& tree, const FootprintKernel& kernel,
+                                   const NdfQuery& query, const double u[5]) {
+  const NormalMap& map = tree.map();
+  FootprintSample fs = kernel.sample(glm::dvec3(u[0], u[1], u[2]));
+  // n~(t): barycentric interpolation of the map slopes; n~_s(t): curvature (Eq. 23).
+  Geometry geo = make_geometry(tree, kernel, query);
+  geo.g_center = glm::dvec2(0.0);
+  geo.A = -glm::dmat2(query.dnormal_duv[0] / double(map.width()),
+                      query.dnormal_duv[1] / double(map.height()));
+  SlopeTriangle st = slope_triangle(geo, fs.triangle);  // s_j = −n~_s(t_j) − n~_j
+  glm::dvec2 m = -interpolate(st.s, texel_barycentric(fs.triangle, fs.t));
+  if (query.alpha.x > 0.0 && query.alpha.y > 0.0)
+    m += sample_ggx_slope(glm::dvec2(u[3], u[4]), query.alpha);
+  return m;
+}
+
+NdfResult pdf_microfacet_slope(const SlopeTree& tree, const FootprintKernel& kernel,
+                               const NdfQuery& query, glm::dvec2 slope) {
+  NdfQuery q = query;
+  q.half_slope = slope;
+  q.dhalf_duv = glm::dmat2(0.0);
+  return evaluate_ndf(tree, kernel, q);
+}
+
+}  // namespace glint

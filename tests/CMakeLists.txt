@@ -1,0 +1,14 @@
+include(GoogleTest)
+file(GLOB_RECURSE GLINT_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/ndf/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(glint_tests ${GLINT_TEST_SOURCES})
+target_include_directories(glint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glint_tests PRIVATE glint GTest::gtest_main TBB::tbb glint_options)
+target_compile_definitions(glint_tests PRIVATE
+  GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GLINT_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  GLINT_CLI_PATH="$<TARGET_FILE:glint_cli>")
+add_dependencies(glint_tests glint_cli)
+gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+add_subdirectory(install)

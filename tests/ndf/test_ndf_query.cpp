@@ -1,0 +1,200 @@
+// NDF queries against their references (DESIGN §6): flat map = analytic GGX, ∫ P̄ dh~ = 1,
+// tree = flat traversal, the residual estimator is unbiased.
+#include <glint/core/rng.h>
+#include <glint/ndf/generators.h>
+#include <glint/ndf/ndf_query.h>
+#include <glint/ndf/slope.h>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+namespace glint {
+namespace {
+
+NdfQuery make_query(glm::dvec2 uv, double sigma_texels, int size, glm::dvec2 alpha, NdfMode mode) {
+  NdfQuery q;
+  q.footprint = Footprint::isotropic_texels(uv, sigma_texels, size, size);
+  q.alpha = alpha;
+  q.mode = mode;
+  return q;
+}
+
+struct GeneratedMap {
+  std::unique_ptr<NormalMap> map;
+  std::unique_ptr<SlopeTree> tree;
+};
+
+GeneratedMap make_map(NormalMapKind kind, int size, uint64_t seed) {
+  GeneratorSpec spec;
+  spec.kind = kind;
+  spec.size = size;
+  spec.seed = seed;
+  GeneratedMap g;
+  g.map = std::make_unique<NormalMap>(generate_normal_map(spec));
+  g.tree = std::make_unique<SlopeTree>(*g.map);
+  return g;
+}
+
+// A random query: footprint anywhere (also across the wrap seam), anisotropic and rotated
+// covariance, half vector near the map's slopes, linear half-vector variation, curvature.
+NdfQuery random_query(Rng& rng, const NormalMap& map, glm::dvec2 alpha, NdfMode mode) {
+  NdfQuery q;
+  int w = map.width();
+  double s1 = 1.0 + 12.0 * rng.next_double(), s2 = 1.0 + 6.0 * rng.next_double();
+  double phi = 2.0 * kPi * rng.next_double();
+  glm::dmat2 r(std::cos(phi), std::sin(phi), -std::sin(phi), std::cos(phi));
+  glm::dmat2 d(s1 * s1, 0, 0, s2 * s2);
+  q.footprint.center = {rng.next_double(), rng.next_double()};
+  q.footprint.covariance = (r * d * glm::transpose(r)) / double(w * w);
+  glm::ivec2 tx(int(q.footprint.center.x * w), int(q.footprint.center.y * w));
+  q.half_slope = glm::dvec2(map.slope(tx.x, tx.y)) +
+                 glm::dvec2(rng.next_double() - 0.5, rng.next_double() - 0.5) * 0.1;
+  q.dhalf_duv = glm::dmat2(rng.next_double() - 0.5, rng.next_double() - 0.5,
+                           rng.next_double() - 0.5, rng.next_double() - 0.5) * (0.02 * w);
+  q.dnormal_duv = glm::dmat2(rng.next_double() - 0.5, 0.0, 0.0, rng.next_double() - 0.5) * 2.0;
+  q.alpha = alpha;
+  q.mode = mode;
+  return q;
+}
+
+TEST(NdfQuery, FlatMapIsAnalyticGgx) {
+  NormalMap map(64, 64);
+  SlopeTree tree(map);
+  for (glm::dvec2 alpha : {glm::dvec2(0.01), glm::dvec2(0.1, 0.03), glm::dvec2(0.5)})
+    for (NdfMode mode : {NdfMode::Rough, NdfMode::Conservative, NdfMode::BruteForce})
+      for (glm::dvec2 h : {glm::dvec2(0.0), glm::dvec2(0.02, -0.01), glm::dvec2(0.3, 0.1)}) {
+        NdfQuery q = make_query({0.3, 0.7}, 3.0, 64, alpha, mode);
+        q.half_slope = h;
+        NdfResult r = evaluate_ndf(tree, q);
+        double expect = ggx_slope_pdf(h, alpha);
+        // The conservative clamp drops a lobe beyond 31.6 α; Rough recovers it through the
+        // residual, which on a flat map is exactly P(h~) whatever the draw.
+        if (mode == NdfMode::Conservative && glm::length(h / alpha) > kClampRadius999) expect = 0.0;
+        EXPECT_NEAR(r.value, expect, 1e-9 * expect) << to_string(mode) << " alpha " << alpha.x;
+      }
+}
+
+TEST(NdfQuery, FlatMapSmoothIsDelta) {
+  // α = 0 on a flat map: the half vector must vary over the footprint for Δ~ to have area;
+  // then P̄(h~_c) = density of the linear map t -> h~(t) at 0 = W(t*)/Z · 1/|det A|.
+  NormalMap map(128, 128);
+  SlopeTree tree(map);
+  NdfQuery q = make_query({0.5, 0.5}, 4.0, 128, glm::dvec2(0.0), NdfMode::Smooth);
+  q.half_slope = {0.0, 0.0};
+  q.dhalf_duv = glm::dmat2(0.3 * 128, 0.0, 0.0, 0.2 * 128);  // per texel: 0.3, 0.2
+  NdfResult r = evaluate_ndf(tree, q);
+  FootprintKernel k(q.footprint, 128, 128);
+  // t* = centre; W there ≈ exp(0) at the containing triangle's centroid.
+  TexelTriangle tri = FootprintKernel::triangle_at(k.center());
+  double expect = k.weight(tri) / k.normalization() / (0.3 * 0.2);
+  EXPECT_NEAR(r.value, expect, 1e-9 * expect);
+  EXPECT_EQ(r.stats.triangles_integrated, 1u);
+}
+
+// ∫ P̄ dh~ = 1 with h~ constant over the footprint (DESIGN §6).
+TEST(NdfQuery, IntegratesToOneOverHalfVectorSlopes) {
+  GeneratedMap g = make_map(NormalMapKind::Bumps, 128, 5);
+  for (double alpha : {0.05, 0.0}) {
+    NdfQuery q = make_query({0.41, 0.63}, 1.5, 128, glm::dvec2(alpha), NdfMode::BruteForce);
+    FootprintKernel k(q.footprint, 128, 128);
+    // Window bounding every triangle's slopes plus the lobe's tail.
+    double lim = 0.0;
+    for (int y = 0; y < 128; ++y)
+      for (int x = 0; x < 128; ++x) lim = std::max(lim, double(glm::length(g.map->slope(x, y))));
+    lim += alpha > 0 ? 60.0 * alpha : 0.01;
+    const int n = alpha > 0 ? 600 : 1500;
+    const double dh = 2.0 * lim / n;
+    double sum = 0.0;
+    for (int iy = 0; iy < n; ++iy)
+      for (int ix = 0; ix < n; ++ix) {
+        q.half_slope = {-lim + (ix + 0.5) * dh, -lim + (iy + 0.5) * dh};
+        sum += evaluate_ndf(*g.tree, k, q).value;
+      }
+    sum *= dh * dh;
+    // Tail mass beyond the window (alpha > 0): about 1/(1 + (R/α)²) for radius R >= 60 α.
+    EXPECT_NEAR(sum, 1.0, alpha > 0 ? 2e-3 : 1e-2) << "alpha " << alpha;
+  }
+}
+
+class TreeMatchesFlat : public ::testing::TestWithParam<NormalMapKind> {};
+
+TEST_P(TreeMatchesFlat, ConservativeAndSmooth) {
+  GeneratedMap g = make_map(GetParam(), 256, 11);
+  Rng rng(1234, uint64_t(GetParam()));
+  int nonzero = 0;
+  for (int it = 0; it < 300; ++it) {
+    bool smooth = it % 2 == 1;
+    glm::dvec2 alpha = smooth ? glm::dvec2(0.0) : glm::dvec2(0.01 + 0.1 * rng.next_double(), 0.02);
+    NdfQuery q = random_query(rng, *g.map, alpha, smooth ? NdfMode::Smooth : NdfMode::Conservative);
+    NdfResult tree = evaluate_ndf(*g.tree, q);
+    q.flat = true;
+    NdfResult flat = evaluate_ndf(*g.tree, q);
+    ASSERT_NEAR(tree.value, flat.value, 1e-5 * flat.value + 1e-300) << "query " << it;
+    EXPECT_EQ(tree.stats.triangles_integrated, flat.stats.triangles_integrated) << "query " << it;
+    EXPECT_LE(tree.stats.triangles_tested, flat.stats.triangles_tested);
+    nonzero += flat.value > 0.0;
+  }
+  EXPECT_GT(nonzero, 60);  // the comparison is not vacuous
+}
+
+TEST_P(TreeMatchesFlat, RoughSameRandomNumbersSameResult) {
+  GeneratedMap g = make_map(GetParam(), 256, 12);
+  Rng rng(99, uint64_t(GetParam()));
+  for (int it = 0; it < 100; ++it) {
+    NdfQuery q = random_query(rng, *g.map, glm::dvec2(0.02, 0.05), NdfMode::Rough);
+    q.residual_u = {rng.next_double(), rng.next_double(), rng.next_double()};
+    NdfResult tree = evaluate_ndf(*g.tree, q);
+    q.flat = true;
+    NdfResult flat = evaluate_ndf(*g.tree, q);
+    ASSERT_NEAR(tree.deterministic, flat.deterministic, 1e-9 * flat.deterministic + 1e-300);
+    ASSERT_EQ(tree.residual, flat.residual);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, TreeMatchesFlat,
+                         ::testing::Values(NormalMapKind::Scratches, NormalMapKind::Flakes,
+                                           NormalMapKind::Bumps, NormalMapKind::Brushed,
+                                           NormalMapKind::Waves),
+                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+
+// The 95% clamp + residual is unbiased: its mean over many residual draws equals the
+// brute-force sum within 3 standard errors (DESIGN §6, "Rough").
+TEST(NdfQuery, RoughResidualIsUnbiased) {
+  GeneratedMap g = make_map(NormalMapKind::Flakes, 256, 3);
+  Rng rng(7);
+  int checked = 0;
+  double z_sum = 0.0;
+  for (int it = 0; it < 40; ++it) {
+    NdfQuery q = random_query(rng, *g.map, glm::dvec2(0.03), NdfMode::BruteForce);
+    NdfResult ref = evaluate_ndf(*g.tree, q);
+    q.mode = NdfMode::Rough;
+    FootprintKernel k(q.footprint, 256, 256);
+    const int n = 2500;
+    double sum = 0.0, sum2 = 0.0, det = 0.0;
+    for (int s = 0; s < n; ++s) {
+      q.residual_u = {rng.next_double(), rng.next_double(), rng.next_double()};
+      NdfResult r = evaluate_ndf(*g.tree, k, q);
+      sum += r.value;
+      sum2 += r.value * r.value;
+      det = r.deterministic;
+    }
+    double mean = sum / n, var = std::max(0.0, sum2 / n - mean * mean);
+    double se = std::sqrt(var / n);
+    if (ref.value - det > 1e-3 * ref.value) ++checked;  // the residual matters here
+    // 40 tests: a Šidák-corrected two-sided threshold for a 1% family-wise error is 3.7 SE;
+    // the pooled deviation below is held to 3 SE.
+    double z = se > 0.0 ? (mean - ref.value) / se : 0.0;
+    if (se == 0.0) {
+      EXPECT_NEAR(mean, ref.value, 1e-9 * ref.value) << "query " << it;
+    }
+    EXPECT_LT(std::abs(z), 3.7) << "query " << it << " mean " << mean << " ref " << ref.value;
+    z_sum += z;
+  }
+  EXPECT_LT(std::abs(z_sum / std::sqrt(40.0)), 3.0);
+  EXPECT_GT(checked, 5);
+}
+
+}  // namespace
+}  // namespace glint

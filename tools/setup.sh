@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# tools/setup.sh — install what glint needs on Debian 12, then configure and build Release
+# into build/.
+#
+#   bash tools/setup.sh [extra cmake configure arguments...]
+#
+# Idempotent: packages already installed are not touched (no output at all when nothing
+# is missing), `apt-get update` runs only when something must be installed, and an
+# already configured build/ is only brought up to date. Works from any directory.
+# Needs root for installing, or sudo. Environment: GLINT_JOBS (default: nproc).
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+repo_root=$(pwd -P)
+
+# ---- 1. Debian packages -------------------------------------------------------------
+packages=(
+  build-essential cmake pkg-config
+  libopenimageio-dev openimageio-tools libopenexr-dev
+  libembree-dev libglm-dev libtbb-dev libpugixml-dev libcli11-dev libtinyobjloader-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # Debian 12's OpenImageIO CMake package lists /usr/include/opencv4 as an include
+  # directory of OpenImageIO::OpenImageIO; without it CMake's generate step fails.
+  libopencv-core-dev
+)
+
+die() {
+  echo "setup: error: $*" >&2
+  exit 1
+}
+
+# Prints the tail of a log file to stderr, preceded by the first error when that lies
+# before the tail (the first error is usually the one to read).
+show_tail() {
+  local total first
+  total=$(wc -l <"$1")
+  first=$(grep -n -m 1 -E 'error|Error|undefined reference|^E: ' "$1" | cut -d: -f1 || true)
+  if [[ -n "$first" ]] && ((first < total - 30)); then
+    echo "---- first error, line $first of $1 ----" >&2
+    sed -n "${first},$((first + 11))p" "$1" >&2
+  fi
+  echo "---- last 30 lines of $1 ----" >&2
+  tail -n 30 "$1" >&2 || true
+  echo "---- (full log: $1) ----" >&2
+}
+
+if command -v dpkg-query >/dev/null 2>&1; then
+  missing=()
+  for p in "${packages[@]}"; do
+    status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+    [[ "$status" == "install ok installed" ]] || missing+=("$p")
+  done
+
+  if ((${#missing[@]} > 0)); then
+    if [[ $(id -u) -eq 0 ]]; then
+      as_root=()
+    elif command -v sudo >/dev/null 2>&1; then
+      as_root=(sudo)
+    else
+      die "missing packages (${missing[*]}) and not root, no sudo: run as root:
+  apt-get install -y --no-install-recommends ${missing[*]}"
+    fi
+    apt_log=$(mktemp "${TMPDIR:-/tmp}/glint-setup-apt.XXXXXX.log")
+    echo "setup: installing ${#missing[@]} missing package(s): ${missing[*]} (log: $apt_log)"
+    apt=(env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=300)
+    # Offline is tolerated here: the install below may still succeed from the cache.
+    if ! "${as_root[@]}" "${apt[@]}" update -q >>"$apt_log" 2>&1; then
+      echo "setup: warning: apt-get update failed (offline?); trying the install anyway" >&2
+    fi
+    if ! "${as_root[@]}" "${apt[@]}" install -y -q --no-install-recommends \
+        "${missing[@]}" >>"$apt_log" 2>&1; then
+      show_tail "$apt_log"
+      die "apt-get install failed for: ${missing[*]}"
+    fi
+    rm -f "$apt_log"
+  fi
+else
+  echo "setup: dpkg-query not found (not Debian?): skipping the package check" >&2
+fi
+
+# ---- 2. configure + build (Release) into build/ -----------------------------------
+build_dir=build
+log="$build_dir/build.log"
+mkdir -p "$build_dir"
+
+# A build/ configured from another checkout (e.g. a copied tree) cannot be reused.
+if [[ -f "$build_dir/CMakeCache.txt" ]]; then
+  cached_src=$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$build_dir/CMakeCache.txt")
+  if [[ -n "$cached_src" && "$(cd "$cached_src" 2>/dev/null && pwd -P)" != "$repo_root" ]]; then
+    echo "setup: $build_dir/ was configured for $cached_src: reconfiguring from scratch"
+    rm -rf "$build_dir/CMakeCache.txt" "$build_dir/CMakeFiles"
+  fi
+fi
+
+jobs=${GLINT_JOBS:-$(nproc 2>/dev/null || echo 2)}
+start=$SECONDS
+echo "setup: building Release into $build_dir/ with $jobs jobs (log: $log) ..."
+: >"$log"
+if ! cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >>"$log" 2>&1; then
+  show_tail "$log"
+  die "cmake configure failed"
+fi
+if ! cmake --build "$build_dir" -j"$jobs" >>"$log" 2>&1; then
+  show_tail "$log"
+  die "build failed"
+fi
+echo "setup: build OK in $((SECONDS - start)) s ($build_dir/glint)"
