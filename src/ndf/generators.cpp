@@ -21,7 +21,7 @@ namespace {
 constexpr int kGeneratorVersion = 1;
 constexpr int kMaxSize = 16384;
 constexpr double kMaxStrength = 10.0;
-constexpr int kMaxCount = 10'000'000;
+constexpr int kMaxCountPerTexelRow = 64;  // scratches: at most 64 × size segments
 
 struct KindInfo {
   NormalMapKind kind;
@@ -98,8 +98,10 @@ GeneratorSpec resolve(const GeneratorSpec& spec, const std::string& prefix = {})
   if (spec.kind == NormalMapKind::Scratches) {
     // Mean length ≈ 0.0746 size, so 2·size grooves touch ≈40% of texels at any size.
     if (r.count <= 0) r.count = 2 * spec.size;
-    if (r.count > kMaxCount)
-      fail("count " + std::to_string(r.count) + " above the maximum " + std::to_string(kMaxCount));
+    const int max_count = kMaxCountPerTexelRow * spec.size;
+    if (r.count > max_count)
+      fail("count " + std::to_string(r.count) + " above the maximum " +
+           std::to_string(max_count) + " (" + std::to_string(kMaxCountPerTexelRow) + " x size)");
   } else {
     r.count = 0;
   }

@@ -146,6 +146,26 @@ bool box_may_contribute(const Geometry& geo, glm::dvec2 lo, glm::dvec2 hi, doubl
   return cx * cx + cy * cy <= geo.radius2;
 }
 
+// box_may_contribute in single precision for the leaf scan, with the margin folded in.
+struct BoxTest {
+  Test test;
+  float inv_ax, inv_ay, radius2, margin;
+  BoxTest(const Geometry& geo, float m)
+      : test(geo.test), inv_ax(float(geo.inv_alpha.x)), inv_ay(float(geo.inv_alpha.y)),
+        radius2(float(geo.radius2)), margin(m) {}
+  bool may_contribute(float lx, float ly, float hx, float hy) const {
+    lx -= margin;
+    ly -= margin;
+    hx += margin;
+    hy += margin;
+    if (test == Test::All) return true;
+    if (test == Test::Solve) return (lx <= 0.0f) & (hx >= 0.0f) & (ly <= 0.0f) & (hy >= 0.0f);
+    float cx = std::max(std::max(lx, -hx), 0.0f) * inv_ax;
+    float cy = std::max(std::max(ly, -hy), 0.0f) * inv_ay;
+    return cx * cx + cy * cy <= radius2 * 1.0001f;
+  }
+};
+
 // Visits every contributing triangle of the footprint: visit(tri, st, W_i · value).
 // Returns false if the visitor stopped the walk.
 template <class Visitor>
@@ -208,43 +228,83 @@ class Traversal {
     return true;
   }
 
-  // Cells [c0, c1] (local map coordinates, inclusive). With `prefilter`, a float box
-  // test per triangle skips most of them before the exact double-precision test.
+  // Cells [c0, c1] (local map coordinates, inclusive). With `prefilter` (a leaf block),
+  // the block's vertex slopes are formed once in single precision (structure of arrays)
+  // and a conservative box test per cell, then per triangle, skips most triangles before
+  // the exact double-precision test.
   bool scan_cells(glm::i64vec2 c0, glm::i64vec2 c1, bool prefilter) {
-    const NormalMap& map = *m_geo.map;
-    const int w = map.width(), h = map.height();
-    const int64_t nvx = c1.x - c0.x + 2;
-    if (prefilter && nvx <= kMaxVertices && c1.y - c0.y + 2 <= kMaxVertices) {
-      // Slope-space vertices of the block in single precision.
-      const int64_t nvy = c1.y - c0.y + 2;
-      glm::dvec2 g0 = m_geo.g(glm::dvec2(c0 + m_offset));
-      float smax = 0.0f;
-      for (int64_t vy = 0; vy < nvy; ++vy) {
-        int yy = NormalMap::wrap(int(c0.y + vy), h);
-        for (int64_t vx = 0; vx < nvx; ++vx) {
-          int xx = NormalMap::wrap(int(c0.x + vx), w);
-          glm::dvec2 gv = g0 + m_geo.A[0] * double(vx) + m_geo.A[1] * double(vy);
-          glm::vec2 s = glm::vec2(gv) - map.slope_at(xx, yy);
-          m_sv[vy][vx] = s;
-          smax = std::max({smax, std::abs(s.x), std::abs(s.y)});
-        }
-      }
-      const double margin = 4e-6 * (1.0 + double(smax));
-      for (int64_t cy = 0; cy <= c1.y - c0.y; ++cy)
-        for (int64_t cx = 0; cx <= c1.x - c0.x; ++cx)
-          for (int k = 0; k < 2; ++k) {
-            glm::vec2 a = m_sv[cy][cx], b = k == 0 ? m_sv[cy][cx + 1] : m_sv[cy + 1][cx + 1];
-            glm::vec2 c = k == 0 ? m_sv[cy + 1][cx + 1] : m_sv[cy + 1][cx];
-            glm::dvec2 lo(glm::min(a, glm::min(b, c))), hi(glm::max(a, glm::max(b, c)));
-            if (!box_may_contribute(m_geo, lo, hi, margin)) continue;
-            if (!test_triangle({c0.x + cx + m_offset.x, c0.y + cy + m_offset.y, k})) return false;
-          }
+    if (!prefilter || c1.x - c0.x + 2 > kMaxVertices || c1.y - c0.y + 2 > kMaxVertices) {
+      for (int64_t y = c0.y; y <= c1.y; ++y)
+        for (int64_t x = c0.x; x <= c1.x; ++x)
+          for (int k = 0; k < 2; ++k)
+            if (!test_triangle({x + m_offset.x, y + m_offset.y, k})) return false;
       return true;
     }
-    for (int64_t y = c0.y; y <= c1.y; ++y)
-      for (int64_t x = c0.x; x <= c1.x; ++x)
-        for (int k = 0; k < 2; ++k)
-          if (!test_triangle({x + m_offset.x, y + m_offset.y, k})) return false;
+    const NormalMap& map = *m_geo.map;
+    const int w = map.width(), h = map.height();
+    const int nvx = int(c1.x - c0.x + 2), nvy = int(c1.y - c0.y + 2);
+    const glm::dvec2 g0d = m_geo.g(glm::dvec2(c0 + m_offset));
+    const float g0x = float(g0d.x), g0y = float(g0d.y);
+    const float axx = float(m_geo.A[0].x), axy = float(m_geo.A[0].y);
+    const float ayx = float(m_geo.A[1].x), ayy = float(m_geo.A[1].y);
+    const bool wraps = c0.x + nvx > w;
+    float smax = 0.0f;
+    for (int vy = 0; vy < nvy; ++vy) {
+      const size_t row = size_t(NormalMap::wrap(int(c0.y) + vy, h)) * size_t(w);
+      const float* nx = map.slopes_x() + row;
+      const float* ny = map.slopes_y() + row;
+      const float rx = g0x + ayx * float(vy), ry = g0y + ayy * float(vy);
+      float* sx = m_sx[vy];
+      float* sy = m_sy[vy];
+      if (!wraps) {
+        nx += c0.x;
+        ny += c0.x;
+        for (int vx = 0; vx < nvx; ++vx) {
+          sx[vx] = rx + axx * float(vx) - nx[vx];
+          sy[vx] = ry + axy * float(vx) - ny[vx];
+        }
+      } else {
+        for (int vx = 0; vx < nvx; ++vx) {
+          int xx = NormalMap::wrap(int(c0.x) + vx, w);
+          sx[vx] = rx + axx * float(vx) - nx[xx];
+          sy[vx] = ry + axy * float(vx) - ny[xx];
+        }
+      }
+      for (int vx = 0; vx < nvx; ++vx) smax = std::max(smax, std::max(std::abs(sx[vx]), std::abs(sy[vx])));
+    }
+    // Single-precision error of the vertices, with a wide safety factor.
+    const float margin = 1e-5f * (1.0f + smax);
+    const BoxTest box(m_geo, margin);
+    for (int cy = 0; cy + 1 < nvy; ++cy) {
+      const float* ax = m_sx[cy];
+      const float* ay = m_sy[cy];
+      const float* bx = m_sx[cy + 1];
+      const float* by = m_sy[cy + 1];
+      const int ncells = nvx - 1;
+      // Cell boxes of the whole row first (branch-free, vectorizable), then the cells.
+      bool pass[kMaxVertices];
+      for (int cx = 0; cx < ncells; ++cx) {
+        float lx = std::min(std::min(ax[cx], ax[cx + 1]), std::min(bx[cx], bx[cx + 1]));
+        float hx = std::max(std::max(ax[cx], ax[cx + 1]), std::max(bx[cx], bx[cx + 1]));
+        float ly = std::min(std::min(ay[cx], ay[cx + 1]), std::min(by[cx], by[cx + 1]));
+        float hy = std::max(std::max(ay[cx], ay[cx + 1]), std::max(by[cx], by[cx + 1]));
+        pass[cx] = box.may_contribute(lx, ly, hx, hy);
+      }
+      for (int cx = 0; cx < ncells; ++cx) {
+        if (!pass[cx]) continue;
+        // Cell corners a = (cx, cy), b = (cx+1, cy), c = (cx+1, cy+1), d = (cx, cy+1);
+        // triangle 0 = (a, b, c), triangle 1 = (a, c, d).
+        for (int k = 0; k < 2; ++k) {
+          float px = k == 0 ? ax[cx + 1] : bx[cx], py = k == 0 ? ay[cx + 1] : by[cx];
+          float tlx = std::min(std::min(ax[cx], bx[cx + 1]), px);
+          float thx = std::max(std::max(ax[cx], bx[cx + 1]), px);
+          float tly = std::min(std::min(ay[cx], by[cx + 1]), py);
+          float thy = std::max(std::max(ay[cx], by[cx + 1]), py);
+          if (!box.may_contribute(tlx, tly, thx, thy)) continue;
+          if (!test_triangle({c0.x + cx + m_offset.x, c0.y + cy + m_offset.y, k})) return false;
+        }
+      }
+    }
     return true;
   }
 
@@ -265,7 +325,7 @@ class Traversal {
   NdfStats* m_stats;
   Visitor& m_visit;
   glm::i64vec2 m_offset{0}, m_lo{0}, m_hi{0};
-  glm::vec2 m_sv[kMaxVertices][kMaxVertices];
+  float m_sx[kMaxVertices][kMaxVertices], m_sy[kMaxVertices][kMaxVertices];
 };
 
 template <class Visitor>

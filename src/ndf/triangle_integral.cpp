@@ -5,7 +5,8 @@
 //  1. tiny triangles (diameter < 1% of ℓ = max(1, |u_centroid|)): a 7-point degree-5
 //     quadrature (relative error ~ (diam/ℓ)^6, no division by the area);
 //  2. otherwise Lambert's formula (Eq. 14) for the projected solid angle, written in
-//     slope-space quantities so every term is accurate to a few ulps;
+//     slope-space quantities, with an a-posteriori bound on its cancellation (retried with
+//     an extended-precision cross product before giving up on it);
 //  3. thin triangles (width < 1e-7 ℓ, including exactly collinear ones) and triangles for
 //     which Lambert's sum cancels too much (far, thin ones): a 1D adaptive Gauss–Kronrod
 //     integral along the longest edge of the tent-shaped cross-section density, with a
@@ -114,7 +115,7 @@ constexpr double kExtendedRatio =
 // an edge pointing almost at the lobe centre it cancels by ~|u_i||u_j| / |cz|, so
 // `extended` forms it in extended precision. *error_scale receives the rounding-error
 // scale of the sum in units of the double epsilon (a few ulps of each term plus the
-// cancellation in cz, |u_i||u_j| ≤ (|u_i|² + |u_j|²)/2).
+// cancellation in cz, whose error is ~ε (|s_ix s_jy| + |s_iy s_jx|) / (αx αy)).
 double lambert_sum(const UnitTriangle& t, bool extended, double* error_scale) {
   double sum = 0.0, err = 0.0;
   const double cz_ratio = extended ? kExtendedRatio : 1.0;
@@ -127,7 +128,9 @@ double lambert_sum(const UnitTriangle& t, bool extended, double* error_scale) {
     const double toc = theta_over_cross(c, d);
     const double term = cz * toc;
     sum += term;
-    err += std::abs(term) + cz_ratio * 0.5 * (glm::dot(ui, ui) + glm::dot(uj, uj)) * toc;
+    const glm::dvec2 si = t.s[k], sj = t.s[j];
+    const double cz_scale = (std::abs(si.x * sj.y) + std::abs(si.y * sj.x)) * t.inv_area_scale;
+    err += std::abs(term) + cz_ratio * cz_scale * toc;
   }
   *error_scale = err;
   return sum;

@@ -21,20 +21,38 @@ constexpr double kMinSolidAngle = 1e-14;   // below: uniform (guards the spheric
 
 inline double norm_h(glm::dvec2 u) { return std::sqrt(1.0 + glm::dot(u, u)); }  // |(-u, 1)|
 
-// Angle between (-ui, 1) and (-uj, 1), from slope-space cross and dot products.
-inline double angle_between(glm::dvec2 ui, glm::dvec2 uj) {
-  glm::dvec2 e = uj - ui;
-  double cz = cross2(ui, e);
-  return std::atan2(std::sqrt(glm::dot(e, e) + cz * cz), 1.0 + glm::dot(ui, uj));
-}
-
 // Unnormalized (-ui, 1) × (-uj, 1).
 inline glm::dvec3 cross_h(glm::dvec2 ui, glm::dvec2 uj) {
   glm::dvec2 e = uj - ui;
   return glm::dvec3(e.y, -e.x, cross2(ui, uj));
 }
 
-// Density ∝ (1-x) a + x b on [0,1]: inverse CDF (stable form) and pdf.
+// Sine and cosine of the angle between (-ui, 1) and (-uj, 1) (norms ni, nj), from the
+// slope-space cross and dot products: no cancellation for nearby directions.
+struct SinCos {
+  double s, c;
+};
+inline SinCos arc(glm::dvec2 ui, glm::dvec2 uj, double ni, double nj) {
+  glm::dvec3 x = cross_h(ui, uj);
+  double inv = 1.0 / (ni * nj);
+  return {std::sqrt(glm::dot(x, x)) * inv, (1.0 + glm::dot(ui, uj)) * inv};
+}
+// sin(x/2) from sin x and cos x, stable for both small and large x.
+inline double half_sin(SinCos a) {
+  return a.c >= 0.0 ? a.s / std::sqrt(2.0 * (1.0 + a.c)) : std::sqrt(0.5 * (1.0 - a.c));
+}
+
+// The point at angle t (sin t, cos t) along the great arc from (-ui,1) to (-uj,1) of angle
+// len, as the fraction μ of the straight segment ui→uj (gnomonic lines are great circles):
+// slerp weights sin(len - t), sin t, divided by the norms of the lifted vectors.
+inline double arc_to_segment(SinCos t, SinCos len, double ni, double nj) {
+  if (t.s <= 0.0) return 0.0;
+  double rest = std::max(len.s * t.c - len.c * t.s, 0.0);  // sin(len - t)
+  double a = t.s * ni, b = rest * nj;
+  return std::min(a / (a + b), 1.0);
+}
+
+// Density ∝ (1-x) a + x b on [0,1] (a, b >= 0): inverse CDF in a cancellation-free form.
 inline double sample_linear(double xi, double a, double b) {
   if (a == b) return xi;
   double x = xi * (a + b) / (a + std::sqrt((1.0 - xi) * a * a + xi * b * b));
@@ -52,7 +70,7 @@ struct Spherical {
   double det;                 // |det(a, b, c)| (unit vectors)
   double ab;                  // a·b
   double ab_ac;               // (a×b)·(a×c)
-  double len_ac, sin_ac;      // arc a–c
+  SinCos ac;                  // arc a–c
   double w[3];                // bilinear corner weights: cosθ at b, a, c
 };
 
@@ -104,8 +122,7 @@ bool setup(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::dvec2 alpha, Setup*
   if (!(sp.omega > kMinSolidAngle)) return true;  // uniform fallback
   const glm::dvec3 xab = cross_h(sp.ua, sp.ub), xac = cross_h(sp.ua, sp.uc);
   sp.ab_ac = glm::dot(xab, xac) / (sp.na * sp.na * sp.nb * sp.nc);
-  sp.sin_ac = std::sqrt(glm::dot(xac, xac)) / (sp.na * sp.nc);
-  sp.len_ac = angle_between(sp.ua, sp.uc);
+  sp.ac = arc(sp.ua, sp.uc, sp.na, sp.nc);
   sp.w[0] = 1.0 / sp.nb;
   sp.w[1] = 1.0 / sp.na;
   sp.w[2] = 1.0 / sp.nc;
@@ -127,27 +144,25 @@ inline glm::dvec2 sample_bilinear(glm::dvec2 xi, const double w[3]) {
   return x;
 }
 
-// Point along the great arc from (-ui,1) to (-uj,1) at angle t (arc length len), as the
-// fraction μ of the straight slope-space segment ui→uj (gnomonic lines are great circles).
-inline double arc_to_segment(double t, double len, double ni, double nj) {
-  double st = std::sin(t) * ni, sr = std::sin(std::max(len - t, 0.0)) * nj;
-  double sum = st + sr;
-  return sum > 0.0 ? std::clamp(st / sum, 0.0, 1.0) : 0.0;
-}
-
 // Arvo's map of the square onto the spherical triangle; returns barycentrics (λa, λb, λc).
 glm::dvec3 spherical_sample(const Spherical& sp, glm::dvec2 x) {
-  // Sub-triangle (a, b, c') of area x0·Ω with c' on arc a–c at angle t from a:
-  // tan(t/2) = sin(A'/2)(1 + a·b) sin(ac) / (cos(A'/2)|det| - sin(A'/2)(a×b)·(a×c)).
+  // Sub-triangle (a, b, c') of area x0·Ω with c' on arc a–c at angle t from a; by
+  // Van Oosterom–Strackee on (a, b, c'(t)) with the half-angle substitution:
+  //   tan(t/2) = sin(A'/2)(1 + a·b) sin(ac) / (cos(A'/2)|det| - sin(A'/2)(a×b)·(a×c)).
   const double half = 0.5 * x.x * sp.omega;
   const double sh = std::sin(half), ch = std::cos(half);
-  const double t = 2.0 * std::atan2(sh * (1.0 + sp.ab) * sp.sin_ac, ch * sp.det - sh * sp.ab_ac);
-  const double mu = arc_to_segment(std::min(t, sp.len_ac), sp.len_ac, sp.na, sp.nc);
+  const double num = sh * (1.0 + sp.ab) * sp.ac.s, den = ch * sp.det - sh * sp.ab_ac;
+  const double q = num * num + den * den;
+  const SinCos t = q > 0.0 ? SinCos{2.0 * num * den / q, (den * den - num * num) / q} : SinCos{0.0, 1.0};
+  const double mu = arc_to_segment(t, sp.ac, sp.na, sp.nc);
   const glm::dvec2 ucp = sp.ua + mu * (sp.uc - sp.ua);
-  // Along arc b–c', 1 - cosθ is uniform: sin(θ/2) = √x1 · sin(len/2).
-  const double len = angle_between(sp.ub, ucp);
-  const double theta = 2.0 * std::asin(std::min(1.0, std::sqrt(x.y) * std::sin(0.5 * len)));
-  const double mu2 = arc_to_segment(theta, len, sp.nb, norm_h(ucp));
+  const double ncp = norm_h(ucp);
+  // Along arc b–c', 1 - cosθ is uniform in x1: sin(θ/2) = √x1 · sin(len/2).
+  const SinCos len = arc(sp.ub, ucp, sp.nb, ncp);
+  const double sh2 = std::min(1.0, std::sqrt(x.y) * half_sin(len));
+  const double ch2 = std::sqrt(std::max(0.0, 1.0 - sh2 * sh2));
+  const SinCos theta{2.0 * sh2 * ch2, 1.0 - 2.0 * sh2 * sh2};
+  const double mu2 = arc_to_segment(theta, len, sp.nb, ncp);
   return glm::dvec3(mu2 * (1.0 - mu), 1.0 - mu2, mu2 * mu);
 }
 
@@ -163,10 +178,11 @@ glm::dvec2 spherical_invert(const Spherical& sp, glm::dvec3 lam) {
   const double bcp = (1.0 + glm::dot(sp.ub, ucp)) / (sp.nb * ncp);
   const double cpa = (1.0 + glm::dot(ucp, sp.ua)) / (ncp * sp.na);
   const double sub = 2.0 * std::atan2(det, 1.0 + sp.ab + bcp + cpa);
+  // x1 = (1 - cos θ) / (1 - cos len) = (sin(θ/2) / sin(len/2))².
   const glm::dvec2 u = lam.x * sp.ua + lam.y * sp.ub + lam.z * sp.uc;
-  const double len = angle_between(sp.ub, ucp), theta = angle_between(sp.ub, u);
-  const double sl = std::sin(0.5 * len);
-  double x1 = sl > 0.0 ? sqr(std::sin(0.5 * theta) / sl) : 0.0;
+  const double hl = half_sin(arc(sp.ub, ucp, sp.nb, ncp));
+  const double ht = half_sin(arc(sp.ub, u, sp.nb, norm_h(u)));
+  const double x1 = hl > 0.0 ? sqr(ht / hl) : 0.0;
   return glm::dvec2(std::clamp(sub / sp.omega, 0.0, 1.0), std::clamp(x1, 0.0, 1.0));
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -176,7 +177,19 @@ TEST(ImageIo, FailedWritesLeaveNoFile) {
   expect_error([&] { write_png_raw(dir + "/file/x.png", ramp(2, 2, 3)); }, {"x.png"});
   expect_error([&] { write_png_preview(dir + "/file/y.png", ramp(2, 2, 3)); }, {"y.png"});
   expect_error([&] { write_exr("/proc/glint-test/x.exr", ramp(2, 2, 3)); }, {"/proc/glint-test/x.exr"});
-  // Failures after the temporary file exists: OpenEXR rejects the attribute names.
+  // A failure after the temporary file exists (the row producer throws mid-file).
+  expect_error(
+      [&] {
+        write_exr_rows(
+            dir + "/late.exr", 64, 64, 3,
+            [](int y0, int, float* rows) {
+              if (y0 >= 32) throw Error("producer failed");
+              std::fill(rows, rows + 16 * 64 * 3, 0.5f);
+            },
+            {}, 16);
+      },
+      {"late.exr", "producer failed"});
+  // OpenEXR rejects these attribute names.
   expect_error([&] { write_exr(dir + "/m.exr", ramp(2, 2, 3), {{"", "v"}}); }, {"m.exr"});
   expect_error([&] { write_exr(dir + "/n.exr", ramp(2, 2, 3), {{"channels", "v"}}); },
                {"n.exr", "channels"});

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <sys/wait.h>
 
@@ -142,7 +143,7 @@ TEST(GeneratorSpec, ParseErrorsNameSpecAndPart) {
       {"scratches:64:feature=100", "feature 100"},
       {"flakes:64:feature=0.5", "feature 0.5"},
       {"scratches:64:count=1.5", "'1.5'"},
-      {"scratches:64:count=20000000", "count 20000000"},
+      {"scratches:64:count=4097", "count 4097 above the maximum 4096"},
       {"scratches:64::seed=1", "'' is not key=value"},
   };
   for (const Case& c : cases) {
@@ -168,18 +169,21 @@ TEST(GeneratorSpec, GenerateRejectsBadSizes) {
 
 class GeneratorKinds : public ::testing::TestWithParam<NormalMapKind> {};
 
-// 200 is not a multiple of the 64-texel scratch tiles nor of the wave blocks.
+// 456 is not a multiple of the 64-texel scratch tiles nor of the 128-wide wave blocks.
 TEST_P(GeneratorKinds, DeterministicForAnyThreadCount) {
-  const GeneratorSpec spec = spec_of(GetParam(), 200, 7);
+  const GeneratorSpec spec = spec_of(GetParam(), 456, 7);
   NormalMap parallel = generate_normal_map(spec);
   NormalMap serial = [&] {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     return generate_normal_map(spec);
   }();
+  NormalMap oversubscribed;  // more threads than cores: other partitions and schedules
+  tbb::task_arena(5).execute([&] { oversubscribed = generate_normal_map(spec); });
   EXPECT_TRUE(identical(parallel, serial));
+  EXPECT_TRUE(identical(parallel, oversubscribed));
   EXPECT_TRUE(identical(parallel, generate_normal_map(spec)));
   if (GetParam() != NormalMapKind::Flat) {
-    EXPECT_FALSE(identical(parallel, generate_normal_map(spec_of(GetParam(), 200, 8))));
+    EXPECT_FALSE(identical(parallel, generate_normal_map(spec_of(GetParam(), 456, 8))));
   }
 }
 

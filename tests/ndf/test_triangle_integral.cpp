@@ -258,7 +258,7 @@ TEST(TriangleIntegral, MeanDensityOfThinTriangles) {
       glm::dvec2 u[3] = {glm::dvec2(dist - 40.0, 1.0), glm::dvec2(dist + 60.0, 1.0), glm::dvec2(dist + 5.0, 1.0 + width)};
       Tri t = from_unit(u, alpha);
       double m = ggx_triangle_mean_density(t.s[0], t.s[1], t.s[2], t.alpha);
-      err.add(rel_err(m, reference_mean(t)), t);
+      err.add(rel_err(m, reference_mean(t, 1e-9)), t);
       double area = 0.5 * std::abs(cross2(t.s[1] - t.s[0], t.s[2] - t.s[0]));
       err.add(rel_err(ggx_triangle_integral(t.s[0], t.s[1], t.s[2], t.alpha), m * area), t);
     }

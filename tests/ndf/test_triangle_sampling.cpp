@@ -18,11 +18,16 @@ struct Case {
   const char* name;
   glm::dvec2 s[3];
   glm::dvec2 alpha;
+  // Expected range of pdf / (P / ∫_T P). The bilinear cosine from the vertices is good
+  // unless the lobe centre (the cosine maximum) is inside T or T reaches far into the tails;
+  // there the estimator weight target/pdf is still bounded by 1/lo.
+  double lo = 0.5, hi = 2.0;
 };
 
 // Triangles given in unit-roughness units u, mapped to slopes s = α u.
-Case unit_case(const char* name, glm::dvec2 u0, glm::dvec2 u1, glm::dvec2 u2, glm::dvec2 alpha) {
-  return Case{name, {u0 * alpha, u1 * alpha, u2 * alpha}, alpha};
+Case unit_case(const char* name, glm::dvec2 u0, glm::dvec2 u1, glm::dvec2 u2, glm::dvec2 alpha,
+               double lo = 0.5, double hi = 2.0) {
+  return Case{name, {u0 * alpha, u1 * alpha, u2 * alpha}, alpha, lo, hi};
 }
 
 // Equilateral triangle of diameter `diam` centred at c (unit-roughness units).
@@ -41,13 +46,15 @@ std::vector<Case> cases() {
   return {
       equilateral("small (uniform branch)", glm::dvec2(0.3, 0.2), 0.005, a),
       unit_case("medium", glm::dvec2(0.2, -0.5), glm::dvec2(1.3, 0.1), glm::dvec2(-0.4, 0.7), a),
-      unit_case("large, holds the peak", glm::dvec2(-40, -30), glm::dvec2(60, -20), glm::dvec2(-10, 70), a),
+      unit_case("medium, off-centre", glm::dvec2(1.5, 0.2), glm::dvec2(2.6, 0.9), glm::dvec2(1.2, 1.4), a),
+      unit_case("large, holds the peak", glm::dvec2(-40, -30), glm::dvec2(60, -20), glm::dvec2(-10, 70), a, 0.4, 40.0),
       unit_case("large, peak outside", glm::dvec2(2, 1), glm::dvec2(90, 10), glm::dvec2(30, 80), a),
       unit_case("far tail", glm::dvec2(480, 10), glm::dvec2(520, -15), glm::dvec2(505, 30), a),
-      Case{"anisotropic 100:1", {{0.1, 0.002}, {-0.3, 0.01}, {0.2, -0.008}}, glm::dvec2(0.3, 0.003)},
+      Case{"anisotropic 100:1", {{0.1, 0.002}, {-0.3, 0.01}, {0.2, -0.008}}, glm::dvec2(0.3, 0.003), 0.4, 2.0},
+      Case{"anisotropic, off-centre", {{0.5, 0.004}, {0.8, 0.01}, {0.6, -0.002}}, glm::dvec2(0.3, 0.003)},
       equilateral("switch - 1%", glm::dvec2(2.0, 1.0), 0.0099 * ell, a),
       equilateral("switch + 1%", glm::dvec2(2.0, 1.0), 0.0101 * ell, a),
-      unit_case("sliver 30 x 1e-4", glm::dvec2(-12, 0.3), glm::dvec2(18, 0.3), glm::dvec2(-2, 0.3001), a),
+      unit_case("sliver 30 x 1e-4", glm::dvec2(-12, 0.3), glm::dvec2(18, 0.3), glm::dvec2(-2, 0.3001), a, 0.2, 5.0),
       unit_case("far radial sliver", glm::dvec2(300, 0.0), glm::dvec2(340, 0.5), glm::dvec2(320, 0.26), a),
   };
 }
@@ -67,8 +74,9 @@ glm::dvec2 barycentric_to_square(glm::dvec2 b) {
 
 TEST(TriangleSampling, Chi2AgainstPdf) {
   const std::vector<Case> all = cases();
-  for (const Case& c : all) {
-    Rng rng(77);
+  for (size_t ci = 0; ci < all.size(); ++ci) {
+    const Case& c = all[ci];
+    Rng rng(77 + ci);
     const size_t n = 300000;
     const double area = area_of(c);
     std::vector<glm::dvec2> xs;
@@ -84,7 +92,10 @@ TEST(TriangleSampling, Chi2AgainstPdf) {
     };
     test::Chi2Options opt;
     opt.test_count = int(all.size()) + 1;
-    opt.resolution = 5;
+    // The square pdf is steep near ξ0 = 0 when P peaks at vertex 0: adaptive cells.
+    opt.integrator = test::Chi2Integrator::AdaptiveSimpson;
+    opt.simpson_tolerance = 1e-7;
+    opt.simpson_max_depth = 12;
     test::Chi2Result r = test::chi2_test(xs, pdf, test::Chi2Domain{glm::dvec2(0.0), glm::dvec2(1.0), 24, 24}, opt);
     EXPECT_TRUE(r.passed) << c.name << "\n" << r.report;
     EXPECT_NEAR(r.pdf_integral, 1.0, 1e-4) << c.name;
@@ -137,17 +148,8 @@ TEST(TriangleSampling, ImportanceQuality) {
       hi = std::max(hi, ratio);
     }
     std::printf("[ quality  ] %-24s pdf/target in [%.3f, %.3f]\n", c.name, lo, hi);
-    const std::string name = c.name;
-    if (name.rfind("large", 0) == 0) {
-      // Vertices far in the tails: the bilinear cosine is poor, but the estimator weight
-      // target/pdf stays bounded.
-      EXPECT_GE(lo, 0.25) << name;
-    } else if (name.rfind("sliver", 0) == 0) {
-      EXPECT_GE(lo, 0.1) << name;
-    } else {
-      EXPECT_GE(lo, 0.5) << name;
-      EXPECT_LE(hi, 2.0) << name;
-    }
+    EXPECT_GE(lo, c.lo) << c.name;
+    EXPECT_LE(hi, c.hi) << c.name;
   }
 }
 

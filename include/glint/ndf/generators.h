@@ -7,13 +7,15 @@
 //                            ±strength × U[0.5, 1.5], tapering to 0 over its last 15%;
 //              feature  2    groove width in texels, range [0.5, 64];
 //              count  2·size segments (≈40% of texels non-zero at any size), up to
-//                            1e7; lengths log-uniform in [1%, 25%] of the map; 60% of them
+//                            64·size; lengths log-uniform in [1%, 25%] of the map; 60% of them
 //                            within ~9° of one dominant direction, the rest at random.
-//                            Overlapping grooves add (heights superpose, so slopes sum).
+//                            Overlapping grooves add (heights superpose, so slopes sum);
+//                            |slope| is capped at 50 where extreme settings pile them up.
 //                            Texels are box-filtered (exact coverage across the groove).
 //   brushed    strength 0.08 RMS |slope|; feature 96 = correlation length along x (the
 //                            brushing direction), ~2 texels along y; range [2, 16384].
-//   flakes     strength 0.2  std. dev. of each slope component of a flake;
+//   flakes     strength 0.2  std. dev. of each slope component of a flake (normal,
+//                            truncated at 4.5σ);
 //              feature  8    Voronoi cell size in texels, range [1, 16384].
 //   bumps      strength 0.15 RMS |slope|; feature 64 = period of the coarsest of 4
 //                            octaves of gradient noise, range [2, 16384].

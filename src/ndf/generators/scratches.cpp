@@ -17,6 +17,7 @@ namespace glint::gen {
 namespace {
 
 constexpr int kTile = 64;
+constexpr float kMaxSlope = 50.0f;  // |slope| cap where many grooves overlap
 
 struct Segment {
   glm::dvec2 p0;    // start, unwrapped (the centre lies in [0, size)²)
@@ -206,6 +207,16 @@ void generate_scratches(const GeneratorSpec& spec, NormalMap& map) {
         rasterize(segments[b.segment], glm::dvec2(b.shift_x, b.shift_y), half_width, x0, y0, x1,
                   y1, size, sx, sy);
       }
+      // Safety net for pathological overlap (huge count, width and strength together).
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const size_t i = size_t(y) * size_t(size) + size_t(x);
+          const float m = std::hypot(sx[i], sy[i]);
+          if (m > kMaxSlope) {
+            sx[i] *= kMaxSlope / m;
+            sy[i] *= kMaxSlope / m;
+          }
+        }
     }
   });
 }
