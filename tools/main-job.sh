@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # tools/main-job.sh — generates the bundled normal maps (once, cached) and renders an NDF
-# image of each, plus one of the real copper map when shared/ is beside the repo.
+# image of each, plus the real third-party maps when ../shared/data is beside the repo.
 # Expects a built build/glint: run it through `bash tools/run.sh`.
 #
-# SKELETON: the ndf options below are placeholders, to be filled in.
+# Each image is P-bar (the footprint-filtered slope density, DESIGN §6) over a window of
+# half-vector slopes, for a footprint of sigma texels at the map's centre: the kind of
+# picture in Yan et al. 2014. Logarithmic colour scale (4 decades).
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -15,9 +17,20 @@ glint=build/glint
 SIZE=2048
 KINDS=(scratches brushed flakes bumps waves)
 declare -A SEED=([scratches]=1 [brushed]=2 [flakes]=3 [bumps]=4 [waves]=5)
-# Options of every `glint ndf` run (edit here).
-NDF_OPTS=()
-REAL_MAP=../shared/data/normalmaps/copper_brushed_normal.png
+# Options of every `glint ndf` run, and per map (edit here).
+NDF_OPTS=(--uv 0.5 0.5 --sigma 16 --size 256 --log)
+declare -A KIND_OPTS=(
+  [scratches]="--alpha 0.004"
+  [brushed]="--alpha 0.004"
+  [flakes]="--alpha 0 --dhalf 0.002"
+  [bumps]="--alpha 0.01"
+  [waves]="--alpha 0.01"
+)
+# Real third-party maps (../shared/data, see its README): file, then its options.
+REAL_MAPS=(
+  "../shared/data/normalmaps/copper_brushed_normal.png|--alpha 0.004"
+  "../shared/data/normalmaps/ground010_normal_16bit.png|--alpha 0.01 --green-down"
+)
 
 cache=normalmaps/cache
 out=out
@@ -38,16 +51,22 @@ done
 outputs=()
 for kind in "${KINDS[@]}"; do
   echo "main-job: ndf of $kind"
-  "$glint" ndf --map "$cache/$kind-$SIZE.exr" "${NDF_OPTS[@]}" -o "$out/ndf-$kind.exr"
+  read -r -a opts <<<"${KIND_OPTS[$kind]}"
+  "$glint" ndf --map "$cache/$kind-$SIZE.exr" "${NDF_OPTS[@]}" "${opts[@]}" -o "$out/ndf-$kind.exr"
   outputs+=("$out/ndf-$kind.exr")
 done
-if [[ -f "$REAL_MAP" ]]; then
-  echo "main-job: ndf of $REAL_MAP"
-  "$glint" ndf --map "$REAL_MAP" "${NDF_OPTS[@]}" -o "$out/ndf-copper_brushed.exr"
-  outputs+=("$out/ndf-copper_brushed.exr")
-else
-  echo "main-job: $REAL_MAP not found: skipping the real map"
-fi
+for entry in "${REAL_MAPS[@]}"; do
+  file=${entry%%|*}
+  read -r -a opts <<<"${entry#*|}"
+  name=$(basename "$file" .png)
+  if [[ -f "$file" ]]; then
+    echo "main-job: ndf of $file"
+    "$glint" ndf --map "$file" "${NDF_OPTS[@]}" "${opts[@]}" -o "$out/ndf-$name.exr"
+    outputs+=("$out/ndf-$name.exr")
+  else
+    echo "main-job: $file not found: skipping that real map"
+  fi
+done
 
 echo "main-job: done. Normal maps in $(pwd)/$cache/, NDF images (EXR, PNG preview beside each) in $(pwd)/$out/:"
 printf '  %s\n' "${outputs[@]}"

@@ -1,6 +1,7 @@
 // The discrete Gaussian footprint kernel (DESIGN §6, "Footprint").
 #include <glint/ndf/footprint.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace glint {
@@ -65,12 +66,22 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
                            int64_t(std::floor(m_center.y - ey - 1.0)));
   m_cell_hi = glm::i64vec2(int64_t(std::ceil(m_center.x + ex)), int64_t(std::ceil(m_center.y + ey)));
 
-  double sum = 0.0;
-  for (int64_t j = m_cell_lo.y; j <= m_cell_hi.y; ++j)
-    for (int k = 0; k < 2; ++k) {
-      int64_t lo, hi;
-      if (row_range(j, k, &lo, &hi)) sum += row_sum(j, k, lo, hi);
+  double sum = 0.0, count = 0.0;
+  m_row_count = int(2 * (m_cell_hi.y - m_cell_lo.y + 1));
+  for (int r = 0; r < m_row_count; ++r) {
+    int64_t j = m_cell_lo.y + r / 2, lo, hi;
+    int k = r % 2;
+    Row row{0, 0, 0.0};
+    if (row_range(j, k, &lo, &hi)) {
+      sum += row_sum(j, k, lo, hi);
+      count += double(hi - lo + 1);
+      row.i_lo = lo;
+      row.count = hi - lo + 1;
     }
+    row.cumulative = sum;
+    if (r < kMaxCachedRows) m_rows[r] = row;
+  }
+  m_texel_count = 0.5 * count;
   m_z = 0.5 * sum;  // every triangle has texel-space area 1/2
 }
 
@@ -129,54 +140,59 @@ double FootprintKernel::row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) co
   return sum;
 }
 
-double FootprintKernel::texel_count() const {
-  double n = 0.0;
-  for (int64_t j = m_cell_lo.y; j <= m_cell_hi.y; ++j)
-    for (int k = 0; k < 2; ++k) {
-      int64_t lo, hi;
-      if (row_range(j, k, &lo, &hi)) n += double(hi - lo + 1);
-    }
-  return 0.5 * n;
-}
-
 FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
-  double target = u.x * (2.0 * m_z);
-  double acc = 0.0;
-  TexelTriangle chosen{};
-  bool found = false;
-  for (int64_t j = m_cell_lo.y; j <= m_cell_hi.y && !found; ++j)
-    for (int k = 0; k < 2 && !found; ++k) {
-      int64_t lo, hi;
-      if (!row_range(j, k, &lo, &hi)) continue;
-      double row = row_sum(j, k, lo, hi);
-      chosen = {hi, j, k};  // fallback if rounding leaves the target beyond the last term
-      if (acc + row <= target) {
-        acc += row;
-        continue;
-      }
-      found = true;
-      // Walk the row with the same recurrence as row_sum.
-      glm::dvec2 off = centroid_offset(k);
-      double dy = double(j) + off.y - m_center.y;
-      double dx = double(lo) + off.x - m_center.x;
-      double a = m_precision[0][0], b = m_precision[0][1] * dy;
-      double term = std::exp(-0.5 * (a * dx * dx + 2.0 * b * dx + m_precision[1][1] * dy * dy));
-      double ratio = std::exp(-0.5 * (a * (2.0 * dx + 1.0) + 2.0 * b));
-      double step = std::exp(-a);
-      for (int64_t i = lo; i <= hi; ++i) {
-        if (acc + term > target || i == hi) {
-          chosen.i = i;
-          break;
-        }
-        acc += term;
-        term *= ratio;
-        ratio *= step;
-      }
+  const double target = u.x * (2.0 * m_z);  // in units of Σ W
+  // The row: binary search of the cached running sums, else a walk over the rows.
+  int r = -1;
+  int64_t lo = 0, hi = -1;
+  double before = 0.0;
+  if (m_row_count <= kMaxCachedRows) {
+    const Row* end = m_rows + m_row_count;
+    const Row* it = std::upper_bound(m_rows, end, target,
+                                     [](double t, const Row& row) { return t < row.cumulative; });
+    if (it == end) it = end - 1;  // rounding: the target at the very end
+    while (it > m_rows && it->count == 0) --it;
+    r = int(it - m_rows);
+    before = r > 0 ? m_rows[r - 1].cumulative : 0.0;
+    lo = it->i_lo;
+    hi = it->i_lo + it->count - 1;
+  } else {
+    double acc = 0.0;
+    for (int q = 0; q < m_row_count; ++q) {
+      int64_t qlo, qhi;
+      if (!row_range(m_cell_lo.y + q / 2, q % 2, &qlo, &qhi)) continue;
+      double row = row_sum(m_cell_lo.y + q / 2, q % 2, qlo, qhi);
+      r = q;
+      lo = qlo;
+      hi = qhi;
+      before = acc;
+      if (acc + row > target) break;
+      acc += row;
     }
+  }
+  const int64_t j = m_cell_lo.y + r / 2;
+  const int k = r % 2;
+  // Walk the row with the same recurrence as row_sum.
+  glm::dvec2 off = centroid_offset(k);
+  double dy = double(j) + off.y - m_center.y;
+  double dx = double(lo) + off.x - m_center.x;
+  double a = m_precision[0][0], b = m_precision[0][1] * dy;
+  double term = std::exp(-0.5 * (a * dx * dx + 2.0 * b * dx + m_precision[1][1] * dy * dy));
+  double ratio = std::exp(-0.5 * (a * (2.0 * dx + 1.0) + 2.0 * b));
+  double step = std::exp(-a);
+  double acc = before;
+  int64_t i = lo;
+  for (; i < hi; ++i) {
+    if (acc + term > target) break;
+    acc += term;
+    term *= ratio;
+    ratio *= step;
+  }
+  TexelTriangle chosen{i, j, k};
   // Uniform point in the triangle: (max, min) lies below the diagonal (k = 0).
-  double a = std::max(u.y, u.z), b = std::min(u.y, u.z);
-  glm::dvec2 local = chosen.k == 0 ? glm::dvec2(a, b) : glm::dvec2(b, a);
-  return {chosen, glm::dvec2(double(chosen.i), double(chosen.j)) + local};
+  double p = std::max(u.y, u.z), q = std::min(u.y, u.z);
+  glm::dvec2 local = k == 0 ? glm::dvec2(p, q) : glm::dvec2(q, p);
+  return {chosen, glm::dvec2(double(i), double(j)) + local};
 }
 
 TexelTriangle FootprintKernel::triangle_at(glm::dvec2 t) {

@@ -58,7 +58,7 @@ Geometry make_geometry(const SlopeTree& tree, const FootprintKernel& kernel, con
   geo.alpha = q.alpha;
   bool smooth = !(q.alpha.x > 0.0 && q.alpha.y > 0.0);
   geo.inv_alpha = smooth ? glm::dvec2(0.0) : 1.0 / q.alpha;
-  geo.flat = q.flat;
+  geo.flat = q.flat || q.mode == NdfMode::BruteForce;  // the reference never prunes
   if (smooth) {
     geo.test = Test::Solve;
   } else if (q.mode == NdfMode::BruteForce) {

@@ -3,6 +3,8 @@
 #include <glint/core/error.h>
 #include <glint/ndf/generators.h>
 
+#include "support/cli.h"
+
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -330,16 +332,8 @@ TEST(GeneratorCache, GeneratesOnceThenLoadsIdenticalSlopes) {
 
 // ---- the command line -------------------------------------------------------
 
-int run_cli(const std::string& args, const std::string& log) {
-  const std::string cmd = std::string("'") + GLINT_CLI_PATH + "' " + args + " > '" + log + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using test::read_text;
+using test::run_cli;
 
 TEST(GeneratorCli, WritesLoadableMapAndPreview) {
   const std::string dir = scratch_dir();

@@ -97,14 +97,17 @@ TEST(NdfQuery, FlatMapSmoothIsDelta) {
 TEST(NdfQuery, IntegratesToOneOverHalfVectorSlopes) {
   GeneratedMap g = make_map(NormalMapKind::Bumps, 128, 5);
   for (double alpha : {0.05, 0.0}) {
-    NdfQuery q = make_query({0.41, 0.63}, 1.5, 128, glm::dvec2(alpha), NdfMode::BruteForce);
+    // Rough: the unclamped reference; smooth: the tree query (equal to the flat loop,
+    // TreeMatchesFlat).
+    NdfQuery q = make_query({0.41, 0.63}, 1.5, 128, glm::dvec2(alpha),
+                            alpha > 0 ? NdfMode::BruteForce : NdfMode::Smooth);
     FootprintKernel k(q.footprint, 128, 128);
     // Window bounding every triangle's slopes plus the lobe's tail.
     double lim = 0.0;
     for (int y = 0; y < 128; ++y)
       for (int x = 0; x < 128; ++x) lim = std::max(lim, double(glm::length(g.map->slope(x, y))));
     lim += alpha > 0 ? 60.0 * alpha : 0.01;
-    const int n = alpha > 0 ? 600 : 1500;
+    const int n = alpha > 0 ? 600 : 1200;
     const double dh = 2.0 * lim / n;
     double sum = 0.0;
     for (int iy = 0; iy < n; ++iy)

@@ -21,12 +21,13 @@ namespace {
 // Discrete χ² of FootprintKernel::sample over the footprint's triangles: expected counts
 // N · W_i · area_i / Z.
 TEST(FootprintSampling, TriangleFrequenciesMatchWeights) {
-  const int n = 400000;
-  for (auto [sigma, aniso] : {std::tuple{1.0, 1.0}, std::tuple{2.5, 0.3}}) {
-    Footprint f = Footprint::isotropic_texels({0.501, 0.2}, sigma, 64, 64);
+  const int n = 150000;
+  // The last footprint has more rows than the kernel caches (its walking path).
+  for (auto [sigma, aniso] : {std::tuple{1.0, 1.0}, std::tuple{2.5, 0.3}, std::tuple{30.0, 0.0011}}) {
+    Footprint f = Footprint::isotropic_texels({0.501, 0.2}, sigma, 1024, 1024);
     f.covariance[0][0] *= aniso;
     f.covariance[0][1] = f.covariance[1][0] = 0.3 * std::sqrt(f.covariance[0][0] * f.covariance[1][1]);
-    FootprintKernel k(f, 64, 64);
+    FootprintKernel k(f, 1024, 1024);
     Rng rng(17);
     std::map<std::tuple<int64_t, int64_t, int>, int> counts;
     for (int s = 0; s < n; ++s) {

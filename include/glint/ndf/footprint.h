@@ -60,7 +60,8 @@ class FootprintKernel {
 
   // Draws a triangle with probability W_i·area_i/Z and a uniform point inside it, from three
   // uniforms in [0,1): u.x selects, (u.y, u.z) place. The density of t (texel-area measure)
-  // is W_i/Z — see pdf(). Cost: O(rows + row length) of the footprint.
+  // is W_i/Z — see pdf(). Cost: a binary search over the rows' cumulative sums, then a walk
+  // along one row (footprints of more than kMaxCachedRows rows walk the rows too).
   FootprintSample sample(glm::dvec3 u) const;
   double pdf(const TexelTriangle& tri) const { return weight(tri) / m_z; }
 
@@ -74,7 +75,7 @@ class FootprintKernel {
   bool was_clamped() const { return m_clamped; }
   int width() const { return m_width; }
   int height() const { return m_height; }
-  double texel_count() const;  // number of triangles / 2 inside the truncation
+  double texel_count() const { return m_texel_count; }  // triangles inside the truncation / 2
 
   // The texel triangle holding the (unwrapped) texel-space point t.
   static TexelTriangle triangle_at(glm::dvec2 t);
@@ -86,6 +87,18 @@ class FootprintKernel {
   // Inclusive range of i with triangle (i, j, k) inside; false when the row is empty.
   bool row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const;
   double row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const;
+
+  // Row r = 2 (j − cell_lo.y) + k of the triangle lattice: its first i and the running sum
+  // of W over rows 0..r (for sampling). Kept inline so a kernel needs no allocation.
+  static constexpr int kMaxCachedRows = 256;
+  struct Row {  // no initializers: only rows [0, m_row_count) are ever written and read
+    int64_t i_lo;
+    int64_t count;  // 0 for an empty row
+    double cumulative;
+  };
+  Row m_rows[kMaxCachedRows];
+  int m_row_count = 0;     // rows in the lattice (may exceed kMaxCachedRows)
+  double m_texel_count = 0.0;
 
   int m_width, m_height;
   glm::dvec2 m_center;

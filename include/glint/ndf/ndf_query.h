@@ -21,7 +21,8 @@ enum class NdfMode {
   Rough,         // α > 0: 95% clamp (√19 α) + unbiased one-sample residual (paper §5.3)
   Conservative,  // α > 0: 99.9% clamp (√999 α), no residual: the paper's baseline
   Smooth,        // α = 0: Jacobian area(Δ)/area(Δ~) where the 2×2 solve lands (§5.4)
-  BruteForce,    // every triangle of the footprint, no clamp, no pruning: the reference
+  BruteForce,    // every triangle of the footprint (flat loop, no tree), no clamp: the
+                 // reference; α = 0 solves every triangle
 };
 const char* to_string(NdfMode mode);
 
