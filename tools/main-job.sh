@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tools/main-job.sh — generates the bundled normal maps (once, cached) and renders an NDF
-# image of each, plus the real third-party maps when ../shared/data is beside the repo.
+# image of each, plus two real third-party maps (tests/data/normalmaps).
 # Expects a built build/glint: run it through `bash tools/run.sh`.
 #
 # Each image is P-bar (the footprint-filtered slope density, DESIGN §6) over a window of
@@ -26,10 +26,10 @@ declare -A KIND_OPTS=(
   [bumps]="--alpha 0.01"
   [waves]="--alpha 0.01"
 )
-# Real third-party maps (../shared/data, see its README): file, then its options.
+# Real third-party maps (copies in tests/data/normalmaps, see its README): file, options.
 REAL_MAPS=(
-  "../shared/data/normalmaps/copper_brushed_normal.png|--alpha 0.004"
-  "../shared/data/normalmaps/ground010_normal_16bit.png|--alpha 0.01 --green-down"
+  "tests/data/normalmaps/copper_brushed_normal.png|--alpha 0.004"
+  "tests/data/normalmaps/ground010_normal_16bit_crop512.png|--alpha 0.01 --green-down"
 )
 
 cache=normalmaps/cache

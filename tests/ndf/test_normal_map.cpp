@@ -134,8 +134,9 @@ class NormalMapRealFiles : public ::testing::TestWithParam<RealMap> {};
 
 TEST_P(NormalMapRealFiles, LoadsWithFiniteSlopesAndUpwardMean) {
   const RealMap& m = GetParam();
-  const std::string path = std::string(GLINT_SOURCE_DIR) + "/../shared/data/normalmaps/" + m.file;
-  if (!fs::exists(path)) GTEST_SKIP() << path << " not present";
+  // Copies of ../shared/data's real maps (tests/data/normalmaps/README.md: sources, licences).
+  const std::string path = std::string(GLINT_SOURCE_DIR) + "/tests/data/normalmaps/" + m.file;
+  ASSERT_TRUE(fs::exists(path)) << path;
   NormalMapLoadOptions options;
   options.green_down = m.green_down;
   options.repair = true;  // real maps may hold a few degenerate texels
@@ -166,7 +167,7 @@ TEST_P(NormalMapRealFiles, LoadsWithFiniteSlopesAndUpwardMean) {
 
 INSTANTIATE_TEST_SUITE_P(ThirdParty, NormalMapRealFiles,
                          ::testing::Values(RealMap{"copper_brushed_normal.png", false, 8},
-                                           RealMap{"ground010_normal_16bit.png", true, 16},
+                                           RealMap{"ground010_normal_16bit_crop512.png", true, 16},
                                            RealMap{"water_normals.jpg", false, 8}),
                          [](const auto& p) {
                            std::string s = p.param.file;
