@@ -334,6 +334,18 @@ void traverse(const SlopeTree& tree, const Geometry& geo, NdfStats* stats, Visit
   t.run();
 }
 
+// Σ_i W_i · contribution_i over the footprint (the deterministic sum before 1/Z).
+double contribution_sum(const SlopeTree& tree, const Geometry& geo) {
+  NdfStats stats;
+  double total = 0.0;
+  auto accumulate = [&total](const TexelTriangle&, const SlopeTriangle&, double c) {
+    total += c;
+    return true;
+  };
+  traverse(tree, geo, &stats, accumulate);
+  return total;
+}
+
 // Barycentrics (b1, b2) of texel point t in its triangle (see TexelTriangle).
 glm::dvec2 texel_barycentric(const TexelTriangle& tri, glm::dvec2 t) {
   double x = t.x - double(tri.i), y = t.y - double(tri.j);
@@ -394,13 +406,7 @@ NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, con
 bool sample_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
                          const NdfQuery& query, glm::dvec4 u, NdfPositionSample* out) {
   Geometry geo = make_geometry(tree, kernel, query);
-  NdfStats stats;
-  double total = 0.0;
-  auto accumulate = [&total](const TexelTriangle&, const SlopeTriangle&, double c) {
-    total += c;
-    return true;
-  };
-  traverse(tree, geo, &stats, accumulate);
+  const double total = contribution_sum(tree, geo);
   if (!(total > 0.0)) return false;
   // Second walk, same order: stop at the triangle where the running sum passes u.x·total.
   const double target = u.x * total;
@@ -430,7 +436,8 @@ bool sample_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
     out->discrete = true;
   } else {
     TriangleSlopeSample ts;
-    if (sample_ggx_triangle(chosen_st.s[0], chosen_st.s[1], chosen_st.s[2], geo.alpha,
+    if (ggx_triangle_has_density(chosen_st.s[0], chosen_st.s[1], chosen_st.s[2]) &&
+        sample_ggx_triangle(chosen_st.s[0], chosen_st.s[1], chosen_st.s[2], geo.alpha,
                             glm::dvec2(u.y, u.z), &ts)) {
       b = ts.barycentric;
       double slope_area = 0.5 * std::abs(cross2(chosen_st.s[1] - chosen_st.s[0],
@@ -454,13 +461,7 @@ double pdf_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
                         const NdfQuery& query, glm::dvec2 uv) {
   Geometry geo = make_geometry(tree, kernel, query);
   if (geo.test == Test::Solve) return 0.0;  // discrete: no density over uv
-  NdfStats stats;
-  double total = 0.0;
-  auto accumulate = [&total](const TexelTriangle&, const SlopeTriangle&, double c) {
-    total += c;
-    return true;
-  };
-  traverse(tree, geo, &stats, accumulate);
+  const double total = contribution_sum(tree, geo);
   if (!(total > 0.0)) return 0.0;
   glm::dvec2 t = texel_near(uv, kernel);
   TexelTriangle tri = FootprintKernel::triangle_at(t);
@@ -473,10 +474,7 @@ double pdf_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
   double slope_area = 0.5 * std::abs(cross2(st.s[1] - st.s[0], st.s[2] - st.s[0]));
   glm::dvec2 s = interpolate(st.s, texel_barycentric(tri, t));
   double pdf_s = pdf_ggx_triangle(st.s[0], st.s[1], st.s[2], geo.alpha, s);
-  TriangleSlopeSample probe;
-  bool has_density = sample_ggx_triangle(st.s[0], st.s[1], st.s[2], geo.alpha,
-                                         glm::dvec2(0.5), &probe);
-  double pdf_tex = has_density ? p_tri * pdf_s * slope_area / kTexelTriangleArea
+  double pdf_tex = ggx_triangle_has_density(st.s[0], st.s[1], st.s[2]) ? p_tri * pdf_s * slope_area / kTexelTriangleArea
                                : p_tri / kTexelTriangleArea;
   return pdf_tex * double(kernel.width()) * double(kernel.height());
 }

@@ -222,6 +222,11 @@ bool sample_ggx_triangle(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::dvec2
   return true;
 }
 
+bool ggx_triangle_has_density(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2) {
+  double area = 0.5 * std::abs(cross2(s1 - s0, s2 - s0));  // as in setup()
+  return area > 0.0 && std::isfinite(area);
+}
+
 double pdf_ggx_triangle(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::dvec2 alpha,
                         glm::dvec2 s) {
   Setup st;

@@ -1,6 +1,7 @@
 // `glint ndf`: a run that works, and every bad input giving one error line, exit 2 and no
 // output file.
 #include "support/cli.h"
+#include "support/scratch.h"
 
 #include <glint/io/image.h>
 
@@ -13,15 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string scratch(const std::string& name) {
-  fs::path dir = fs::path(GLINT_TEST_TMP_DIR) / ("cli_ndf_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
 TEST(CliNdf, RendersImageAndSummary) {
-  const std::string dir = scratch("ok");
+  const std::string dir = test::scratch_dir("cli_ndf");
   const std::string exr = dir + "/ndf.exr", log = dir + "/log.txt";
   ASSERT_EQ(test::run_cli("ndf --generate bumps:64:seed=1 --cache '" + dir + "/cache' --sigma 2 "
                           "--alpha 0.05 --size 48 -o '" + exr + "'", log), 0)
@@ -40,7 +34,7 @@ TEST(CliNdf, RendersImageAndSummary) {
 }
 
 TEST(CliNdf, BadInputExits2WithoutOutput) {
-  const std::string dir = scratch("bad");
+  const std::string dir = test::scratch_dir("cli_ndf");
   const std::string exr = dir + "/ndf.exr", log = dir + "/log.txt";
   const std::string gen = "--generate bumps:32:seed=1 --cache '" + dir + "/cache' --size 8 ";
   const struct {
@@ -65,7 +59,7 @@ TEST(CliNdf, BadInputExits2WithoutOutput) {
 }
 
 TEST(CliNdf, HelpDocumentsEveryFlag) {
-  const std::string dir = scratch("help");
+  const std::string dir = test::scratch_dir("cli_ndf");
   ASSERT_EQ(test::run_cli("ndf --help", dir + "/log.txt"), 0);
   std::string out = test::read_text(dir + "/log.txt");
   for (const char* flag : {"--map", "--generate", "--cache", "--green-down", "--uv", "--sigma", "--alpha",

@@ -2,6 +2,8 @@
 #include <glint/core/error.h>
 #include <glint/io/image.h>
 
+#include "support/scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,14 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh scratch directory per test: GLINT_TEST_TMP_DIR/image/<test name>.
-std::string scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(GLINT_TEST_TMP_DIR) / "image" / info->name();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+std::string scratch_dir() { return test::scratch_dir("image"); }
 
 size_t file_count(const std::string& dir) {
   size_t n = 0;

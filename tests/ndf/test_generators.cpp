@@ -5,6 +5,8 @@
 
 #include "support/cli.h"
 
+#include "support/scratch.h"
+
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -26,30 +28,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = info->name();
-  for (char& c : name)
-    if (c == '/') c = '_';
-  fs::path dir = fs::path(GLINT_TEST_TMP_DIR) / "generators" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+std::string scratch_dir() { return test::scratch_dir("generators"); }
 
-template <class F>
-std::string error_of(F fn) {
-  try {
-    fn();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no glint::Error thrown";
-  return {};
-}
-
-#define EXPECT_CONTAINS(text, part) \
-  EXPECT_NE(std::string(text).find(part), std::string::npos) << "'" << (text) << "' lacks '" << (part) << "'"
+using test::error_of;
 
 GeneratorSpec spec_of(NormalMapKind kind, int size, uint64_t seed = 1) {
   GeneratorSpec s;

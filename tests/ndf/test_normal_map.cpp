@@ -5,6 +5,8 @@
 #include <glint/ndf/normal_map.h>
 #include <glint/ndf/slope.h>
 
+#include "support/scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,27 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::path(GLINT_TEST_TMP_DIR) / "normal_map" / info->name();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+std::string scratch_dir() { return test::scratch_dir("normal_map"); }
 
-template <class F>
-std::string error_of(F fn) {
-  try {
-    fn();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no glint::Error thrown";
-  return {};
-}
-
-#define EXPECT_CONTAINS(text, part) \
-  EXPECT_NE(std::string(text).find(part), std::string::npos) << "'" << (text) << "' lacks '" << (part) << "'"
+using test::error_of;
 
 // A float RGB image of the given normals (not normalized), width w.
 Image normal_image(int w, int h, const std::vector<glm::vec3>& n) {

@@ -18,6 +18,10 @@ struct TriangleSlopeSample {
 bool sample_ggx_triangle(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::dvec2 alpha,
                          glm::dvec2 u, TriangleSlopeSample* out);
 
+// True when T has a density over slope-space area, i.e. sample_ggx_triangle can draw from
+// it (T is not degenerate). The callers' fallback for degenerate T must use this test.
+bool ggx_triangle_has_density(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2);
+
 // The density (slope-space area measure) with which sample_ggx_triangle draws s;
 // 0 outside T or for a degenerate T.
 double pdf_ggx_triangle(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::dvec2 alpha,
