@@ -25,19 +25,22 @@ struct MapAndTree {
   std::unique_ptr<SlopeTree> tree;
 };
 
-const MapAndTree& scratches(int size) {
-  static std::map<int, MapAndTree> cache;
-  auto it = cache.find(size);
+const MapAndTree& generated(NormalMapKind kind, int size) {
+  static std::map<std::pair<int, int>, MapAndTree> cache;
+  auto key = std::make_pair(int(kind), size);
+  auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   GeneratorSpec spec;
-  spec.kind = NormalMapKind::Scratches;
+  spec.kind = kind;
   spec.size = size;
   spec.seed = 7;
   MapAndTree m;
   m.map = std::make_unique<NormalMap>(generate_normal_map(spec));
   m.tree = std::make_unique<SlopeTree>(*m.map);
-  return cache.emplace(size, std::move(m)).first->second;
+  return cache.emplace(key, std::move(m)).first->second;
 }
+
+const MapAndTree& scratches(int size) { return generated(NormalMapKind::Scratches, size); }
 
 std::vector<NdfQuery> make_queries(int size, int texels, double alpha, NdfMode mode) {
   Rng rng(uint64_t(size) * 31 + uint64_t(texels));
@@ -56,12 +59,8 @@ std::vector<NdfQuery> make_queries(int size, int texels, double alpha, NdfMode m
   return qs;
 }
 
-void BM_NdfQuery(benchmark::State& state) {
-  const int size = int(state.range(0));
-  const int texels = int(state.range(1));
-  const double alpha = double(state.range(2)) * 1e-3;
-  const auto mode = NdfMode(state.range(3));
-  const MapAndTree& m = scratches(size);
+void run_queries(benchmark::State& state, const MapAndTree& m, int size, int texels, double alpha,
+                 NdfMode mode) {
   std::vector<NdfQuery> qs = make_queries(size, texels, alpha, mode);
   std::vector<FootprintKernel> kernels;
   kernels.reserve(qs.size());
@@ -81,6 +80,21 @@ void BM_NdfQuery(benchmark::State& state) {
   state.counters["tris_tested"] = tested / queries;
   state.counters["tris_integrated"] = integrated / queries;
   state.SetLabel(std::string(to_string(mode)));
+}
+
+void BM_NdfQuery(benchmark::State& state) {
+  const int size = int(state.range(0));
+  run_queries(state, scratches(size), size, int(state.range(1)), double(state.range(2)) * 1e-3,
+              NdfMode(state.range(3)));
+}
+
+// Every generated kind on a 4k map, 256-texel footprints: how the map's structure (sparse
+// or dense, line-like or smooth slopes) decides the pruning.
+void BM_NdfQueryKinds(benchmark::State& state) {
+  const auto kind = NormalMapKind(state.range(0));
+  const double alpha = double(state.range(1)) * 1e-3;
+  run_queries(state, generated(kind, 4096), 4096, 256, alpha, alpha > 0 ? NdfMode::Rough : NdfMode::Smooth);
+  state.SetLabel(std::string(to_string(kind)) + (alpha > 0 ? " rough" : " smooth"));
 }
 
 // The footprint kernel alone (its discrete normalization Z), which a renderer builds once
@@ -127,6 +141,12 @@ void query_args(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_NdfQuery)->Apply(query_args)->ArgNames({"map", "texels", "alpha_milli", "mode"})->MinTime(0.05);
+BENCHMARK(BM_NdfQueryKinds)
+    ->ArgsProduct({{int(NormalMapKind::Scratches), int(NormalMapKind::Brushed), int(NormalMapKind::Flakes),
+                    int(NormalMapKind::Bumps), int(NormalMapKind::Waves)},
+                   {0, 1, 10}})
+    ->ArgNames({"kind", "alpha_milli"})
+    ->MinTime(0.05);
 BENCHMARK(BM_FootprintKernel)->Arg(16)->Arg(256)->Arg(4096)->ArgNames({"texels"});
 BENCHMARK(BM_TreeBuild)->Arg(1024)->Arg(4096)->Arg(8192)->ArgNames({"map"})->Unit(benchmark::kMillisecond);
 
