@@ -202,6 +202,57 @@ double adaptive_integral_01(const F& f, double rel_tol) {
 // uniform measure on T onto the x axis is the tent density 2·tent(x)/L with its apex at the
 // foot x_C of C; across, the cross-section at x is the segment [0, h·tent(x)], averaged
 // with a Gauss–Legendre rule.
+// ∫_0^1 w(τ) / Q(τ)² dτ for Q(τ) = 1 + |p + τ d|² = Aτ² + Bτ + C, with w(τ) = τ
+// (rising) or 1 − τ (falling). Closed form: with Δ = 4AC − B² > 0 (Q has no real root),
+//   J0 = ∫ dτ/Q  = (2/√Δ) [atan((2A + B)/√Δ) − atan(B/√Δ)]
+//   I0 = ∫ dτ/Q² = [(2Aτ + B)/(Δ Q)]_0^1 + (2A/Δ) J0
+//   I1 = ∫ τ dτ/Q² = [−(Bτ + 2C)/(Δ Q)]_0^1 − (B/Δ) J0.
+void segment_moments(glm::dvec2 p, glm::dvec2 d, double* i0, double* i1) {
+  const double A = glm::dot(d, d), B = 2.0 * glm::dot(p, d), C = 1.0 + glm::dot(p, p);
+  if (A < 1e-4 * C) {
+    // Short against ℓ: the closed form's brackets cancel (they are divided by Δ ~ |d|²).
+    // 1/Q² is nearly constant: 3-point Gauss–Legendre, relative error ~ (|d|/ℓ)^6.
+    constexpr double kX[3] = {0.11270166537925831148, 0.5, 0.88729833462074168852};
+    constexpr double kW[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+    *i0 = *i1 = 0.0;
+    for (int q = 0; q < 3; ++q) {
+      double f = 1.0 / sqr(A * kX[q] * kX[q] + B * kX[q] + C);
+      *i0 += kW[q] * f;
+      *i1 += kW[q] * kX[q] * f;
+    }
+    return;
+  }
+  // Δ = 4(|d|² (1 + |p|²) − (p·d)²) = 4(|d|² + (p × d)²): no cancellation.
+  const double delta = 4.0 * (A + sqr(cross2(p, d)));
+  const double root = std::sqrt(delta);
+  const double x1 = (2.0 * A + B) / root, x0 = B / root;
+  // atan(x1) − atan(x0) without cancellation: atan((x1 − x0)/(1 + x1 x0)), x1 − x0 = 2A/√Δ.
+  const double num = 2.0 * A / root, den = 1.0 + x1 * x0;
+  const double datan = den > 0.0 ? std::atan(num / den) : std::atan2(num, den);
+  const double j0 = 2.0 / root * datan;
+  const double q1 = A + B + C, q0 = C;
+  *i0 = ((2.0 * A + B) / q1 - B / q0) / delta + 2.0 * A / delta * j0;
+  *i1 = (-(B + 2.0 * C) / q1 + 2.0 * C / q0) / delta - B / delta * j0;
+}
+
+// thin_mean for a negligible width: the cross-section's midpoint runs along two straight
+// pieces (a → foot of C, foot of C → b), weighted by the tent, so the mean has a closed
+// form (segment_moments). Returns E[(1+|u|²)^-2] / 2 as thin_mean's integrals do.
+double thin_mean_closed_form(glm::dvec2 a, glm::dvec2 dir, glm::dvec2 nrm, double h, double xc,
+                             double len) {
+  const double frac_left = xc / len;
+  double mean = 0.0, i0, i1;
+  if (frac_left > 0.0) {  // p(τ) = a + τ (xc dir + h/2 nrm), weight τ
+    segment_moments(a, xc * dir + 0.5 * h * nrm, &i0, &i1);
+    mean += frac_left * i1;
+  }
+  if (frac_left < 1.0) {  // p(τ) = a + xc dir + h/2 nrm + τ ((len − xc) dir − h/2 nrm), weight 1 − τ
+    segment_moments(a + xc * dir + 0.5 * h * nrm, (len - xc) * dir - 0.5 * h * nrm, &i0, &i1);
+    mean += (1.0 - frac_left) * (i0 - i1);
+  }
+  return mean;
+}
+
 double thin_mean(const UnitTriangle& t) {
   int k = 0;  // longest edge e[k] = u[k+1] - u[k]
   double best = glm::dot(t.e[0], t.e[0]);
@@ -229,6 +280,7 @@ double thin_mean(const UnitTriangle& t) {
            (5.0 / 18.0) * (pstd_unnormalized(p + (0.5 - kG) * height * nrm) +
                            pstd_unnormalized(p + (0.5 + kG) * height * nrm));
   };
+  if (!wide) return 2.0 * thin_mean_closed_form(a, dir, nrm, h, xc, len);
   constexpr double kTol = 1e-7;  // |K15 - G7|: the true error is far smaller
   double mean = 0.0;
   if (frac_left > 0.0) {  // x = xc·τ, tent = τ

@@ -249,6 +249,29 @@ TEST(TriangleIntegral, MeanDensityOfCollinearTriangles) {
   EXPECT_LE(err.worst, 1e-6) << err.where;
 }
 
+// The thin path's closed form (segment moments) across scales: segments 1e-2 α to 1e2 α
+// long, up to 1e3 α from the lobe centre, all orientations, the middle vertex anywhere
+// (also at an end).
+TEST(TriangleIntegral, CollinearClosedFormAcrossScales) {
+  ErrorTracker err;
+  Rng rng(23);
+  for (int i = 0; i < 3000; ++i) {
+    glm::dvec2 alpha(std::pow(10.0, -3.0 + 2.0 * rng.next_double()), std::pow(10.0, -3.0 + 2.0 * rng.next_double()));
+    double dist = std::pow(10.0, -1.0 + 4.0 * rng.next_double());  // in α
+    double phi = 2.0 * kPi * rng.next_double(), psi = 2.0 * kPi * rng.next_double();
+    glm::dvec2 p = dist * glm::dvec2(std::cos(phi), std::sin(phi)) * alpha;
+    glm::dvec2 v = glm::dvec2(std::cos(psi), std::sin(psi)) * alpha;
+    double len = std::pow(10.0, -2.0 + 4.0 * rng.next_double());
+    double t[3] = {0.0, len, len * (i % 7 == 0 ? 1.0 : rng.next_double())};
+    Tri tri{{p + t[0] * v, p + t[1] * v, p + t[2] * v}, alpha};
+    double m = ggx_triangle_mean_density(tri.s[0], tri.s[1], tri.s[2], alpha);
+    auto f = [&](double x) { return ggx_slope_pdf(p + x * v, alpha); };
+    err.add(rel_err(m, tent_reference(t[0], t[1], t[2], f)), tri);
+  }
+  std::printf("[ accuracy ] collinear closed form across scales: worst relative error %.3g\n", err.worst);
+  EXPECT_LE(err.worst, 1e-6) << err.where;
+}
+
 TEST(TriangleIntegral, MeanDensityOfThinTriangles) {
   // Width far below 1e-7 ℓ: the segment path; the mean must still match the 2D mean.
   ErrorTracker err;
