@@ -166,6 +166,29 @@ struct BoxTest {
   }
 };
 
+// pass[cx] = may the cell between vertex rows a (y) and b (y + 1), columns cx and cx + 1,
+// contribute — BoxTest::may_contribute for the whole row, written so it vectorizes.
+template <Test kTest>
+void cell_row_pass(const BoxTest& box, const float* ax, const float* ay, const float* bx,
+                   const float* by, int ncells, int32_t* pass) {
+  const float m = box.margin;
+  for (int cx = 0; cx < ncells; ++cx) {
+    float lx = std::min(std::min(ax[cx], ax[cx + 1]), std::min(bx[cx], bx[cx + 1])) - m;
+    float hx = std::max(std::max(ax[cx], ax[cx + 1]), std::max(bx[cx], bx[cx + 1])) + m;
+    float ly = std::min(std::min(ay[cx], ay[cx + 1]), std::min(by[cx], by[cx + 1])) - m;
+    float hy = std::max(std::max(ay[cx], ay[cx + 1]), std::max(by[cx], by[cx + 1])) + m;
+    if constexpr (kTest == Test::All) {
+      pass[cx] = 1;
+    } else if constexpr (kTest == Test::Solve) {
+      pass[cx] = int32_t(lx <= 0.0f) & int32_t(hx >= 0.0f) & int32_t(ly <= 0.0f) & int32_t(hy >= 0.0f);
+    } else {
+      float dx = std::max(std::max(lx, -hx), 0.0f) * box.inv_ax;
+      float dy = std::max(std::max(ly, -hy), 0.0f) * box.inv_ay;
+      pass[cx] = int32_t(dx * dx + dy * dy <= box.radius2 * 1.0001f);
+    }
+  }
+}
+
 // Visits every contributing triangle of the footprint: visit(tri, st, W_i · value).
 // Returns false if the visitor stopped the walk.
 template <class Visitor>
@@ -281,14 +304,12 @@ class Traversal {
       const float* bx = m_sx[cy + 1];
       const float* by = m_sy[cy + 1];
       const int ncells = nvx - 1;
-      // Cell boxes of the whole row first (branch-free, vectorizable), then the cells.
-      bool pass[kMaxVertices];
-      for (int cx = 0; cx < ncells; ++cx) {
-        float lx = std::min(std::min(ax[cx], ax[cx + 1]), std::min(bx[cx], bx[cx + 1]));
-        float hx = std::max(std::max(ax[cx], ax[cx + 1]), std::max(bx[cx], bx[cx + 1]));
-        float ly = std::min(std::min(ay[cx], ay[cx + 1]), std::min(by[cx], by[cx + 1]));
-        float hy = std::max(std::max(ay[cx], ay[cx + 1]), std::max(by[cx], by[cx + 1]));
-        pass[cx] = box.may_contribute(lx, ly, hx, hy);
+      // Cell boxes of the whole row first (branch-free, vectorized), then the cells.
+      int32_t pass[kMaxVertices];
+      switch (box.test) {
+        case Test::Solve: cell_row_pass<Test::Solve>(box, ax, ay, bx, by, ncells, pass); break;
+        case Test::Clamp: cell_row_pass<Test::Clamp>(box, ax, ay, bx, by, ncells, pass); break;
+        case Test::All: cell_row_pass<Test::All>(box, ax, ay, bx, by, ncells, pass); break;
       }
       for (int cx = 0; cx < ncells; ++cx) {
         if (!pass[cx]) continue;
