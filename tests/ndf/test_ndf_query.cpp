@@ -201,3 +201,81 @@ TEST(NdfQuery, RoughResidualIsUnbiased) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// The pyramid stays within 10% of the slope map (DESIGN §6), for power-of-two, odd and
+// non-square sizes, and has a single root.
+TEST(SlopeTree, MemoryWithinTenPercentOfTheSlopeMap) {
+  for (glm::ivec2 size : {glm::ivec2(64), glm::ivec2(100), glm::ivec2(1000), glm::ivec2(2048), glm::ivec2(300, 100)}) {
+    NormalMap map(size.x, size.y);
+    SlopeTree tree(map);
+    EXPECT_LE(double(tree.bytes()), 0.10 * double(map.bytes())) << size.x << "x" << size.y;
+    EXPECT_EQ(tree.level_width(tree.top_level()), 1);
+    EXPECT_EQ(tree.level_height(tree.top_level()), 1);
+  }
+}
+
+// Node boxes bound every vertex slope of their cells (wrapping at the edges).
+TEST(SlopeTree, NodesBoundTheirTexels) {
+  GeneratorSpec spec;
+  spec.kind = NormalMapKind::Flakes;
+  spec.size = 100;  // not a multiple of the leaf size
+  NormalMap map = generate_normal_map(spec);
+  SlopeTree tree(map);
+  for (int level = SlopeTree::kLeafLevel; level <= tree.top_level(); ++level)
+    for (int ny = 0; ny < tree.level_height(level); ++ny)
+      for (int nx = 0; nx < tree.level_width(level); ++nx) {
+        const SlopeBox& b = tree.node(level, nx, ny);
+        int x0 = nx << level, y0 = ny << level;
+        int x1 = std::min((nx + 1) << level, 100), y1 = std::min((ny + 1) << level, 100);
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x) {
+            glm::vec2 s = map.slope(x, y);
+            ASSERT_TRUE(s.x >= b.lo_x && s.x <= b.hi_x && s.y >= b.lo_y && s.y <= b.hi_y)
+                << "level " << level << " node " << nx << "," << ny << " texel " << x << "," << y;
+          }
+      }
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+// Non-square, non-power-of-two maps (partial leaf blocks at the edges, tiling across them).
+TEST(NdfQuery, TreeMatchesFlatOnNonSquareMap) {
+  GeneratorSpec spec;
+  spec.kind = NormalMapKind::Flakes;
+  spec.size = 256;
+  spec.seed = 9;
+  NormalMap src = generate_normal_map(spec);
+  NormalMap map(203, 77);
+  for (int y = 0; y < 77; ++y)
+    for (int x = 0; x < 203; ++x) map.set_slope(x, y, src.slope(x, y));
+  SlopeTree tree(map);
+  Rng rng(31);
+  int nonzero = 0;
+  for (int it = 0; it < 200; ++it) {
+    NdfQuery q;
+    q.footprint.center = {rng.next_double(), rng.next_double()};
+    double s = 1.0 + 20.0 * rng.next_double();
+    q.footprint.covariance = glm::dmat2(s * s / (203.0 * 203.0), 0.0, 0.0, s * s / (77.0 * 77.0));
+    q.half_slope = glm::dvec2(map.slope(int(q.footprint.center.x * 203), int(q.footprint.center.y * 77)));
+    q.dhalf_duv = glm::dmat2(3.0, 1.0, -1.0, 2.0);
+    bool smooth = it % 2 == 0;
+    q.alpha = smooth ? glm::dvec2(0.0) : glm::dvec2(0.05);
+    q.mode = smooth ? NdfMode::Smooth : NdfMode::Conservative;
+    NdfResult a = evaluate_ndf(tree, q);
+    q.flat = true;
+    NdfResult b = evaluate_ndf(tree, q);
+    ASSERT_NEAR(a.value, b.value, 1e-5 * b.value + 1e-300) << "query " << it;
+    nonzero += b.value > 0.0;
+  }
+  EXPECT_GT(nonzero, 50);
+}
+
+}  // namespace
+}  // namespace glint
