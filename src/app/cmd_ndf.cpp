@@ -1,6 +1,7 @@
 // `glint ndf`: renders a footprint's filtered slope density P̄ over a window of slope space
 // (the kind of picture in Yan et al. 2014), to EXR and a colour-mapped PNG.
 #include "commands.h"
+#include "progress.h"
 
 #include <glint/core/error.h>
 #include <glint/core/rng.h>
@@ -125,6 +126,7 @@ void run_ndf(const NdfOptions& o) {
   img.pixels.assign(size_t(o.size) * o.size, 0.0f);
   std::atomic<uint64_t> nodes{0}, tested{0}, integrated{0};
   auto t2 = std::chrono::steady_clock::now();
+  Progress progress("ndf", uint64_t(o.size));
   tbb::parallel_for(tbb::blocked_range<int>(0, o.size), [&](const tbb::blocked_range<int>& r) {
     uint64_t n = 0, t = 0, ig = 0;
     for (int y = r.begin(); y < r.end(); ++y) {
@@ -141,11 +143,13 @@ void run_ndf(const NdfOptions& o) {
         t += res.stats.triangles_tested;
         ig += res.stats.triangles_integrated;
       }
+      progress.advance();
     }
     nodes += n;
     tested += t;
     integrated += ig;
   });
+  progress.finish();
   auto t3 = std::chrono::steady_clock::now();
 
   double pixel_area = sqr(2.0 * half / o.size), integral = 0.0;
@@ -188,7 +192,7 @@ void run_ndf(const NdfOptions& o) {
               alpha.x, alpha.y, to_string(mode));
   std::printf("window: slopes (%.4f, %.4f) +- %.4f, %dx%d queries\n", centre.x, centre.y, half, o.size, o.size);
   std::printf("integral of P-bar over the window: %.6f\n", integral);
-  std::printf("query: %.3f s total, %.2f us/query per thread-second (%.0f queries/s), "
+  std::printf("query: %.3f s total, %.2f us per query per thread (%.0f queries/s), "
               "nodes %.1f, triangles tested %.1f, integrated %.1f per query\n",
               query_seconds, 1e6 * query_seconds / queries * double(tbb::this_task_arena::max_concurrency()),
               queries / query_seconds, double(nodes) / queries, double(tested) / queries,
