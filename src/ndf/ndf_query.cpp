@@ -133,11 +133,9 @@ bool triangle_contribution(const Geometry& geo, const SlopeTriangle& st, double*
   return true;
 }
 
-// Conservative box test of a slope box [lo, hi] against the clamp region (or 0 for the
-// smooth solve). `margin` (slope units) absorbs single-precision error in the box.
-bool box_may_contribute(const Geometry& geo, glm::dvec2 lo, glm::dvec2 hi, double margin) {
-  lo -= margin;
-  hi += margin;
+// Does the slope box [lo, hi] (a tree node's, in double precision) meet the clamp region
+// (or contain 0 for the smooth solve)? Every triangle under the node lies in the box.
+bool box_may_contribute(const Geometry& geo, glm::dvec2 lo, glm::dvec2 hi) {
   if (geo.test == Test::All) return true;
   if (geo.test == Test::Solve) return lo.x <= 0.0 && hi.x >= 0.0 && lo.y <= 0.0 && hi.y >= 0.0;
   // Closest point of the box to the origin, in u space.
@@ -240,7 +238,7 @@ class Traversal {
     glm::dvec2 g_hi = m_geo.g_center + glm::max(gx_a, gx_b) + glm::max(gy_a, gy_b);
     glm::dvec2 s_lo = g_lo - glm::dvec2(box.hi_x, box.hi_y);
     glm::dvec2 s_hi = g_hi - glm::dvec2(box.lo_x, box.lo_y);
-    if (!box_may_contribute(m_geo, s_lo, s_hi, 0.0)) return true;
+    if (!box_may_contribute(m_geo, s_lo, s_hi)) return true;
     if (level == SlopeTree::kLeafLevel) return scan_cells(c0, c1, true);
     int cl = level - 1;
     int cw = cl >= SlopeTree::kLeafLevel ? m_tree.level_width(cl) : 0;
