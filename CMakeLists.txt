@@ -25,6 +25,8 @@ find_package(OpenImageIO CONFIG REQUIRED)    # image reading (PNG/TIFF/JPEG/EXR)
 find_package(OpenEXR CONFIG REQUIRED)        # EXR writing with metadata
 find_package(embree 3 CONFIG REQUIRED)       # ray tracing: used by the renderer only
 find_package(CLI11 CONFIG REQUIRED)          # command line of the glint executable
+find_package(pugixml CONFIG REQUIRED)        # scene files (Mitsuba 3 XML subset)
+find_package(assimp CONFIG REQUIRED)         # meshes: OBJ and PLY (ASCII and binary)
 if(GLINT_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()
@@ -40,11 +42,12 @@ if(GLINT_MARCH)
 endif()
 
 # ---- the library -------------------------------------------------------------
-# Layers (dependencies point down): core -> io -> ndf.  One source per concept.
+# Layers (dependencies point down): core -> io -> ndf -> render.  One source per concept.
 file(GLOB_RECURSE GLINT_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/core/*.cpp
      ${PROJECT_SOURCE_DIR}/src/io/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/ndf/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/ndf/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/render/*.cpp)
 add_library(glint STATIC ${GLINT_SOURCES})
 add_library(glint::glint ALIAS glint)
 target_include_directories(glint PUBLIC
@@ -52,7 +55,8 @@ target_include_directories(glint PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(glint
   PUBLIC glm::glm
-  PRIVATE TBB::tbb OpenImageIO::OpenImageIO OpenEXR::OpenEXR $<BUILD_INTERFACE:glint_options>)
+  PRIVATE TBB::tbb OpenImageIO::OpenImageIO OpenEXR::OpenEXR embree pugixml::pugixml assimp::assimp
+          $<BUILD_INTERFACE:glint_options>)
 target_compile_features(glint PUBLIC cxx_std_20)
 set_target_properties(glint PROPERTIES EXPORT_NAME glint)
 
