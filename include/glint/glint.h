@@ -14,3 +14,9 @@
 #include <glint/ndf/smooth_solve.h>
 #include <glint/ndf/triangle_integral.h>
 #include <glint/ndf/triangle_sampling.h>
+#include <glint/render/accel.h>
+#include <glint/render/mesh.h>
+#include <glint/render/mesh_io.h>
+#include <glint/render/ray.h>
+#include <glint/render/scene_desc.h>
+#include <glint/render/shapes.h>

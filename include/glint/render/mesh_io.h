@@ -1,0 +1,45 @@
+// glint/render/mesh_io.h — loading triangle meshes from OBJ and PLY files (via Assimp).
+#pragma once
+
+#include <glint/core/math.h>
+#include <glint/render/mesh.h>
+
+#include <optional>
+#include <string>
+
+namespace glint {
+
+// Loads an OBJ or PLY (ASCII or binary) file into one world-space TriangleMesh.
+//  - Polygons are triangulated; identical vertices are joined; points and lines dropped.
+//    All sub-meshes (OBJ groups/materials) are merged into one mesh.
+//  - Normals and uvs are kept as the file has them. A file without normals gets none
+//    (flat shading with the geometric normal, as Mitsuba does); none are generated.
+//    If some sub-meshes lack normals (or uvs), the merged mesh drops them for all.
+//  - to_world transforms positions; normals by its inverse transpose, renormalized.
+//    If to_world mirrors (det < 0) the winding is reversed too, so the counter-clockwise
+//    geometric normal keeps agreeing with the shading normals (as pbrt does).
+//  - flip_normals negates the normals and reverses the winding (Mitsuba's flip_normals).
+//  - flip_tex_coords replaces v by 1 - v. Unset means Mitsuba 3's default per format:
+//    OBJ flips (its v grows upwards, our images' v grows downwards), PLY keeps.
+// PLY files are structure-checked before Assimp reads them (header syntax; element and
+// list counts against the file size): Assimp trusts those counts, so a corrupt file could
+// make it allocate gigabytes or loop forever. Faces without indices are rejected before
+// triangulation (Assimp's ai_assert would abort the process).
+// Throws glint::Error naming the file for: a missing file (with the path looked for), a
+// format other than .obj/.ply, a corrupt or truncated file (with Assimp's message when it
+// is Assimp that fails), no triangles, a NaN/Inf position, normal or uv, a zero-length
+// normal, an index out of range, a singular to_world.
+TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world = glm::mat4(1.0f),
+                       bool flip_normals = false,
+                       std::optional<bool> flip_tex_coords = std::nullopt);
+
+// The checks load_mesh applies after loading, usable on any mesh: sizes of normals/uvs
+// match positions, index count is a multiple of 3, indices in range, values finite.
+// Throws glint::Error whose message starts with `what` (e.g. the file name).
+void validate_mesh(const TriangleMesh& mesh, const std::string& what);
+
+// Applies to_world to a mesh in place (positions; normals by the inverse transpose,
+// renormalized; winding reversed if to_world mirrors), then flip_normals if set.
+void transform_mesh(TriangleMesh& mesh, const glm::mat4& to_world, bool flip_normals);
+
+}  // namespace glint

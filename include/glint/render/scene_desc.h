@@ -1,0 +1,174 @@
+// glint/render/scene_desc.h — a scene file (Mitsuba 3 XML subset, docs/scene-format.md)
+// parsed into plain descriptions. No loading happens here: meshes, textures and materials
+// are built from these structs by the renderer.
+#pragma once
+
+#include <glint/core/math.h>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace glint {
+
+// An RGB colour (<rgb>, or a grey <spectrum>); kept apart from points and vectors.
+struct Rgb {
+  glm::vec3 value{0.0f};
+};
+
+// A <texture type="bitmap">, by reference: the file is not opened by the parser.
+struct TextureRef {
+  std::string filename;             // absolute path
+  bool raw = false;                 // true: no sRGB decoding (normal maps)
+  std::string filter_type = "bilinear";  // bilinear | nearest
+  std::string wrap_mode = "repeat";      // repeat | mirror | clamp
+};
+
+// A nested BSDF: an index into SceneDesc::bsdfs.
+struct BsdfRef {
+  int index = -1;
+};
+
+// double, bool, int64, string, rgb, point/vector, texture, nested bsdf, transform.
+using PropertyValue =
+    std::variant<double, bool, int64_t, std::string, Rgb, glm::vec3, TextureRef, BsdfRef, glm::mat4>;
+
+// Name -> typed value. Each entry remembers where it was written and whether a consumer
+// asked for it, so leftovers can be reported as unknown parameters.
+class Properties {
+ public:
+  struct Entry {
+    PropertyValue value;
+    std::string file;
+    int line = 0;
+    mutable bool queried = false;
+  };
+
+  // Throws glint::Error ("file:line: duplicate parameter 'x'") if the name is taken.
+  void set(const std::string& name, PropertyValue value, const std::string& file, int line);
+  bool has(const std::string& name) const { return m_entries.count(name) != 0; }
+  // The entry, marked as queried, or nullptr.
+  const Entry* find(const std::string& name) const;
+
+  // Typed getters: the default if absent; glint::Error naming file:line on a wrong type.
+  // get_float accepts an integer entry.
+  double get_float(const std::string& name, double def) const;
+  int64_t get_int(const std::string& name, int64_t def) const;
+  bool get_bool(const std::string& name, bool def) const;
+  std::string get_string(const std::string& name, const std::string& def) const;
+  glm::vec3 get_rgb(const std::string& name, glm::vec3 def) const;
+  glm::vec3 get_vec3(const std::string& name, glm::vec3 def) const;  // point or vector
+  glm::mat4 get_transform(const std::string& name, const glm::mat4& def) const;
+
+  // Names never queried, in name order.
+  std::vector<std::string> unqueried() const;
+  const std::map<std::string, Entry>& entries() const { return m_entries; }
+
+ private:
+  std::map<std::string, Entry> m_entries;
+};
+
+enum class FovAxis { X, Y, Diagonal, Smaller, Larger };
+enum class FilterType { Box, Gaussian };
+enum class SamplerType { Independent, Stratified };
+
+struct SensorDesc {
+  double fov = 39.5978;             // degrees, along fov_axis (Mitsuba's 50 mm default)
+  FovAxis fov_axis = FovAxis::X;
+  double near_clip = 1e-2;
+  double far_clip = 1e4;
+  glm::mat4 to_world{1.0f};         // camera to world; the camera looks along +z, x = left
+  int width = 768;                  // film (hdrfilm)
+  int height = 576;
+  FilterType rfilter = FilterType::Gaussian;
+  double rfilter_stddev = 0.5;      // gaussian only
+  double rfilter_radius = 2.0;      // box: 0.5; gaussian: 4 stddev (Mitsuba's truncation)
+  SamplerType sampler = SamplerType::Independent;
+  int64_t sample_count = 4;
+  int64_t seed = 0;
+  bool jitter = true;               // stratified only
+};
+
+struct IntegratorDesc {
+  std::string type = "path";
+  int64_t max_depth = -1;           // -1: unbounded
+  int64_t rr_depth = 5;
+  bool hide_emitters = false;
+};
+
+// A BSDF node. Nested BSDFs (twosided, normalmap) are BsdfRef entries named "bsdf" and
+// "bsdf_1", also listed in `children` in file order. Named IORs are stored as numbers,
+// named conductors (material) as their name.
+struct BsdfDesc {
+  std::string type;                 // diffuse conductor roughconductor dielectric
+                                    // roughdielectric twosided normalmap glint
+  std::string id;                   // empty if anonymous
+  Properties params;
+  std::vector<int> children;
+  std::string file;
+  int line = 0;
+};
+
+enum class EmitterType { Point, Spot, Area, Directional, Envmap, Constant };
+
+struct EmitterDesc {
+  EmitterType type = EmitterType::Point;
+  glm::vec3 intensity{1.0f};        // point, spot (W/sr)
+  glm::vec3 radiance{1.0f};         // area, constant
+  glm::vec3 irradiance{1.0f};       // directional
+  glm::vec3 position{0.0f};         // point: to_world applied to the origin
+  glm::vec3 direction{0.0f, 0.0f, 1.0f};  // directional: world direction of travel
+  double cutoff_angle = 20.0;       // spot, degrees
+  double beam_width = 15.0;         // spot, degrees (default 3/4 of cutoff_angle)
+  std::string filename;             // envmap: absolute path to a lat-long image
+  double scale = 1.0;               // envmap
+  glm::mat4 to_world{1.0f};
+  std::string file;
+  int line = 0;
+};
+
+enum class ShapeType { Obj, Ply, Rectangle, Cube, Sphere, Disk };
+
+struct ShapeDesc {
+  ShapeType type = ShapeType::Rectangle;
+  std::string id;
+  std::string filename;             // obj, ply: absolute path
+  glm::mat4 to_world{1.0f};
+  bool flip_normals = false;
+  bool face_normals = false;        // obj, ply: ignore the file's normals
+  glm::vec3 center{0.0f};           // sphere
+  double radius = 1.0;              // sphere
+  int bsdf = -1;                    // index into SceneDesc::bsdfs; -1: default diffuse
+  std::optional<EmitterDesc> emitter;  // area emitter
+  std::string file;
+  int line = 0;
+};
+
+struct SceneDesc {
+  std::string source;               // the top-level file (or "<string>")
+  bool has_sensor = false;
+  SensorDesc sensor;
+  IntegratorDesc integrator;
+  std::vector<ShapeDesc> shapes;
+  std::vector<BsdfDesc> bsdfs;      // every bsdf, top-level or inline
+  std::vector<EmitterDesc> emitters;  // not area emitters: those sit on their shape
+};
+
+// Parses a scene file. `defines` (-D name=value) override the file's <default> values.
+// Throws glint::Error "file:line: message" on any error.
+SceneDesc parse_scene_file(const std::string& path,
+                           const std::map<std::string, std::string>& defines = {});
+// The same from memory; relative paths resolve against base_dir. Messages name `name`.
+SceneDesc parse_scene_string(const std::string& xml, const std::string& base_dir,
+                             const std::map<std::string, std::string>& defines = {},
+                             const std::string& name = "<string>");
+
+// Mitsuba's named IORs ("bk7", "water", ...), or nullopt.
+std::optional<double> lookup_ior(const std::string& name);
+// True for the conductor names Mitsuba documents ("Au", "Cu_palik", "none", ...).
+bool is_known_conductor(const std::string& name);
+
+}  // namespace glint

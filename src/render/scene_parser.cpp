@@ -1,0 +1,1058 @@
+// scene_parser.cpp — the Mitsuba 3 XML subset of docs/scene-format.md -> SceneDesc.
+// Every plugin's parameters are checked against one table (kPlugins) when read, so an
+// unknown element, attribute, plugin type or parameter is an error naming file:line.
+#include <glint/core/error.h>
+#include <glint/render/scene_desc.h>
+
+#include "scene_parser_internal.h"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace glint {
+
+namespace fs = std::filesystem;
+using namespace scene_detail;
+
+// ---- Properties ------------------------------------------------------------------
+
+namespace {
+
+std::string where(const std::string& file, int line) { return file + ":" + std::to_string(line); }
+
+const char* value_kind_name(const PropertyValue& v) {
+  switch (v.index()) {
+    case 0: return "float";
+    case 1: return "boolean";
+    case 2: return "integer";
+    case 3: return "string";
+    case 4: return "rgb";
+    case 5: return "point/vector";
+    case 6: return "texture";
+    case 7: return "bsdf";
+    default: return "transform";
+  }
+}
+
+[[noreturn]] void wrong_type(const std::string& name, const Properties::Entry& e, const char* want) {
+  throw Error(where(e.file, e.line) + ": parameter '" + name + "' must be " + want + ", got " +
+              value_kind_name(e.value));
+}
+
+}  // namespace
+
+void Properties::set(const std::string& name, PropertyValue value, const std::string& file, int line) {
+  auto it = m_entries.find(name);
+  if (it != m_entries.end())
+    throw Error(where(file, line) + ": duplicate parameter '" + name + "' (first set at " +
+                where(it->second.file, it->second.line) + ")");
+  m_entries.emplace(name, Entry{std::move(value), file, line, false});
+}
+
+const Properties::Entry* Properties::find(const std::string& name) const {
+  auto it = m_entries.find(name);
+  if (it == m_entries.end()) return nullptr;
+  it->second.queried = true;
+  return &it->second;
+}
+
+double Properties::get_float(const std::string& name, double def) const {
+  const Entry* e = find(name);
+  if (!e) return def;
+  if (auto* d = std::get_if<double>(&e->value)) return *d;
+  if (auto* i = std::get_if<int64_t>(&e->value)) return static_cast<double>(*i);
+  wrong_type(name, *e, "a float");
+}
+
+int64_t Properties::get_int(const std::string& name, int64_t def) const {
+  const Entry* e = find(name);
+  if (!e) return def;
+  if (auto* i = std::get_if<int64_t>(&e->value)) return *i;
+  wrong_type(name, *e, "an integer");
+}
+
+bool Properties::get_bool(const std::string& name, bool def) const {
+  const Entry* e = find(name);
+  if (!e) return def;
+  if (auto* b = std::get_if<bool>(&e->value)) return *b;
+  wrong_type(name, *e, "a boolean");
+}
+
+std::string Properties::get_string(const std::string& name, const std::string& def) const {
+  const Entry* e = find(name);
+  if (!e) return def;
+  if (auto* s = std::get_if<std::string>(&e->value)) return *s;
+  wrong_type(name, *e, "a string");
+}
+
+glm::vec3 Properties::get_rgb(const std::string& name, glm::vec3 def) const {
+  const Entry* e = find(name);
+  if (!e) return def;
+  if (auto* c = std::get_if<Rgb>(&e->value)) return c->value;
+  wrong_type(name, *e, "an rgb colour");
+}
+
+glm::vec3 Properties::get_vec3(const std::string& name, glm::vec3 def) const {
+  const Entry* e = find(name);
+  if (!e) return def;
+  if (auto* v = std::get_if<glm::vec3>(&e->value)) return *v;
+  wrong_type(name, *e, "a point or vector");
+}
+
+glm::mat4 Properties::get_transform(const std::string& name, const glm::mat4& def) const {
+  const Entry* e = find(name);
+  if (!e) return def;
+  if (auto* m = std::get_if<glm::mat4>(&e->value)) return *m;
+  wrong_type(name, *e, "a transform");
+}
+
+std::vector<std::string> Properties::unqueried() const {
+  std::vector<std::string> out;
+  for (const auto& [name, e] : m_entries)
+    if (!e.queried) out.push_back(name);
+  return out;
+}
+
+// ---- named IORs and conductors (Mitsuba 3 documentation) -------------------------------
+
+std::optional<double> lookup_ior(const std::string& name) {
+  static const std::map<std::string, double> kIors = {
+      {"vacuum", 1.0},          {"helium", 1.00004},         {"hydrogen", 1.00013},
+      {"air", 1.00028},         {"carbon dioxide", 1.00045}, {"water", 1.3330},
+      {"acetone", 1.36},        {"ethanol", 1.361},          {"carbon tetrachloride", 1.461},
+      {"glycerol", 1.4729},     {"benzene", 1.501},          {"silicone oil", 1.52045},
+      {"bromine", 1.661},       {"water ice", 1.31},         {"fused quartz", 1.458},
+      {"pyrex", 1.470},         {"acrylic glass", 1.49},     {"polypropylene", 1.49},
+      {"bk7", 1.5046},          {"sodium chloride", 1.544},  {"amber", 1.55},
+      {"pet", 1.5750},          {"diamond", 2.419},
+  };
+  auto it = kIors.find(name);
+  if (it == kIors.end()) return std::nullopt;
+  return it->second;
+}
+
+bool is_known_conductor(const std::string& name) {
+  static const std::set<std::string> kConductors = {
+      "none", "a-C", "Ag", "Al", "AlAs", "AlAs_palik", "AlSb", "AlSb_palik", "Au", "Be",
+      "Be_palik", "Cr", "CsI", "CsI_palik", "Cu", "Cu_palik", "Cu2O", "Cu2O_palik", "CuO",
+      "CuO_palik", "d-C", "d-C_palik", "Hg", "Hg_palik", "HgTe", "HgTe_palik", "Ir",
+      "Ir_palik", "K", "K_palik", "Li", "Li_palik", "MgO", "MgO_palik", "Mo", "Mo_palik",
+      "Na_palik", "Nb", "Nb_palik", "Ni_palik", "Rh", "Rh_palik", "Se", "Se_palik", "SiC",
+      "SiC_palik", "SnTe", "SnTe_palik", "Ta", "Ta_palik", "Te", "Te_palik", "ThF4",
+      "ThF4_palik", "TiC", "TiC_palik", "TiN", "TiN_palik", "TiO2", "TiO2_palik", "VC",
+      "VC_palik", "V_palik", "VN", "VN_palik", "W",
+  };
+  return kConductors.count(name) != 0;
+}
+
+// ---- the plugin table --------------------------------------------------------------
+
+namespace {
+
+enum class Kind {
+  Float, Int, Bool, String,
+  Choice,          // a string from ParamSpec::choices ("a|b|c")
+  Path,            // a string: a file, resolved against the XML's directory, must exist
+  MapSpec,         // a Path or a normal-map generator spec ("scratches:8192:seed=3")
+  Conductor,       // a string: a Mitsuba conductor name
+  Ior,             // a float or a named IOR, stored as a float
+  Color,           // rgb, grey spectrum or float
+  ColorOrTexture,  // Color or a bitmap texture
+  Texture,         // a bitmap texture
+  Point, Vector, Transform,
+};
+
+enum class Range { Any, Positive, NonNegative };
+
+struct ParamSpec {
+  const char* name;
+  Kind kind;
+  Range range = Range::Any;
+  bool required = false;
+  const char* choices = nullptr;
+};
+
+struct PluginSpec {
+  const char* category;
+  const char* type;
+  std::vector<ParamSpec> params;
+};
+
+const std::vector<PluginSpec>& plugin_table() {
+  using K = Kind;
+  using R = Range;
+  static const std::vector<PluginSpec> kPlugins = {
+      {"sensor", "perspective",
+       {{"fov", K::Float, R::Positive}, {"fov_axis", K::Choice, R::Any, false, "x|y|diagonal|smaller|larger"},
+        {"near_clip", K::Float, R::Positive}, {"far_clip", K::Float, R::Positive},
+        {"to_world", K::Transform}}},
+      {"film", "hdrfilm",
+       {{"width", K::Int, R::Positive}, {"height", K::Int, R::Positive},
+        {"pixel_format", K::Choice, R::Any, false, "rgb|rgba"},
+        {"file_format", K::Choice, R::Any, false, "openexr|exr"},
+        {"component_format", K::Choice, R::Any, false, "float16|float32"}}},
+      {"rfilter", "box", {}},
+      {"rfilter", "gaussian", {{"stddev", K::Float, R::Positive}}},
+      {"sampler", "independent",
+       {{"sample_count", K::Int, R::Positive}, {"seed", K::Int, R::NonNegative}}},
+      {"sampler", "stratified",
+       {{"sample_count", K::Int, R::Positive}, {"seed", K::Int, R::NonNegative},
+        {"jitter", K::Bool}}},
+      {"integrator", "path",
+       {{"max_depth", K::Int}, {"rr_depth", K::Int, R::Positive}, {"hide_emitters", K::Bool}}},
+      {"shape", "obj",
+       {{"filename", K::Path, R::Any, true}, {"to_world", K::Transform}, {"flip_normals", K::Bool},
+        {"face_normals", K::Bool}}},
+      {"shape", "ply",
+       {{"filename", K::Path, R::Any, true}, {"to_world", K::Transform}, {"flip_normals", K::Bool},
+        {"face_normals", K::Bool}}},
+      {"shape", "rectangle", {{"to_world", K::Transform}, {"flip_normals", K::Bool}}},
+      {"shape", "cube", {{"to_world", K::Transform}, {"flip_normals", K::Bool}}},
+      {"shape", "disk", {{"to_world", K::Transform}, {"flip_normals", K::Bool}}},
+      {"shape", "sphere",
+       {{"center", K::Point}, {"radius", K::Float, R::Positive}, {"to_world", K::Transform},
+        {"flip_normals", K::Bool}}},
+      {"bsdf", "diffuse", {{"reflectance", K::ColorOrTexture}}},
+      {"bsdf", "conductor",
+       {{"material", K::Conductor}, {"eta", K::Color}, {"k", K::Color},
+        {"specular_reflectance", K::ColorOrTexture}}},
+      {"bsdf", "roughconductor",
+       {{"material", K::Conductor}, {"eta", K::Color}, {"k", K::Color},
+        {"specular_reflectance", K::ColorOrTexture},
+        {"distribution", K::Choice, R::Any, false, "ggx"}, {"alpha", K::Float, R::NonNegative},
+        {"alpha_u", K::Float, R::NonNegative}, {"alpha_v", K::Float, R::NonNegative},
+        {"sample_visible", K::Bool}}},
+      {"bsdf", "dielectric",
+       {{"int_ior", K::Ior, R::Positive}, {"ext_ior", K::Ior, R::Positive},
+        {"specular_reflectance", K::ColorOrTexture}, {"specular_transmittance", K::ColorOrTexture}}},
+      {"bsdf", "roughdielectric",
+       {{"int_ior", K::Ior, R::Positive}, {"ext_ior", K::Ior, R::Positive},
+        {"specular_reflectance", K::ColorOrTexture}, {"specular_transmittance", K::ColorOrTexture},
+        {"distribution", K::Choice, R::Any, false, "ggx"}, {"alpha", K::Float, R::NonNegative},
+        {"alpha_u", K::Float, R::NonNegative}, {"alpha_v", K::Float, R::NonNegative},
+        {"sample_visible", K::Bool}}},
+      {"bsdf", "twosided", {}},
+      {"bsdf", "normalmap", {{"normalmap", K::Texture, R::Any, true}}},
+      // Used by the glint material (coming): parsed and validated today.
+      {"bsdf", "glint",
+       {{"normalmap", K::MapSpec, R::Any, true}, {"tiling", K::Float, R::Positive},
+        {"alpha", K::Float, R::NonNegative}, {"alpha_u", K::Float, R::NonNegative},
+        {"alpha_v", K::Float, R::NonNegative}, {"material", K::Conductor}, {"eta", K::Color},
+        {"k", K::Color}, {"int_ior", K::Ior, R::Positive}, {"ext_ior", K::Ior, R::Positive},
+        {"mode", K::Choice, R::Any, false, "rough|conservative"}, {"green_down", K::Bool}}},
+      {"emitter", "point",
+       {{"intensity", K::Color}, {"position", K::Point}, {"to_world", K::Transform}}},
+      {"emitter", "spot",
+       {{"intensity", K::Color}, {"cutoff_angle", K::Float, R::Positive},
+        {"beam_width", K::Float, R::Positive}, {"to_world", K::Transform}}},
+      {"emitter", "area", {{"radiance", K::Color}}},
+      {"emitter", "directional",
+       {{"irradiance", K::Color}, {"direction", K::Vector}, {"to_world", K::Transform}}},
+      {"emitter", "envmap",
+       {{"filename", K::Path, R::Any, true}, {"scale", K::Float, R::NonNegative},
+        {"to_world", K::Transform}}},
+      {"emitter", "constant", {{"radiance", K::Color}}},
+      {"texture", "bitmap",
+       {{"filename", K::Path, R::Any, true}, {"raw", K::Bool},
+        {"filter_type", K::Choice, R::Any, false, "bilinear|nearest"},
+        {"wrap_mode", K::Choice, R::Any, false, "repeat|mirror|clamp"}}},
+  };
+  return kPlugins;
+}
+
+const PluginSpec* find_plugin(const std::string& category, const std::string& type) {
+  for (const PluginSpec& p : plugin_table())
+    if (category == p.category && type == p.type) return &p;
+  return nullptr;
+}
+
+std::string plugin_types(const std::string& category) {
+  std::string out;
+  for (const PluginSpec& p : plugin_table())
+    if (category == p.category) out += (out.empty() ? "" : ", ") + std::string(p.type);
+  return out;
+}
+
+bool choice_ok(const char* choices, const std::string& v) {
+  std::string_view c(choices);
+  size_t i = 0;
+  while (i <= c.size()) {
+    size_t j = c.find('|', i);
+    if (j == std::string_view::npos) j = c.size();
+    if (c.substr(i, j - i) == v) return true;
+    i = j + 1;
+  }
+  return false;
+}
+
+bool is_generator_spec(const std::string& s) {
+  static const char* kGenerators[] = {"scratches", "brushed", "flakes", "bumps", "waves", "flat"};
+  const std::string head = s.substr(0, s.find(':'));
+  for (const char* g : kGenerators)
+    if (head == g) return true;
+  return false;
+}
+
+glm::vec3 to_vec3(glm::dvec3 v) { return glm::vec3(v); }
+
+// ---- the parser ------------------------------------------------------------------
+
+// One XML file (or string) being read: its name for messages, directory, line table.
+struct Source {
+  std::string name;
+  fs::path dir;
+  std::vector<size_t> newlines;  // byte offsets of '\n'
+
+  int line_of(ptrdiff_t offset) const {
+    if (offset < 0) return 0;
+    auto it = std::lower_bound(newlines.begin(), newlines.end(), static_cast<size_t>(offset));
+    return static_cast<int>(it - newlines.begin()) + 1;
+  }
+};
+
+class Parser {
+ public:
+  explicit Parser(const std::map<std::string, std::string>& defines) : m_defines(defines) {}
+
+  void parse_file(const fs::path& path, const std::string& name, const Source* from,
+                  pugi::xml_node from_node) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      const std::string msg = "cannot open scene file '" + path.string() + "'";
+      if (from) fail(*from, from_node, msg);
+      throw Error(msg);
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    parse_buffer(ss.str(), path.parent_path(), name);
+  }
+
+  void parse_buffer(const std::string& xml, const fs::path& dir, const std::string& name) {
+    Source src{name, dir, {}};
+    for (size_t i = 0; i < xml.size(); ++i)
+      if (xml[i] == '\n') src.newlines.push_back(i);
+    pugi::xml_document doc;
+    pugi::xml_parse_result res = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
+    if (!res)
+      throw Error(where(name, src.line_of(res.offset)) + ": malformed XML: " + res.description());
+    pugi::xml_node root = doc.document_element();
+    if (std::string(root.name()) != "scene")
+      fail(src, root, "the root element must be <scene>, got <" + std::string(root.name()) + ">");
+    check_attrs(src, root, {"version"});
+    const std::string version = attr(src, root, "version", true);
+    if (version.rfind("2.", 0) != 0 && version.rfind("3.", 0) != 0)
+      fail(src, root, "unsupported scene version '" + version + "' (expected 3.x or 2.x)");
+    for (pugi::xml_node c : root.children()) {
+      if (!element(src, c)) continue;
+      top_level(src, c);
+    }
+  }
+
+  SceneDesc& scene() { return m_scene; }
+  std::vector<std::string>& include_stack() { return m_stack; }
+
+ private:
+  // ---- helpers ----
+
+  [[noreturn]] void fail(const Source& src, pugi::xml_node node, const std::string& msg) const {
+    throw Error(where(src.name, src.line_of(node.offset_debug())) + ": " + msg);
+  }
+
+  int line(const Source& src, pugi::xml_node node) const { return src.line_of(node.offset_debug()); }
+
+  // True for elements; comments, PIs are skipped; stray text is an error.
+  bool element(const Source& src, pugi::xml_node c) const {
+    if (c.type() == pugi::node_element) return true;
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+      std::string t = c.value();
+      if (t.find_first_not_of(" \t\r\n") != std::string::npos)
+        fail(src, c.parent(), "unexpected text inside <" + std::string(c.parent().name()) + ">");
+    }
+    return false;
+  }
+
+  void check_attrs(const Source& src, pugi::xml_node node, std::initializer_list<const char*> allowed) const {
+    for (pugi::xml_attribute a : node.attributes()) {
+      bool ok = false;
+      for (const char* n : allowed) ok = ok || std::string(a.name()) == n;
+      if (!ok)
+        fail(src, node, "unknown attribute '" + std::string(a.name()) + "' on <" + node.name() + ">");
+    }
+  }
+
+  // $name substitution: -D definitions win over <default>.
+  std::string substitute(const Source& src, pugi::xml_node node, const std::string& v) const {
+    std::string out;
+    for (size_t i = 0; i < v.size();) {
+      if (v[i] != '$') {
+        out += v[i++];
+        continue;
+      }
+      size_t j = i + 1;
+      while (j < v.size() && (std::isalnum(static_cast<unsigned char>(v[j])) || v[j] == '_')) ++j;
+      if (j == i + 1) {
+        out += v[i++];
+        continue;
+      }
+      const std::string key = v.substr(i + 1, j - i - 1);
+      auto d = m_defines.find(key);
+      if (d != m_defines.end()) {
+        out += d->second;
+      } else {
+        auto f = m_defaults.find(key);
+        if (f == m_defaults.end()) fail(src, node, "undefined parameter '$" + key + "'");
+        out += f->second;
+      }
+      i = j;
+    }
+    return out;
+  }
+
+  std::string attr(const Source& src, pugi::xml_node node, const char* name, bool required) const {
+    pugi::xml_attribute a = node.attribute(name);
+    if (!a) {
+      if (required) fail(src, node, "<" + std::string(node.name()) + "> needs the attribute '" + name + "'");
+      return {};
+    }
+    return substitute(src, node, a.value());
+  }
+
+  bool has_attr(pugi::xml_node node, const char* name) const { return bool(node.attribute(name)); }
+
+  // `of` names the owner in messages (" of shape 'sphere'"), or is empty.
+  double number(const Source& src, pugi::xml_node node, const char* name, const std::string& v,
+                const std::string& of = "") const {
+    auto d = parse_number(v);
+    if (!d) fail(src, node, "bad value '" + v + "' for '" + name + "'" + of + " (expected a finite number)");
+    return *d;
+  }
+
+  glm::dvec3 triple(const Source& src, pugi::xml_node node, const char* name, const std::string& v,
+                    const std::string& of = "") const {
+    auto l = parse_number_list(v);
+    if (!l || l->size() != 3)
+      fail(src, node, "bad value '" + v + "' for '" + name + "'" + of + " (expected 3 numbers)");
+    return {(*l)[0], (*l)[1], (*l)[2]};
+  }
+
+  fs::path resolve(const Source& src, const std::string& p) const {
+    fs::path path(p);
+    if (path.is_relative()) path = src.dir / path;
+    return fs::absolute(path).lexically_normal();
+  }
+
+  // ---- top level ----
+
+  void top_level(const Source& src, pugi::xml_node c) {
+    const std::string tag = c.name();
+    if (tag == "default") {
+      check_attrs(src, c, {"name", "value"});
+      const std::string name = attr(src, c, "name", true);
+      const std::string value = attr(src, c, "value", true);
+      if (!m_defines.count(name)) m_defaults[name] = value;
+    } else if (tag == "include") {
+      check_attrs(src, c, {"filename"});
+      include(src, c, attr(src, c, "filename", true));
+    } else if (tag == "sensor") {
+      if (m_scene.has_sensor) fail(src, c, "only one <sensor> is supported");
+      sensor(src, c);
+    } else if (tag == "integrator") {
+      if (m_have_integrator) fail(src, c, "only one <integrator> is supported");
+      m_have_integrator = true;
+      integrator(src, c);
+    } else if (tag == "shape") {
+      shape(src, c);
+    } else if (tag == "bsdf") {
+      bsdf(src, c);
+    } else if (tag == "texture") {
+      if (!has_attr(c, "id")) fail(src, c, "a top-level <texture> needs an 'id'");
+      texture(src, c);
+    } else if (tag == "emitter") {
+      EmitterDesc e = emitter(src, c);
+      if (e.type == EmitterType::Area) fail(src, c, "an area emitter must be inside a <shape>");
+      m_scene.emitters.push_back(e);
+    } else {
+      fail(src, c, "unknown element <" + tag + "> in <scene>");
+    }
+  }
+
+  void include(const Source& src, pugi::xml_node c, const std::string& filename) {
+    const fs::path path = resolve(src, filename);
+    std::error_code ec;
+    const fs::path canon = fs::weakly_canonical(path, ec);
+    const std::string key = ec ? path.string() : canon.string();
+    if (std::find(m_stack.begin(), m_stack.end(), key) != m_stack.end())
+      fail(src, c, "include cycle: '" + path.string() + "' is already being read");
+    if (!fs::exists(path)) fail(src, c, "included file not found: '" + path.string() + "'");
+    m_stack.push_back(key);
+    parse_file(path, path.string(), &src, c);
+    m_stack.pop_back();
+  }
+
+  // ---- ids ----
+
+  void register_id(const Source& src, pugi::xml_node node, const std::string& id) {
+    if (id.empty()) return;
+    if (!m_ids.insert(id).second) fail(src, node, "duplicate id '" + id + "'");
+  }
+
+  // ---- generic plugin reading ----
+
+  struct Plugin {
+    const PluginSpec* spec = nullptr;
+    std::string category;
+    std::string type;
+    std::string id;
+    Properties props;
+    std::vector<pugi::xml_node> children;  // nested plugin elements (not bsdfs) for the caller
+    std::vector<std::pair<pugi::xml_node, int>> nested;  // nested bsdfs: (node, index if a <ref>, -1 if inline)
+    std::string label() const { return category + " '" + type + "'"; }
+  };
+
+  // Reads the element's attributes and parameters; nested plugin elements whose tag is in
+  // `child_tags` are left in `children` (and <ref> to bsdfs in `nested`) for the caller.
+  Plugin read_plugin(const Source& src, pugi::xml_node node, const std::string& category,
+                     std::initializer_list<const char*> child_tags) {
+    check_attrs(src, node, {"type", "id", "name"});
+    Plugin p;
+    p.category = category;
+    p.type = attr(src, node, "type", true);
+    p.id = attr(src, node, "id", false);
+    p.spec = find_plugin(category, p.type);
+    if (!p.spec)
+      fail(src, node, "unknown " + category + " type '" + p.type + "' (supported: " + plugin_types(category) + ")");
+    auto allowed_child = [&](const std::string& tag) {
+      for (const char* t : child_tags)
+        if (tag == t) return true;
+      return false;
+    };
+    for (pugi::xml_node c : node.children()) {
+      if (!element(src, c)) continue;
+      const std::string tag = c.name();
+      if (tag == "ref") {
+        check_attrs(src, c, {"id", "name"});
+        const std::string id = attr(src, c, "id", true);
+        if (auto t = m_textures.find(id); t != m_textures.end()) {
+          add_param(src, c, p, attr(src, c, "name", true), t->second);
+        } else if (auto b = m_bsdf_ids.find(id); b != m_bsdf_ids.end()) {
+          if (!allowed_child("bsdf")) fail(src, c, "a bsdf cannot be referenced inside " + p.label());
+          p.nested.emplace_back(c, b->second);
+        } else {
+          fail(src, c, "unknown id '" + id + "' in <ref> (bsdfs and textures must be defined before use)");
+        }
+      } else if (tag == "texture" && category != "texture") {
+        if (!has_attr(c, "name")) fail(src, c, "a nested <texture> needs a 'name'");
+        const std::string name = attr(src, c, "name", true);
+        add_param(src, c, p, name, texture(src, c));
+      } else if (allowed_child(tag)) {
+        if (tag == "bsdf")
+          p.nested.emplace_back(c, -1);
+        else
+          p.children.push_back(c);
+      } else if (is_property_tag(tag)) {
+        read_property(src, c, p);
+      } else {
+        fail(src, c, "unknown element <" + tag + "> in " + p.label());
+      }
+    }
+    for (const ParamSpec& s : p.spec->params)
+      if (s.required && !p.props.has(s.name))
+        fail(src, node, p.label() + " needs the parameter '" + std::string(s.name) + "'");
+    return p;
+  }
+
+  static bool is_property_tag(const std::string& tag) {
+    return tag == "float" || tag == "integer" || tag == "boolean" || tag == "string" || tag == "rgb" ||
+           tag == "spectrum" || tag == "point" || tag == "vector" || tag == "transform";
+  }
+
+  void read_property(const Source& src, pugi::xml_node c, Plugin& p) {
+    const std::string tag = c.name();
+    if (tag == "transform") {
+      check_attrs(src, c, {"name"});
+      const std::string name = attr(src, c, "name", true);
+      check_known(src, c, p, name);
+      add_param(src, c, p, name, transform(src, c));
+      return;
+    }
+    if (tag == "point" || tag == "vector") {
+      check_attrs(src, c, {"name", "value", "x", "y", "z"});
+    } else {
+      check_attrs(src, c, {"name", "value"});
+    }
+    const std::string name = attr(src, c, "name", true);
+    const std::string of = " of " + p.label();
+    check_known(src, c, p, name);
+    for (pugi::xml_node g : c.children())
+      if (element(src, g)) fail(src, g, "unknown element <" + std::string(g.name()) + "> in <" + tag + ">");
+    PropertyValue v;
+    if (tag == "float") {
+      v = number(src, c, name.c_str(), attr(src, c, "value", true), of);
+    } else if (tag == "integer") {
+      const std::string s = attr(src, c, "value", true);
+      auto i = parse_integer(s);
+      if (!i) fail(src, c, "bad value '" + s + "' for '" + name + "'" + of + " (expected an integer)");
+      v = *i;
+    } else if (tag == "boolean") {
+      const std::string s = attr(src, c, "value", true);
+      if (s == "true") v = true;
+      else if (s == "false") v = false;
+      else fail(src, c, "bad value '" + s + "' for '" + name + "'" + of + " (expected true or false)");
+    } else if (tag == "string") {
+      v = attr(src, c, "value", true);
+    } else if (tag == "rgb" || tag == "spectrum") {
+      const std::string s = attr(src, c, "value", true);
+      auto l = parse_number_list(s);
+      if (tag == "spectrum" && (!l || l->size() != 1))
+        fail(src, c, "bad value '" + s + "' for '" + name +
+                         "': spectra are not supported, only a single grey value (use <rgb>)");
+      if (!l || (l->size() != 1 && l->size() != 3))
+        fail(src, c, "bad value '" + s + "' for '" + name + "'" + of + " (expected 1 or 3 numbers)");
+      glm::dvec3 rgb = l->size() == 1 ? glm::dvec3((*l)[0]) : glm::dvec3((*l)[0], (*l)[1], (*l)[2]);
+      if (rgb.x < 0 || rgb.y < 0 || rgb.z < 0)
+        fail(src, c, "bad value '" + s + "' for '" + name + "'" + of + " (a colour cannot be negative)");
+      v = Rgb{to_vec3(rgb)};
+    } else {  // point, vector
+      glm::dvec3 xyz(0.0);
+      if (has_attr(c, "value")) {
+        if (has_attr(c, "x") || has_attr(c, "y") || has_attr(c, "z"))
+          fail(src, c, "<" + tag + "> takes either 'value' or 'x', 'y', 'z'");
+        xyz = triple(src, c, name.c_str(), attr(src, c, "value", true), of);
+      } else {
+        if (has_attr(c, "x")) xyz.x = number(src, c, "x", attr(src, c, "x", true), of);
+        if (has_attr(c, "y")) xyz.y = number(src, c, "y", attr(src, c, "y", true), of);
+        if (has_attr(c, "z")) xyz.z = number(src, c, "z", attr(src, c, "z", true), of);
+      }
+      v = to_vec3(xyz);
+    }
+    add_param(src, c, p, name, std::move(v), tag);
+  }
+
+  // Unknown names are reported before their values are looked at.
+  void check_known(const Source& src, pugi::xml_node c, const Plugin& p, const std::string& name) const {
+    for (const ParamSpec& s : p.spec->params)
+      if (name == s.name) return;
+    fail(src, c, "unknown parameter '" + name + "' of " + p.label());
+  }
+
+  // Checks a value against the plugin's table entry, converts it, and stores it.
+  void add_param(const Source& src, pugi::xml_node c, Plugin& p, const std::string& name, PropertyValue v,
+                 const std::string& tag = "") {
+    const ParamSpec* spec = nullptr;
+    for (const ParamSpec& s : p.spec->params)
+      if (name == s.name) spec = &s;
+    if (!spec) fail(src, c, "unknown parameter '" + name + "' of " + p.label());
+    auto bad_type = [&](const char* want) {
+      fail(src, c, "parameter '" + name + "' of " + p.label() + " must be " + want + ", got <" +
+                       (tag.empty() ? std::string(value_kind_name(v)) : tag) + ">");
+    };
+    auto* d = std::get_if<double>(&v);
+    auto* i = std::get_if<int64_t>(&v);
+    auto* s = std::get_if<std::string>(&v);
+    switch (spec->kind) {
+      case Kind::Float:
+        if (i) v = static_cast<double>(*i);
+        else if (!d) bad_type("a <float>");
+        break;
+      case Kind::Int:
+        if (!i) bad_type("an <integer>");
+        break;
+      case Kind::Bool:
+        if (!std::holds_alternative<bool>(v)) bad_type("a <boolean>");
+        break;
+      case Kind::String:
+        if (!s) bad_type("a <string>");
+        break;
+      case Kind::Choice:
+        if (!s) bad_type("a <string>");
+        if (!choice_ok(spec->choices, *s))
+          fail(src, c, "bad value '" + *s + "' for '" + name + "' of " + p.label() + " (expected one of " +
+                           spec->choices + ")");
+        break;
+      case Kind::Path:
+      case Kind::MapSpec: {
+        if (!s) bad_type("a <string>");
+        if (s->empty()) fail(src, c, "empty file name for '" + name + "' of " + p.label());
+        if (spec->kind == Kind::MapSpec && is_generator_spec(*s)) break;
+        const fs::path path = resolve(src, *s);
+        if (!fs::exists(path)) fail(src, c, p.label() + ": file not found: '" + path.string() + "'");
+        v = path.string();
+        break;
+      }
+      case Kind::Conductor:
+        if (!s) bad_type("a <string>");
+        if (!is_known_conductor(*s))
+          fail(src, c, "unknown conductor material '" + *s + "' of " + p.label() +
+                           " (expected a Mitsuba name such as Au, Ag, Cu, Al, Cr, or none)");
+        break;
+      case Kind::Ior:
+        if (i) v = static_cast<double>(*i);
+        else if (s) {
+          auto ior = lookup_ior(*s);
+          if (!ior) fail(src, c, "unknown IOR name '" + *s + "' for '" + name + "' of " + p.label());
+          v = *ior;
+        } else if (!d) bad_type("a <float> or a named IOR <string>");
+        break;
+      case Kind::Color:
+      case Kind::ColorOrTexture:
+        if (d) v = Rgb{glm::vec3(static_cast<float>(*d))};
+        else if (i) v = Rgb{glm::vec3(static_cast<float>(*i))};
+        else if (spec->kind == Kind::ColorOrTexture && std::holds_alternative<TextureRef>(v)) break;
+        else if (!std::holds_alternative<Rgb>(v))
+          bad_type(spec->kind == Kind::Color ? "an <rgb>" : "an <rgb> or a <texture>");
+        break;
+      case Kind::Texture:
+        if (!std::holds_alternative<TextureRef>(v)) bad_type("a <texture>");
+        break;
+      case Kind::Point:
+      case Kind::Vector:
+        if (!std::holds_alternative<glm::vec3>(v) || (spec->kind == Kind::Point && tag == "vector") ||
+            (spec->kind == Kind::Vector && tag == "point"))
+          bad_type(spec->kind == Kind::Point ? "a <point>" : "a <vector>");
+        break;
+      case Kind::Transform:
+        if (!std::holds_alternative<glm::mat4>(v)) bad_type("a <transform>");
+        break;
+    }
+    if (spec->range != Range::Any) {
+      double x = 0.0;
+      if (auto* dd = std::get_if<double>(&v)) x = *dd;
+      else if (auto* ii = std::get_if<int64_t>(&v)) x = static_cast<double>(*ii);
+      const bool ok = spec->range == Range::Positive ? x > 0.0 : x >= 0.0;
+      if (!ok) {
+        std::ostringstream os;
+        os << "bad value " << x << " for '" << name << "' of " << p.label()
+           << (spec->range == Range::Positive ? " (must be > 0)" : " (must be >= 0)");
+        fail(src, c, os.str());
+      }
+    }
+    p.props.set(name, std::move(v), src.name, line(src, c));
+  }
+
+  // Reports parameters the builder did not consume (the table and builders disagree).
+  void check_unused(const Plugin& p) const {
+    for (const std::string& n : p.props.unqueried()) {
+      const Properties::Entry* e = p.props.find(n);
+      throw Error(where(e->file, e->line) + ": unknown parameter '" + n + "' of " + p.label());
+    }
+  }
+
+  // ---- transforms ----
+
+  glm::mat4 transform(const Source& src, pugi::xml_node node) {
+    glm::dmat4 m(1.0);
+    for (pugi::xml_node c : node.children()) {
+      if (!element(src, c)) continue;
+      const std::string tag = c.name();
+      glm::dmat4 op(1.0);
+      if (tag == "translate" || tag == "scale") {
+        check_attrs(src, c, {"x", "y", "z", "value"});
+        const double def = tag == "scale" ? 1.0 : 0.0;
+        glm::dvec3 v(def);
+        if (has_attr(c, "value")) {
+          if (has_attr(c, "x") || has_attr(c, "y") || has_attr(c, "z"))
+            fail(src, c, "<" + tag + "> takes either 'value' or 'x', 'y', 'z'");
+          const std::string s = attr(src, c, "value", true);
+          auto l = parse_number_list(s);
+          if (!l || (l->size() != 3 && !(tag == "scale" && l->size() == 1)))
+            fail(src, c, "bad value '" + s + "' for <" + tag + "> (expected " +
+                             (tag == "scale" ? "1 or 3 numbers)" : "3 numbers)"));
+          v = l->size() == 1 ? glm::dvec3((*l)[0]) : glm::dvec3((*l)[0], (*l)[1], (*l)[2]);
+        } else {
+          if (has_attr(c, "x")) v.x = number(src, c, "x", attr(src, c, "x", true));
+          if (has_attr(c, "y")) v.y = number(src, c, "y", attr(src, c, "y", true));
+          if (has_attr(c, "z")) v.z = number(src, c, "z", attr(src, c, "z", true));
+        }
+        if (tag == "scale" && (v.x == 0.0 || v.y == 0.0 || v.z == 0.0))
+          fail(src, c, "bad <scale>: a zero factor makes the transform singular");
+        op = tag == "scale" ? scale_matrix(v) : translate_matrix(v);
+      } else if (tag == "rotate") {
+        check_attrs(src, c, {"x", "y", "z", "value", "angle"});
+        glm::dvec3 axis(0.0);
+        if (has_attr(c, "value")) {
+          if (has_attr(c, "x") || has_attr(c, "y") || has_attr(c, "z"))
+            fail(src, c, "<rotate> takes either 'value' or 'x', 'y', 'z'");
+          axis = triple(src, c, "value", attr(src, c, "value", true));
+        } else {
+          if (has_attr(c, "x")) axis.x = number(src, c, "x", attr(src, c, "x", true));
+          if (has_attr(c, "y")) axis.y = number(src, c, "y", attr(src, c, "y", true));
+          if (has_attr(c, "z")) axis.z = number(src, c, "z", attr(src, c, "z", true));
+        }
+        if (glm::length(axis) == 0.0) fail(src, c, "bad <rotate>: the axis is zero");
+        const double angle = number(src, c, "angle", attr(src, c, "angle", true));
+        op = rotate_matrix(axis, angle);
+      } else if (tag == "matrix") {
+        check_attrs(src, c, {"value"});
+        const std::string s = attr(src, c, "value", true);
+        auto l = parse_number_list(s);
+        if (!l || (l->size() != 16 && l->size() != 9))
+          fail(src, c, "bad value for <matrix> (expected 16 or 9 numbers, row by row)");
+        op = matrix_from_row_major(*l);
+        if (std::abs(glm::determinant(op)) < 1e-12) fail(src, c, "bad <matrix>: it is singular");
+      } else if (tag == "lookat") {
+        check_attrs(src, c, {"origin", "target", "up"});
+        const glm::dvec3 o = triple(src, c, "origin", attr(src, c, "origin", true));
+        const glm::dvec3 t = triple(src, c, "target", attr(src, c, "target", true));
+        const glm::dvec3 up = has_attr(c, "up") ? triple(src, c, "up", attr(src, c, "up", true))
+                                                : glm::dvec3(0.0, 1.0, 0.0);
+        auto la = lookat_matrix(o, t, up);
+        if (!la) fail(src, c, "bad <lookat>: target equals origin or up is parallel to the view direction");
+        op = *la;
+      } else {
+        fail(src, c, "unknown element <" + tag + "> in <transform>");
+      }
+      for (pugi::xml_node g : c.children())
+        if (element(src, g)) fail(src, g, "unknown element <" + std::string(g.name()) + "> in <" + tag + ">");
+      m = op * m;  // Mitsuba: each operation left-multiplies
+    }
+    return glm::mat4(m);
+  }
+
+  // ---- plugins ----
+
+  void sensor(const Source& src, pugi::xml_node node) {
+    Plugin p = read_plugin(src, node, "sensor", {"film", "sampler"});
+    SensorDesc& s = m_scene.sensor;
+    s.fov = p.props.get_float("fov", s.fov);
+    if (s.fov >= 180.0) fail(src, node, "bad value " + std::to_string(s.fov) + " for 'fov' (must be < 180)");
+    const std::string axis = p.props.get_string("fov_axis", "x");
+    s.fov_axis = axis == "x" ? FovAxis::X : axis == "y" ? FovAxis::Y : axis == "diagonal" ? FovAxis::Diagonal
+                 : axis == "smaller" ? FovAxis::Smaller : FovAxis::Larger;
+    s.near_clip = p.props.get_float("near_clip", s.near_clip);
+    s.far_clip = p.props.get_float("far_clip", s.far_clip);
+    if (s.far_clip <= s.near_clip) fail(src, node, "far_clip must be greater than near_clip");
+    s.to_world = p.props.get_transform("to_world", glm::mat4(1.0f));
+    check_unused(p);
+    bool film = false, sampler = false;
+    for (pugi::xml_node c : p.children) {
+      const std::string tag = c.name();
+      if (tag == "film") {
+        if (film) fail(src, c, "only one <film> per sensor");
+        film = true;
+        read_film(src, c);
+      } else {
+        if (sampler) fail(src, c, "only one <sampler> per sensor");
+        sampler = true;
+        Plugin q = read_plugin(src, c, "sampler", {});
+        s.sampler = q.type == "stratified" ? SamplerType::Stratified : SamplerType::Independent;
+        s.sample_count = q.props.get_int("sample_count", 4);
+        s.seed = q.props.get_int("seed", 0);
+        s.jitter = q.props.get_bool("jitter", true);
+        check_unused(q);
+      }
+    }
+    m_scene.has_sensor = true;
+  }
+
+  void read_film(const Source& src, pugi::xml_node node) {
+    Plugin p = read_plugin(src, node, "film", {"rfilter"});
+    SensorDesc& s = m_scene.sensor;
+    const int64_t w = p.props.get_int("width", 768), h = p.props.get_int("height", 576);
+    if (w > (1 << 16) || h > (1 << 16)) fail(src, node, "film width/height above 65536");
+    s.width = static_cast<int>(w);
+    s.height = static_cast<int>(h);
+    p.props.get_string("pixel_format", "rgb");
+    p.props.get_string("file_format", "openexr");
+    p.props.get_string("component_format", "float32");
+    check_unused(p);
+    bool have = false;
+    for (pugi::xml_node c : p.children) {
+      if (have) fail(src, c, "only one <rfilter> per film");
+      have = true;
+      Plugin f = read_plugin(src, c, "rfilter", {});
+      if (f.type == "box") {
+        s.rfilter = FilterType::Box;
+        s.rfilter_radius = 0.5;
+      } else {
+        s.rfilter = FilterType::Gaussian;
+        s.rfilter_stddev = f.props.get_float("stddev", 0.5);
+        s.rfilter_radius = 4.0 * s.rfilter_stddev;
+      }
+      check_unused(f);
+    }
+  }
+
+  void integrator(const Source& src, pugi::xml_node node) {
+    Plugin p = read_plugin(src, node, "integrator", {});
+    IntegratorDesc& d = m_scene.integrator;
+    d.type = p.type;
+    d.max_depth = p.props.get_int("max_depth", -1);
+    if (d.max_depth < -1) fail(src, node, "bad value " + std::to_string(d.max_depth) + " for 'max_depth' (>= -1)");
+    d.rr_depth = p.props.get_int("rr_depth", 5);
+    d.hide_emitters = p.props.get_bool("hide_emitters", false);
+    check_unused(p);
+  }
+
+  TextureRef texture(const Source& src, pugi::xml_node node) {
+    Plugin p = read_plugin(src, node, "texture", {});
+    TextureRef t;
+    t.filename = p.props.get_string("filename", "");
+    t.raw = p.props.get_bool("raw", false);
+    t.filter_type = p.props.get_string("filter_type", "bilinear");
+    t.wrap_mode = p.props.get_string("wrap_mode", "repeat");
+    check_unused(p);
+    if (!p.id.empty()) {
+      register_id(src, node, p.id);
+      m_textures[p.id] = t;
+    }
+    return t;
+  }
+
+  int bsdf(const Source& src, pugi::xml_node node) {
+    Plugin p = read_plugin(src, node, "bsdf", {"bsdf"});
+    BsdfDesc b;
+    b.type = p.type;
+    b.id = p.id;
+    b.file = src.name;
+    b.line = line(src, node);
+    for (auto& [c, index] : p.nested) b.children.push_back(index >= 0 ? index : bsdf(src, c));
+    const size_t want_min = p.type == "twosided" || p.type == "normalmap" ? 1 : 0;
+    const size_t want_max = p.type == "twosided" ? 2 : want_min;
+    if (b.children.size() < want_min || b.children.size() > want_max)
+      fail(src, node, p.label() + " takes " +
+                          (want_max == 0 ? std::string("no nested bsdf")
+                           : want_min == want_max ? std::string("exactly one nested bsdf")
+                                                  : std::string("one or two nested bsdfs")) +
+                          ", got " + std::to_string(b.children.size()));
+    for (size_t k = 0; k < b.children.size(); ++k)
+      p.props.set(k == 0 ? "bsdf" : "bsdf_" + std::to_string(k), BsdfRef{b.children[k]}, src.name,
+                  line(src, p.nested[k].first));
+    if ((p.type == "roughconductor" || p.type == "roughdielectric" || p.type == "glint") &&
+        p.props.has("alpha") && (p.props.has("alpha_u") || p.props.has("alpha_v")))
+      fail(src, node, p.label() + ": give either 'alpha' or 'alpha_u'/'alpha_v'");
+    if (p.props.has("alpha_u") != p.props.has("alpha_v"))
+      fail(src, node, p.label() + ": 'alpha_u' and 'alpha_v' go together");
+    if (p.props.has("material") && (p.props.has("eta") || p.props.has("k")))
+      fail(src, node, p.label() + ": give either 'material' or 'eta'/'k'");
+    if (p.type == "glint" && (p.props.has("int_ior") || p.props.has("ext_ior")) &&
+        (p.props.has("material") || p.props.has("eta") || p.props.has("k")))
+      fail(src, node, p.label() + ": a conductor base (material, eta, k) and a dielectric base "
+                                  "(int_ior, ext_ior) exclude each other");
+    b.params = p.props;  // consumers query it; the table has already vetted every name
+    const int index = static_cast<int>(m_scene.bsdfs.size());
+    if (!b.id.empty()) {
+      register_id(src, node, b.id);
+      m_bsdf_ids[b.id] = index;
+    }
+    m_scene.bsdfs.push_back(std::move(b));
+    return index;
+  }
+
+  EmitterDesc emitter(const Source& src, pugi::xml_node node) {
+    Plugin p = read_plugin(src, node, "emitter", {});
+    register_id(src, node, p.id);
+    EmitterDesc e;
+    e.file = src.name;
+    e.line = line(src, node);
+    const glm::vec3 one(1.0f);
+    const std::string& t = p.type;
+    e.to_world = p.props.get_transform("to_world", glm::mat4(1.0f));
+    if (t == "point") {
+      e.type = EmitterType::Point;
+      e.intensity = p.props.get_rgb("intensity", one);
+      if (p.props.has("position") && p.props.has("to_world"))
+        fail(src, node, "emitter 'point': give either 'position' or 'to_world'");
+      if (p.props.has("position")) {
+        e.position = p.props.get_vec3("position", glm::vec3(0.0f));
+        e.to_world = glm::mat4(translate_matrix(glm::dvec3(e.position)));
+      } else {
+        e.position = glm::vec3(e.to_world[3]);
+      }
+    } else if (t == "spot") {
+      e.type = EmitterType::Spot;
+      e.intensity = p.props.get_rgb("intensity", one);
+      e.cutoff_angle = p.props.get_float("cutoff_angle", 20.0);
+      e.beam_width = p.props.get_float("beam_width", e.cutoff_angle * 0.75);
+      if (e.cutoff_angle > 90.0) fail(src, node, "emitter 'spot': cutoff_angle above 90 degrees");
+      if (e.beam_width > e.cutoff_angle) fail(src, node, "emitter 'spot': beam_width above cutoff_angle");
+      e.position = glm::vec3(e.to_world[3]);
+    } else if (t == "area") {
+      e.type = EmitterType::Area;
+      e.radiance = p.props.get_rgb("radiance", one);
+    } else if (t == "directional") {
+      e.type = EmitterType::Directional;
+      e.irradiance = p.props.get_rgb("irradiance", one);
+      if (p.props.has("direction") && p.props.has("to_world"))
+        fail(src, node, "emitter 'directional': give either 'direction' or 'to_world'");
+      glm::dvec3 d = p.props.has("direction") ? glm::dvec3(p.props.get_vec3("direction", glm::vec3(0.0f)))
+                                              : glm::dvec3(glm::dmat4(e.to_world) * glm::dvec4(0, 0, 1, 0));
+      if (glm::length(d) == 0.0) fail(src, node, "emitter 'directional': zero direction");
+      e.direction = to_vec3(glm::normalize(d));
+    } else if (t == "envmap") {
+      e.type = EmitterType::Envmap;
+      e.filename = p.props.get_string("filename", "");
+      e.scale = p.props.get_float("scale", 1.0);
+    } else {
+      e.type = EmitterType::Constant;
+      e.radiance = p.props.get_rgb("radiance", one);
+    }
+    check_unused(p);
+    return e;
+  }
+
+  void shape(const Source& src, pugi::xml_node node) {
+    Plugin p = read_plugin(src, node, "shape", {"bsdf", "emitter"});
+    register_id(src, node, p.id);
+    ShapeDesc s;
+    s.id = p.id;
+    s.file = src.name;
+    s.line = line(src, node);
+    const std::string& t = p.type;
+    s.type = t == "obj" ? ShapeType::Obj : t == "ply" ? ShapeType::Ply : t == "rectangle" ? ShapeType::Rectangle
+             : t == "cube" ? ShapeType::Cube : t == "sphere" ? ShapeType::Sphere : ShapeType::Disk;
+    s.filename = p.props.get_string("filename", "");
+    s.to_world = p.props.get_transform("to_world", glm::mat4(1.0f));
+    s.flip_normals = p.props.get_bool("flip_normals", false);
+    s.face_normals = p.props.get_bool("face_normals", false);
+    s.center = p.props.get_vec3("center", glm::vec3(0.0f));
+    s.radius = p.props.get_float("radius", 1.0);
+    check_unused(p);
+    if (p.nested.size() > 1) fail(src, p.nested[1].first, "a shape takes one bsdf");
+    if (!p.nested.empty()) s.bsdf = p.nested[0].second >= 0 ? p.nested[0].second : bsdf(src, p.nested[0].first);
+    for (pugi::xml_node c : p.children) {
+      if (s.emitter) fail(src, c, "a shape takes one emitter");
+      EmitterDesc e = emitter(src, c);
+      if (e.type != EmitterType::Area) fail(src, c, "a shape can only carry an 'area' emitter");
+      s.emitter = e;
+    }
+    m_scene.shapes.push_back(std::move(s));
+  }
+
+  std::map<std::string, std::string> m_defines;
+  std::map<std::string, std::string> m_defaults;
+  std::vector<std::string> m_stack;         // files being read, for cycle detection
+  std::set<std::string> m_ids;
+  std::map<std::string, int> m_bsdf_ids;
+  std::map<std::string, TextureRef> m_textures;
+  bool m_have_integrator = false;
+  SceneDesc m_scene;
+};
+
+}  // namespace
+
+SceneDesc parse_scene_file(const std::string& path, const std::map<std::string, std::string>& defines) {
+  Parser parser(defines);
+  const fs::path p = fs::absolute(fs::path(path)).lexically_normal();
+  std::error_code ec;
+  const fs::path canon = fs::weakly_canonical(p, ec);
+  parser.include_stack().push_back(ec ? p.string() : canon.string());
+  parser.parse_file(p, path, nullptr, {});
+  parser.scene().source = path;
+  return std::move(parser.scene());
+}
+
+SceneDesc parse_scene_string(const std::string& xml, const std::string& base_dir,
+                             const std::map<std::string, std::string>& defines, const std::string& name) {
+  Parser parser(defines);
+  parser.parse_buffer(xml, fs::absolute(fs::path(base_dir)), name);
+  parser.scene().source = name;
+  return std::move(parser.scene());
+}
+
+}  // namespace glint
