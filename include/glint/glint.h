@@ -15,8 +15,13 @@
 #include <glint/ndf/triangle_integral.h>
 #include <glint/ndf/triangle_sampling.h>
 #include <glint/render/accel.h>
+#include <glint/render/bsdfs.h>
+#include <glint/render/camera.h>
+#include <glint/render/fresnel.h>
 #include <glint/render/mesh.h>
 #include <glint/render/mesh_io.h>
+#include <glint/render/microfacet.h>
 #include <glint/render/ray.h>
+#include <glint/render/ray_differentials.h>
 #include <glint/render/scene_desc.h>
 #include <glint/render/shapes.h>

@@ -1,0 +1,103 @@
+// glint/render/bsdfs.h — the closed set of BSDFs, as value types dispatched by std::visit.
+//
+// Conventions (all functions):
+//  * Local shading frame: z = shading normal. Directions point away from the surface.
+//    wo = towards the viewer/camera, wi = towards the light (radiance transport).
+//  * eval(wo, wi) returns the BSDF value f (pbrt's convention), WITHOUT the |cos θi|.
+//  * pdf(wo, wi) and BsdfSample::pdf are solid-angle densities of wi. For delta lobes pdf
+//    is the discrete probability of choosing the lobe (1 for a single delta lobe) and f is
+//    the delta coefficient, so the path weight f |cos θi| / pdf holds in every case;
+//    eval/pdf return 0 for delta lobes.
+//  * Opaque BSDFs (Lambert, conductors) reflect only for wo.z > 0 and wi.z > 0: two-sided
+//    materials flip the frame before calling. Dielectrics: the interior (η) is below the
+//    surface (z < 0); eta = η_int / η_ext.
+//  * Transmission carries the radiance factor 1 / η_rel² (Veach 1997 §5.2), so
+//    f(wo, wi) / η_o² = f(wi, wo) / η_i² with η_o, η_i the IORs on the side of wo, wi.
+#pragma once
+
+#include <glint/core/math.h>
+#include <glint/render/microfacet.h>
+
+#include <optional>
+#include <variant>
+
+namespace glint {
+
+struct BsdfSample {
+  glm::vec3 wi{0.0f};     // sampled incident direction (local frame)
+  glm::vec3 f{0.0f};      // BSDF value (delta coefficient for delta lobes), no cosine
+  float pdf = 0.0f;       // solid angle (delta: discrete lobe probability)
+  bool is_delta = false;  // sampled a specular (Dirac) lobe
+  bool is_transmission = false;
+  float eta = 1.0f;       // relative IOR η_i / η_o crossed by the sample (1 for reflection)
+};
+
+// Ideal diffuse reflector, f = albedo / π.
+struct Lambert {
+  glm::vec3 albedo{0.5f};
+  glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
+  float pdf(glm::vec3 wo, glm::vec3 wi) const;  // cosine-weighted hemisphere
+  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
+};
+
+// Smooth conductor (mirror with Fresnel F(eta + i k)).
+struct Conductor {
+  glm::vec3 eta{0.0f}, k{1.0f};  // default: perfect mirror
+  glm::vec3 eval(glm::vec3, glm::vec3) const { return glm::vec3(0.0f); }
+  float pdf(glm::vec3, glm::vec3) const { return 0.0f; }
+  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
+};
+
+// Rough conductor: anisotropic GGX, f = D G2 F / (4 cos θo cos θi) (Walter et al. 2007
+// Eq. 20), sampled by visible normals.
+struct RoughConductor {
+  float alpha_u = 0.1f, alpha_v = 0.1f;
+  glm::vec3 eta{0.0f}, k{1.0f};
+  glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
+  float pdf(glm::vec3 wo, glm::vec3 wi) const;
+  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
+};
+
+// Smooth dielectric interface: specular reflection (prob. F) and refraction (prob. 1 − F).
+struct Dielectric {
+  float eta = 1.5f;  // η_int / η_ext
+  glm::vec3 eval(glm::vec3, glm::vec3) const { return glm::vec3(0.0f); }
+  float pdf(glm::vec3, glm::vec3) const { return 0.0f; }
+  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
+};
+
+// Rough dielectric interface, GGX (Walter et al. 2007, Eqs. 20, 21, 38, 41; generalized
+// half vector Eq. 16). Lobe chosen with probability F(wo·wm) after sampling wm.
+struct RoughDielectric {
+  float alpha_u = 0.1f, alpha_v = 0.1f;
+  float eta = 1.5f;  // η_int / η_ext
+  glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
+  float pdf(glm::vec3 wo, glm::vec3 wi) const;
+  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
+};
+
+using Bsdf = std::variant<Lambert, Conductor, RoughConductor, Dielectric, RoughDielectric>;
+
+inline glm::vec3 bsdf_eval(const Bsdf& b, glm::vec3 wo, glm::vec3 wi) {
+  return std::visit([&](const auto& x) { return x.eval(wo, wi); }, b);
+}
+inline float bsdf_pdf(const Bsdf& b, glm::vec3 wo, glm::vec3 wi) {
+  return std::visit([&](const auto& x) { return x.pdf(wo, wi); }, b);
+}
+inline std::optional<BsdfSample> bsdf_sample(const Bsdf& b, glm::vec3 wo, float u_lobe,
+                                             glm::vec2 u2) {
+  return std::visit([&](const auto& x) { return x.sample(wo, u_lobe, u2); }, b);
+}
+// True when every lobe is a Dirac delta (no point in light sampling).
+inline bool bsdf_is_delta(const Bsdf& b) {
+  return std::holds_alternative<Conductor>(b) || std::holds_alternative<Dielectric>(b);
+}
+
+// Mirror reflection of w about the unit normal n.
+glm::vec3 reflect_dir(glm::vec3 w, glm::vec3 n);
+// Refracts w (pointing away from the surface) through the interface with normal n and
+// eta = η_(−n side) / η_(n side); w may be on either side. nullopt under TIR.
+// *etap receives η_t / η_i for the actual crossing.
+std::optional<glm::vec3> refract_dir(glm::vec3 w, glm::vec3 n, float eta, float* etap);
+
+}  // namespace glint
