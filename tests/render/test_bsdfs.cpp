@@ -11,14 +11,12 @@
 #include <string>
 
 #include "support/chi2.h"
+#include "support/directions.h"
 
 namespace glint {
 namespace {
 
-glm::vec3 dir_from(double cos_theta, double phi) {
-  const double s = std::sqrt(std::max(0.0, 1.0 - cos_theta * cos_theta));
-  return glm::vec3(glm::dvec3(s * std::cos(phi), s * std::sin(phi), cos_theta));
-}
+using test::dir_from;
 glm::vec3 dir_theta(double theta, double phi) { return dir_from(std::cos(theta), phi); }
 glm::vec3 uniform_sphere(Rng& rng) {
   return dir_from(1.0 - 2.0 * rng.next_double(), 2.0 * kPi * rng.next_double());

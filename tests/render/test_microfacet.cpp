@@ -6,15 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "support/chi2.h"
+#include "support/directions.h"
 #include "support/numerical_integration.h"
 
 namespace glint {
 namespace {
 
-glm::vec3 dir_from(double cos_theta, double phi) {
-  const double s = std::sqrt(std::max(0.0, 1.0 - cos_theta * cos_theta));
-  return glm::vec3(glm::dvec3(s * std::cos(phi), s * std::sin(phi), cos_theta));
-}
+using test::dir_from;
 glm::vec3 dir_theta_phi(double theta, double phi) { return dir_from(std::cos(theta), phi); }
 
 // ∫ over the upper hemisphere in (cos θ, φ) coordinates: dω = dcosθ dφ.
