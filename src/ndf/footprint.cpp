@@ -120,23 +120,19 @@ bool FootprintKernel::row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) 
   return lo <= hi;
 }
 
-// Σ_i exp(−q_i/2) along a row by the recurrence q(x+1) − q(x) = a(2dx + 1) + 2b: two
-// multiplications per term instead of an exp.
-double FootprintKernel::row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const {
+FootprintKernel::RowWalk FootprintKernel::row_walk(int64_t j, int k, int64_t i_lo) const {
   glm::dvec2 off = centroid_offset(k);
   double dy = double(j) + off.y - m_center.y;
   double dx = double(i_lo) + off.x - m_center.x;
   double a = m_precision[0][0], b = m_precision[0][1] * dy;
   double q = a * dx * dx + 2.0 * b * dx + m_precision[1][1] * dy * dy;
-  double term = std::exp(-0.5 * q);
-  double ratio = std::exp(-0.5 * (a * (2.0 * dx + 1.0) + 2.0 * b));
-  double step = std::exp(-a);
+  return {std::exp(-0.5 * q), std::exp(-0.5 * (a * (2.0 * dx + 1.0) + 2.0 * b)), std::exp(-a)};
+}
+
+double FootprintKernel::row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const {
+  RowWalk walk = row_walk(j, k, i_lo);
   double sum = 0.0;
-  for (int64_t i = i_lo; i <= i_hi; ++i) {
-    sum += term;
-    term *= ratio;
-    ratio *= step;
-  }
+  for (int64_t i = i_lo; i <= i_hi; ++i) sum += walk.next();
   return sum;
 }
 
@@ -173,20 +169,12 @@ FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
   const int64_t j = m_cell_lo.y + r / 2;
   const int k = r % 2;
   // Walk the row with the same recurrence as row_sum.
-  glm::dvec2 off = centroid_offset(k);
-  double dy = double(j) + off.y - m_center.y;
-  double dx = double(lo) + off.x - m_center.x;
-  double a = m_precision[0][0], b = m_precision[0][1] * dy;
-  double term = std::exp(-0.5 * (a * dx * dx + 2.0 * b * dx + m_precision[1][1] * dy * dy));
-  double ratio = std::exp(-0.5 * (a * (2.0 * dx + 1.0) + 2.0 * b));
-  double step = std::exp(-a);
+  RowWalk walk = row_walk(j, k, lo);
   double acc = before;
   int64_t i = lo;
   for (; i < hi; ++i) {
-    if (acc + term > target) break;
-    acc += term;
-    term *= ratio;
-    ratio *= step;
+    if (acc + walk.term > target) break;
+    acc += walk.next();
   }
   TexelTriangle chosen{i, j, k};
   // Uniform point in the triangle: (max, min) lies below the diagonal (k = 0).

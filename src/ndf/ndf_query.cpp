@@ -151,39 +151,45 @@ struct BoxTest {
   BoxTest(const Geometry& geo, float m)
       : test(geo.test), inv_ax(float(geo.inv_alpha.x)), inv_ay(float(geo.inv_alpha.y)),
         radius2(float(geo.radius2)), margin(m) {}
-  bool may_contribute(float lx, float ly, float hx, float hy) const {
+
+  // The test for a known mode: branch-free, so loops over cells vectorize.
+  template <Test kTest>
+  bool passes(float lx, float ly, float hx, float hy) const {
     lx -= margin;
     ly -= margin;
     hx += margin;
     hy += margin;
-    if (test == Test::All) return true;
-    if (test == Test::Solve) return (lx <= 0.0f) & (hx >= 0.0f) & (ly <= 0.0f) & (hy >= 0.0f);
-    float cx = std::max(std::max(lx, -hx), 0.0f) * inv_ax;
-    float cy = std::max(std::max(ly, -hy), 0.0f) * inv_ay;
-    return cx * cx + cy * cy <= radius2 * 1.0001f;
+    if constexpr (kTest == Test::All) {
+      return true;
+    } else if constexpr (kTest == Test::Solve) {
+      return (lx <= 0.0f) & (hx >= 0.0f) & (ly <= 0.0f) & (hy >= 0.0f);
+    } else {
+      float cx = std::max(std::max(lx, -hx), 0.0f) * inv_ax;
+      float cy = std::max(std::max(ly, -hy), 0.0f) * inv_ay;
+      return cx * cx + cy * cy <= radius2 * 1.0001f;
+    }
+  }
+  bool may_contribute(float lx, float ly, float hx, float hy) const {
+    switch (test) {
+      case Test::All: return passes<Test::All>(lx, ly, hx, hy);
+      case Test::Solve: return passes<Test::Solve>(lx, ly, hx, hy);
+      case Test::Clamp: break;
+    }
+    return passes<Test::Clamp>(lx, ly, hx, hy);
   }
 };
 
 // pass[cx] = may the cell between vertex rows a (y) and b (y + 1), columns cx and cx + 1,
-// contribute — BoxTest::may_contribute for the whole row, written so it vectorizes.
+// contribute — BoxTest::passes over the whole row, written so it vectorizes.
 template <Test kTest>
 void cell_row_pass(const BoxTest& box, const float* ax, const float* ay, const float* bx,
                    const float* by, int ncells, int32_t* pass) {
-  const float m = box.margin;
   for (int cx = 0; cx < ncells; ++cx) {
-    float lx = std::min(std::min(ax[cx], ax[cx + 1]), std::min(bx[cx], bx[cx + 1])) - m;
-    float hx = std::max(std::max(ax[cx], ax[cx + 1]), std::max(bx[cx], bx[cx + 1])) + m;
-    float ly = std::min(std::min(ay[cx], ay[cx + 1]), std::min(by[cx], by[cx + 1])) - m;
-    float hy = std::max(std::max(ay[cx], ay[cx + 1]), std::max(by[cx], by[cx + 1])) + m;
-    if constexpr (kTest == Test::All) {
-      pass[cx] = 1;
-    } else if constexpr (kTest == Test::Solve) {
-      pass[cx] = int32_t(lx <= 0.0f) & int32_t(hx >= 0.0f) & int32_t(ly <= 0.0f) & int32_t(hy >= 0.0f);
-    } else {
-      float dx = std::max(std::max(lx, -hx), 0.0f) * box.inv_ax;
-      float dy = std::max(std::max(ly, -hy), 0.0f) * box.inv_ay;
-      pass[cx] = int32_t(dx * dx + dy * dy <= box.radius2 * 1.0001f);
-    }
+    float lx = std::min(std::min(ax[cx], ax[cx + 1]), std::min(bx[cx], bx[cx + 1]));
+    float hx = std::max(std::max(ax[cx], ax[cx + 1]), std::max(bx[cx], bx[cx + 1]));
+    float ly = std::min(std::min(ay[cx], ay[cx + 1]), std::min(by[cx], by[cx + 1]));
+    float hy = std::max(std::max(ay[cx], ay[cx + 1]), std::max(by[cx], by[cx + 1]));
+    pass[cx] = int32_t(box.passes<kTest>(lx, ly, hx, hy));
   }
 }
 

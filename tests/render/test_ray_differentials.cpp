@@ -49,6 +49,21 @@ struct Plane {
   }
 };
 
+// Hits of the rays through film positions f ± eps in x and in y (central differences).
+struct OffsetHits {
+  glm::vec3 x1, x0, y1, y0;
+};
+template <class Surface>
+std::optional<OffsetHits> offset_hits(const Surface& surface, const PerspectiveCamera& cam,
+                                      glm::vec2 f, float eps) {
+  const auto x1 = surface.hit(cam.generate_ray(f + glm::vec2(eps, 0)).ray);
+  const auto x0 = surface.hit(cam.generate_ray(f - glm::vec2(eps, 0)).ray);
+  const auto y1 = surface.hit(cam.generate_ray(f + glm::vec2(0, eps)).ray);
+  const auto y0 = surface.hit(cam.generate_ray(f - glm::vec2(0, eps)).ray);
+  if (!x1 || !x0 || !y1 || !y0) return std::nullopt;
+  return OffsetHits{*x1, *x0, *y1, *y0};
+}
+
 // The sphere |p − c| = r, outside hits, uv = (φ/2π, θ/π).
 struct Sphere {
   glm::vec3 c;
@@ -113,19 +128,16 @@ TEST(RayDifferentials, PlaneMatchesFiniteDifferences) {
     const glm::vec2 f{fx(rng), fy(rng)};
     const RayDifferential rd = cam.generate_ray(f);
     const auto p = pl.hit(rd.ray);
-    const auto px1 = pl.hit(cam.generate_ray(f + glm::vec2(eps, 0)).ray);
-    const auto px0 = pl.hit(cam.generate_ray(f - glm::vec2(eps, 0)).ray);
-    const auto py1 = pl.hit(cam.generate_ray(f + glm::vec2(0, eps)).ray);
-    const auto py0 = pl.hit(cam.generate_ray(f - glm::vec2(0, eps)).ray);
-    if (!p || !px1 || !px0 || !py1 || !py0) continue;
+    const auto off = offset_hits(pl, cam, f, eps);
+    if (!p || !off) continue;
     if (std::abs(glm::dot(glm::normalize(pl.n()), rd.ray.d)) < 0.2f) continue;  // grazing
     ++tested;
     const SurfaceDifferentials sd = compute_surface_differentials(rd, *p, pl.n(), pl.U, pl.V);
-    const glm::vec3 fd_px = (*px1 - *px0) / (2.0f * eps), fd_py = (*py1 - *py0) / (2.0f * eps);
+    const glm::vec3 fd_px = (off->x1 - off->x0) / (2.0f * eps), fd_py = (off->y1 - off->y0) / (2.0f * eps);
     EXPECT_LT(rel_err(sd.dpdx, fd_px), 2e-2f) << i;
     EXPECT_LT(rel_err(sd.dpdy, fd_py), 2e-2f) << i;
-    const glm::vec2 fd_uvx = (pl.uv(*px1) - pl.uv(*px0)) / (2.0f * eps);
-    const glm::vec2 fd_uvy = (pl.uv(*py1) - pl.uv(*py0)) / (2.0f * eps);
+    const glm::vec2 fd_uvx = (pl.uv(off->x1) - pl.uv(off->x0)) / (2.0f * eps);
+    const glm::vec2 fd_uvy = (pl.uv(off->y1) - pl.uv(off->y0)) / (2.0f * eps);
     EXPECT_LT(rel_err2(sd.duvdx, fd_uvx), 2e-2f) << i;
     EXPECT_LT(rel_err2(sd.duvdy, fd_uvy), 2e-2f) << i;
   }
@@ -160,17 +172,14 @@ TEST(RayDifferentials, TriangleMatchesFiniteDifferences) {
     const glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
     if (std::abs(glm::dot(glm::normalize(ng), rd.ray.d)) < 0.2f) continue;
     const auto p = pl.hit(rd.ray);
-    const auto px1 = pl.hit(cam.generate_ray(f + glm::vec2(eps, 0)).ray);
-    const auto px0 = pl.hit(cam.generate_ray(f - glm::vec2(eps, 0)).ray);
-    const auto py1 = pl.hit(cam.generate_ray(f + glm::vec2(0, eps)).ray);
-    const auto py0 = pl.hit(cam.generate_ray(f - glm::vec2(0, eps)).ray);
-    if (!p || !px1 || !px0 || !py1 || !py0) continue;
+    const auto off = offset_hits(pl, cam, f, eps);
+    if (!p || !off) continue;
     ++tested;
     const SurfaceDifferentials sd = compute_surface_differentials(rd, *p, ng, dpdu, dpdv);
-    EXPECT_LT(rel_err(sd.dpdx, (*px1 - *px0) / (2.0f * eps)), 2e-2f) << i;
-    EXPECT_LT(rel_err(sd.dpdy, (*py1 - *py0) / (2.0f * eps)), 2e-2f) << i;
-    EXPECT_LT(rel_err2(sd.duvdx, (pl.uv(*px1) - pl.uv(*px0)) / (2.0f * eps)), 2e-2f) << i;
-    EXPECT_LT(rel_err2(sd.duvdy, (pl.uv(*py1) - pl.uv(*py0)) / (2.0f * eps)), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.dpdx, (off->x1 - off->x0) / (2.0f * eps)), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.dpdy, (off->y1 - off->y0) / (2.0f * eps)), 2e-2f) << i;
+    EXPECT_LT(rel_err2(sd.duvdx, (pl.uv(off->x1) - pl.uv(off->x0)) / (2.0f * eps)), 2e-2f) << i;
+    EXPECT_LT(rel_err2(sd.duvdy, (pl.uv(off->y1) - pl.uv(off->y0)) / (2.0f * eps)), 2e-2f) << i;
   }
   EXPECT_GT(tested, 100);
 }

@@ -87,6 +87,18 @@ class FootprintKernel {
   // Inclusive range of i with triangle (i, j, k) inside; false when the row is empty.
   bool row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const;
   double row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const;
+  // The weights exp(−q_i/2) of row (j, k) from i_lo on, by the recurrence
+  // q(x+1) − q(x) = a(2dx + 1) + 2b: two multiplications per term instead of an exp.
+  struct RowWalk {
+    double term, ratio, step;
+    double next() {  // returns the current weight and advances to the next triangle
+      double w = term;
+      term *= ratio;
+      ratio *= step;
+      return w;
+    }
+  };
+  RowWalk row_walk(int64_t j, int k, int64_t i_lo) const;
 
   // Row r = 2 (j − cell_lo.y) + k of the triangle lattice: its first i and the running sum
   // of W over rows 0..r (for sampling). Kept inline so a kernel needs no allocation.
