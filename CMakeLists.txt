@@ -42,12 +42,13 @@ if(GLINT_MARCH)
 endif()
 
 # ---- the library -------------------------------------------------------------
-# Layers (dependencies point down): core -> io -> ndf -> render.  One source per concept.
+# Layers (dependencies point down): core -> io -> ndf -> render -> transport. One source per concept.
 file(GLOB_RECURSE GLINT_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/core/*.cpp
      ${PROJECT_SOURCE_DIR}/src/io/*.cpp
      ${PROJECT_SOURCE_DIR}/src/ndf/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/render/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/render/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/transport/*.cpp)
 add_library(glint STATIC ${GLINT_SOURCES})
 add_library(glint::glint ALIAS glint)
 target_include_directories(glint PUBLIC

@@ -2,7 +2,8 @@ include(GoogleTest)
 file(GLOB_RECURSE GLINT_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/ndf/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/transport/*.cpp)
 add_executable(glint_tests ${GLINT_TEST_SOURCES})
 target_include_directories(glint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glint_tests PRIVATE glint GTest::gtest_main TBB::tbb glint_options)

@@ -1,6 +1,7 @@
 // `glint ndf`: renders a footprint's filtered slope density P̄ over a window of slope space
 // (the kind of picture in Yan et al. 2014), to EXR and a colour-mapped PNG.
 #include "commands.h"
+#include "paths.h"
 #include "progress.h"
 
 #include <glint/core/error.h>
@@ -55,12 +56,6 @@ glm::vec3 colour_map(float x) {
   x = std::clamp(x, 0.0f, 1.0f) * 4.0f;
   int i = std::min(int(x), 3);
   return glm::mix(stops[i], stops[i + 1], x - float(i));
-}
-
-std::string replace_extension(const std::string& path, const std::string& ext) {
-  size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + ext;
-  return path.substr(0, dot) + ext;
 }
 
 void run_ndf(const NdfOptions& o) {

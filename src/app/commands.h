@@ -8,5 +8,12 @@ namespace glint::app {
 
 void add_normalmap_command(CLI::App& app);  // cmd_normalmap.cpp
 void add_ndf_command(CLI::App& app);        // cmd_ndf.cpp
+void add_compare_command(CLI::App& app);    // cmd_compare.cpp
+void add_merge_command(CLI::App& app);      // cmd_merge.cpp
+void add_render_command(CLI::App& app);     // cmd_render.cpp
+
+// Thrown after a command saved its partial result because the user pressed Ctrl-C:
+// main() exits with 130 (128 + SIGINT), as shells expect of an interrupted program.
+struct Interrupted {};
 
 }  // namespace glint::app

@@ -12,11 +12,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "glint 0.1.0");
   glint::app::add_normalmap_command(app);
   glint::app::add_ndf_command(app);
+  glint::app::add_compare_command(app);
+  glint::app::add_merge_command(app);
+  glint::app::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const glint::app::Interrupted&) {
+    return 130;
   } catch (const glint::Error& e) {
     std::fprintf(stderr, "glint: error: %s\n", e.what());
     return 2;

@@ -20,13 +20,17 @@ class Progress {
         m_tty(isatty(STDERR_FILENO) != 0) {}
 
   void advance(uint64_t n = 1) {
-    uint64_t done = m_done.fetch_add(n) + n;
+    const uint64_t done = m_done.fetch_add(n) + n;
+    update(double(done) / double(m_total));
+  }
+
+  // Reports a fraction done in [0, 1] directly (work that is not counted in units).
+  void update(double frac) {
     double t = seconds();
     if (t - m_last.load() < (m_tty ? 0.5 : 5.0)) return;
     std::unique_lock lock(m_mutex, std::try_to_lock);
     if (!lock.owns_lock()) return;
     m_last = t;
-    double frac = double(done) / double(m_total);
     double eta = frac > 0.0 ? t * (1.0 - frac) / frac : 0.0;
     std::fprintf(stderr, "%s%s: %5.1f%%, %.0f s elapsed, ETA %.0f s%s", m_tty ? "\r" : "",
                  m_label.c_str(), 100.0 * frac, t, eta, m_tty ? "   " : "\n");

@@ -1,0 +1,78 @@
+// glint/render/material.h — a scene BSDF (Mitsuba's diffuse, conductor, roughconductor,
+// dielectric, roughdielectric, twosided, normalmap) resolved at a hit into a world-space
+// BSDF: the closed-form Bsdf variant in a shading frame, with textures looked up.
+#pragma once
+
+#include <glint/core/frame.h>
+#include <glint/render/bsdfs.h>
+#include <glint/render/interaction.h>
+#include <glint/render/scene_desc.h>
+#include <glint/render/texture.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+// The BSDF at one hit, in world space. Directions point away from the surface; wo
+// towards the viewer. eval returns f without the cosine (bsdfs.h conventions); pdf is per
+// steradian; sample returns the world-space wi.
+struct ShadingBsdf {
+  Frame frame;                      // z = shading normal (normal-mapped, flipped for the back of a twosided)
+  Bsdf bsdf = Lambert{};
+  glm::vec3 reflect_scale{1.0f};    // specular_reflectance (and the like): weights on reflection
+  glm::vec3 transmit_scale{1.0f};   // specular_transmittance: weight on transmission
+  bool black = false;               // nothing scatters (the back of a one-sided opaque BSDF ...)
+  // Normal maps: the normal before perturbation (zero = no normal map). wo and wi must lie
+  // on the same side of it as of frame.n, else f = pdf = 0 (Mitsuba 3's normalmap checks
+  // the light direction; glint checks both so that f stays reciprocal).
+  glm::vec3 unperturbed_n{0.0f};
+
+  glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
+  float pdf(glm::vec3 wo, glm::vec3 wi) const;
+  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
+  bool is_delta() const { return bsdf_is_delta(bsdf); }
+};
+
+// One scene BSDF, built once; at() is const, allocation-free and thread-safe.
+class Material {
+ public:
+  Material() = default;
+  // The BSDF at a hit with outgoing direction si.wo.
+  ShadingBsdf at(const SurfaceInteraction& si) const;
+
+  // Building (scene load): see build_material.
+  struct Node;  // private representation of the BSDF tree (defined in material.cpp)
+  explicit Material(std::shared_ptr<const Node> root) : m_root(std::move(root)) {}
+
+ private:
+  std::shared_ptr<const Node> m_root;
+};
+
+// Shares bitmap textures between materials that use the same file with the same options.
+class TextureCache {
+ public:
+  std::shared_ptr<const BitmapTexture> get(const TextureRef& ref);
+
+ private:
+  std::map<std::string, std::shared_ptr<const BitmapTexture>> m_textures;
+};
+
+// Builds SceneDesc::bsdfs[index] (and its children). Throws glint::Error "file:line: ..."
+// for what the renderer cannot honour (a conductor name without η/k data, the `glint` BSDF
+// before the glint materials exist, a nested BSDF type that is invalid where it is used)
+// and for texture load failures (naming the file).
+// Conventions (details in material.cpp): twosided picks the back when dot(wo, n) < 0 in the
+// shading frame it receives (as Mitsuba 3) and flips that frame to (s, −t, −n); normalmap
+// decodes n_t = normalize(2c − 1) in the frame it receives, n' = frame.to_world(n_t), new
+// frame from_normal_tangent(n', dpdu); rough BSDFs whose GGX distribution is
+// effectively_smooth() become the smooth (delta) ones.
+Material build_material(const SceneDesc& scene, int index, TextureCache& textures);
+
+// The default material of a shape without a BSDF: diffuse, reflectance 0.5 (Mitsuba).
+Material default_material();
+
+}  // namespace glint

@@ -1,0 +1,43 @@
+// glint/render/texture.h — Mitsuba 3's bitmap texture (and constant colours) as materials
+// read them.
+#pragma once
+
+#include <glint/core/math.h>
+#include <glint/render/scene_desc.h>
+
+#include <memory>
+#include <vector>
+
+namespace glint {
+
+// An RGB image looked up by uv. Convention (Mitsuba 3's bitmap): u to the right, v down
+// the image — texel (x, y) (row 0 = the file's first row) covers uv [x/W, (x+1)/W] ×
+// [y/H, (y+1)/H], its centre at ((x + 0.5)/W, (y + 0.5)/H). Colour images are decoded
+// from sRGB to linear unless raw (8-bit and 16-bit integer files; float files are linear
+// already). One or two channels are grey; alpha is dropped.
+class BitmapTexture {
+ public:
+  // Throws glint::Error naming the file (missing, unreadable, corrupt, NaN/Inf texels).
+  explicit BitmapTexture(const TextureRef& ref);
+  glm::vec3 eval(glm::vec2 uv) const;  // filtered (bilinear or nearest) and wrapped
+  int width() const { return m_width; }
+  int height() const { return m_height; }
+  glm::vec3 mean() const { return m_mean; }
+
+ private:
+  glm::vec3 texel(int x, int y) const;  // wrapped by m_wrap
+  int m_width = 0, m_height = 0;
+  std::vector<glm::vec3> m_texels;
+  bool m_nearest = false;
+  int m_wrap = 0;  // 0 repeat, 1 mirror, 2 clamp
+  glm::vec3 m_mean{0.0f};
+};
+
+// A colour parameter: a constant or a shared bitmap.
+struct ColorTexture {
+  glm::vec3 value{1.0f};
+  std::shared_ptr<const BitmapTexture> bitmap;  // when set, replaces value
+  glm::vec3 eval(glm::vec2 uv) const { return bitmap ? bitmap->eval(uv) : value; }
+};
+
+}  // namespace glint

@@ -1,0 +1,101 @@
+// glint/transport/path_tracer.h — unidirectional path tracing: the core loop, templated
+// over the light-transport strategy (strategy.h) so that glint NEE and SNEE plug in
+// without touching it.
+//
+// Path length follows Mitsuba's max_depth: a path of k segments from the camera has depth
+// k; emitters seen directly have depth 1, direct lighting depth 2. max_depth = −1 is
+// unbounded; Russian roulette starts at depth rr_depth (Mitsuba: survival probability
+// min(max(β)·η², 0.95), η the relative IOR crossed so far).
+#pragma once
+
+#include <glint/render/scene.h>
+#include <glint/transport/sampler.h>
+#include <glint/transport/strategy.h>
+
+#include <cstdint>
+
+namespace glint {
+
+struct PathSettings {
+  int max_depth = -1;
+  int rr_depth = 5;
+  bool hide_emitters = false;
+  // Ray-differential spread (radians per pixel step) after a non-specular bounce: the
+  // conservative widening of widen_differentials (ray_differentials.h).
+  float rough_spread = 0.1f;
+
+  static PathSettings from_desc(const IntegratorDesc& d) {
+    PathSettings s;
+    s.max_depth = static_cast<int>(d.max_depth);
+    s.rr_depth = static_cast<int>(d.rr_depth);
+    s.hide_emitters = d.hide_emitters;
+    return s;
+  }
+};
+
+// The ray spawned from si along the unit direction wi, with differentials propagated
+// through a specular reflection/refraction or widened after a rough/diffuse bounce.
+RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteraction& si,
+                          const glm::vec3& shading_n, glm::vec3 wi, bool is_delta,
+                          bool is_transmission, float eta, float rough_spread);
+
+// Radiance along the camera ray `rd` (world units: W/(m² sr)). *rays is incremented by the
+// number of rays traced (camera + continuation + shadow).
+template <class Strategy>
+glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSettings& settings,
+                     RayDifferential rd, PathSampler& sampler, uint64_t* rays) {
+  glm::vec3 L(0.0f), beta(1.0f);
+  float eta_scale = 1.0f;
+  PrevVertex prev;  // the camera: emission found by the first ray has weight 1
+  for (int depth = 1;; ++depth) {
+    ++*rays;
+    SurfaceInteraction si;
+    if (!scene.intersect(rd, &si)) {
+      if (depth == 1 && settings.hide_emitters) break;
+      for (uint32_t li : scene.infinite_lights()) {
+        const Light& light = scene.lights()[li];
+        const glm::vec3 dir = glm::normalize(rd.ray.d);
+        const glm::vec3 Le = light_Le(light, dir);
+        if (Le.x <= 0.0f && Le.y <= 0.0f && Le.z <= 0.0f) continue;
+        L += beta * Le *
+             strategy.emission_weight(scene, prev, static_cast<int>(li), dir, glm::vec3(0.0f),
+                                      glm::vec3(0.0f));
+      }
+      break;
+    }
+    // Emission of an area light hit by this ray.
+    const int light_index = scene.light_of(si.mesh_id);
+    if (light_index >= 0 && !(depth == 1 && settings.hide_emitters)) {
+      const auto& area = std::get<AreaLight>(scene.lights()[static_cast<size_t>(light_index)]);
+      const glm::vec3 Le = area_light_L(area, si.ng, si.wo);
+      if (Le.x > 0.0f || Le.y > 0.0f || Le.z > 0.0f)
+        L += beta * Le * strategy.emission_weight(scene, prev, light_index, -si.wo, si.p, si.ng);
+    }
+    if (settings.max_depth >= 0 && depth >= settings.max_depth) break;
+
+    const ShadingBsdf bsdf = scene.material_of(si.mesh_id).at(si);
+    if (bsdf.black) break;
+    if (!bsdf.is_delta()) L += beta * strategy.direct(scene, si, bsdf, sampler, rays);
+
+    const float u_lobe = sampler.next1d();
+    const glm::vec2 u2 = sampler.next2d();
+    const std::optional<BsdfSample> bs = bsdf.sample(si.wo, u_lobe, u2);
+    if (!bs || !(bs->pdf > 0.0f)) break;
+    beta *= bs->f * (std::abs(glm::dot(bs->wi, bsdf.frame.n)) / bs->pdf);
+    if (bs->is_transmission) eta_scale *= sqr(bs->eta);
+    if (!(beta.x > 0.0f || beta.y > 0.0f || beta.z > 0.0f)) break;
+    if (!std::isfinite(beta.x + beta.y + beta.z)) break;  // guard: a NaN never reaches the film
+
+    if (depth >= settings.rr_depth) {
+      const float q = std::min(std::max(beta.x, std::max(beta.y, beta.z)) * eta_scale, 0.95f);
+      if (sampler.next1d() >= q) break;
+      beta /= q;
+    }
+    prev = PrevVertex{si.p, bs->pdf, bs->is_delta};
+    rd = spawn_ray(rd, si, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
+                   settings.rough_spread);
+  }
+  return L;
+}
+
+}  // namespace glint

@@ -1,0 +1,73 @@
+// glint/transport/sampler.h — the random numbers of one camera sample. Every (seed, pixel,
+// sample index) triple has its own PCG32 stream, so a pixel's value does not depend on
+// which thread renders it, in which order, or how the samples are split into passes.
+#pragma once
+
+#include <glint/core/math.h>
+#include <glint/core/rng.h>
+#include <glint/render/scene_desc.h>
+
+#include <cstdint>
+
+namespace glint {
+
+// SplitMix64 finaliser (Steele et al. 2014): decorrelates nearby integers.
+inline uint64_t mix_bits(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+class PathSampler {
+ public:
+  // `stratified`: the first 2D sample (the pixel filter offset) is jittered in one stratum
+  // of a k × k grid, k = ⌊√sample_count⌋; the pixel's samples visit the strata in a
+  // pixel-specific order (sample s of the pixel takes stratum perm(s mod k²)), so any
+  // prefix of the samples (an interrupted render) is spread over the pixel too. Other
+  // dimensions are independent (Mitsuba's stratified sampler stratifies all of them; its
+  // gain beyond the first bounce is small).
+  PathSampler(uint64_t seed, uint64_t pixel_index, uint64_t sample_index, SamplerType type,
+              int64_t sample_count)
+      : m_rng(mix_bits(seed ^ mix_bits(sample_index)), pixel_index) {
+    if (type == SamplerType::Stratified && sample_count > 1) {
+      const auto k = static_cast<uint64_t>(std::sqrt(static_cast<double>(sample_count)));
+      const uint64_t n = k * k;
+      if (k > 1 && sample_index < n * (uint64_t(sample_count) / n)) {
+        // perm(s) = (a s + b) mod n with a coprime to n: a bijection of the strata.
+        const uint64_t h = mix_bits(seed * 0x2545f4914f6cdd1dULL + pixel_index);
+        uint64_t a = (h % n) | 1;
+        while (gcd(a, n) != 1) a += 2;
+        const uint64_t stratum = (a * (sample_index % n) + (h >> 32) % n) % n;
+        m_stratum = {static_cast<float>(stratum % k), static_cast<float>(stratum / k)};
+        m_inv_k = 1.0f / static_cast<float>(k);
+        m_stratified = true;
+      }
+    }
+  }
+
+  float next1d() { return m_rng.next_float(); }
+  glm::vec2 next2d() { return {m_rng.next_float(), m_rng.next_float()}; }
+  // The pixel-filter sample (stratified when requested).
+  glm::vec2 pixel2d() {
+    const glm::vec2 u = next2d();
+    if (!m_stratified) return u;
+    return glm::min((m_stratum + u) * m_inv_k, glm::vec2(0x1.fffffep-1f));
+  }
+
+ private:
+  static uint64_t gcd(uint64_t a, uint64_t b) {
+    while (b != 0) {
+      const uint64_t t = a % b;
+      a = b;
+      b = t;
+    }
+    return a;
+  }
+  Rng m_rng;
+  bool m_stratified = false;
+  glm::vec2 m_stratum{0.0f};
+  float m_inv_k = 1.0f;
+};
+
+}  // namespace glint

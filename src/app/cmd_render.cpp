@@ -1,0 +1,175 @@
+// `glint render scene.xml`: renders a Mitsuba-format scene to a float EXR (with the render's
+// metadata) and an sRGB PNG preview. Ctrl-C stops the render and saves what it has.
+#include "commands.h"
+#include "paths.h"
+#include "progress.h"
+
+#include <glint/core/error.h>
+#include <glint/io/image.h>
+#include <glint/render/scene.h>
+#include <glint/transport/renderer.h>
+
+#include <sys/resource.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glint::app {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_sigint(int) {
+  g_interrupted.store(true);
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+struct RenderCliOptions {
+  std::string scene;
+  std::string output;
+  int64_t spp = 0;
+  double time = 0.0;
+  int threads = 0;
+  std::vector<int> crop;
+  uint64_t seed = 0;
+  bool seed_given = false;
+  std::vector<std::string> defines;
+  float exposure = 0.0f;
+  bool no_png = false;
+  std::string direct = "mis";
+  std::string heuristic = "power";
+  bool quiet = false;
+};
+
+std::map<std::string, std::string> parse_defines(const std::vector<std::string>& defs) {
+  std::map<std::string, std::string> out;
+  for (const std::string& d : defs) {
+    const size_t eq = d.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Error("-D " + d + ": expected name=value");
+    out[d.substr(0, eq)] = d.substr(eq + 1);
+  }
+  return out;
+}
+
+double peak_memory_mib() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_maxrss) / 1024.0;  // Linux: KiB
+}
+
+std::string format_number(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+void run_render(const RenderCliOptions& o) {
+  RenderOptions ro;
+  ro.spp = o.spp;
+  ro.time_limit = o.time;
+  ro.threads = o.threads;
+  if (o.spp < 0) throw Error("--spp must be > 0, got " + std::to_string(o.spp));
+  if (o.time < 0.0) throw Error("--time must be > 0 seconds, got " + format_number(o.time));
+  if (o.threads < 0) throw Error("--threads must be >= 0, got " + std::to_string(o.threads));
+  if (!o.crop.empty()) ro.crop = {o.crop[0], o.crop[1], o.crop[2], o.crop[3]};
+  if (o.direct == "mis") ro.direct_mode = DirectMode::Mis;
+  else if (o.direct == "light") ro.direct_mode = DirectMode::LightOnly;
+  else if (o.direct == "bsdf") ro.direct_mode = DirectMode::BsdfOnly;
+  else throw Error("--direct: unknown '" + o.direct + "' (mis, light, bsdf)");
+  if (o.heuristic == "power") ro.heuristic = MisHeuristic::Power;
+  else if (o.heuristic == "balance") ro.heuristic = MisHeuristic::Balance;
+  else throw Error("--mis: unknown '" + o.heuristic + "' (power, balance)");
+
+  g_interrupted.store(false);
+  ro.cancel = &g_interrupted;
+  const auto previous = std::signal(SIGINT, on_sigint);
+  struct RestoreSignal {
+    decltype(previous) handler;
+    ~RestoreSignal() { std::signal(SIGINT, handler); }
+  } restore{previous};
+
+  const auto t_load = std::chrono::steady_clock::now();
+  const SceneDesc desc = parse_scene_file(o.scene, parse_defines(o.defines));
+  ro.seed = o.seed_given ? o.seed : static_cast<uint64_t>(desc.sensor.seed);
+  const std::unique_ptr<Scene> scene = Scene::load(desc);
+  const double load_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
+  const std::string output = o.output.empty() ? stem(o.scene) + ".exr" : o.output;
+  if (!o.quiet)
+    std::fprintf(stderr, "glint: %s: %zu triangles, %zu lights, %dx%d, loaded in %.2f s\n",
+                 o.scene.c_str(), scene->triangle_count(), scene->lights().size(),
+                 desc.sensor.width, desc.sensor.height, load_seconds);
+
+  Progress progress("rendering", 1);
+  if (!o.quiet) ro.progress = [&](double f) { progress.update(f); };
+  const RenderResult result = render(*scene, ro);
+  if (!o.quiet) progress.finish();
+  const RenderStats& st = result.stats;
+
+  std::map<std::string, std::string> meta{
+      {"glint:scene", o.scene},
+      {"glint:spp", std::to_string(st.spp)},
+      {"glint:seed", std::to_string(ro.seed)},
+      {"glint:render_time", format_number(st.seconds)},
+      {"glint:film", std::to_string(desc.sensor.width) + " " + std::to_string(desc.sensor.height)},
+      {"glint:integrator", "path max_depth=" + std::to_string(desc.integrator.max_depth) +
+                               " rr_depth=" + std::to_string(desc.integrator.rr_depth) +
+                               " direct=" + o.direct + " mis=" + o.heuristic},
+      {"glint:rays", std::to_string(st.rays)}};
+  if (!o.crop.empty())
+    meta["glint:crop"] = std::to_string(o.crop[0]) + " " + std::to_string(o.crop[1]) + " " +
+                         std::to_string(o.crop[2]) + " " + std::to_string(o.crop[3]);
+  if (!o.defines.empty()) {
+    std::string d;
+    for (const std::string& s : o.defines) d += (d.empty() ? "" : " ") + s;
+    meta["glint:defines"] = d;
+  }
+  if (st.interrupted) meta["glint:interrupted"] = "true";
+  const Image image = result.film.develop();
+  write_exr(output, image, meta);
+  if (!o.no_png) write_png_preview(replace_extension(output, ".png"), image, o.exposure);
+
+  const double mrays = st.seconds > 0.0 ? double(st.rays) / st.seconds * 1e-6 : 0.0;
+  const double msamples = st.seconds > 0.0 ? double(st.samples) / st.seconds * 1e-6 : 0.0;
+  std::fprintf(stderr, "glint: %s%s: %dx%d, %lld spp in %.2f s (%.2f Msamples/s, %.1f Mrays/s), "
+               "peak memory %.0f MiB\n",
+               st.interrupted ? "interrupted, saved " : "wrote ", output.c_str(), image.width,
+               image.height, static_cast<long long>(st.spp), st.seconds, msamples, mrays,
+               peak_memory_mib());
+  if (st.interrupted) throw Interrupted();
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto opts = std::make_shared<RenderCliOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a scene (Mitsuba 3 XML subset, docs/scene-format.md)");
+  cmd->add_option("scene", opts->scene, "Scene file")->required();
+  cmd->add_option("-o,--output", opts->output,
+                  "Output EXR (a PNG preview is written beside it); default <scene name>.exr");
+  cmd->add_option("--spp", opts->spp, "Samples per pixel (default: the scene's sample_count; "
+                                      "with --time: the most to take)");
+  cmd->add_option("--time", opts->time, "Render for about this many seconds (equal-time comparisons)");
+  cmd->add_option("--threads", opts->threads, "Worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--crop", opts->crop, "Render only the window X Y W H of the film")->expected(4);
+  cmd->add_option("--seed", opts->seed, "Seed of the sample streams (default: the sampler's seed)")
+      ->each([opts](const std::string&) { opts->seed_given = true; });
+  cmd->add_option("-D,--define", opts->defines, "Set a scene variable: name=value (overrides <default>)");
+  cmd->add_option("--exposure", opts->exposure, "PNG preview exposure in stops")->capture_default_str();
+  cmd->add_flag("--no-png", opts->no_png, "Do not write the PNG preview");
+  cmd->add_option("--direct", opts->direct,
+                  "Direct lighting: mis (NEE + BSDF sampling), light (NEE only), bsdf (BSDF sampling only)")
+      ->capture_default_str();
+  cmd->add_option("--mis", opts->heuristic, "MIS heuristic: power or balance")->capture_default_str();
+  cmd->add_flag("-q,--quiet", opts->quiet, "No progress line");
+  cmd->callback([opts]() { run_render(*opts); });
+}
+
+}  // namespace glint::app

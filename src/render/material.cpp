@@ -1,0 +1,288 @@
+// src/render/material.cpp — scene BSDFs (Mitsuba 3 plugins, docs/scene-format.md) built
+// into an immutable tree and resolved at a hit into a world-space ShadingBsdf.
+//
+// Choices (see also material.h):
+//  * twosided picks the side with the shading frame it receives (Mitsuba 3's twosided tests
+//    cos θ of wo in si.sh_frame): dot(wo, frame.n) < 0 is the back. The back frame is
+//    (s, −t, −n): n flipped, right-handed, s still along dp/du.
+//  * normalmap (Mitsuba 3's normalmap): c ∈ [0,1]³ → n_t = normalize(2c − 1) in the tangent
+//    frame it receives; n' = frame.to_world(n_t); the new frame is
+//    from_normal_tangent(n', dp/du). Under a twosided back face the map is decoded in the
+//    unflipped frame and n' negated, so the back sees the same bumps as the front. A zero
+//    (or non-finite) n_t keeps the incoming frame. Directions on different sides of the
+//    perturbed and unperturbed normal are cut (ShadingBsdf::unperturbed_n).
+//  * roughconductor/roughdielectric with GgxDistribution(alpha_u, alpha_v)
+//    .effectively_smooth() become the smooth Conductor/Dielectric (delta lobes).
+#include <glint/core/error.h>
+#include <glint/render/fresnel.h>
+#include <glint/render/material.h>
+#include <glint/render/microfacet.h>
+
+#include <string>
+
+namespace glint {
+
+// ---- ShadingBsdf -------------------------------------------------------------------------
+
+namespace {
+
+// Normal-map side test (material.h): w on the same side of the unperturbed normal as of
+// the shading normal (local_z = w · frame.n). Always true without a normal map.
+bool same_side(glm::vec3 unperturbed_n, glm::vec3 w, float local_z) {
+  if (unperturbed_n == glm::vec3(0.0f)) return true;
+  return glm::dot(w, unperturbed_n) * local_z > 0.0f;
+}
+
+}  // namespace
+
+glm::vec3 ShadingBsdf::eval(glm::vec3 wo, glm::vec3 wi) const {
+  if (black) return glm::vec3(0.0f);
+  const glm::vec3 lo = frame.to_local(wo), li = frame.to_local(wi);
+  if (!same_side(unperturbed_n, wo, lo.z) || !same_side(unperturbed_n, wi, li.z))
+    return glm::vec3(0.0f);
+  const glm::vec3 scale = lo.z * li.z > 0.0f ? reflect_scale : transmit_scale;
+  return bsdf_eval(bsdf, lo, li) * scale;
+}
+
+float ShadingBsdf::pdf(glm::vec3 wo, glm::vec3 wi) const {
+  if (black) return 0.0f;
+  const glm::vec3 lo = frame.to_local(wo), li = frame.to_local(wi);
+  if (!same_side(unperturbed_n, wo, lo.z) || !same_side(unperturbed_n, wi, li.z)) return 0.0f;
+  return bsdf_pdf(bsdf, lo, li);
+}
+
+std::optional<BsdfSample> ShadingBsdf::sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const {
+  if (black) return std::nullopt;
+  const glm::vec3 lo = frame.to_local(wo);
+  if (!same_side(unperturbed_n, wo, lo.z)) return std::nullopt;
+  std::optional<BsdfSample> s = bsdf_sample(bsdf, lo, u_lobe, u2);
+  if (!s) return std::nullopt;
+  const glm::vec3 wi = frame.to_world(s->wi);
+  if (!same_side(unperturbed_n, wi, s->wi.z)) return std::nullopt;
+  s->f *= lo.z * s->wi.z > 0.0f ? reflect_scale : transmit_scale;
+  s->wi = wi;
+  return s;
+}
+
+// ---- the tree ------------------------------------------------------------------------------
+
+struct Material::Node {
+  enum class Kind { Diffuse, Scatter, TwoSided, NormalMap };
+  Kind kind = Kind::Diffuse;
+  Bsdf bsdf = Lambert{};        // Scatter: the closed-form BSDF
+  ColorTexture reflectance;     // Diffuse: reflectance; Scatter: specular_reflectance
+  ColorTexture transmittance;   // Scatter: specular_transmittance
+  bool transmits = false;       // a dielectric (here or below): not allowed in twosided
+  std::string type;             // the scene's bsdf type, for messages
+  std::shared_ptr<const BitmapTexture> normalmap;
+  std::shared_ptr<const Node> front, back;  // twosided: both sides; normalmap: front = nested
+};
+
+namespace {
+
+using Node = Material::Node;
+
+Frame flipped(const Frame& f) { return Frame{f.s, -f.t, -f.n}; }
+
+// `is_back`: frame is a twosided back frame (flipped(...) of the front one).
+ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame& frame,
+                    glm::vec3 unperturbed_n, bool is_back) {
+  switch (node.kind) {
+    case Node::Kind::Diffuse:
+    case Node::Kind::Scatter: {
+      ShadingBsdf out;
+      out.frame = frame;
+      out.unperturbed_n = unperturbed_n;
+      if (node.kind == Node::Kind::Diffuse) {
+        out.bsdf = Lambert{node.reflectance.eval(si.uv)};
+      } else {
+        out.bsdf = node.bsdf;
+        out.reflect_scale = node.reflectance.eval(si.uv);
+        out.transmit_scale = node.transmittance.eval(si.uv);
+      }
+      // Opaque BSDFs reflect only for wo above the shading normal (bsdfs.h).
+      out.black = !node.transmits && !(glm::dot(si.wo, frame.n) > 0.0f);
+      return out;
+    }
+    case Node::Kind::TwoSided:
+      if (glm::dot(si.wo, frame.n) < 0.0f)
+        return resolve(*node.back, si, flipped(frame), -unperturbed_n, !is_back);
+      return resolve(*node.front, si, frame, unperturbed_n, is_back);
+    case Node::Kind::NormalMap: {
+      glm::vec3 nt = 2.0f * node.normalmap->eval(si.uv) - 1.0f;
+      const float len2 = glm::dot(nt, nt);
+      if (!(len2 > 1e-12f) || !std::isfinite(len2))
+        return resolve(*node.front, si, frame, unperturbed_n, is_back);
+      nt /= std::sqrt(len2);
+      const Frame tangent = is_back ? flipped(frame) : frame;  // flipped() is an involution
+      glm::vec3 np = glm::normalize(tangent.to_world(nt));
+      if (is_back) np = -np;
+      return resolve(*node.front, si, Frame::from_normal_tangent(np, si.dpdu), frame.n, is_back);
+    }
+  }
+  return ShadingBsdf{frame, Lambert{}, glm::vec3(1.0f), glm::vec3(1.0f), true};
+}
+
+// ---- building ------------------------------------------------------------------------------
+
+// Every conductor name Mitsuba documents (the parser's list, is_known_conductor): used to
+// tell which ones conductor_ior has data for.
+constexpr const char* kMitsubaConductors[] = {
+    "none", "a-C", "Ag", "Al", "AlAs", "AlAs_palik", "AlSb", "AlSb_palik", "Au", "Be",
+    "Be_palik", "Cr", "CsI", "CsI_palik", "Cu", "Cu_palik", "Cu2O", "Cu2O_palik", "CuO",
+    "CuO_palik", "d-C", "d-C_palik", "Hg", "Hg_palik", "HgTe", "HgTe_palik", "Ir",
+    "Ir_palik", "K", "K_palik", "Li", "Li_palik", "MgO", "MgO_palik", "Mo", "Mo_palik",
+    "Na_palik", "Nb", "Nb_palik", "Ni_palik", "Rh", "Rh_palik", "Se", "Se_palik", "SiC",
+    "SiC_palik", "SnTe", "SnTe_palik", "Ta", "Ta_palik", "Te", "Te_palik", "ThF4",
+    "ThF4_palik", "TiC", "TiC_palik", "TiN", "TiN_palik", "TiO2", "TiO2_palik", "VC",
+    "VC_palik", "V_palik", "VN", "VN_palik", "W",
+};
+
+std::string where(const BsdfDesc& d) { return d.file + ":" + std::to_string(d.line); }
+
+std::shared_ptr<const BitmapTexture> load_texture(const BsdfDesc& d, const TextureRef& ref,
+                                                  TextureCache& textures) {
+  try {
+    return textures.get(ref);
+  } catch (const Error& e) {
+    throw Error(where(d) + ": " + e.what());
+  }
+}
+
+// A colour parameter that may be a texture (Properties stores Rgb or TextureRef).
+ColorTexture color_param(const BsdfDesc& d, const std::string& name, glm::vec3 def,
+                         TextureCache& textures) {
+  ColorTexture c;
+  c.value = def;
+  const Properties::Entry* e = d.params.find(name);
+  if (!e) return c;
+  if (const auto* ref = std::get_if<TextureRef>(&e->value)) {
+    c.bitmap = load_texture(d, *ref, textures);
+    return c;
+  }
+  c.value = d.params.get_rgb(name, def);  // throws "file:line: ..." on a wrong type
+  return c;
+}
+
+ConductorIor conductor_param(const BsdfDesc& d) {
+  const Properties& p = d.params;
+  // Mitsuba 3's conductor: (eta, k) when given (defaults 0, 1), else the named material.
+  if (p.has("eta") || p.has("k")) return {p.get_rgb("eta", glm::vec3(0.0f)), p.get_rgb("k", glm::vec3(1.0f))};
+  const std::string name = p.get_string("material", "none");
+  if (auto ior = conductor_ior(name)) return *ior;
+  std::string known;
+  for (const char* n : kMitsubaConductors)
+    if (conductor_ior(n)) known += (known.empty() ? "" : ", ") + std::string(n);
+  const Properties::Entry* e = p.find("material");
+  const std::string loc = e ? e->file + ":" + std::to_string(e->line) : where(d);
+  throw Error(loc + ": conductor material '" + name + "' of bsdf '" + d.type +
+              "' has no eta/k data in glint yet (materials with data: " + known +
+              "; or give eta and k)");
+}
+
+glm::vec2 alpha_param(const BsdfDesc& d) {
+  const Properties& p = d.params;
+  p.get_string("distribution", "ggx");   // ggx only (validated by the parser)
+  p.get_bool("sample_visible", true);    // glint always samples visible normals
+  if (p.has("alpha")) return glm::vec2(static_cast<float>(p.get_float("alpha", 0.1)));
+  return {static_cast<float>(p.get_float("alpha_u", 0.1)), static_cast<float>(p.get_float("alpha_v", 0.1))};
+}
+
+float eta_param(const BsdfDesc& d) {
+  // Mitsuba's defaults: int_ior bk7, ext_ior air; named IORs arrive as numbers.
+  const double int_ior = d.params.get_float("int_ior", 1.5046);
+  const double ext_ior = d.params.get_float("ext_ior", 1.00028);
+  return static_cast<float>(int_ior / ext_ior);
+}
+
+std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, TextureCache& textures,
+                                       int depth) {
+  if (index < 0 || index >= static_cast<int>(scene.bsdfs.size()))
+    throw Error(scene.source + ": bsdf index " + std::to_string(index) + " out of range");
+  const BsdfDesc& d = scene.bsdfs[static_cast<size_t>(index)];
+  if (depth > 64) throw Error(where(d) + ": bsdfs nested too deeply");
+  auto node = std::make_shared<Node>();
+  node->type = d.type;
+  const std::string& t = d.type;
+  if (t == "diffuse") {
+    node->kind = Node::Kind::Diffuse;
+    node->reflectance = color_param(d, "reflectance", glm::vec3(0.5f), textures);
+  } else if (t == "conductor" || t == "roughconductor") {
+    node->kind = Node::Kind::Scatter;
+    const ConductorIor ior = conductor_param(d);
+    node->reflectance = color_param(d, "specular_reflectance", glm::vec3(1.0f), textures);
+    node->bsdf = Conductor{ior.eta, ior.k};
+    if (t == "roughconductor") {
+      const glm::vec2 a = alpha_param(d);
+      if (!GgxDistribution(a.x, a.y).effectively_smooth())
+        node->bsdf = RoughConductor{a.x, a.y, ior.eta, ior.k};
+    }
+  } else if (t == "dielectric" || t == "roughdielectric") {
+    node->kind = Node::Kind::Scatter;
+    node->transmits = true;
+    const float eta = eta_param(d);
+    node->reflectance = color_param(d, "specular_reflectance", glm::vec3(1.0f), textures);
+    node->transmittance = color_param(d, "specular_transmittance", glm::vec3(1.0f), textures);
+    node->bsdf = Dielectric{eta};
+    if (t == "roughdielectric") {
+      const glm::vec2 a = alpha_param(d);
+      if (!GgxDistribution(a.x, a.y).effectively_smooth()) node->bsdf = RoughDielectric{a.x, a.y, eta};
+    }
+  } else if (t == "twosided") {
+    node->kind = Node::Kind::TwoSided;
+    if (d.children.empty() || d.children.size() > 2)
+      throw Error(where(d) + ": twosided takes one or two nested bsdfs");
+    node->front = build_node(scene, d.children[0], textures, depth + 1);
+    node->back = d.children.size() == 2 ? build_node(scene, d.children[1], textures, depth + 1) : node->front;
+    for (const auto* side : {node->front.get(), node->back.get()})
+      if (side->transmits)
+        throw Error(where(d) + ": twosided cannot hold the transmitting bsdf '" + side->type +
+                    "' (only reflecting bsdfs can be nested, as in Mitsuba)");
+  } else if (t == "normalmap") {
+    node->kind = Node::Kind::NormalMap;
+    const Properties::Entry* e = d.params.find("normalmap");
+    const auto* ref = e ? std::get_if<TextureRef>(&e->value) : nullptr;
+    if (!ref) throw Error(where(d) + ": normalmap needs a bitmap texture 'normalmap'");
+    node->normalmap = load_texture(d, *ref, textures);
+    if (d.children.size() != 1) throw Error(where(d) + ": normalmap takes exactly one nested bsdf");
+    node->front = build_node(scene, d.children[0], textures, depth + 1);
+    node->transmits = node->front->transmits;
+  } else if (t == "glint") {
+    throw Error(where(d) + ": the glint BSDF is parsed but not rendered yet (coming with the glint materials)");
+  } else {
+    throw Error(where(d) + ": bsdf type '" + t + "' is not supported by the renderer");
+  }
+  return node;
+}
+
+}  // namespace
+
+ShadingBsdf Material::at(const SurfaceInteraction& si) const {
+  const Frame frame = Frame::from_normal_tangent(si.ns, si.dpdu);
+  if (!m_root) return ShadingBsdf{frame, Lambert{}, glm::vec3(1.0f), glm::vec3(1.0f), true};
+  return resolve(*m_root, si, frame, glm::vec3(0.0f), false);
+}
+
+std::shared_ptr<const BitmapTexture> TextureCache::get(const TextureRef& ref) {
+  const std::string key = ref.filename + '\n' + (ref.raw ? "raw" : "srgb") + '\n' + ref.filter_type +
+                          '\n' + ref.wrap_mode;
+  auto it = m_textures.find(key);
+  if (it != m_textures.end()) return it->second;
+  auto tex = std::make_shared<const BitmapTexture>(ref);
+  m_textures.emplace(key, tex);
+  return tex;
+}
+
+Material build_material(const SceneDesc& scene, int index, TextureCache& textures) {
+  return Material(build_node(scene, index, textures, 0));
+}
+
+Material default_material() {
+  auto node = std::make_shared<Node>();
+  node->kind = Node::Kind::Diffuse;
+  node->type = "diffuse";
+  node->reflectance.value = glm::vec3(0.5f);
+  return Material(std::move(node));
+}
+
+}  // namespace glint

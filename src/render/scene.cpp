@@ -1,0 +1,215 @@
+// src/render/scene.cpp — SceneDesc → meshes, materials, lights, BVH; hit → interaction.
+#include <glint/render/scene.h>
+
+#include <glint/core/error.h>
+#include <glint/io/image.h>
+#include <glint/render/mesh_io.h>
+#include <glint/render/shapes.h>
+
+#include <cstring>
+
+namespace glint {
+
+namespace {
+
+std::string where(const std::string& file, int line) {
+  return file + ":" + std::to_string(line) + ": ";
+}
+
+TriangleMesh build_shape_mesh(const ShapeDesc& s, const SceneLoadOptions& options) {
+  switch (s.type) {
+    case ShapeType::Obj:
+    case ShapeType::Ply: {
+      TriangleMesh m = load_mesh(s.filename, s.to_world, s.flip_normals);
+      if (s.face_normals) m.normals.clear();
+      return m;
+    }
+    case ShapeType::Rectangle: return make_rectangle(s.to_world, s.flip_normals);
+    case ShapeType::Cube: return make_cube(s.to_world, s.flip_normals);
+    case ShapeType::Disk: return make_disk(s.to_world, options.disk_segments, s.flip_normals);
+    case ShapeType::Sphere:
+      return make_sphere(s.center, static_cast<float>(s.radius), s.to_world,
+                         options.sphere_subdivisions, s.flip_normals);
+  }
+  return {};
+}
+
+// World centre and radius of a sphere shape if to_world is a similarity (rotation,
+// uniform scale, translation): then the analytic sphere can be cone-sampled.
+bool analytic_sphere(const ShapeDesc& s, glm::vec3* center, float* radius) {
+  const glm::mat3 m(s.to_world);
+  const float l0 = glm::length(m[0]), l1 = glm::length(m[1]), l2 = glm::length(m[2]);
+  const float tol = 1e-4f * l0;
+  if (std::abs(l0 - l1) > tol || std::abs(l0 - l2) > tol) return false;
+  if (std::abs(glm::dot(m[0], m[1])) > tol * l0 || std::abs(glm::dot(m[0], m[2])) > tol * l0 ||
+      std::abs(glm::dot(m[1], m[2])) > tol * l0)
+    return false;
+  *center = glm::vec3(s.to_world * glm::vec4(s.center, 1.0f));
+  *radius = static_cast<float>(s.radius) * l0;
+  return true;
+}
+
+Light build_emitter(const EmitterDesc& e) {
+  switch (e.type) {
+    case EmitterType::Point: return PointLight{e.position, e.intensity};
+    case EmitterType::Spot: {
+      SpotLight l;
+      l.position = glm::vec3(e.to_world * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+      const glm::vec3 axis = glm::normalize(glm::vec3(e.to_world * glm::vec4(0.0f, 0.0f, 1.0f, 0.0f)));
+      const glm::vec3 up = glm::vec3(e.to_world * glm::vec4(0.0f, 1.0f, 0.0f, 0.0f));
+      l.frame = Frame::from_normal_tangent(axis, glm::cross(up, axis));
+      l.intensity = e.intensity;
+      l.cutoff_angle = static_cast<float>(e.cutoff_angle * kPi / 180.0);
+      l.beam_width = static_cast<float>(e.beam_width * kPi / 180.0);
+      return l;
+    }
+    case EmitterType::Directional:
+      return DirectionalLight{glm::normalize(e.direction), e.irradiance};
+    case EmitterType::Constant: return ConstantLight{e.radiance};
+    case EmitterType::Envmap: {
+      const std::string what = where(e.file, e.line) + "envmap '" + e.filename + "'";
+      Image image;
+      try {
+        image = read_image(e.filename);
+      } catch (const Error& err) {
+        throw Error(where(e.file, e.line) + err.what());
+      }
+      return make_envmap_light(std::move(image), e.to_world, static_cast<float>(e.scale), what);
+    }
+    case EmitterType::Area: break;
+  }
+  throw Error(where(e.file, e.line) + "an area emitter must sit inside a shape");
+}
+
+}  // namespace
+
+glm::vec3 offset_ray_origin(glm::vec3 p, glm::vec3 ng, glm::vec3 towards) {
+  // Ray Tracing Gems ch. 6, Listing 6-1: integer ulp offsets away from the origin of the
+  // float grid, a plain float offset near zero where ulps are tiny.
+  constexpr float kOrigin = 1.0f / 32.0f, kFloatScale = 1.0f / 65536.0f, kIntScale = 256.0f;
+  const glm::vec3 n = glm::dot(ng, towards) < 0.0f ? -ng : ng;
+  glm::vec3 out;
+  for (int i = 0; i < 3; ++i) {
+    const auto of = static_cast<int32_t>(kIntScale * n[i]);
+    int32_t bits;
+    std::memcpy(&bits, &p[i], 4);
+    bits += p[i] < 0.0f ? -of : of;
+    float pi;
+    std::memcpy(&pi, &bits, 4);
+    out[i] = std::abs(p[i]) < kOrigin ? p[i] + kFloatScale * n[i] : pi;
+  }
+  return out;
+}
+
+std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions& options) {
+  std::unique_ptr<Scene> scene(new Scene());
+  Scene& sc = *scene;
+  sc.m_desc = desc;
+  sc.m_camera = PerspectiveCamera::from_desc(desc.sensor);
+
+  // Materials: one per scene BSDF, built once, plus the default diffuse at the end.
+  TextureCache textures;
+  std::vector<int> bsdf_material(desc.bsdfs.size(), -1);
+  const int default_index = static_cast<int>(desc.bsdfs.size());
+  sc.m_materials.resize(desc.bsdfs.size() + 1);
+  sc.m_materials[default_index] = default_material();
+
+  sc.m_meshes.reserve(desc.shapes.size());
+  for (const ShapeDesc& s : desc.shapes) {
+    TriangleMesh mesh;
+    try {
+      mesh = build_shape_mesh(s, options);
+    } catch (const Error& err) {
+      throw Error(where(s.file, s.line) + err.what());
+    }
+    if (mesh.triangle_count() == 0) throw Error(where(s.file, s.line) + "shape has no triangles");
+    int mat = default_index;
+    if (s.bsdf >= 0) {
+      if (bsdf_material[s.bsdf] < 0) {
+        sc.m_materials[s.bsdf] = build_material(desc, s.bsdf, textures);
+        bsdf_material[s.bsdf] = s.bsdf;
+      }
+      mat = s.bsdf;
+    }
+    sc.m_mesh_material.push_back(mat);
+    sc.m_mesh_light.push_back(-1);
+    sc.m_meshes.push_back(std::move(mesh));
+  }
+  // The meshes are final now: lights may point into the vector.
+  for (size_t i = 0; i < desc.shapes.size(); ++i) {
+    const ShapeDesc& s = desc.shapes[i];
+    if (!s.emitter) continue;
+    AreaLight light;
+    try {
+      light = make_area_light(&sc.m_meshes[i], static_cast<uint32_t>(i), s.emitter->radiance);
+    } catch (const Error& err) {
+      throw Error(where(s.file, s.line) + err.what());
+    }
+    if (s.type == ShapeType::Sphere && !s.flip_normals) {
+      light.sphere = analytic_sphere(s, &light.sphere_center, &light.sphere_radius);
+    }
+    sc.m_mesh_light[i] = static_cast<int>(sc.m_lights.size());
+    sc.m_lights.push_back(std::move(light));
+  }
+  for (const EmitterDesc& e : desc.emitters) {
+    sc.m_lights.push_back(build_emitter(e));
+    if (light_is_infinite(sc.m_lights.back()))
+      sc.m_infinite_lights.push_back(static_cast<uint32_t>(sc.m_lights.size() - 1));
+  }
+
+  sc.m_accel = Accel(sc.m_meshes);
+  const Accel::Bounds b = sc.m_accel.bounds();
+  if (!b.empty()) {
+    sc.m_sphere.center = 0.5f * (b.lower + b.upper);
+    sc.m_sphere.radius = std::max(0.5f * glm::length(b.upper - b.lower), 1e-3f);
+  }
+  sc.m_light_sampler = LightSampler(sc.m_lights, sc.m_sphere);
+  return scene;
+}
+
+SurfaceInteraction Scene::interaction(const RayDifferential& rd, const Hit& hit) const {
+  const TriangleMesh& m = m_meshes[hit.mesh_id];
+  const uint32_t i0 = m.indices[3 * hit.prim_id], i1 = m.indices[3 * hit.prim_id + 1],
+                 i2 = m.indices[3 * hit.prim_id + 2];
+  const float b1 = hit.u, b2 = hit.v, b0 = 1.0f - b1 - b2;
+  const glm::vec3 p0 = m.positions[i0], p1 = m.positions[i1], p2 = m.positions[i2];
+
+  SurfaceInteraction si;
+  si.mesh_id = hit.mesh_id;
+  si.prim_id = hit.prim_id;
+  si.t = hit.t;
+  si.p = b0 * p0 + b1 * p1 + b2 * p2;  // barycentric: more accurate than o + t d
+  const glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
+  const float ng_len = glm::length(ng);
+  si.ng = ng_len > 0.0f ? ng / ng_len : glm::vec3(0.0f, 0.0f, 1.0f);
+  si.ns = si.ng;
+  if (m.has_normals()) {
+    const glm::vec3 n = b0 * m.normals[i0] + b1 * m.normals[i1] + b2 * m.normals[i2];
+    const float len = glm::length(n);
+    if (len > 0.0f) si.ns = n / len;
+  }
+  glm::vec2 uv0(0.0f, 0.0f), uv1(1.0f, 0.0f), uv2(0.0f, 1.0f);
+  if (m.has_uvs()) {
+    uv0 = m.uvs[i0];
+    uv1 = m.uvs[i1];
+    uv2 = m.uvs[i2];
+  }
+  si.uv = b0 * uv0 + b1 * uv1 + b2 * uv2;
+  triangle_dpduv(p0, p1, p2, uv0, uv1, uv2, &si.dpdu, &si.dpdv);
+  if (m.has_normals())
+    triangle_dnduv(m.normals[i0], m.normals[i1], m.normals[i2], uv0, uv1, uv2, {b1, b2},
+                   &si.dndu, &si.dndv);
+  const float dlen = glm::length(rd.ray.d);
+  si.wo = -rd.ray.d / dlen;
+  if (rd.has_differentials) si.diff = compute_surface_differentials(rd, si.p, si.ng, si.dpdu, si.dpdv);
+  return si;
+}
+
+bool Scene::intersect(const RayDifferential& rd, SurfaceInteraction* si) const {
+  Hit hit;
+  if (!m_accel.intersect(rd.ray, &hit)) return false;
+  *si = interaction(rd, hit);
+  return true;
+}
+
+}  // namespace glint

@@ -1,0 +1,31 @@
+// src/transport/path_tracer.cpp — continuation rays with propagated ray differentials.
+#include <glint/transport/path_tracer.h>
+
+namespace glint {
+
+RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteraction& si,
+                          const glm::vec3& shading_n, glm::vec3 wi, bool is_delta,
+                          bool is_transmission, float eta, float rough_spread) {
+  Ray ray;
+  ray.o = offset_ray_origin(si.p, si.ng, wi);
+  ray.d = wi;
+  if (!incident.has_differentials) {
+    RayDifferential rd;
+    rd.ray = ray;
+    return rd;
+  }
+  if (!is_delta) return widen_differentials(ray, si.p, si.diff, rough_spread);
+  // Specular: Igehy's propagation with the shading normal's screen-space derivatives.
+  const NormalDifferentials dn = normal_differentials(si.diff, si.dndu, si.dndv);
+  RayDifferential unit = incident;
+  const float len = glm::length(unit.ray.d);
+  if (len != 1.0f) {
+    unit.ray.d /= len;
+    unit.rx_d = glm::normalize(unit.rx_d);
+    unit.ry_d = glm::normalize(unit.ry_d);
+  }
+  if (is_transmission) return refract_differentials(unit, ray, si.p, shading_n, eta, si.diff, dn);
+  return reflect_differentials(unit, ray, si.p, shading_n, si.diff, dn);
+}
+
+}  // namespace glint

@@ -1,0 +1,160 @@
+// src/transport/renderer.cpp — tiles × passes on oneTBB.
+#include <glint/transport/renderer.h>
+
+#include <glint/core/error.h>
+#include <glint/transport/standard_nee.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+namespace glint {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Samples [s0, s1) of every pixel of the tile, added to the film; returns rays traced.
+// Stops between pixels when cancelled (those pixels keep fewer samples).
+template <class Strategy>
+uint64_t render_tile(const Scene& scene, const Strategy& strategy, const PathSettings& path,
+                     const PixelFilter& filter, const RenderOptions& opt, Film& film,
+                     int tx0, int ty0, int tx1, int ty1, int64_t s0, int64_t s1,
+                     bool* cancelled) {
+  const SensorDesc& sensor = scene.desc().sensor;
+  const int film_width = sensor.width;
+  uint64_t rays = 0;
+  for (int y = ty0; y < ty1; ++y) {
+    for (int x = tx0; x < tx1; ++x) {
+      if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) {
+        *cancelled = true;
+        return rays;
+      }
+      const int fx = film.x0() + x, fy = film.y0() + y;  // film pixel
+      const uint64_t pixel_index = uint64_t(fy) * uint64_t(film_width) + uint64_t(fx);
+      glm::dvec3 sum(0.0);
+      for (int64_t s = s0; s < s1; ++s) {
+        PathSampler sampler(opt.seed, pixel_index, uint64_t(s), sensor.sampler, sensor.sample_count);
+        const glm::vec2 offset = filter.sample(sampler.pixel2d(), [&] { return sampler.next2d(); });
+        const glm::vec2 film_pos(static_cast<float>(fx) + 0.5f + offset.x,
+                                 static_cast<float>(fy) + 0.5f + offset.y);
+        const RayDifferential rd = scene.camera().generate_ray(film_pos);
+        const glm::vec3 L = trace_path(scene, strategy, path, rd, sampler, &rays);
+        // A sample that is not finite is dropped as zero (counted): never poison a pixel.
+        if (std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z)) sum += glm::dvec3(L);
+      }
+      film.add(x, y, sum, static_cast<uint32_t>(s1 - s0));
+    }
+  }
+  return rays;
+}
+
+struct Tile {
+  int x0, y0, x1, y1;
+};
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const RenderOptions& opt) {
+  const SensorDesc& sensor = scene.desc().sensor;
+  CropWindow crop = opt.crop;
+  if (crop.width == 0 && crop.height == 0) crop = {0, 0, sensor.width, sensor.height};
+  if (crop.x < 0 || crop.y < 0 || crop.width <= 0 || crop.height <= 0 ||
+      crop.x + crop.width > sensor.width || crop.y + crop.height > sensor.height)
+    throw Error("crop window " + std::to_string(crop.x) + " " + std::to_string(crop.y) + " " +
+                std::to_string(crop.width) + " " + std::to_string(crop.height) +
+                " is not inside the " + std::to_string(sensor.width) + "x" +
+                std::to_string(sensor.height) + " film");
+  const bool timed = opt.time_limit > 0.0;
+  // With a time budget and no explicit spp, samples are added until the time is up.
+  const int64_t spp_target = opt.spp > 0 ? opt.spp : timed ? (int64_t(1) << 40) : sensor.sample_count;
+  if (opt.spp < 0) throw Error("spp must be > 0, got " + std::to_string(opt.spp));
+  if (opt.time_limit < 0.0 || !std::isfinite(opt.time_limit))
+    throw Error("time limit must be ≥ 0 seconds");
+  if (opt.tile_size <= 0) throw Error("tile size must be > 0");
+
+  RenderResult result;
+  result.film = Film(crop.x, crop.y, crop.width, crop.height);
+  PathSettings path = PathSettings::from_desc(scene.desc().integrator);
+  if (opt.max_depth) path.max_depth = *opt.max_depth;
+  const PixelFilter filter = PixelFilter::from_desc(sensor);
+  const StandardNee strategy(opt.direct_mode, opt.heuristic);
+
+  std::vector<Tile> tiles;
+  for (int y = 0; y < crop.height; y += opt.tile_size)
+    for (int x = 0; x < crop.width; x += opt.tile_size)
+      tiles.push_back({x, y, std::min(x + opt.tile_size, crop.width),
+                       std::min(y + opt.tile_size, crop.height)});
+
+  const int threads = opt.threads > 0 ? opt.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  const auto t0 = Clock::now();
+  const double pixels = double(crop.width) * double(crop.height);
+  std::atomic<uint64_t> rays{0}, pixel_samples_done{0};
+  std::atomic<bool> cancelled{false};
+  int64_t done = 0;
+
+  // Pass sizes: about 16 passes for a fixed spp (even progress, graceful Ctrl-C); with a
+  // time budget, each pass is sized from the measured time per sample.
+  const int64_t fixed_pass = opt.pass_spp > 0 ? opt.pass_spp : std::max<int64_t>(1, spp_target / 16);
+  double seconds_per_spp = 0.0;
+  while (done < spp_target && !cancelled.load()) {
+    int64_t pass = std::min(fixed_pass, spp_target - done);
+    if (timed) {
+      const double elapsed = seconds_since(t0);
+      const double left = opt.time_limit - elapsed;
+      if (done > 0) {
+        seconds_per_spp = elapsed / double(done);
+        const auto affordable = static_cast<int64_t>(left / (seconds_per_spp * 1.02));
+        if (affordable <= 0) break;
+        // Grow passes geometrically but never beyond what the budget affords.
+        pass = std::min({spp_target - done, affordable, std::max<int64_t>(1, done)});
+      } else {
+        pass = 1;
+      }
+    }
+    const int64_t s0 = done, s1 = done + pass;
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1),
+                        [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+          const Tile& t = tiles[i];
+          bool tile_cancelled = false;
+          const uint64_t n = render_tile(scene, strategy, path, filter, opt, result.film,
+                                         t.x0, t.y0, t.x1, t.y1, s0, s1, &tile_cancelled);
+          rays.fetch_add(n, std::memory_order_relaxed);
+          if (tile_cancelled) cancelled.store(true);
+          const uint64_t ps = pixel_samples_done.fetch_add(
+              uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0) * uint64_t(s1 - s0)) +
+              uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0) * uint64_t(s1 - s0);
+          if (opt.progress) {
+            double frac = double(ps) / (pixels * double(spp_target));
+            if (timed) frac = std::max(frac, seconds_since(t0) / opt.time_limit);
+            opt.progress(std::min(frac, 1.0));
+          }
+        }
+      }, tbb::simple_partitioner());
+    });
+    if (!cancelled.load()) done = s1;
+  }
+
+  result.stats.seconds = seconds_since(t0);
+  result.stats.rays = rays.load();
+  result.stats.spp = result.film.min_count();
+  result.stats.interrupted = cancelled.load();
+  uint64_t samples = 0;
+  for (int y = 0; y < crop.height; ++y)
+    for (int x = 0; x < crop.width; ++x) samples += result.film.count(x, y);
+  result.stats.samples = samples;
+  return result;
+}
+
+}  // namespace glint

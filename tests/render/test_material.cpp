@@ -1,0 +1,411 @@
+// tests/render/test_material.cpp — scene BSDFs built into materials: parameters, texture
+// lookups, twosided sides, normal-map frames, scales, errors, white furnace and reciprocity
+// through ShadingBsdf.
+#include <glint/core/rng.h>
+#include <glint/io/image.h>
+#include <glint/render/fresnel.h>
+#include <glint/render/material.h>
+#include <glint/render/scene_desc.h>
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "support/directions.h"
+#include "support/scratch.h"
+
+namespace glint {
+namespace {
+
+std::string wrap(const std::string& body) { return "<scene version=\"3.0.0\">\n" + body + "</scene>\n"; }
+
+// The last bsdf of the scene (a parent is stored after its inline children).
+Material build_last(const std::string& body, const std::string& dir = ".") {
+  const SceneDesc s = parse_scene_string(wrap(body), dir, {}, "mat.xml");
+  TextureCache cache;
+  return build_material(s, static_cast<int>(s.bsdfs.size()) - 1, cache);
+}
+
+std::string build_error(const std::string& body, const std::string& dir = ".") {
+  return test::error_of([&] { build_last(body, dir); });
+}
+
+SurfaceInteraction hit(glm::vec3 wo, glm::vec2 uv = glm::vec2(0.5f)) {
+  SurfaceInteraction si;
+  si.wo = glm::normalize(wo);
+  si.uv = uv;
+  return si;
+}
+
+void expect_vec(glm::vec3 a, glm::vec3 b, float tol = 1e-6f) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
+
+// A 1×1 float image (linear, so raw or not it reads back as written).
+std::string constant_exr(const std::string& dir, const std::string& name, glm::vec3 c) {
+  Image img;
+  img.width = img.height = 1;
+  img.channels = 3;
+  img.pixels = {c.x, c.y, c.z};
+  write_exr(dir + "/" + name, img);
+  return name;
+}
+// A constant normal map encoding the unit normal n (c = (n + 1) / 2).
+std::string normal_exr(const std::string& dir, glm::vec3 n) {
+  return constant_exr(dir, "n.exr", 0.5f * (n + 1.0f));
+}
+std::string normalmap_xml(const std::string& file, const std::string& inner) {
+  return "<bsdf type=\"normalmap\">\n<texture type=\"bitmap\" name=\"normalmap\">\n"
+         "<string name=\"filename\" value=\"" + file + "\"/>\n<boolean name=\"raw\" value=\"true\"/>\n"
+         "</texture>\n" + inner + "</bsdf>\n";
+}
+
+const float kInvPiF = static_cast<float>(kInvPi);
+const glm::vec3 kUp(0.0f, 0.0f, 1.0f);
+
+TEST(Material, DiffuseRgbAndDefault) {
+  const Material m = build_last("<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.2, 0.4, 0.6\"/></bsdf>\n");
+  const ShadingBsdf b = m.at(hit({0.3f, 0.1f, 1.0f}));
+  EXPECT_FALSE(b.black);
+  EXPECT_FALSE(b.is_delta());
+  expect_vec(b.eval(glm::normalize(glm::vec3(0.3f, 0.1f, 1.0f)), glm::normalize(glm::vec3(-0.5f, 0.2f, 0.7f))),
+             glm::vec3(0.2f, 0.4f, 0.6f) * kInvPiF);
+  EXPECT_NEAR(b.pdf(kUp, kUp), kInvPiF, 1e-6f);
+  expect_vec(std::get<Lambert>(default_material().at(hit(kUp)).bsdf).albedo, glm::vec3(0.5f));
+  expect_vec(std::get<Lambert>(build_last("<bsdf type=\"diffuse\"/>\n").at(hit(kUp)).bsdf).albedo, glm::vec3(0.5f));
+  EXPECT_TRUE(Material().at(hit(kUp)).black);
+}
+
+TEST(Material, DiffuseTexturedPerHit) {
+  const std::string dir = test::scratch_dir("material");
+  Image img;
+  img.width = 2;
+  img.height = 1;
+  img.channels = 3;
+  img.pixels = {0.1f, 0.2f, 0.3f, 0.7f, 0.8f, 0.9f};
+  write_exr(dir + "/tex.exr", img);
+  const Material m = build_last(
+      "<bsdf type=\"diffuse\"><texture type=\"bitmap\" name=\"reflectance\">"
+      "<string name=\"filename\" value=\"tex.exr\"/><string name=\"filter_type\" value=\"nearest\"/>"
+      "</texture></bsdf>\n", dir);
+  expect_vec(std::get<Lambert>(m.at(hit(kUp, {0.25f, 0.5f})).bsdf).albedo, {0.1f, 0.2f, 0.3f});
+  expect_vec(std::get<Lambert>(m.at(hit(kUp, {0.75f, 0.5f})).bsdf).albedo, {0.7f, 0.8f, 0.9f});
+  // A top-level texture used by <ref>.
+  const Material r = build_last(
+      "<texture type=\"bitmap\" id=\"t\"><string name=\"filename\" value=\"tex.exr\"/></texture>\n"
+      "<bsdf type=\"diffuse\"><ref name=\"reflectance\" id=\"t\"/></bsdf>\n", dir);
+  expect_vec(std::get<Lambert>(r.at(hit(kUp, {0.5f, 0.5f})).bsdf).albedo, {0.4f, 0.5f, 0.6f});
+}
+
+// Weight f cos / pdf of the specular sample at wo (normal incidence by default).
+glm::vec3 specular_weight(const ShadingBsdf& b, glm::vec3 wo = kUp, float u_lobe = 0.5f) {
+  const auto s = b.sample(wo, u_lobe, {0.5f, 0.5f});
+  if (!s) return glm::vec3(-1.0f);
+  return s->f * std::abs(glm::dot(s->wi, b.frame.n)) / s->pdf;
+}
+
+TEST(Material, ConductorNamedAndEtaK) {
+  const ConductorIor au = *conductor_ior("Au");
+  const ShadingBsdf named = build_last("<bsdf type=\"conductor\"><string name=\"material\" value=\"Au\"/></bsdf>\n").at(hit(kUp));
+  EXPECT_TRUE(named.is_delta());
+  expect_vec(specular_weight(named), fresnel_conductor(1.0f, au.eta, au.k), 1e-5f);
+  const glm::vec3 eta(0.2f, 0.9f, 1.1f), k(3.9f, 2.4f, 2.1f);
+  const ShadingBsdf ek = build_last(
+      "<bsdf type=\"conductor\"><rgb name=\"eta\" value=\"0.2, 0.9, 1.1\"/><rgb name=\"k\" value=\"3.9, 2.4, 2.1\"/></bsdf>\n")
+                             .at(hit(kUp));
+  expect_vec(specular_weight(ek), fresnel_conductor(1.0f, eta, k), 1e-5f);
+  // Default: material none, a perfect mirror.
+  expect_vec(specular_weight(build_last("<bsdf type=\"conductor\"/>\n").at(hit(kUp))), glm::vec3(1.0f), 1e-5f);
+  // specular_reflectance scales the reflection.
+  const ShadingBsdf sc = build_last(
+      "<bsdf type=\"conductor\"><string name=\"material\" value=\"Cu\"/><rgb name=\"specular_reflectance\" value=\"0.5, 0.25, 1\"/></bsdf>\n")
+                             .at(hit(kUp));
+  const ConductorIor cu = *conductor_ior("Cu");
+  expect_vec(specular_weight(sc), fresnel_conductor(1.0f, cu.eta, cu.k) * glm::vec3(0.5f, 0.25f, 1.0f), 1e-5f);
+}
+
+TEST(Material, RoughParameters) {
+  const ShadingBsdf a = build_last(
+      "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.3\"/><string name=\"material\" value=\"Al\"/></bsdf>\n")
+                            .at(hit(kUp));
+  const auto& rc = std::get<RoughConductor>(a.bsdf);
+  EXPECT_FLOAT_EQ(rc.alpha_u, 0.3f);
+  EXPECT_FLOAT_EQ(rc.alpha_v, 0.3f);
+  expect_vec(rc.k, conductor_ior("Al")->k);
+  const RoughConductor uv = std::get<RoughConductor>(
+      build_last("<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.1\"/><float name=\"alpha_v\" value=\"0.4\"/></bsdf>\n")
+          .at(hit(kUp))
+          .bsdf);
+  EXPECT_FLOAT_EQ(uv.alpha_u, 0.1f);
+  EXPECT_FLOAT_EQ(uv.alpha_v, 0.4f);
+  EXPECT_FLOAT_EQ(std::get<RoughConductor>(build_last("<bsdf type=\"roughconductor\"/>\n").at(hit(kUp)).bsdf).alpha_u, 0.1f);
+  // alpha 0 is smooth: the delta Conductor.
+  EXPECT_TRUE(std::holds_alternative<Conductor>(
+      build_last("<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0\"/></bsdf>\n").at(hit(kUp)).bsdf));
+  // Dielectrics: eta = int / ext, named IORs, Mitsuba's defaults (bk7 in air).
+  EXPECT_FLOAT_EQ(std::get<Dielectric>(build_last("<bsdf type=\"dielectric\"/>\n").at(hit(kUp)).bsdf).eta,
+                  static_cast<float>(1.5046 / 1.00028));
+  EXPECT_FLOAT_EQ(std::get<Dielectric>(build_last("<bsdf type=\"dielectric\"><string name=\"int_ior\" value=\"water\"/>"
+                                                  "<float name=\"ext_ior\" value=\"1.0\"/></bsdf>\n")
+                                           .at(hit(kUp))
+                                           .bsdf)
+                      .eta,
+                  1.333f);
+  const RoughDielectric rd = std::get<RoughDielectric>(
+      build_last("<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.2\"/><float name=\"int_ior\" value=\"1.5\"/>"
+                 "<float name=\"ext_ior\" value=\"1.25\"/></bsdf>\n")
+          .at(hit(kUp))
+          .bsdf);
+  EXPECT_FLOAT_EQ(rd.alpha_u, 0.2f);
+  EXPECT_FLOAT_EQ(rd.eta, 1.2f);
+  // A dielectric seen from inside (wo below the normal) still scatters.
+  EXPECT_FALSE(build_last("<bsdf type=\"dielectric\"/>\n").at(hit(-kUp)).black);
+}
+
+TEST(Material, DielectricReflectAndTransmitScales) {
+  const ShadingBsdf b = build_last(
+      "<bsdf type=\"dielectric\"><float name=\"int_ior\" value=\"1.5\"/><float name=\"ext_ior\" value=\"1\"/>"
+      "<rgb name=\"specular_reflectance\" value=\"0.5\"/><rgb name=\"specular_transmittance\" value=\"0.25, 0.5, 0.75\"/></bsdf>\n")
+                            .at(hit(kUp));
+  expect_vec(b.reflect_scale, glm::vec3(0.5f));
+  expect_vec(b.transmit_scale, {0.25f, 0.5f, 0.75f});
+  const Dielectric plain{1.5f};
+  const glm::vec3 wo = glm::normalize(glm::vec3(0.3f, -0.2f, 1.0f));
+  for (float u_lobe : {0.01f, 0.99f}) {
+    const auto s = b.sample(wo, u_lobe, {0.3f, 0.7f});
+    const auto r = plain.sample(wo, u_lobe, {0.3f, 0.7f});
+    ASSERT_TRUE(s && r);
+    EXPECT_EQ(s->is_transmission, r->is_transmission);
+    EXPECT_EQ(s->is_transmission, u_lobe > 0.5f);
+    expect_vec(s->wi, r->wi);
+    expect_vec(s->f, r->f * (s->is_transmission ? b.transmit_scale : b.reflect_scale), 1e-5f);
+  }
+  // A rough dielectric: eval picks the scale by the side of wi.
+  const ShadingBsdf rough = build_last(
+      "<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.3\"/>"
+      "<rgb name=\"specular_reflectance\" value=\"0.5\"/><rgb name=\"specular_transmittance\" value=\"0.25\"/></bsdf>\n")
+                                .at(hit(wo));
+  const RoughDielectric& rd = std::get<RoughDielectric>(rough.bsdf);
+  const glm::vec3 wr = glm::normalize(glm::vec3(-0.2f, 0.3f, 0.8f)), wt = glm::normalize(glm::vec3(-0.2f, 0.3f, -0.8f));
+  expect_vec(rough.eval(wo, wr), rd.eval(wo, wr) * 0.5f, 1e-6f);
+  expect_vec(rough.eval(wo, wt), rd.eval(wo, wt) * 0.25f, 1e-6f);
+  EXPECT_FLOAT_EQ(rough.pdf(wo, wt), rd.pdf(wo, wt));
+}
+
+TEST(Material, TwosidedFrontAndBack) {
+  const glm::vec3 up = glm::normalize(glm::vec3(0.2f, 0.3f, 1.0f)), up2 = glm::normalize(glm::vec3(-0.4f, 0.1f, 0.6f));
+  const glm::vec3 down = -up, down2 = -up2;
+  // One-sided: the back is black.
+  const Material one = build_last("<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.3\"/></bsdf>\n");
+  const ShadingBsdf back1 = one.at(hit(down));
+  EXPECT_TRUE(back1.black);
+  expect_vec(back1.eval(down, down2), glm::vec3(0.0f));
+  EXPECT_EQ(back1.pdf(down, down2), 0.0f);
+  EXPECT_FALSE(back1.sample(down, 0.5f, {0.3f, 0.3f}));
+  // Twosided, one child: the same value on both sides, the back frame flipped.
+  const Material two = build_last("<bsdf type=\"twosided\"><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.3\"/></bsdf></bsdf>\n");
+  const ShadingBsdf front = two.at(hit(up)), back = two.at(hit(down));
+  EXPECT_FALSE(back.black);
+  expect_vec(front.eval(up, up2), glm::vec3(0.3f * kInvPiF));
+  expect_vec(back.eval(down, down2), glm::vec3(0.3f * kInvPiF));
+  expect_vec(back.frame.n, -kUp);
+  expect_vec(glm::cross(back.frame.s, back.frame.t), back.frame.n);  // right-handed
+  expect_vec(back.eval(down, up2), glm::vec3(0.0f));                 // no transmission
+  const auto s = back.sample(down, 0.5f, {0.3f, 0.6f});
+  ASSERT_TRUE(s);
+  EXPECT_LT(s->wi.z, 0.0f);  // world space, on the back side
+  // Two children: front and back.
+  const Material fb = build_last(
+      "<bsdf type=\"twosided\"><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.3\"/></bsdf>"
+      "<bsdf type=\"conductor\"/></bsdf>\n");
+  EXPECT_TRUE(std::holds_alternative<Lambert>(fb.at(hit(up)).bsdf));
+  const ShadingBsdf mirror_back = fb.at(hit(down));
+  ASSERT_TRUE(std::holds_alternative<Conductor>(mirror_back.bsdf));
+  const auto m = mirror_back.sample(down, 0.5f, {0.5f, 0.5f});
+  ASSERT_TRUE(m);
+  expect_vec(m->wi, glm::vec3(-down.x, -down.y, down.z), 1e-6f);  // mirror about the plane
+}
+
+TEST(Material, NormalMapTiltsTheFrame) {
+  const std::string dir = test::scratch_dir("material");
+  const glm::vec3 n(0.6f, 0.0f, 0.8f);
+  const std::string diffuse = "<bsdf type=\"diffuse\"/>\n";
+  const Material m = build_last(normalmap_xml(normal_exr(dir, n), diffuse), dir);
+  const ShadingBsdf b = m.at(hit(kUp));
+  expect_vec(b.frame.n, n);
+  expect_vec(b.frame.s, {0.8f, 0.0f, -0.6f});
+  expect_vec(b.frame.t, {0.0f, 1.0f, 0.0f});
+  expect_vec(b.unperturbed_n, kUp);
+  // f = albedo / π in the tilted frame: zero for wi below the tilted plane.
+  expect_vec(b.eval(kUp, glm::normalize(glm::vec3(0.9f, 0.0f, 0.1f))), glm::vec3(0.5f * kInvPiF));
+  expect_vec(b.eval(kUp, glm::normalize(glm::vec3(-0.9f, 0.0f, 0.2f))), glm::vec3(0.0f));
+  // Off-axis geometry: n' = F.to_world(n_t) in F = from_normal_tangent(ns, dpdu).
+  SurfaceInteraction si = hit(kUp);
+  si.ns = glm::normalize(glm::vec3(0.2f, -0.3f, 0.9f));
+  si.dpdu = glm::vec3(1.0f, 0.5f, 0.0f);
+  si.wo = si.ns;
+  const Frame f = Frame::from_normal_tangent(si.ns, si.dpdu);
+  const ShadingBsdf o = m.at(si);
+  expect_vec(o.frame.n, f.to_world(n), 1e-5f);
+  EXPECT_NEAR(glm::dot(o.frame.n, si.ns), 0.8f, 1e-5f);
+  EXPECT_NEAR(glm::dot(o.frame.s, o.frame.n), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::dot(o.frame.s, glm::cross(si.dpdu, o.frame.n)), 0.0f, 1e-5f);  // s in the (dpdu, n') plane
+  expect_vec(glm::cross(o.frame.s, o.frame.t), o.frame.n, 1e-5f);
+  // (0.5, 0.5, 1) leaves the frame alone; (0.5, 0.5, 0.5) decodes to zero: fallback.
+  for (glm::vec3 c : {glm::vec3(0.5f, 0.5f, 1.0f), glm::vec3(0.5f)}) {
+    const std::string file = constant_exr(dir, c.z == 1.0f ? "flat.exr" : "zero.exr", c);
+    const ShadingBsdf u = build_last(normalmap_xml(file, diffuse), dir).at(si);
+    expect_vec(u.frame.n, f.n);
+    expect_vec(u.frame.s, f.s);
+    expect_vec(u.frame.t, f.t);
+  }
+}
+
+TEST(Material, NormalMapNestedWithTwosided) {
+  const std::string dir = test::scratch_dir("material");
+  const glm::vec3 n(0.6f, 0.0f, 0.8f);
+  const std::string file = normal_exr(dir, n);
+  // twosided(normalmap(diffuse)): the back sees the same bumps, n' → −n'.
+  const Material tn = build_last("<bsdf type=\"twosided\">" + normalmap_xml(file, "<bsdf type=\"diffuse\"/>") + "</bsdf>\n", dir);
+  expect_vec(tn.at(hit(kUp)).frame.n, n);
+  const ShadingBsdf back = tn.at(hit(-kUp));
+  expect_vec(back.frame.n, -n);
+  expect_vec(back.unperturbed_n, -kUp);
+  expect_vec(glm::cross(back.frame.s, back.frame.t), back.frame.n, 1e-6f);
+  expect_vec(back.eval(-kUp, -kUp), glm::vec3(0.5f * kInvPiF));
+  // normalmap(twosided(diffuse)): the side is decided against the perturbed normal.
+  const Material nt = build_last(normalmap_xml(file, "<bsdf type=\"twosided\"><bsdf type=\"diffuse\"/></bsdf>"), dir);
+  expect_vec(nt.at(hit(kUp)).frame.n, n);
+  const ShadingBsdf b2 = nt.at(hit(-kUp));
+  expect_vec(b2.frame.n, -n);
+  EXPECT_FALSE(b2.black);
+}
+
+TEST(Material, Errors) {
+  const std::string dir = test::scratch_dir("material");
+  EXPECT_CONTAINS(build_error("<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n</bsdf>\n"),
+                  "mat.xml:2: the glint BSDF is parsed but not rendered yet (coming with the glint materials)");
+  EXPECT_CONTAINS(build_error("<bsdf type=\"twosided\">\n<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n</bsdf></bsdf>\n"),
+                  "mat.xml:3: the glint BSDF");
+  const std::string ni = build_error("<bsdf type=\"conductor\">\n<string name=\"material\" value=\"Ni_palik\"/>\n</bsdf>\n");
+  EXPECT_CONTAINS(ni, "mat.xml:3");
+  EXPECT_CONTAINS(ni, "'Ni_palik'");
+  for (const char* name : {"none", "Au", "Ag", "Cu", "Al", "Cr"}) EXPECT_CONTAINS(ni, std::string(" ") + name);
+  EXPECT_CONTAINS(build_error("<bsdf type=\"roughconductor\">\n<string name=\"material\" value=\"W\"/>\n</bsdf>\n"), "'W'");
+  for (const char* inner : {"<bsdf type=\"dielectric\"/>", "<bsdf type=\"roughdielectric\"/>"}) {
+    const std::string e = build_error("<bsdf type=\"twosided\">\n" + std::string(inner) + "\n</bsdf>\n");
+    EXPECT_CONTAINS(e, "mat.xml:2:");
+    EXPECT_CONTAINS(e, "twosided");
+  }
+  // Also through a normal map.
+  const std::string file = normal_exr(dir, kUp);
+  EXPECT_CONTAINS(build_error("<bsdf type=\"twosided\">\n" + normalmap_xml(file, "<bsdf type=\"dielectric\"/>") + "</bsdf>\n", dir),
+                  "'normalmap'");
+  // A texture that fails to load names the file (here: NaN texels).
+  Image bad;
+  bad.width = bad.height = 1;
+  bad.channels = 3;
+  bad.pixels = {0.5f, std::numeric_limits<float>::quiet_NaN(), 0.5f};
+  write_exr(dir + "/bad.exr", bad);
+  const std::string e = build_error("<bsdf type=\"diffuse\">\n<texture type=\"bitmap\" name=\"reflectance\">"
+                                    "<string name=\"filename\" value=\"bad.exr\"/></texture></bsdf>\n", dir);
+  EXPECT_CONTAINS(e, "mat.xml:2:");
+  EXPECT_CONTAINS(e, dir + "/bad.exr");
+}
+
+// Monte-Carlo albedo ∫ f |cos θ| dω via sample(), with its standard error; `weights`
+// receives every sample's weight (0 for a failed sample).
+struct Albedo {
+  double mean = 0.0, sigma = 0.0;
+};
+Albedo albedo(const ShadingBsdf& b, glm::vec3 wo, int n, uint64_t seed, std::vector<double>* weights = nullptr) {
+  Rng rng(seed);
+  double sum = 0.0, sum2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const float u_lobe = rng.next_float();
+    const glm::vec2 u2(rng.next_float(), rng.next_float());
+    double w = 0.0;
+    if (auto s = b.sample(wo, u_lobe, u2); s && s->pdf > 0.0f)
+      w = double(s->f.x) * std::abs(double(glm::dot(s->wi, b.frame.n))) / double(s->pdf);
+    if (weights) weights->push_back(w);
+    sum += w;
+    sum2 += w * w;
+  }
+  Albedo a;
+  a.mean = sum / n;
+  a.sigma = std::sqrt(std::max(0.0, sum2 / n - a.mean * a.mean) / n);
+  return a;
+}
+
+TEST(Material, WhiteFurnaceNormalMapped) {
+  const std::string dir = test::scratch_dir("material");
+  const glm::vec3 n(0.6f, 0.0f, 0.8f);
+  const std::string file = normal_exr(dir, n);
+  constexpr int kN = 200000;
+  // White diffuse in the tilted frame: every sample weighs 1, except those below the
+  // unperturbed surface (cut): a lune holding (1 − cos θ_tilt) / 2 = 0.1 of the
+  // cosine-weighted hemisphere, whatever wo.
+  const Material d = build_last(normalmap_xml(file, "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"1\"/></bsdf>"), dir);
+  for (glm::vec3 wo : {kUp, glm::normalize(glm::vec3(0.5f, 0.2f, 0.8f)), glm::normalize(glm::vec3(-0.1f, -0.6f, 0.5f))}) {
+    const ShadingBsdf b = d.at(hit(wo));
+    std::vector<double> w;
+    const Albedo a = albedo(b, glm::normalize(wo), kN, 7, &w);
+    EXPECT_LE(a.mean, 1.0 + 3.0 * a.sigma);
+    EXPECT_NEAR(a.mean, 0.9, 3.0 * a.sigma + 1e-4);
+    for (double x : w) {
+      if (x != 0.0) {
+        ASSERT_NEAR(x, 1.0, 1e-4);  // float cosines
+      }
+    }
+  }
+  // A perfect-mirror rough conductor: the mapped BSDF at wo is the un-mapped one at the
+  // same local wo (here the tilted normal, i.e. local (0, 0, 1)); the only difference is
+  // the cut of wi below the unperturbed surface.
+  const std::string rc = "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.05\"/>"
+                         "<string name=\"material\" value=\"none\"/></bsdf>";
+  const ShadingBsdf mapped = build_last(normalmap_xml(file, rc), dir).at(hit(n));
+  const ShadingBsdf plain = build_last(rc + "\n").at(hit(kUp));
+  std::vector<double> wm, wp;
+  const Albedo am = albedo(mapped, n, kN, 11, &wm);
+  const Albedo ap = albedo(plain, kUp, kN, 11, &wp);
+  EXPECT_LE(am.mean, 1.0 + 3.0 * am.sigma);
+  EXPECT_LE(ap.mean, 1.0 + 3.0 * ap.sigma);
+  EXPECT_GT(ap.mean, 0.95);
+  int cut = 0;
+  for (size_t i = 0; i < wm.size(); ++i) {
+    if (wm[i] == 0.0 && wp[i] != 0.0) ++cut;
+    else ASSERT_NEAR(wm[i], wp[i], 1e-3 * std::max(1.0, wp[i])) << i;
+  }
+  EXPECT_LT(cut, kN / 100);
+  EXPECT_NEAR(am.mean, ap.mean, 0.01);
+}
+
+TEST(Material, ReciprocityNormalMappedRoughConductor) {
+  const std::string dir = test::scratch_dir("material");
+  const std::string file = normal_exr(dir, glm::normalize(glm::vec3(0.3f, -0.4f, 0.8f)));
+  const Material m = build_last(normalmap_xml(file, "<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.2\"/>"
+                                                    "<float name=\"alpha_v\" value=\"0.5\"/><string name=\"material\" value=\"Cu\"/></bsdf>"),
+                                dir);
+  Rng rng(3);
+  auto sphere = [&] { return test::dir_from(1.0 - 2.0 * rng.next_double(), 2.0 * kPi * rng.next_double()); };
+  SurfaceInteraction si = hit(kUp);
+  si.ns = glm::normalize(glm::vec3(0.1f, 0.2f, 0.9f));
+  si.dpdu = glm::vec3(0.8f, 0.1f, 0.3f);
+  int nonzero = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const glm::vec3 a = sphere(), b = sphere();
+    si.wo = a;
+    const ShadingBsdf sa = m.at(si);
+    si.wo = b;
+    const ShadingBsdf sb = m.at(si);
+    const glm::vec3 fab = sa.eval(a, b), fba = sb.eval(b, a);
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(fab[c], fba[c], 1e-4f * std::max(1.0f, fab[c])) << i;
+    if (fab.x > 0.0f) ++nonzero;
+  }
+  EXPECT_GT(nonzero, 400);
+}
+
+}  // namespace
+}  // namespace glint

@@ -1,0 +1,264 @@
+// tests/transport/test_path_tracer.cpp — the integrator against closed forms: white
+// furnaces, direct light from point/spot/directional/sphere emitters on a diffuse plane,
+// and NEE-only / BSDF-only / MIS agreement.
+#include "render_helpers.h"
+
+#include <glint/core/math.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace glint::test {
+namespace {
+
+double channel_mean(const Image& img, int x0, int y0, int x1, int y1, int c) {
+  double s = 0.0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) s += img.at(x, y, c);
+  return s / double((x1 - x0) * (y1 - y0));
+}
+
+// A convex diffuse object under constant radiance 1 reflects exactly its albedo, a glass
+// one transmits everything (lossless): white furnaces through the whole integrator.
+std::string furnace_scene(const std::string& bsdf) {
+  return scene_xml("<emitter type=\"constant\"><rgb name=\"radiance\" value=\"1\"/></emitter>\n"
+                   "<shape type=\"sphere\"><float name=\"radius\" value=\"1\"/>" + bsdf + "</shape>\n",
+                   "0, 0, 4", "0, 0, 0", 16, 16, 12.0, -1);
+}
+
+TEST(PathTracerFurnace, DiffuseSphereReflectsItsAlbedo) {
+  const auto scene = load_scene_xml(furnace_scene(
+      "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8, 0.5, 0.2\"/></bsdf>"));
+  const Image img = render_image(*scene, 256);
+  // The 16x16 image at 12° sees only the sphere (radius 1 at distance 4 subtends ±14.5°).
+  EXPECT_NEAR(channel_mean(img, 0, 0, 16, 16, 0), 0.8, 0.006);
+  EXPECT_NEAR(channel_mean(img, 0, 0, 16, 16, 1), 0.5, 0.004);
+  EXPECT_NEAR(channel_mean(img, 0, 0, 16, 16, 2), 0.2, 0.002);
+}
+
+TEST(PathTracerFurnace, GlassSphereIsLossless) {
+  const auto scene = load_scene_xml(furnace_scene(
+      "<bsdf type=\"dielectric\"><float name=\"int_ior\" value=\"1.5\"/>"
+      "<float name=\"ext_ior\" value=\"1\"/></bsdf>"));
+  const Image img = render_image(*scene, 128);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(channel_mean(img, 0, 0, 16, 16, c), 1.0, 0.01);
+}
+
+TEST(PathTracerFurnace, RoughGlassSphereIsNearlyLossless) {
+  // Single-scattering GGX loses a little energy at α = 0.2 (no multiple scattering).
+  const auto scene = load_scene_xml(furnace_scene(
+      "<bsdf type=\"roughdielectric\"><float name=\"int_ior\" value=\"1.5\"/>"
+      "<float name=\"ext_ior\" value=\"1\"/><float name=\"alpha\" value=\"0.2\"/></bsdf>"));
+  const Image img = render_image(*scene, 128);
+  const double m = channel_mean(img, 0, 0, 16, 16, 0);
+  EXPECT_LT(m, 1.01);
+  EXPECT_GT(m, 0.9);
+}
+
+TEST(PathTracerFurnace, RoughMirrorLosesOnlyTheSingleScatteringDeficit) {
+  // A perfect-mirror GGX reflects E ≈ 0.97 at α = 0.15 near normal incidence (the rest
+  // needs multiple scattering; tests/render/test_bsdfs.cpp); the view sees normals ≤ 36°.
+  const auto scene = load_scene_xml(furnace_scene(
+      "<bsdf type=\"roughconductor\"><string name=\"material\" value=\"none\"/>"
+      "<float name=\"alpha\" value=\"0.15\"/></bsdf>"));
+  const Image img = render_image(*scene, 128);
+  const double m = channel_mean(img, 0, 0, 16, 16, 0);
+  EXPECT_LT(m, 1.003);
+  EXPECT_GT(m, 0.95);
+}
+
+// ---- direct light on a diffuse plane --------------------------------------------------
+// The camera looks down at the plane y = 0 (albedo ρ) from the side; direct lighting only
+// (max_depth 2). Each pixel's expected radiance is evaluated at the point its centre ray
+// hits (box filter: the pixel average differs at second order in the pixel size).
+constexpr float kRho = 0.5f;
+
+std::string plane_scene(const std::string& lights, int res) {
+  return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"20\"/>"
+                   "<rotate x=\"1\" angle=\"-90\"/></transform><bsdf type=\"diffuse\">"
+                   "<rgb name=\"reflectance\" value=\"0.5\"/></bsdf></shape>\n" + lights,
+                   "3, 3, 0.5", "0, 0, 0", res, res, 30.0, 2, "box", "0, 1, 0", "stratified");
+}
+
+template <class Expected>
+void expect_plane_radiance(const Scene& scene, const Image& img, Expected expected,
+                           double rel_tol_pixel, double rel_tol_mean) {
+  double sum_img = 0.0, sum_exp = 0.0;
+  int count = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      // The box-filtered pixel: the mean of the expected radiance over an 8x8 sub-grid.
+      double e = 0.0;
+      for (int k = 0; k < 64; ++k) {
+        const glm::vec2 f(x + (k % 8 + 0.5f) / 8.0f, y + (k / 8 + 0.5f) / 8.0f);
+        const RayDifferential rd = scene.camera().generate_ray(f);
+        ASSERT_LT(rd.ray.d.y, 0.0f) << "every pixel must see the plane";
+        e += expected(rd.ray.o - rd.ray.d * (rd.ray.o.y / rd.ray.d.y)) / 64.0;
+      }
+      const double v = img.at(x, y, 0);
+      if (e > 1e-3) {
+        EXPECT_NEAR(v, e, rel_tol_pixel * e + 1e-4) << "pixel " << x << "," << y;
+      }
+      sum_img += v;
+      sum_exp += e;
+      ++count;
+    }
+  }
+  ASSERT_EQ(count, img.width * img.height);
+  EXPECT_NEAR(sum_img / sum_exp, 1.0, rel_tol_mean);
+}
+
+TEST(PathTracerDirect, PointLightOnDiffusePlane) {
+  const glm::vec3 c(0.5f, 1.5f, -0.5f);
+  const float I = 7.0f;
+  const auto scene = load_scene_xml(plane_scene(
+      "<emitter type=\"point\"><point name=\"position\" x=\"0.5\" y=\"1.5\" z=\"-0.5\"/>"
+      "<rgb name=\"intensity\" value=\"7\"/></emitter>", 24));
+  const Image img = render_image(*scene, 64);
+  expect_plane_radiance(*scene, img, [&](glm::vec3 p) {
+    const glm::vec3 d = c - p;
+    const double r2 = glm::dot(d, d);
+    return kRho / kPi * I * (d.y / std::sqrt(r2)) / r2;  // ρ/π · I cosθ / r²
+  }, 0.01, 0.002);
+}
+
+TEST(PathTracerDirect, DirectionalLightOnDiffusePlane) {
+  const glm::vec3 dir = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
+  const auto scene = load_scene_xml(plane_scene(
+      "<emitter type=\"directional\"><vector name=\"direction\" x=\"0.3\" y=\"-1\" z=\"0.2\"/>"
+      "<rgb name=\"irradiance\" value=\"2\"/></emitter>", 16));
+  const Image img = render_image(*scene, 4);
+  expect_plane_radiance(*scene, img, [&](glm::vec3) { return kRho / kPi * 2.0 * -dir.y; },
+                        1e-4, 1e-4);
+}
+
+TEST(PathTracerDirect, SpotLightOnDiffusePlane) {
+  // A spot pointing straight down: a point light times Mitsuba 3's falloff, 1 inside
+  // beam_width, linear in the angle down to 0 at cutoff_angle.
+  const auto scene = load_scene_xml(plane_scene(
+      "<emitter type=\"spot\"><transform name=\"to_world\"><lookat origin=\"0, 2, 0\" "
+      "target=\"0, 0, 0\" up=\"1, 0, 0\"/></transform><rgb name=\"intensity\" value=\"5\"/>"
+      "<float name=\"cutoff_angle\" value=\"40\"/><float name=\"beam_width\" value=\"25\"/>"
+      "</emitter>", 24));
+  const Image img = render_image(*scene, 64);
+  const glm::vec3 c(0.0f, 2.0f, 0.0f);
+  int inside = 0, outside = 0;
+  expect_plane_radiance(*scene, img, [&](glm::vec3 p) {
+    const glm::vec3 d = c - p;
+    const double r2 = glm::dot(d, d), cos_t = d.y / std::sqrt(r2);
+    const double angle = std::acos(cos_t) * 180.0 / kPi;
+    const double falloff = std::clamp((40.0 - angle) / (40.0 - 25.0), 0.0, 1.0);
+    if (angle < 25.0) ++inside;
+    if (angle > 40.0) ++outside;
+    return kRho / kPi * 5.0 * falloff * cos_t / r2;
+  }, 0.02, 0.004);
+  EXPECT_GT(inside, 64 * 20) << "the beam must cover part of the image";
+  EXPECT_GT(outside, 64 * 20) << "and leave part of it dark";
+}
+
+TEST(PathTracerDirect, SphereLightOnDiffusePlane) {
+  // A sphere light fully above the horizon: E = π L (R/d)² cosθ (exact), so the plane's
+  // radiance is ρ L R² cosθ / d². Cone sampling makes it nearly noise free.
+  // Placed outside the camera's view (40° off its axis, the half field of view is 15°).
+  const glm::vec3 c(0.3f, 1.2f, 2.5f);
+  const float R = 0.25f, Le = 10.0f;
+  const auto scene = load_scene_xml(plane_scene(
+      "<shape type=\"sphere\"><point name=\"center\" x=\"0.3\" y=\"1.2\" z=\"2.5\"/>"
+      "<float name=\"radius\" value=\"0.25\"/><emitter type=\"area\"><rgb name=\"radiance\" "
+      "value=\"10\"/></emitter></shape>", 24));
+  const Image img = render_image(*scene, 128);
+  expect_plane_radiance(*scene, img, [&](glm::vec3 p) {
+    const glm::vec3 d = c - p;
+    const double r2 = glm::dot(d, d);
+    return kRho * Le * R * R * (d.y / std::sqrt(r2)) / r2;
+  }, 0.05, 0.004);
+}
+
+// ---- MIS agreement ---------------------------------------------------------------------
+// A small closed room: rough conductor floor, diffuse walls, a rectangle light. Light-only,
+// BSDF-only and MIS estimate the same image; compare 4x4 block means over independent
+// seeds (standard errors from the spread between seeds).
+std::string mis_scene() {
+  const std::string white = "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.7\"/></bsdf>";
+  std::string body =
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><rotate x=\"1\" angle=\"-90\"/>"
+      "<translate y=\"-1\"/></transform><bsdf type=\"roughconductor\"><string name=\"material\" "
+      "value=\"Cu\"/><float name=\"alpha\" value=\"0.25\"/></bsdf></shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><rotate x=\"1\" angle=\"90\"/>"
+      "<translate y=\"1\"/></transform>" + white + "</shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><translate z=\"-1\"/></transform>" +
+      white + "</shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><rotate y=\"1\" angle=\"-90\"/>"
+      "<translate x=\"1\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" "
+      "value=\"0.2, 0.6, 0.2\"/></bsdf></shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><rotate y=\"1\" angle=\"90\"/>"
+      "<translate x=\"-1\"/></transform>" + white + "</shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"0.4\"/>"
+      "<rotate x=\"1\" angle=\"90\"/><translate y=\"0.98\"/></transform>" + white +
+      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"8\"/></emitter></shape>\n";
+  return scene_xml(body, "0, 0, 3.5", "0, 0, 0", 16, 16, 40.0, 3, "gaussian");
+}
+
+TEST(PathTracerMis, LightOnlyBsdfOnlyAndMisAgree) {
+  const auto scene = load_scene_xml(mis_scene());
+  constexpr int kSeeds = 12, kSpp = 16, kBlocks = 4;
+  struct Stats {
+    std::vector<double> sum, sum2;
+  };
+  auto block_stats = [&](DirectMode mode) {
+    Stats s{std::vector<double>(kBlocks * kBlocks + 1, 0.0), std::vector<double>(kBlocks * kBlocks + 1, 0.0)};
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      const Image img = render_image(*scene, kSpp, uint64_t(100 + seed), mode);
+      const int bw = img.width / kBlocks;
+      for (int b = 0; b <= kBlocks * kBlocks; ++b) {
+        double v = 0.0;
+        for (int c = 0; c < 3; ++c)
+          v += b < kBlocks * kBlocks
+                   ? channel_mean(img, (b % kBlocks) * bw, (b / kBlocks) * bw,
+                                  (b % kBlocks + 1) * bw, (b / kBlocks + 1) * bw, c)
+                   : channel_mean(img, 0, 0, img.width, img.height, c);
+        s.sum[b] += v;
+        s.sum2[b] += v * v;
+      }
+    }
+    return s;
+  };
+  const Stats mis = block_stats(DirectMode::Mis), light = block_stats(DirectMode::LightOnly),
+              bsdf = block_stats(DirectMode::BsdfOnly);
+  auto mean_se = [&](const Stats& s, int b, double* se) {
+    const double m = s.sum[b] / kSeeds;
+    const double var = std::max(0.0, (s.sum2[b] / kSeeds - m * m) * kSeeds / (kSeeds - 1));
+    *se = std::sqrt(var / kSeeds);
+    return m;
+  };
+  for (int b = 0; b <= kBlocks * kBlocks; ++b) {
+    double se_m, se_l, se_b;
+    const double m = mean_se(mis, b, &se_m), l = mean_se(light, b, &se_l), s = mean_se(bsdf, b, &se_b);
+    ASSERT_GT(m, 0.0);
+    // 4.5 standard errors: 34 comparisons, each a t statistic with ~11 degrees of freedom.
+    EXPECT_LT(std::abs(m - l), 4.5 * std::hypot(se_m, se_l) + 1e-6) << "block " << b;
+    EXPECT_LT(std::abs(m - s), 4.5 * std::hypot(se_m, se_b) + 1e-6) << "block " << b;
+    // MIS is never (much) noisier than either technique alone here.
+    EXPECT_LT(se_m, 1.2 * std::max(se_l, se_b)) << "block " << b;
+  }
+}
+
+TEST(PathTracerMis, BalanceAndPowerHeuristicsAgree) {
+  const auto scene = load_scene_xml(mis_scene());
+  RenderOptions o;
+  o.spp = 256;
+  o.seed = 7;
+  const Image power = render(*scene, o).film.develop();
+  o.heuristic = MisHeuristic::Balance;
+  o.seed = 8;
+  const Image balance = render(*scene, o).film.develop();
+  for (int c = 0; c < 3; ++c) {
+    const double a = channel_mean(power, 0, 0, 16, 16, c), b = channel_mean(balance, 0, 0, 16, 16, c);
+    EXPECT_NEAR(a / b, 1.0, 0.02);
+  }
+}
+
+}  // namespace
+}  // namespace glint::test
