@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# tools/main-job.sh — generates the bundled normal maps (once, cached) and renders an NDF
-# image of each, plus two real third-party maps (tests/data/normalmaps).
+# tools/main-job.sh — renders the default scene (scenes/cornell-box.xml) into out/, then
+# generates the bundled normal maps (once, cached) and renders an NDF image of each, plus
+# two real third-party maps (tests/data/normalmaps).
 # Expects a built build/glint: run it through `bash tools/run.sh`.
 #
 # Each image is P-bar (the footprint-filtered slope density, DESIGN §6) over a window of
@@ -36,6 +37,11 @@ cache=normalmaps/cache
 out=out
 mkdir -p "$cache" "$out"
 
+# ---- 0. the default scene ----------------------------------------------------------------
+SCENE=scenes/cornell-box.xml
+echo "main-job: rendering $SCENE"
+"$glint" render "$SCENE" -o "$out/cornell-box.exr"
+
 # ---- 1. the bundled maps (generated once) -------------------------------------------------
 for kind in "${KINDS[@]}"; do
   map="$cache/$kind-$SIZE.exr"
@@ -68,5 +74,6 @@ for entry in "${REAL_MAPS[@]}"; do
   fi
 done
 
-echo "main-job: done. Normal maps in $(pwd)/$cache/, NDF images (EXR, PNG preview beside each) in $(pwd)/$out/:"
+echo "main-job: done. $SCENE rendered to $(pwd)/$out/cornell-box.exr (and .png)."
+echo "main-job: normal maps in $(pwd)/$cache/, NDF images (EXR, PNG preview beside each) in $(pwd)/$out/:"
 printf '  %s\n' "${outputs[@]}"

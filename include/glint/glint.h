@@ -2,9 +2,13 @@
 #pragma once
 
 #include <glint/core/error.h>
+#include <glint/core/frame.h>
 #include <glint/core/math.h>
 #include <glint/core/rng.h>
+#include <glint/core/sampling.h>
 #include <glint/io/image.h>
+#include <glint/io/image_compare.h>
+#include <glint/io/image_merge.h>
 #include <glint/ndf/footprint.h>
 #include <glint/ndf/generators.h>
 #include <glint/ndf/ndf_query.h>
@@ -17,11 +21,22 @@
 #include <glint/render/accel.h>
 #include <glint/render/bsdfs.h>
 #include <glint/render/camera.h>
+#include <glint/render/film.h>
 #include <glint/render/fresnel.h>
+#include <glint/render/interaction.h>
+#include <glint/render/lights.h>
+#include <glint/render/material.h>
 #include <glint/render/mesh.h>
 #include <glint/render/mesh_io.h>
 #include <glint/render/microfacet.h>
 #include <glint/render/ray.h>
 #include <glint/render/ray_differentials.h>
+#include <glint/render/scene.h>
 #include <glint/render/scene_desc.h>
 #include <glint/render/shapes.h>
+#include <glint/render/texture.h>
+#include <glint/transport/path_tracer.h>
+#include <glint/transport/renderer.h>
+#include <glint/transport/sampler.h>
+#include <glint/transport/standard_nee.h>
+#include <glint/transport/strategy.h>

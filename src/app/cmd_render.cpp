@@ -158,7 +158,9 @@ void add_render_command(CLI::App& app) {
                                       "with --time: the most to take)");
   cmd->add_option("--time", opts->time, "Render for about this many seconds (equal-time comparisons)");
   cmd->add_option("--threads", opts->threads, "Worker threads (0 = all cores)")->capture_default_str();
-  cmd->add_option("--crop", opts->crop, "Render only the window X Y W H of the film")->expected(4);
+  cmd->add_option("--crop", opts->crop, "Render only the window X Y W H of the film")
+      ->expected(4)
+      ->allow_extra_args(false);  // not greedy: the scene may follow
   cmd->add_option("--seed", opts->seed, "Seed of the sample streams (default: the sampler's seed)")
       ->each([opts](const std::string&) { opts->seed_given = true; });
   cmd->add_option("-D,--define", opts->defines, "Set a scene variable: name=value (overrides <default>)");

@@ -183,13 +183,24 @@ RayDifferential refract_differentials(const RayDifferential& incident, const Ray
 
 RayDifferential widen_differentials(const Ray& new_ray, glm::vec3 p,
                                     const SurfaceDifferentials& sd, float spread) {
-  glm::vec3 s, t;
   const glm::vec3 d = glm::normalize(new_ray.d);
+  // Tilt each offset direction away from the main ray along its own offset (dpdx, dpdy
+  // made perpendicular to d), so the offset's distance from the main ray only grows with
+  // the distance travelled; a tilt in a fixed frame could point back towards the main ray
+  // and shrink the footprint through zero.
+  auto away = [&](glm::vec3 offset, glm::vec3 fallback) {
+    const glm::vec3 q = offset - d * glm::dot(offset, d);
+    const float len = glm::length(q);
+    return len > 1e-12f * (1.0f + glm::length(offset)) && std::isfinite(len) ? q / len : fallback;
+  };
+  glm::vec3 s, t;
   tangent_frame(d, &s, &t);
+  const glm::vec3 ex = away(sd.dpdx, s);
+  const glm::vec3 ey = away(sd.dpdy, glm::normalize(glm::cross(d, ex)));
   const float tan_spread = std::tan(spread);
   const float len = glm::length(new_ray.d);  // keep the offset rays' normalization
-  return finish(new_ray, p, sd, len * glm::normalize(d + tan_spread * s),
-                len * glm::normalize(d + tan_spread * t));
+  return finish(new_ray, p, sd, len * glm::normalize(d + tan_spread * ex),
+                len * glm::normalize(d + tan_spread * ey));
 }
 
 }  // namespace glint

@@ -196,7 +196,8 @@ SurfaceInteraction Scene::interaction(const RayDifferential& rd, const Hit& hit)
   }
   si.uv = b0 * uv0 + b1 * uv1 + b2 * uv2;
   triangle_dpduv(p0, p1, p2, uv0, uv1, uv2, &si.dpdu, &si.dpdv);
-  if (m.has_normals())
+  // Flat faces (all three normals equal: quads, cubes, planes) have dn/du = dn/dv = 0.
+  if (m.has_normals() && !(m.normals[i0] == m.normals[i1] && m.normals[i0] == m.normals[i2]))
     triangle_dnduv(m.normals[i0], m.normals[i1], m.normals[i2], uv0, uv1, uv2, {b1, b2},
                    &si.dndu, &si.dndv);
   const float dlen = glm::length(rd.ray.d);

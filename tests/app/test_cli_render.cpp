@@ -95,13 +95,19 @@ TEST(CliRender, BadInputExits2WithoutOutput) {
 TEST(CliRender, CtrlCSavesThePartialImage) {
   const std::string dir = test::scratch_dir("cli_render");
   const std::string exr = dir + "/long.exr", log = dir + "/log.txt";
-  // SIGINT after 1.5 s of a render that would take minutes; exit code 130 (128 + SIGINT).
-  const std::string cmd = "timeout --preserve-status -s INT 1.5 '" + std::string(GLINT_CLI_PATH) +
-                          "' render '" + kCornell + "' -D res=64 --spp 100000 -o '" + exr +
-                          "' > '" + log + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status)) << test::read_text(log);
-  EXPECT_EQ(WEXITSTATUS(status), 130) << test::read_text(log);
+  // SIGINT once the scene is loaded (the "loaded in" line; the handler is installed
+  // before loading) into a render that would take minutes; exit code 130 (128 + SIGINT).
+  const std::string status_file = dir + "/status";
+  const std::string script =
+      "'" + std::string(GLINT_CLI_PATH) + "' render '" + kCornell + "' -D res=64 --spp 100000 -o '" +
+      exr + "' > '" + log + "' 2>&1 & pid=$!; "
+      "for i in $(seq 600); do grep -q 'loaded in' '" + log + "' && break; sleep 0.1; done; "
+      "sleep 0.5; kill -INT $pid; wait $pid; echo $? > '" + status_file + "'";
+  {
+    std::ofstream(dir + "/interrupt.sh") << script << "\n";
+  }
+  ASSERT_EQ(std::system(("bash '" + dir + "/interrupt.sh'").c_str()), 0);
+  EXPECT_EQ(test::read_text(status_file), "130\n") << test::read_text(log);
   ImageFileInfo info;
   const Image img = read_image(exr, &info);
   EXPECT_EQ(img.width, 64);

@@ -444,6 +444,23 @@ TEST(RayDifferentials, ScaleAndWiden) {
   const glm::vec3 far = w.rx_o + 10.0f / glm::dot(w.rx_d, out.d) * w.rx_d;
   const glm::vec3 far_main = out.at(10.0f);
   EXPECT_NEAR(glm::length(far - far_main), 10.0f * std::tan(spread), 0.02f);
+
+  // Offsets pointing any way (here against the tangent frame of +z): the footprint grows
+  // monotonically with distance, it never converges through zero.
+  const Ray up{{0, 0, 0}, {0, 0, 1}, 1e-4f};
+  SurfaceDifferentials back;
+  back.dpdx = {-0.1f, 0, 0};
+  back.dpdy = {0, -0.1f, 0};
+  const RayDifferential wb = widen_differentials(up, {0, 0, 0}, back, spread);
+  float previous_x = 0.1f, previous_y = 0.1f;
+  for (float z : {0.25f, 0.5f, 1.0f, 2.0f, 5.0f}) {
+    const SurfaceDifferentials at = compute_surface_differentials(wb, {0, 0, z}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0});
+    EXPECT_GT(glm::length(at.dpdx), previous_x) << z;
+    EXPECT_GT(glm::length(at.dpdy), previous_y) << z;
+    EXPECT_NEAR(glm::length(at.dpdx), 0.1f + z * std::tan(spread), 1e-4f) << z;
+    previous_x = glm::length(at.dpdx);
+    previous_y = glm::length(at.dpdy);
+  }
 }
 
 TEST(RayDifferentials, FootprintCovariance) {

@@ -94,9 +94,10 @@ RayDifferential refract_differentials(const RayDifferential& incident, const Ray
 // After a rough or diffuse bounce the specular formulas do not apply. Conservative widening
 // with a fixed spread angle (in the spirit of Christensen et al. 2003 and pbrt-v3's ray
 // cones): offset origins p + dpdx, p + dpdy keep the footprint's current size, and the
-// offset directions deviate from `new_ray.d` by the angle `spread` (radians) in two
-// orthogonal directions, so the footprint grows by about spread·distance per pixel, never
-// shrinks to a point. spread ≈ 0.05–0.2 rad is a sensible range; larger is blurrier
+// offset directions deviate from `new_ray.d` by the angle `spread` (radians), each tilted
+// away from the main ray along its own offset (dpdx, dpdy made perpendicular to the ray;
+// any two orthogonal directions when they vanish), so each axis of the footprint grows by
+// about spread·distance per pixel and never shrinks. spread ≈ 0.05–0.2 rad is a sensible range; larger is blurrier
 // (glints average out), never brighter on average.
 RayDifferential widen_differentials(const Ray& new_ray, glm::vec3 p,
                                     const SurfaceDifferentials& sd, float spread);

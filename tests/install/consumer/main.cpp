@@ -1,5 +1,6 @@
 // A program outside the glint tree, built against the installed package: the filtered NDF
-// of a flat map, brute force, must equal the GGX slope density at the half-vector slope.
+// of a flat map, brute force, must equal the GGX slope density at the half-vector slope;
+// and a white furnace rendered from a scene string must come out white.
 #include <glint/glint.h>
 
 #include <cmath>
@@ -23,5 +24,24 @@ int main() {
   std::printf("evaluate_ndf (flat 64x64, brute force) = %.12g\n", got);
   std::printf("ggx_slope_pdf((0.05, 0), 0.1)          = %.12g\n", expected);
   std::printf("relative difference = %.3g (tolerance 1e-6): %s\n", rel, ok ? "OK" : "MISMATCH");
-  return ok ? 0 : 1;
+
+  // A glass sphere under constant radiance 1 is lossless: the image is 1 everywhere.
+  const glint::SceneDesc desc = glint::parse_scene_string(R"(<scene version="3.0.0">
+    <sensor type="perspective"><float name="fov" value="10"/>
+      <transform name="to_world"><lookat origin="0, 0, 4" target="0, 0, 0"/></transform>
+      <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/></film>
+    </sensor>
+    <emitter type="constant"/>
+    <shape type="sphere"><bsdf type="dielectric"/></shape>
+  </scene>)", ".");
+  const auto scene = glint::Scene::load(desc);
+  glint::RenderOptions options;
+  options.spp = 64;
+  const glint::Image image = glint::render(*scene, options).film.develop();
+  double mean = 0.0;
+  for (float v : image.pixels) mean += v / double(image.pixels.size());
+  const bool furnace_ok = std::abs(mean - 1.0) < 0.02;
+  std::printf("furnace render mean = %.4f (expected 1 within 0.02): %s\n", mean,
+              furnace_ok ? "OK" : "MISMATCH");
+  return ok && furnace_ok ? 0 : 1;
 }
