@@ -199,6 +199,7 @@ const std::vector<PluginSpec>& plugin_table() {
         {"component_format", K::Choice, R::Any, false, "float16|float32"}}},
       {"rfilter", "box", {}},
       {"rfilter", "gaussian", {{"stddev", K::Float, R::Positive}}},
+      {"rfilter", "tent", {{"radius", K::Float, R::Positive}}},
       {"sampler", "independent",
        {{"sample_count", K::Int, R::Positive}, {"seed", K::Int, R::NonNegative}}},
       {"sampler", "stratified",
@@ -869,6 +870,9 @@ class Parser {
       if (f.type == "box") {
         s.rfilter = FilterType::Box;
         s.rfilter_radius = 0.5;
+      } else if (f.type == "tent") {
+        s.rfilter = FilterType::Tent;
+        s.rfilter_radius = f.props.get_float("radius", 1.0);
       } else {
         s.rfilter = FilterType::Gaussian;
         s.rfilter_stddev = f.props.get_float("stddev", 0.5);

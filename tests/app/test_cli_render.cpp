@@ -98,13 +98,12 @@ TEST(CliRender, CtrlCSavesThePartialImage) {
   // SIGINT once the scene is loaded (the "loaded in" line; the handler is installed
   // before loading) into a render that would take minutes; exit code 130 (128 + SIGINT).
   const std::string status_file = dir + "/status";
-  const std::string script =
-      "'" + std::string(GLINT_CLI_PATH) + "' render '" + kCornell + "' -D res=64 --spp 100000 -o '" +
-      exr + "' > '" + log + "' 2>&1 & pid=$!; "
-      "for i in $(seq 600); do grep -q 'loaded in' '" + log + "' && break; sleep 0.1; done; "
-      "sleep 0.5; kill -INT $pid; wait $pid; echo $? > '" + status_file + "'";
   {
-    std::ofstream(dir + "/interrupt.sh") << script << "\n";
+    std::ofstream sh(dir + "/interrupt.sh");
+    sh << "'" << GLINT_CLI_PATH << "' render '" << kCornell << "' -D res=64 --spp 100000 -o '"
+       << exr << "' > '" << log << "' 2>&1 & pid=$!\n"
+       << "for i in $(seq 600); do grep -q 'loaded in' '" << log << "' && break; sleep 0.1; done\n"
+       << "sleep 0.5; kill -INT $pid; wait $pid; echo $? > '" << status_file << "'\n";
   }
   ASSERT_EQ(std::system(("bash '" + dir + "/interrupt.sh'").c_str()), 0);
   EXPECT_EQ(test::read_text(status_file), "130\n") << test::read_text(log);

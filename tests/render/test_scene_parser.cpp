@@ -158,6 +158,11 @@ TEST(SceneParser, Defaults) {
 )"), kDir, {});
   EXPECT_DOUBLE_EQ(g.sensor.rfilter_stddev, 0.25);
   EXPECT_DOUBLE_EQ(g.sensor.rfilter_radius, 1.0);
+  const SceneDesc t = parse_scene_string(wrap(R"(<sensor type="perspective"><film type="hdrfilm">
+<rfilter type="tent"><float name="radius" value="1.5"/></rfilter></film></sensor>
+)"), kDir, {});
+  EXPECT_EQ(t.sensor.rfilter, FilterType::Tent);
+  EXPECT_DOUBLE_EQ(t.sensor.rfilter_radius, 1.5);
   expect_error(wrap("<sensor type=\"perspective\">\n<float name=\"fov\" value=\"180\"/>\n</sensor>\n"),
                "err.xml:2", "for 'fov' (must be < 180)");
 }

@@ -92,7 +92,7 @@ void expect_plane_radiance(const Scene& scene, const Image& img, Expected expect
       // The box-filtered pixel: the mean of the expected radiance over an 8x8 sub-grid.
       double e = 0.0;
       for (int k = 0; k < 64; ++k) {
-        const glm::vec2 f(x + (k % 8 + 0.5f) / 8.0f, y + (k / 8 + 0.5f) / 8.0f);
+        const glm::vec2 f(float(x) + (float(k % 8) + 0.5f) / 8.0f, float(y) + (float(k / 8) + 0.5f) / 8.0f);
         const RayDifferential rd = scene.camera().generate_ray(f);
         ASSERT_LT(rd.ray.d.y, 0.0f) << "every pixel must see the plane";
         e += expected(rd.ray.o - rd.ray.d * (rd.ray.o.y / rd.ray.d.y)) / 64.0;

@@ -18,8 +18,8 @@
 
 namespace glint {
 
-// The pixel filter of an hdrfilm: box (uniform over the pixel) or Mitsuba's gaussian
-// (std σ pixels, truncated per axis at `radius`).
+// The pixel filter of an hdrfilm: box (uniform over the pixel), Mitsuba's gaussian (std σ
+// pixels, truncated per axis at `radius`) or tent (max(0, 1 − |x|/radius) per axis).
 struct PixelFilter {
   FilterType type = FilterType::Gaussian;
   float stddev = 0.5f;
@@ -32,6 +32,7 @@ struct PixelFilter {
   template <class Redraw>
   glm::vec2 sample(glm::vec2 u, Redraw&& redraw) const {
     if (type == FilterType::Box) return u - 0.5f;
+    if (type == FilterType::Tent) return {radius * tent_inverse_cdf(u.x), radius * tent_inverse_cdf(u.y)};
     for (int tries = 0; tries < 64; ++tries) {
       const float r = stddev * std::sqrt(-2.0f * std::log(std::max(1.0f - u.x, 1e-30f)));
       const float phi = 2.0f * kPiF * u.y;
@@ -40,6 +41,11 @@ struct PixelFilter {
       u = redraw();
     }
     return glm::vec2(0.0f);
+  }
+
+  // Inverse CDF of the unit tent 1 − |x| on [−1, 1].
+  static float tent_inverse_cdf(float u) {
+    return u < 0.5f ? std::sqrt(2.0f * u) - 1.0f : 1.0f - std::sqrt(std::max(0.0f, 2.0f - 2.0f * u));
   }
 };
 

@@ -72,7 +72,7 @@ class Properties {
 };
 
 enum class FovAxis { X, Y, Diagonal, Smaller, Larger };
-enum class FilterType { Box, Gaussian };
+enum class FilterType { Box, Gaussian, Tent };
 enum class SamplerType { Independent, Stratified };
 
 struct SensorDesc {
@@ -85,7 +85,7 @@ struct SensorDesc {
   int height = 576;
   FilterType rfilter = FilterType::Gaussian;
   double rfilter_stddev = 0.5;      // gaussian only
-  double rfilter_radius = 2.0;      // box: 0.5; gaussian: 4 stddev (Mitsuba's truncation)
+  double rfilter_radius = 2.0;      // box: 0.5; gaussian: 4 stddev (Mitsuba's truncation); tent: radius (1)
   SamplerType sampler = SamplerType::Independent;
   int64_t sample_count = 4;
   int64_t seed = 0;
