@@ -45,6 +45,8 @@ struct RenderCliOptions {
   std::string direct = "mis";
   std::string heuristic = "power";
   bool quiet = false;
+  std::string glints = "on";
+  std::string map_cache;
 };
 
 std::map<std::string, std::string> parse_defines(const std::vector<std::string>& defs) {
@@ -98,7 +100,12 @@ void run_render(const RenderCliOptions& o) {
   const auto t_load = std::chrono::steady_clock::now();
   const SceneDesc desc = parse_scene_file(o.scene, parse_defines(o.defines));
   ro.seed = o.seed_given ? o.seed : static_cast<uint64_t>(desc.sensor.seed);
-  const std::unique_ptr<Scene> scene = Scene::load(desc);
+  SceneLoadOptions load_options;
+  if (o.glints == "on") load_options.glints = true;
+  else if (o.glints == "off") load_options.glints = false;
+  else throw Error("--glints: expected on or off, got '" + o.glints + "'");
+  if (!o.map_cache.empty()) load_options.map_cache_dir = o.map_cache;
+  const std::unique_ptr<Scene> scene = Scene::load(desc, load_options);
   const double load_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
   const std::string output = o.output.empty() ? stem(o.scene) + ".exr" : o.output;
@@ -122,7 +129,8 @@ void run_render(const RenderCliOptions& o) {
       {"glint:integrator", "path max_depth=" + std::to_string(desc.integrator.max_depth) +
                                " rr_depth=" + std::to_string(desc.integrator.rr_depth) +
                                " direct=" + o.direct + " mis=" + o.heuristic},
-      {"glint:rays", std::to_string(st.rays)}};
+      {"glint:rays", std::to_string(st.rays)},
+      {"glint:glints", o.glints}};
   if (!o.crop.empty())
     meta["glint:crop"] = std::to_string(o.crop[0]) + " " + std::to_string(o.crop[1]) + " " +
                          std::to_string(o.crop[2]) + " " + std::to_string(o.crop[3]);
@@ -171,6 +179,12 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--mis", opts->heuristic, "MIS heuristic: power or balance")->capture_default_str();
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress line");
+  cmd->add_option("--glints", opts->glints,
+                  "on: glint BSDFs filter the normal map over each pixel's footprint; off: plain "
+                  "normal-mapped microfacets (the baseline)")
+      ->capture_default_str();
+  cmd->add_option("--map-cache", opts->map_cache,
+                  "Directory for generated glint normal maps (default $GLINT_MAP_CACHE or normalmaps/cache)");
   cmd->callback([opts]() { run_render(*opts); });
 }
 

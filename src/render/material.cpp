@@ -17,6 +17,7 @@
 #include <glint/render/fresnel.h>
 #include <glint/render/material.h>
 #include <glint/render/microfacet.h>
+#include <glint/ndf/slope.h>
 
 #include <string>
 
@@ -37,6 +38,7 @@ bool same_side(glm::vec3 unperturbed_n, glm::vec3 w, float local_z) {
 
 glm::vec3 ShadingBsdf::eval(glm::vec3 wo, glm::vec3 wi) const {
   if (black) return glm::vec3(0.0f);
+  if (glint) return glint->eval(wo, wi, glm::dvec3(0.5)).f;
   const glm::vec3 lo = frame.to_local(wo), li = frame.to_local(wi);
   if (!same_side(unperturbed_n, wo, lo.z) || !same_side(unperturbed_n, wi, li.z))
     return glm::vec3(0.0f);
@@ -46,13 +48,19 @@ glm::vec3 ShadingBsdf::eval(glm::vec3 wo, glm::vec3 wi) const {
 
 float ShadingBsdf::pdf(glm::vec3 wo, glm::vec3 wi) const {
   if (black) return 0.0f;
+  if (glint) return glint->pdf_mis(wo, wi);
   const glm::vec3 lo = frame.to_local(wo), li = frame.to_local(wi);
   if (!same_side(unperturbed_n, wo, lo.z) || !same_side(unperturbed_n, wi, li.z)) return 0.0f;
   return bsdf_pdf(bsdf, lo, li);
 }
 
-std::optional<BsdfSample> ShadingBsdf::sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const {
+std::optional<BsdfSample> ShadingBsdf::sample(glm::vec3 wo, float u_lobe, glm::vec2 u2,
+                                              glm::vec2 u2b) const {
   if (black) return std::nullopt;
+  if (glint) {
+    const double u[5] = {u_lobe, u2.x, u2.y, u2b.x, u2b.y};
+    return glint->sample(wo, u);
+  }
   const glm::vec3 lo = frame.to_local(wo);
   if (!same_side(unperturbed_n, wo, lo.z)) return std::nullopt;
   std::optional<BsdfSample> s = bsdf_sample(bsdf, lo, u_lobe, u2);
@@ -67,7 +75,7 @@ std::optional<BsdfSample> ShadingBsdf::sample(glm::vec3 wo, float u_lobe, glm::v
 // ---- the tree ------------------------------------------------------------------------------
 
 struct Material::Node {
-  enum class Kind { Diffuse, Scatter, TwoSided, NormalMap };
+  enum class Kind { Diffuse, Scatter, TwoSided, NormalMap, Glint };
   Kind kind = Kind::Diffuse;
   Bsdf bsdf = Lambert{};        // Scatter: the closed-form BSDF
   ColorTexture reflectance;     // Diffuse: reflectance; Scatter: specular_reflectance
@@ -76,6 +84,8 @@ struct Material::Node {
   std::string type;             // the scene's bsdf type, for messages
   std::shared_ptr<const BitmapTexture> normalmap;
   std::shared_ptr<const Node> front, back;  // twosided: both sides; normalmap: front = nested
+  GlintParams glint;            // Glint: map, tiling, roughness, conductor
+  bool glints = true;           // Glint: false = the plain normal-mapped baseline
 };
 
 namespace {
@@ -83,6 +93,28 @@ namespace {
 using Node = Material::Node;
 
 Frame flipped(const Frame& f) { return Frame{f.s, -f.t, -f.n}; }
+
+// A glint conductor: the filtered BSDF, or (glints off) the map's slope at the hit point
+// shifting the GGX lobe (α > 0) or tilting a mirror (α = 0).
+ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const Frame& frame) {
+  ShadingBsdf out;
+  out.frame = frame;
+  out.black = !(glm::dot(si.wo, frame.n) > 0.0f);
+  const GlintParams& g = node.glint;
+  if (node.glints) {
+    out.glint.emplace(g, si, frame);
+    return out;
+  }
+  const NormalMap& map = g.map->map();
+  const glm::dvec2 uv = glm::dvec2(si.uv) * g.tiling;
+  const glm::dvec2 t(uv.x * map.width() - 0.5, uv.y * map.height() - 0.5);
+  const glm::vec2 slope = glm::vec2(g.map->slope_at(t));  // wraps: the map tiles
+  // α = 0 gives the lobe's mirror limit (slope_lobe.h), in the same base frame: the glint
+  // integrals are the footprint average of exactly these per-point BSDFs.
+  out.bsdf = SlopeTranslatedConductor{slope, static_cast<float>(g.alpha.x), static_cast<float>(g.alpha.y),
+                                      g.eta, g.k};
+  return out;
+}
 
 // `is_back`: frame is a twosided back frame (flipped(...) of the front one).
 ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame& frame,
@@ -119,8 +151,13 @@ ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame&
       if (is_back) np = -np;
       return resolve(*node.front, si, Frame::from_normal_tangent(np, si.dpdu), frame.n, is_back);
     }
+    case Node::Kind::Glint:
+      return resolve_glint(node, si, frame);
   }
-  return ShadingBsdf{frame, Lambert{}, glm::vec3(1.0f), glm::vec3(1.0f), true};
+  ShadingBsdf black;
+  black.frame = frame;
+  black.black = true;
+  return black;
 }
 
 // ---- building ------------------------------------------------------------------------------
@@ -195,8 +232,40 @@ float eta_param(const BsdfDesc& d) {
   return static_cast<float>(int_ior / ext_ior);
 }
 
-std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, TextureCache& textures,
+struct BuildContext {
+  TextureCache& textures;
+  GlintMapCache* glint_maps;  // nullptr: a glint BSDF is an error
+  bool glints;
+};
+
+GlintParams glint_param(const BsdfDesc& d, BuildContext& ctx) {
+  const Properties& p = d.params;
+  if (p.has("int_ior") || p.has("ext_ior"))
+    throw Error(where(d) + ": glint BSDF: the dielectric base (int_ior/ext_ior) is not rendered yet; "
+                           "use a conductor base (material or eta/k)");
+  if (!ctx.glint_maps) throw Error(where(d) + ": glint BSDF: no normal-map cache available");
+  GlintParams g;
+  const std::string source = p.get_string("normalmap", "");
+  try {
+    g.map = ctx.glint_maps->get(source, p.get_bool("green_down", false));
+  } catch (const Error& e) {
+    throw Error(where(d) + ": glint BSDF: " + e.what());
+  }
+  g.tiling = p.get_float("tiling", 1.0);
+  const glm::vec2 a = p.has("alpha") || p.has("alpha_u") ? alpha_param(d) : glm::vec2(0.0f);
+  g.alpha = glm::dvec2(a);
+  if ((g.alpha.x > 0.0) != (g.alpha.y > 0.0))
+    throw Error(where(d) + ": glint BSDF: alpha_u and alpha_v must both be 0 (smooth) or both > 0");
+  g.mode = p.get_string("mode", "rough") == "conservative" ? NdfMode::Conservative : NdfMode::Rough;
+  const ConductorIor ior = conductor_param(d);
+  g.eta = ior.eta;
+  g.k = ior.k;
+  return g;
+}
+
+std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildContext& ctx,
                                        int depth) {
+  TextureCache& textures = ctx.textures;
   if (index < 0 || index >= static_cast<int>(scene.bsdfs.size()))
     throw Error(scene.source + ": bsdf index " + std::to_string(index) + " out of range");
   const BsdfDesc& d = scene.bsdfs[static_cast<size_t>(index)];
@@ -232,8 +301,8 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, Textur
     node->kind = Node::Kind::TwoSided;
     if (d.children.empty() || d.children.size() > 2)
       throw Error(where(d) + ": twosided takes one or two nested bsdfs");
-    node->front = build_node(scene, d.children[0], textures, depth + 1);
-    node->back = d.children.size() == 2 ? build_node(scene, d.children[1], textures, depth + 1) : node->front;
+    node->front = build_node(scene, d.children[0], ctx, depth + 1);
+    node->back = d.children.size() == 2 ? build_node(scene, d.children[1], ctx, depth + 1) : node->front;
     for (const auto* side : {node->front.get(), node->back.get()})
       if (side->transmits)
         throw Error(where(d) + ": twosided cannot hold the transmitting bsdf '" + side->type +
@@ -245,10 +314,17 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, Textur
     if (!ref) throw Error(where(d) + ": normalmap needs a bitmap texture 'normalmap'");
     node->normalmap = load_texture(d, *ref, textures);
     if (d.children.size() != 1) throw Error(where(d) + ": normalmap takes exactly one nested bsdf");
-    node->front = build_node(scene, d.children[0], textures, depth + 1);
+    node->front = build_node(scene, d.children[0], ctx, depth + 1);
     node->transmits = node->front->transmits;
   } else if (t == "glint") {
-    throw Error(where(d) + ": the glint BSDF is parsed but not rendered yet (coming with the glint materials)");
+    node->kind = Node::Kind::Glint;
+    node->glint = glint_param(d, ctx);
+    node->glints = ctx.glints;
+    // Footprint σ (DESIGN §6): half the pixel filter's σ² goes to the jitter, half to the
+    // footprint (σ/√2); box and tent filters have no exact split: 0.5/√2 px, a little blur.
+    const SensorDesc& sensor = scene.sensor;
+    node->glint.footprint_sigma =
+        (sensor.rfilter == FilterType::Gaussian ? sensor.rfilter_stddev : 0.5) / std::sqrt(2.0);
   } else {
     throw Error(where(d) + ": bsdf type '" + t + "' is not supported by the renderer");
   }
@@ -259,7 +335,12 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, Textur
 
 ShadingBsdf Material::at(const SurfaceInteraction& si) const {
   const Frame frame = Frame::from_normal_tangent(si.ns, si.dpdu);
-  if (!m_root) return ShadingBsdf{frame, Lambert{}, glm::vec3(1.0f), glm::vec3(1.0f), true};
+  if (!m_root) {
+    ShadingBsdf black;
+    black.frame = frame;
+    black.black = true;
+    return black;
+  }
   return resolve(*m_root, si, frame, glm::vec3(0.0f), false);
 }
 
@@ -274,7 +355,14 @@ std::shared_ptr<const BitmapTexture> TextureCache::get(const TextureRef& ref) {
 }
 
 Material build_material(const SceneDesc& scene, int index, TextureCache& textures) {
-  return Material(build_node(scene, index, textures, 0));
+  GlintMapCache maps(default_map_cache_dir());  // materials keep the maps they use alive
+  BuildContext ctx{textures, &maps, true};
+  return Material(build_node(scene, index, ctx, 0));
+}
+
+Material build_material(const SceneDesc& scene, int index, MaterialResources& resources) {
+  BuildContext ctx{resources.textures, &resources.glint_maps, resources.glints};
+  return Material(build_node(scene, index, ctx, 0));
 }
 
 Material default_material() {

@@ -108,7 +108,8 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
   sc.m_camera = PerspectiveCamera::from_desc(desc.sensor);
 
   // Materials: one per scene BSDF, built once, plus the default diffuse at the end.
-  TextureCache textures;
+  MaterialResources resources(options.map_cache_dir);
+  resources.glints = options.glints;
   std::vector<int> bsdf_material(desc.bsdfs.size(), -1);
   const int default_index = static_cast<int>(desc.bsdfs.size());
   sc.m_materials.resize(desc.bsdfs.size() + 1);
@@ -126,7 +127,7 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
     int mat = default_index;
     if (s.bsdf >= 0) {
       if (bsdf_material[s.bsdf] < 0) {
-        sc.m_materials[s.bsdf] = build_material(desc, s.bsdf, textures);
+        sc.m_materials[s.bsdf] = build_material(desc, s.bsdf, resources);
         bsdf_material[s.bsdf] = s.bsdf;
       }
       mat = s.bsdf;

@@ -47,7 +47,8 @@ uint64_t render_tile(const Scene& scene, const Strategy& strategy, const PathSet
         const glm::vec2 film_pos(static_cast<float>(fx) + 0.5f + offset.x,
                                  static_cast<float>(fy) + 0.5f + offset.y);
         const RayDifferential rd = scene.camera().generate_ray(film_pos);
-        const glm::vec3 L = trace_path(scene, strategy, path, rd, sampler, &rays);
+        const glm::vec3 L = trace_path(scene, strategy, path, rd, sampler, &rays,
+                                       filter.footprint_weight(offset));
         // A sample that is not finite is dropped as zero (counted): never poison a pixel.
         if (std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z)) sum += glm::dvec3(L);
       }

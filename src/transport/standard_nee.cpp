@@ -18,37 +18,70 @@ bool light_visible(const Scene& scene, glm::vec3 p, glm::vec3 ng, const LightSam
 
 glm::vec3 StandardNee::sample_light(const Scene& scene, size_t index, float pmf,
                                     const SurfaceInteraction& si, const ShadingBsdf& bsdf,
-                                    glm::vec2 u2, uint64_t* rays) const {
+                                    const PrevVertex& prev, glm::vec2 u2, PathSampler& sampler,
+                                    uint64_t* rays) const {
   const Light& light = scene.lights()[index];
   const std::optional<LightSample> ls = light_sample_li(light, LightSampleContext{si.p}, u2);
   if (!ls || !(ls->pdf > 0.0f) || pmf <= 0.0f) return glm::vec3(0.0f);
   if (m_mode == DirectMode::BsdfOnly && !ls->is_delta) return glm::vec3(0.0f);
-  const glm::vec3 f = bsdf.eval(si.wo, ls->wi) * std::abs(glm::dot(ls->wi, bsdf.frame.n));
-  if (f.x <= 0.0f && f.y <= 0.0f && f.z <= 0.0f) return glm::vec3(0.0f);
   if (ls->Li.x <= 0.0f && ls->Li.y <= 0.0f && ls->Li.z <= 0.0f) return glm::vec3(0.0f);
+  glm::vec3 f;
+  float bsdf_pdf = -1.0f;  // < 0: ask bsdf.pdf below
+  if (bsdf.black) {
+    return glm::vec3(0.0f);
+  } else if (bsdf.glint) {
+    const glm::vec2 r2 = sampler.next2d();
+    const glm::dvec3 residual_u(sampler.next1d(), r2.x, r2.y);
+    // Smooth glints: no MIS (glint_bsdf.h, is_smooth). Infinite emitters are left to BSDF
+    // sampling (light sampling a near-mirror under an environment is hopeless).
+    if (m_mode == DirectMode::Mis && bsdf.glint->is_smooth() && !std::isfinite(ls->dist) && !ls->is_delta)
+      return glm::vec3(0.0f);
+    if (ls->is_delta || m_mode != DirectMode::Mis || bsdf.glint->is_smooth()) {
+      // The filtered BRDF with h~ linearized over the footprint (DESIGN §6, Eq. 24): the
+      // light is a point (or direction) the footprint sees under varying half vectors.
+      const DirectionSource from_prev{prev.p, false};
+      const DirectionSource from_light{si.p + ls->wi * ls->dist, !std::isfinite(ls->dist)};
+      f = bsdf.glint->eval_linearized(si.wo, ls->wi, from_prev, from_light, residual_u).f;
+    } else {
+      // Combined with BSDF sampling by MIS: the same integrand BSDF sampling estimates (h
+      // fixed over the footprint). Weights that partition two different integrands (fixed
+      // and linearized h) bias the sum towards the linearized one where BSDF sampling is
+      // weak: measured +13% at α = 0.005. The two integrands differ by the far-field error.
+      const GlintEval e = bsdf.glint->eval(si.wo, ls->wi, residual_u);
+      f = e.f;
+      bsdf_pdf = e.pdf_mis;
+    }
+  } else {
+    f = bsdf.eval(si.wo, ls->wi);
+  }
+  f *= std::abs(glm::dot(ls->wi, bsdf.frame.n));
+  if (f.x <= 0.0f && f.y <= 0.0f && f.z <= 0.0f) return glm::vec3(0.0f);
   ++*rays;
   if (!light_visible(scene, si.p, si.ng, *ls)) return glm::vec3(0.0f);
   const float p_light = pmf * ls->pdf;
   float w = 1.0f;
-  if (!ls->is_delta && m_mode == DirectMode::Mis) w = mis(p_light, bsdf.pdf(si.wo, ls->wi));
+  const bool smooth_glint = bsdf.glint && bsdf.glint->is_smooth();
+  if (!ls->is_delta && m_mode == DirectMode::Mis && !smooth_glint)
+    w = mis(p_light, bsdf_pdf >= 0.0f ? bsdf_pdf : bsdf.pdf(si.wo, ls->wi));
   return f * ls->Li * (w / p_light);
 }
 
 glm::vec3 StandardNee::direct(const Scene& scene, const SurfaceInteraction& si,
-                              const ShadingBsdf& bsdf, PathSampler& sampler,
-                              uint64_t* rays) const {
+                              const ShadingBsdf& bsdf, const PrevVertex& prev,
+                              PathSampler& sampler, uint64_t* rays) const {
   const size_t n = scene.lights().size();
   if (n == 0) return glm::vec3(0.0f);
   if (n <= kAllLightsMax) {
     glm::vec3 L(0.0f);
-    for (size_t i = 0; i < n; ++i) L += sample_light(scene, i, 1.0f, si, bsdf, sampler.next2d(), rays);
+    for (size_t i = 0; i < n; ++i)
+      L += sample_light(scene, i, 1.0f, si, bsdf, prev, sampler.next2d(), sampler, rays);
     return L;
   }
   const float u_light = sampler.next1d();
   const glm::vec2 u2 = sampler.next2d();
   float pmf = 0.0f;
   const size_t index = scene.light_sampler().sample(u_light, &pmf);
-  return sample_light(scene, index, pmf, si, bsdf, u2, rays);
+  return sample_light(scene, index, pmf, si, bsdf, prev, u2, sampler, rays);
 }
 
 float StandardNee::selection_pmf(const Scene& scene, size_t index) {
@@ -58,6 +91,11 @@ float StandardNee::selection_pmf(const Scene& scene, size_t index) {
 float StandardNee::emission_weight(const Scene& scene, const PrevVertex& prev, int light_index,
                                    glm::vec3 dir, glm::vec3 p_light, glm::vec3 n_light) const {
   if (prev.is_delta) return 1.0f;
+  if (prev.glint && prev.glint->is_smooth() && m_mode == DirectMode::Mis) {
+    // Light sampling took every finite emitter, BSDF sampling keeps the infinite ones
+    // (see direct()).
+    return light_is_infinite(scene.lights()[static_cast<size_t>(light_index)]) ? 1.0f : 0.0f;
+  }
   switch (m_mode) {
     case DirectMode::BsdfOnly: return 1.0f;
     case DirectMode::LightOnly: return 0.0f;
@@ -66,7 +104,7 @@ float StandardNee::emission_weight(const Scene& scene, const PrevVertex& prev, i
   const Light& light = scene.lights()[static_cast<size_t>(light_index)];
   const float pdf_light = selection_pmf(scene, static_cast<size_t>(light_index)) *
                           light_pdf_li(light, LightSampleContext{prev.p}, dir, p_light, n_light);
-  return mis(prev.bsdf_pdf, pdf_light);
+  return mis(prev.pdf_towards(dir), pdf_light);
 }
 
 }  // namespace glint

@@ -285,10 +285,11 @@ TEST(Material, NormalMapNestedWithTwosided) {
 
 TEST(Material, Errors) {
   const std::string dir = test::scratch_dir("material");
-  EXPECT_CONTAINS(build_error("<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n</bsdf>\n"),
-                  "mat.xml:2: the glint BSDF is parsed but not rendered yet (coming with the glint materials)");
-  EXPECT_CONTAINS(build_error("<bsdf type=\"twosided\">\n<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n</bsdf></bsdf>\n"),
-                  "mat.xml:3: the glint BSDF");
+  EXPECT_CONTAINS(build_error("<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n"
+                              "<float name=\"int_ior\" value=\"1.5\"/>\n</bsdf>\n"),
+                  "mat.xml:2: glint BSDF: the dielectric base (int_ior/ext_ior) is not rendered yet");
+  EXPECT_CONTAINS(build_error("<bsdf type=\"twosided\">\n<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"scratches:0\"/>\n</bsdf></bsdf>\n"),
+                  "mat.xml:3: glint BSDF: ");
   const std::string ni = build_error("<bsdf type=\"conductor\">\n<string name=\"material\" value=\"Ni_palik\"/>\n</bsdf>\n");
   EXPECT_CONTAINS(ni, "mat.xml:3");
   EXPECT_CONTAINS(ni, "'Ni_palik'");

@@ -16,21 +16,14 @@
 #pragma once
 
 #include <glint/core/math.h>
+#include <glint/render/bsdf_sample.h>
 #include <glint/render/microfacet.h>
+#include <glint/render/slope_lobe.h>
 
 #include <optional>
 #include <variant>
 
 namespace glint {
-
-struct BsdfSample {
-  glm::vec3 wi{0.0f};     // sampled incident direction (local frame)
-  glm::vec3 f{0.0f};      // BSDF value (delta coefficient for delta lobes), no cosine
-  float pdf = 0.0f;       // solid angle (delta: discrete lobe probability)
-  bool is_delta = false;  // sampled a specular (Dirac) lobe
-  bool is_transmission = false;
-  float eta = 1.0f;       // relative IOR η_i / η_o crossed by the sample (1 for reflection)
-};
 
 // Ideal diffuse reflector, f = albedo / π.
 struct Lambert {
@@ -76,7 +69,10 @@ struct RoughDielectric {
   std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
 };
 
-using Bsdf = std::variant<Lambert, Conductor, RoughConductor, Dielectric, RoughDielectric>;
+// SlopeTranslatedConductor (slope_lobe.h): the glint materials' plain-normal-mapping
+// baseline (`--glints off`).
+using Bsdf = std::variant<Lambert, Conductor, RoughConductor, Dielectric, RoughDielectric,
+                          SlopeTranslatedConductor>;
 
 inline glm::vec3 bsdf_eval(const Bsdf& b, glm::vec3 wo, glm::vec3 wi) {
   return std::visit([&](const auto& x) { return x.eval(wo, wi); }, b);
@@ -90,6 +86,7 @@ inline std::optional<BsdfSample> bsdf_sample(const Bsdf& b, glm::vec3 wo, float 
 }
 // True when every lobe is a Dirac delta (no point in light sampling).
 inline bool bsdf_is_delta(const Bsdf& b) {
+  if (const auto* s = std::get_if<SlopeTranslatedConductor>(&b)) return s->is_smooth();
   return std::holds_alternative<Conductor>(b) || std::holds_alternative<Dielectric>(b);
 }
 

@@ -43,6 +43,14 @@ struct PixelFilter {
     return glm::vec2(0.0f);
   }
 
+  // DESIGN §6: a glint footprint of std σ/√2 filters once more what the jitter already
+  // filtered; weighting footprint-filtered terms by w(x) = K_{σ/√2}(x) / K_σ(x) =
+  // 2 exp(−|x|²/(2σ²)) makes the two together the gaussian K_σ exactly. Other filters: 1.
+  float footprint_weight(glm::vec2 x) const {
+    if (type != FilterType::Gaussian) return 1.0f;
+    return 2.0f * std::exp(-glm::dot(x, x) / (2.0f * stddev * stddev));
+  }
+
   // Inverse CDF of the unit tent 1 − |x| on [−1, 1].
   static float tent_inverse_cdf(float u) {
     return u < 0.5f ? std::sqrt(2.0f * u) - 1.0f : 1.0f - std::sqrt(std::max(0.0f, 2.0f - 2.0f * u));

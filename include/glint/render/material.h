@@ -5,6 +5,8 @@
 
 #include <glint/core/frame.h>
 #include <glint/render/bsdfs.h>
+#include <glint/render/glint_bsdf.h>
+#include <glint/render/glint_map.h>
 #include <glint/render/interaction.h>
 #include <glint/render/scene_desc.h>
 #include <glint/render/texture.h>
@@ -30,11 +32,17 @@ struct ShadingBsdf {
   // on the same side of it as of frame.n, else f = pdf = 0 (Mitsuba 3's normalmap checks
   // the light direction; glint checks both so that f stays reciprocal).
   glm::vec3 unperturbed_n{0.0f};
+  // A glint material (glint_bsdf.h): when set it replaces `bsdf`. eval is then the filtered
+  // BRDF at fixed h (residual uniforms 0.5), pdf the MIS density, sample the footprint
+  // sampler; light sampling calls glint->eval_linearized directly (standard_nee.cpp).
+  std::optional<GlintBsdf> glint;
 
   glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
   float pdf(glm::vec3 wo, glm::vec3 wi) const;
-  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
-  bool is_delta() const { return bsdf_is_delta(bsdf); }
+  // u_lobe, u2: the closed-form BSDFs' numbers; u2b: two more (glint materials use 5).
+  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2,
+                                   glm::vec2 u2b = glm::vec2(0.5f)) const;
+  bool is_delta() const { return !glint && bsdf_is_delta(bsdf); }
 };
 
 // One scene BSDF, built once; at() is const, allocation-free and thread-safe.
@@ -61,6 +69,19 @@ class TextureCache {
   std::map<std::string, std::shared_ptr<const BitmapTexture>> m_textures;
 };
 
+// What materials load once and share: bitmap textures, glint maps (with their trees), and
+// whether glint BSDFs render as glints or, with glints = false (`--glints off`), as plain
+// normal-mapped microfacet surfaces: the map's slope at the hit point (interpolated over
+// its texel triangle, as the NDF queries interpolate) shifts the GGX lobe in slope space
+// (slope_lobe.h), sampled the standard way — what Mitsuba or pbrt would do.
+struct MaterialResources {
+  explicit MaterialResources(std::string map_cache_dir = default_map_cache_dir())
+      : glint_maps(std::move(map_cache_dir)) {}
+  TextureCache textures;
+  GlintMapCache glint_maps;
+  bool glints = true;
+};
+
 // Builds SceneDesc::bsdfs[index] (and its children). Throws glint::Error "file:line: ..."
 // for what the renderer cannot honour (a conductor name without η/k data, the `glint` BSDF
 // before the glint materials exist, a nested BSDF type that is invalid where it is used)
@@ -71,6 +92,7 @@ class TextureCache {
 // frame from_normal_tangent(n', dpdu); rough BSDFs whose GGX distribution is
 // effectively_smooth() become the smooth (delta) ones.
 Material build_material(const SceneDesc& scene, int index, TextureCache& textures);
+Material build_material(const SceneDesc& scene, int index, MaterialResources& resources);
 
 // The default material of a shape without a BSDF: diffuse, reflectance 0.5 (Mitsuba).
 Material default_material();

@@ -18,6 +18,8 @@
 namespace glint {
 
 struct SceneLoadOptions {
+  bool glints = true;            // false: glint BSDFs as plain normal-mapped microfacets
+  std::string map_cache_dir = default_map_cache_dir();  // generated glint maps
   int sphere_subdivisions = 64;  // θ bands of a tessellated `sphere` (area short by ~0.05%)
   int disk_segments = 128;
 };

@@ -41,12 +41,21 @@ RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteract
 
 // Radiance along the camera ray `rd` (world units: W/(m² sr)). *rays is incremented by the
 // number of rays traced (camera + continuation + shadow).
+// footprint_weight: DESIGN §6's w(x) = K_{σ/√2}(x)/K_σ(x) for this camera sample's offset
+// x from the pixel centre. Everything scattered by a glint material at the first hit is
+// filtered by the footprint there, so it is weighted by w(x) (E[w · footprint-filtered] =
+// the pixel filter applied once); 1 for other filters (a little extra blur, documented).
 template <class Strategy>
 glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSettings& settings,
-                     RayDifferential rd, PathSampler& sampler, uint64_t* rays) {
+                     RayDifferential rd, PathSampler& sampler, uint64_t* rays,
+                     float footprint_weight = 1.0f) {
   glm::vec3 L(0.0f), beta(1.0f);
   float eta_scale = 1.0f;
   PrevVertex prev;  // the camera: emission found by the first ray has weight 1
+  prev.p = rd.ray.o;
+  // Two BSDF slots, alternating by depth: the previous vertex's BSDF stays alive while the
+  // next ray's emission is weighted (a glint vertex's MIS density is computed lazily).
+  ShadingBsdf slots[2];
   for (int depth = 1;; ++depth) {
     ++*rays;
     SurfaceInteraction si;
@@ -73,13 +82,16 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     }
     if (settings.max_depth >= 0 && depth >= settings.max_depth) break;
 
-    const ShadingBsdf bsdf = scene.material_of(si.mesh_id).at(si);
+    ShadingBsdf& bsdf = slots[depth & 1];
+    bsdf = scene.material_of(si.mesh_id).at(si);
     if (bsdf.black) break;
-    if (!bsdf.is_delta()) L += beta * strategy.direct(scene, si, bsdf, sampler, rays);
+    if (depth == 1 && bsdf.glint) beta *= footprint_weight;
+    if (!bsdf.is_delta()) L += beta * strategy.direct(scene, si, bsdf, prev, sampler, rays);
 
     const float u_lobe = sampler.next1d();
     const glm::vec2 u2 = sampler.next2d();
-    const std::optional<BsdfSample> bs = bsdf.sample(si.wo, u_lobe, u2);
+    const glm::vec2 u2b = sampler.next2d();
+    const std::optional<BsdfSample> bs = bsdf.sample(si.wo, u_lobe, u2, u2b);
     if (!bs || !(bs->pdf > 0.0f)) break;
     beta *= bs->f * (std::abs(glm::dot(bs->wi, bsdf.frame.n)) / bs->pdf);
     if (bs->is_transmission) eta_scale *= sqr(bs->eta);
@@ -91,7 +103,8 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
       if (sampler.next1d() >= q) break;
       beta /= q;
     }
-    prev = PrevVertex{si.p, bs->pdf, bs->is_delta};
+    prev = PrevVertex{si.p, bs->pdf_for_mis(), bs->is_delta, nullptr, si.wo};
+    if (bsdf.glint) prev.glint = &*bsdf.glint;
     rd = spawn_ray(rd, si, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
                    settings.rough_spread);
   }

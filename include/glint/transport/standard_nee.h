@@ -19,8 +19,11 @@ class StandardNee {
   // More lights: one light chosen ∝ power. One shadow ray per sample; MIS weight
   // w = h(p_light, p_bsdf), p_light including the selection probability.
   static constexpr size_t kAllLightsMax = 4;
+  // Glint materials are evaluated with the half vector linearized over the footprint
+  // (GlintBsdf::eval_linearized: from prev.p and the light point), their MIS weights from
+  // the deterministic part of the filtered density.
   glm::vec3 direct(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
-                   PathSampler& sampler, uint64_t* rays) const;
+                   const PrevVertex& prev, PathSampler& sampler, uint64_t* rays) const;
   float emission_weight(const Scene& scene, const PrevVertex& prev, int light_index,
                         glm::vec3 dir, glm::vec3 p_light, glm::vec3 n_light) const;
 
@@ -30,7 +33,8 @@ class StandardNee {
 
  private:
   glm::vec3 sample_light(const Scene& scene, size_t index, float pmf, const SurfaceInteraction& si,
-                         const ShadingBsdf& bsdf, glm::vec2 u2, uint64_t* rays) const;
+                         const ShadingBsdf& bsdf, const PrevVertex& prev, glm::vec2 u2,
+                         PathSampler& sampler, uint64_t* rays) const;
   float mis(float pf, float pg) const {
     return m_heuristic == MisHeuristic::Power ? power_heuristic(pf, pg) : balance_heuristic(pf, pg);
   }

@@ -8,7 +8,9 @@
 //   // glint NEE, SNEE …), already MIS-weighted against BSDF sampling, WITHOUT the path
 //   // throughput: L += β · direct(...). *rays counts the rays it traced.
 //   glm::vec3 direct(const Scene&, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
-//                    PathSampler& sampler, uint64_t* rays) const;
+//                    const PrevVertex& prev, PathSampler& sampler, uint64_t* rays) const;
+//   (prev: the vertex the ray to si came from — the camera at the first hit —, which glint
+//   materials need for the half vector's change over the footprint)
 //
 //   // The MIS weight the BSDF-sampling technique keeps for emission it found: the ray
 //   // left `prev` (sampled with solid-angle density prev.bsdf_pdf, not a delta lobe) and
@@ -22,14 +24,22 @@
 #pragma once
 
 #include <glint/core/math.h>
+#include <glint/render/glint_bsdf.h>
 
 namespace glint {
 
 // The vertex a BSDF-sampled ray left from.
 struct PrevVertex {
-  glm::vec3 p{0.0f};        // shading point
+  glm::vec3 p{0.0f};        // shading point (the camera position for camera rays)
   float bsdf_pdf = 0.0f;    // solid-angle density of the sampled direction
   bool is_delta = true;     // sampled a Dirac lobe (or the camera): emission weight 1
+  // A glint vertex: its MIS density costs an NDF query, computed only when asked
+  // (pdf_towards) from the vertex's BSDF, which the path tracer keeps alive meanwhile.
+  const GlintBsdf* glint = nullptr;
+  glm::vec3 wo{0.0f};
+
+  // The density MIS weights use for the direction `dir` (unit) sampled at this vertex.
+  float pdf_towards(glm::vec3 dir) const { return glint ? glint->pdf_mis(wo, dir) : bsdf_pdf; }
 };
 
 enum class MisHeuristic { Balance, Power };

@@ -1,0 +1,97 @@
+// glint/render/glint_bsdf.h — the glint conductor at one shading point: the BRDF filtered
+// over the pixel footprint on a high-resolution normal map (DESIGN §6, paper §5).
+//
+//   f(wo, wi) = F(wo·h) G2(wo, wi) P̄(h~) / (4 cos θo cos θi cos⁴θh)
+//
+// in the base shading frame (z = interpolated normal, x along dp/du), where P̄ is the
+// footprint-filtered slope density of the map's microfacets (ndf_query.h) with GGX lobes of
+// roughness α translated to each texel triangle's slopes (α = 0: the smooth Jacobian).
+// G2 is the height-correlated Smith term of GGX(α) in the base frame (1 for α = 0): an
+// approximation (the translated lobes' exact masking is not a Smith term) that makes a flat
+// map equal the rough conductor exactly. F is the conductor's Fresnel term at wo·h.
+//
+// Two evaluations differ by the far-field approximation (DESIGN §6):
+//  * eval_linearized (light sampling): h~ linearized over the footprint from where wo and
+//    wi come from (Eq. 24), and the base normal's curvature (Eq. 23);
+//  * eval / pdf at fixed h (BSDF sampling's marginal density: what sample() draws).
+// MIS weights use the deterministic (clamped) part of P̄ only, so they never depend on the
+// residual's random number; every estimate uses the full unbiased value.
+#pragma once
+
+#include <glint/core/frame.h>
+#include <glint/ndf/footprint.h>
+#include <glint/ndf/ndf_query.h>
+#include <glint/render/bsdfs.h>
+#include <glint/render/glint_map.h>
+#include <glint/render/interaction.h>
+
+#include <memory>
+#include <optional>
+
+namespace glint {
+
+// What a `glint` scene BSDF holds (conductor base).
+struct GlintParams {
+  std::shared_ptr<const GlintMap> map;
+  double tiling = 1.0;            // map repetitions per unit uv
+  glm::dvec2 alpha{0.0};          // microfacet roughness; (0, 0) = smooth
+  NdfMode mode = NdfMode::Rough;  // Rough or Conservative (α > 0); α = 0 is always Smooth
+  glm::vec3 eta{0.0f}, k{1.0f};   // conductor IOR
+  double footprint_sigma = 0.3536;  // footprint std. dev. in pixels (DESIGN §6: σ_filter/√2)
+};
+
+// Where the directions at a glint point come from, for the linearized half vector: a point
+// (the camera, the previous vertex, a point on a light) or a direction at infinity.
+struct DirectionSource {
+  glm::vec3 point{0.0f};
+  bool at_infinity = true;
+};
+
+struct GlintEval {
+  glm::vec3 f{0.0f};                // unbiased filtered BRDF (no cosine)
+  glm::vec3 f_deterministic{0.0f};  // its clamped part
+  float pdf_mis = 0.0f;             // eval() only: pdf_mis(wo, wi), from the same query
+};
+
+class GlintBsdf {
+ public:
+  // frame: the base shading frame at si (z = si.ns, s along si.dpdu).
+  GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame);
+
+  // f with h~ linearized over the footprint (light sampling). wo, wi: unit, world.
+  // residual_u: the rough mode's residual uniforms.
+  GlintEval eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
+                            const DirectionSource& wi_source, glm::dvec3 residual_u) const;
+  // f at fixed h (no linearization): consistent with sample() and pdf().
+  GlintEval eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const;
+  // Density of sample() in solid angle of wi, from the deterministic part of P̄ at fixed h
+  // (P̄_det / (cos³θh · 4 |wo·h|), DESIGN §6): for MIS weights.
+  float pdf_mis(glm::vec3 wo, glm::vec3 wi) const;
+  // t ~ W, then the GGX lobe translated to the map's slope at t (and the curvature), then
+  // mirror reflection. The returned f·|cos θi|/pdf is the exact weight F G |wo·m| /
+  // (cos θo cos θm) (P̄ cancels); pdf is set to 1. mis_pdf is left unset (< 0): it costs a
+  // query, so the path tracer asks pdf_mis(wo, wi) only when the ray finds an emitter.
+  // u: 5 uniforms. wi in world space.
+  std::optional<BsdfSample> sample(glm::vec3 wo, const double u[5]) const;
+
+  // α = 0: the smooth Jacobian. Its fixed-h density is singular on flat facets (a flat map
+  // is a mirror: P̄ at fixed h is a Dirac peak), so smooth glints are not combined with BSDF
+  // sampling by MIS: light sampling (linearized h, where the footprint's change of h~
+  // spreads the peak) takes every emitter it can sample (standard_nee.cpp).
+  bool is_smooth() const { return m_query.mode == NdfMode::Smooth; }
+
+  const FootprintKernel& kernel() const { return m_kernel; }
+  const NdfQuery& query() const { return m_query; }
+
+ private:
+  glm::vec3 prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) const;  // F G / (4 cos cos cos⁴)
+
+  const GlintParams* m_params;
+  Frame m_frame;
+  glm::vec3 m_p;
+  glm::dvec3 m_dpdu_l, m_dpdv_l;  // dp per unit map uv, local frame
+  NdfQuery m_query;               // footprint, curvature, α, mode; h~ filled per call
+  FootprintKernel m_kernel;
+};
+
+}  // namespace glint

@@ -1,0 +1,136 @@
+// src/render/glint_bsdf.cpp — the filtered glint BRDF at a shading point (DESIGN §6).
+#include <glint/render/glint_bsdf.h>
+
+#include <glint/ndf/slope.h>
+#include <glint/render/fresnel.h>
+#include <glint/render/microfacet.h>
+
+namespace glint {
+
+namespace {
+
+Footprint make_footprint(const GlintParams& p, const SurfaceInteraction& si) {
+  glm::dvec2 uv = glm::dvec2(si.uv) * p.tiling;
+  uv -= glm::floor(uv);  // the map tiles: keep the centre in [0, 1)²
+  return Footprint::from_differentials(uv, glm::dvec2(si.diff.duvdx) * p.tiling,
+                                       glm::dvec2(si.diff.duvdy) * p.tiling, p.footprint_sigma);
+}
+
+// d(slope)/dh for slope(h) = (−hx/hz, −hy/hz).
+glm::dvec2 slope_derivative(glm::dvec3 h, glm::dvec3 dh) {
+  const double iz = 1.0 / h.z;
+  return {-dh.x * iz + h.x * dh.z * iz * iz, -dh.y * iz + h.y * dh.z * iz * iz};
+}
+
+// d(unit direction from p towards `source`)/dp applied to dp: −(I − w wᵀ) dp / distance.
+glm::dvec3 direction_change(glm::dvec3 w, double distance, glm::dvec3 dp) {
+  return -(dp - w * glm::dot(w, dp)) / distance;
+}
+
+}  // namespace
+
+GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame)
+    : m_params(&params), m_frame(frame), m_p(si.p),
+      m_kernel(make_footprint(params, si), params.map->map().width(), params.map->map().height()) {
+  const double inv_tiling = 1.0 / params.tiling;
+  m_dpdu_l = glm::dvec3(frame.to_local(si.dpdu)) * inv_tiling;
+  m_dpdv_l = glm::dvec3(frame.to_local(si.dpdv)) * inv_tiling;
+  m_query.footprint = make_footprint(params, si);
+  m_query.alpha = params.alpha;
+  m_query.mode = params.alpha.x > 0.0 || params.alpha.y > 0.0 ? params.mode : NdfMode::Smooth;
+  // Eq. 23: the base normal's slope over the footprint, n~_s(t) ≈ (−dn_l.x, −dn_l.y) per
+  // unit map uv (first order in the local frame at the centre).
+  const glm::dvec3 dndu = glm::dvec3(frame.to_local(si.dndu)) * inv_tiling;
+  const glm::dvec3 dndv = glm::dvec3(frame.to_local(si.dndv)) * inv_tiling;
+  m_query.dnormal_duv = glm::dmat2(-dndu.x, -dndu.y, -dndv.x, -dndv.y);
+}
+
+glm::vec3 GlintBsdf::prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) const {
+  const glm::vec3 F = fresnel_conductor(glm::dot(wo_l, h_l), m_params->eta, m_params->k);
+  float G = 1.0f;
+  if (m_query.mode != NdfMode::Smooth) {
+    const GgxDistribution ggx(static_cast<float>(m_params->alpha.x), static_cast<float>(m_params->alpha.y));
+    G = ggx.G(wo_l, wi_l);
+  }
+  const float c2 = h_l.z * h_l.z;
+  return F * (G / (4.0f * wo_l.z * wi_l.z * c2 * c2));
+}
+
+GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
+                                     const DirectionSource& wi_source, glm::dvec3 residual_u) const {
+  const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
+  if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return {};
+  const glm::dvec3 sum = glm::dvec3(wo_l) + glm::dvec3(wi_l);
+  const double len = glm::length(sum);
+  if (!(len > 1e-12)) return {};
+  const glm::dvec3 h = sum / len;
+  if (h.z <= 0.0) return {};
+  NdfQuery q = m_query;
+  q.half_slope = normal_to_slope(h);
+  q.residual_u = residual_u;
+  // Eq. 24: ∂h~/∂u = (∂slope/∂h)(∂h/∂p)(∂p/∂u), h = (wo + wi)/|wo + wi|.
+  auto dhalf = [&](glm::dvec3 dp) {
+    glm::dvec3 dsum(0.0);
+    if (!wo_source.at_infinity)
+      dsum += direction_change(glm::dvec3(wo_l), glm::length(glm::dvec3(wo_source.point - m_p)), dp);
+    if (!wi_source.at_infinity)
+      dsum += direction_change(glm::dvec3(wi_l), glm::length(glm::dvec3(wi_source.point - m_p)), dp);
+    const glm::dvec3 dh = (dsum - h * glm::dot(h, dsum)) / len;
+    return slope_derivative(h, dh);
+  };
+  q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
+  const NdfResult r = evaluate_ndf(m_params->map->tree(), m_kernel, q);
+  const glm::vec3 pre = prefactor(wo_l, wi_l, glm::vec3(h));
+  return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic)};
+}
+
+GlintEval GlintBsdf::eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const {
+  const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
+  if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return {};
+  const glm::vec3 h = glm::normalize(wo_l + wi_l);
+  if (!(h.z > 0.0f)) return {};
+  NdfQuery q = m_query;
+  q.residual_u = residual_u;
+  const NdfResult r = pdf_microfacet_slope(m_params->map->tree(), m_kernel, q,
+                                           normal_to_slope(glm::dvec3(h)));
+  const glm::vec3 pre = prefactor(wo_l, wi_l, h);
+  const float pdf = static_cast<float>(
+      r.deterministic / (double(h.z) * h.z * h.z * 4.0 * std::abs(glm::dot(wo_l, h))));
+  return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic), pdf};
+}
+
+float GlintBsdf::pdf_mis(glm::vec3 wo, glm::vec3 wi) const {
+  const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
+  if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return 0.0f;
+  const glm::vec3 h = glm::normalize(wo_l + wi_l);
+  if (!(h.z > 0.0f)) return 0.0f;
+  const NdfResult r = pdf_microfacet_slope(m_params->map->tree(), m_kernel, m_query,
+                                           normal_to_slope(glm::dvec3(h)));
+  // Slope area → solid angle of h: d(slope area) = dω_h / cos³θh; reflection: 1/(4|wo·h|).
+  return static_cast<float>(r.deterministic / (double(h.z) * h.z * h.z * 4.0 * std::abs(glm::dot(wo_l, h))));
+}
+
+std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5]) const {
+  const glm::vec3 wo_l = m_frame.to_local(wo);
+  if (wo_l.z <= 0.0f) return std::nullopt;
+  const glm::dvec2 m_slope = sample_microfacet_slope(m_params->map->tree(), m_kernel, m_query, u);
+  const glm::vec3 m = glm::vec3(slope_to_normal(m_slope));
+  const float wo_m = glm::dot(wo_l, m);
+  if (!(wo_m > 0.0f)) return std::nullopt;
+  const glm::vec3 wi_l = reflect_dir(wo_l, m);
+  if (!(wi_l.z > 0.0f)) return std::nullopt;
+  BsdfSample s;
+  s.wi = m_frame.to_world(wi_l);
+  const glm::vec3 F = fresnel_conductor(wo_m, m_params->eta, m_params->k);
+  float G = 1.0f;
+  if (m_query.mode != NdfMode::Smooth) {
+    const GgxDistribution ggx(static_cast<float>(m_params->alpha.x), static_cast<float>(m_params->alpha.y));
+    G = ggx.G(wo_l, wi_l);
+  }
+  // f cos θi / pdf = F G |wo·m| / (cos θo cos θm): P̄ cancels between f and the marginal pdf.
+  s.pdf = 1.0f;
+  s.f = F * (G * wo_m / (wo_l.z * m.z * wi_l.z));
+  return s;
+}
+
+}  // namespace glint

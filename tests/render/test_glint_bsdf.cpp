@@ -1,0 +1,447 @@
+// tests/render/test_glint_bsdf.cpp — the glint conductor at one shading point (GlintBsdf):
+// flat-map equality with the rough conductor, χ² of the sampler against its marginal
+// density, the sample weight, the smooth (α = 0) mode, and the far-field limit of the
+// linearized half vector.
+#include <glint/core/frame.h>
+#include <glint/core/rng.h>
+#include <glint/ndf/generators.h>
+#include <glint/ndf/slope.h>
+#include <glint/render/bsdfs.h>
+#include <glint/render/fresnel.h>
+#include <glint/render/glint_bsdf.h>
+#include <glint/render/glint_map.h>
+#include <glint/render/microfacet.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "support/chi2.h"
+#include "support/directions.h"
+#include "support/numerical_integration.h"
+
+namespace glint {
+namespace {
+
+using test::dir_from;
+
+const ConductorIor kCu = *conductor_ior("Cu");
+
+std::shared_ptr<const GlintMap> flat_map() {
+  static const auto map = std::make_shared<const GlintMap>(NormalMap(64, 64), "flat");
+  return map;
+}
+// Bumps strong and small enough that a footprint of a few texels sees a real spread of
+// slopes (the default bumps:128 are 64 texels wide: nearly a flat map at this footprint).
+std::shared_ptr<const GlintMap> bumps_map() {
+  static const auto map = std::make_shared<const GlintMap>(
+      generate_normal_map(parse_generator_spec("bumps:128:seed=2:strength=0.3:feature=16")),
+      "bumps");
+  return map;
+}
+
+// A shading point with a tilted shading normal and a tangent not orthogonal to it (the
+// frame's Gram–Schmidt matters), uv differentials of `duv` per pixel.
+SurfaceInteraction make_si(glm::vec2 uv, float duv) {
+  SurfaceInteraction si;
+  si.p = glm::vec3(0.3f, -0.2f, 1.5f);
+  si.ng = glm::vec3(0.0f, 0.0f, 1.0f);
+  si.ns = glm::normalize(glm::vec3(0.15f, -0.1f, 1.0f));
+  si.dpdu = glm::vec3(1.0f, 0.1f, 0.05f);
+  si.dpdv = glm::vec3(-0.05f, 1.0f, 0.1f);
+  si.uv = uv;
+  si.diff.duvdx = glm::vec2(duv, 0.0f);
+  si.diff.duvdy = glm::vec2(0.0f, duv);
+  return si;
+}
+// As src/render/material.cpp builds it (resolve_glint receives this frame).
+Frame frame_of(const SurfaceInteraction& si) { return Frame::from_normal_tangent(si.ns, si.dpdu); }
+
+GlintParams make_params(std::shared_ptr<const GlintMap> map, glm::dvec2 alpha, NdfMode mode) {
+  GlintParams p;
+  p.map = std::move(map);
+  p.alpha = alpha;
+  p.mode = mode;
+  p.eta = kCu.eta;
+  p.k = kCu.k;
+  return p;
+}
+
+// Uniform direction in the upper hemisphere of `frame`, not closer than ~3° to the horizon.
+glm::vec3 random_upper(Rng& rng, const Frame& frame) {
+  return frame.to_world(dir_from(0.05 + 0.95 * rng.next_double(), 2.0 * kPi * rng.next_double()));
+}
+
+double rel_diff(glm::vec3 a, glm::vec3 b) {
+  double m = 0.0;
+  for (int c = 0; c < 3; ++c) {
+    const double s = std::max(std::abs(double(a[c])), std::abs(double(b[c])));
+    if (s > 0.0) m = std::max(m, std::abs(double(a[c]) - double(b[c])) / s);
+  }
+  return m;
+}
+
+// ---- 1. Flat map: the rough conductor exactly ------------------------------------------------
+// On a flat map every slope triangle of the footprint is the single point h~, so P̄(h~) is
+// P(h~) = D(h) cos⁴θh times W/Z summed to 1, and f = F G D / (4 cos θo cos θi).
+//  * BruteForce: no clamp, exact everywhere.
+//  * Rough: every triangle passes or fails the √19 α clamp together (they are the same
+//    point), so either the deterministic sum is P(h~) and the residual is 0, or the sum is
+//    0 and the residual — P at any footprint point, all equal to P(h~) — is exactly the
+//    rest. So value = P(h~) for *every* residual draw, not only on average: we check each
+//    of 200 pairs with its own random residual uniforms, and that both branches occur.
+//  * Conservative (99.9% clamp, no residual — the paper's biased baseline): P(h~) inside
+//    the clamp |h~/α| ≤ √999, exactly 0 outside it; we check both (and count them).
+struct FlatCase {
+  glm::dvec2 alpha;
+  NdfMode mode;
+};
+
+TEST(GlintBsdfFlat, EqualsRoughConductor) {
+  const std::vector<FlatCase> cases = {
+      {{0.1, 0.1}, NdfMode::Rough},          {{0.1, 0.1}, NdfMode::Conservative},
+      {{0.1, 0.1}, NdfMode::BruteForce},     {{0.05, 0.2}, NdfMode::Rough},
+      {{0.05, 0.2}, NdfMode::Conservative},  {{0.05, 0.2}, NdfMode::BruteForce},
+  };
+  const SurfaceInteraction si = make_si({0.37f, 0.61f}, 0.02f);
+  const Frame frame = frame_of(si);
+  for (const FlatCase& c : cases) {
+    const GlintParams params = make_params(flat_map(), c.alpha, c.mode);
+    const GlintBsdf bsdf(params, si, frame);
+    const RoughConductor rc{float(c.alpha.x), float(c.alpha.y), kCu.eta, kCu.k};
+    Rng rng(17, 3);
+    int residual_branch = 0, det_branch = 0, outside_clamp = 0;
+    double worst = 0.0, worst_lin = 0.0;
+    for (int i = 0; i < 200; ++i) {
+      const glm::vec3 wo = random_upper(rng, frame), wi = random_upper(rng, frame);
+      const glm::dvec3 ru(rng.next_double(), rng.next_double(), rng.next_double());
+      const glm::vec3 wo_l = frame.to_local(wo), wi_l = frame.to_local(wi);
+      glm::vec3 expected = rc.eval(wo_l, wi_l);
+      const glm::dvec2 u = normal_to_slope(glm::dvec3(glm::normalize(wo_l + wi_l))) / c.alpha;
+      const double u2 = glm::dot(u, u);
+      if (c.mode == NdfMode::Conservative && u2 > sqr(kClampRadius999)) {
+        expected = glm::vec3(0.0f);
+        ++outside_clamp;
+      }
+      const GlintEval e = bsdf.eval(wo, wi, ru);
+      const GlintEval el = bsdf.eval_linearized(wo, wi, DirectionSource{}, DirectionSource{}, ru);
+      if (c.mode == NdfMode::Rough) {
+        if (e.f_deterministic == glm::vec3(0.0f)) ++residual_branch;
+        else ++det_branch;
+        // Which branch: the clamp disk of radius √19 in u space.
+        EXPECT_EQ(e.f_deterministic == glm::vec3(0.0f), u2 > sqr(kClampRadius95)) << i;
+      }
+      const double d = rel_diff(e.f, expected), dl = rel_diff(el.f, expected);
+      worst = std::max(worst, d);
+      worst_lin = std::max(worst_lin, dl);
+      EXPECT_LE(d, 1e-4) << "eval " << to_string(c.mode) << " alpha=(" << c.alpha.x << ","
+                         << c.alpha.y << ") i=" << i << " got " << e.f.x << " want " << expected.x;
+      EXPECT_LE(dl, 1e-4) << "eval_linearized " << to_string(c.mode) << " i=" << i << " got "
+                          << el.f.x << " want " << expected.x;
+      EXPECT_TRUE(std::isfinite(e.pdf_mis) && e.pdf_mis >= 0.0f);
+    }
+    if (c.mode == NdfMode::Rough) {
+      // Both branches exercised (random pairs put h~ beyond √19 α often for α ≤ 0.2).
+      EXPECT_GT(residual_branch, 0);
+      EXPECT_GT(det_branch, 0);
+    }
+    std::printf("flat %-12s alpha=(%.2f,%.2f) worst rel eval=%.2e lin=%.2e rough residual-branch=%d "
+                "conservative outside-clamp=%d\n",
+                to_string(c.mode), c.alpha.x, c.alpha.y, worst, worst_lin, residual_branch,
+                outside_clamp);
+  }
+}
+
+// ---- 2. χ² of sample() against its marginal density ------------------------------------------
+// BruteForce (no clamp, no residual): pdf_mis uses P̄_det = P̄ = value, so it is exactly the
+// marginal density of sample(): wi = reflect(wo, m), m ~ P̄, and dω_i = 4 |wo·h| cos³θh
+// d(slope). Coordinates: (cos θi, φi) in the base frame, where the solid-angle pdf is also
+// the pdf. Rejected samples (wo·m ≤ 0, wi below the horizon) go to the outside cell
+// (pdf_normalized: outside the rectangle expects N (1 − Σ cells)). The rectangle is the
+// whole hemisphere for α = 0.2 and a window around the lobe for α = 0.05 (so that the
+// 40 × 40 cells resolve it). Separately, ∫ pdf dω over the whole hemisphere (adaptive
+// cubature, converged to ~1e-4) must equal the acceptance rate (≤ 1) within 4 binomial σ
+// + 2e-3.
+struct Chi2Case {
+  const char* name;
+  bool bumps;
+  double alpha;
+};
+
+double phi_of(glm::vec3 w) {
+  double phi = std::atan2(double(w.y), double(w.x));
+  return phi < 0.0 ? phi + 2.0 * kPi : phi;
+}
+
+TEST(GlintBsdfSample, Chi2BruteForce) {
+  const std::vector<Chi2Case> cases = {
+      {"flat a=0.05", false, 0.05},
+      {"flat a=0.2", false, 0.2},
+      {"bumps a=0.05", true, 0.05},
+      {"bumps a=0.2", true, 0.2},
+  };
+  const SurfaceInteraction si = make_si({0.41f, 0.23f}, 0.02f);
+  const Frame frame = frame_of(si);
+  // wo at θ = 0.7, φ = 4.4: the mirror lobe is around θ = 0.7, φ = 4.4 − π ≈ 1.26.
+  const double theta_o = 0.7, phi_o = 4.4;
+  const glm::vec3 wo = frame.to_world(dir_from(std::cos(theta_o), phi_o));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const size_t n = 200000;
+  for (const Chi2Case& c : cases) {
+    const GlintParams params =
+        make_params(c.bumps ? bumps_map() : flat_map(), glm::dvec2(c.alpha), NdfMode::BruteForce);
+    const GlintBsdf bsdf(params, si, frame);
+    Rng rng(23, c.bumps ? 7 : 8);
+    size_t accepted = 0;
+    const bool window = c.alpha < 0.1;
+    const double phi_r = phi_o - kPi, cos_r = std::cos(theta_o);
+    test::Chi2Domain dom = window ? test::Chi2Domain{{cos_r - 0.4, phi_r - 1.2},
+                                                     {std::min(1.0, cos_r + 0.4), phi_r + 1.2}, 40, 40}
+                                  : test::Chi2Domain{{0.0, 0.0}, {1.0, 2.0 * kPi}, 40, 40};
+    test::Chi2Options opt;
+    opt.test_count = int(cases.size());
+    opt.resolution = 8;
+    auto r = test::chi2_test(
+        [&](size_t) {
+          double u[5];
+          for (double& x : u) x = rng.next_double();
+          const auto s = bsdf.sample(wo, u);
+          if (!s) return glm::dvec2(nan, nan);
+          const glm::vec3 wi_l = frame.to_local(s->wi);
+          if (!(wi_l.z > 0.0f)) return glm::dvec2(nan, nan);
+          ++accepted;
+          return glm::dvec2(wi_l.z, phi_of(wi_l));
+        },
+        n,
+        [&](glm::dvec2 p) {
+          if (p.x <= 0.0 || p.x > 1.0) return 0.0;
+          return double(bsdf.pdf_mis(wo, frame.to_world(dir_from(p.x, p.y))));
+        },
+        dom, opt);
+    EXPECT_TRUE(r.passed) << c.name << "\n" << r.report;
+    const double acceptance = double(accepted) / double(n);
+    const double se = std::sqrt(acceptance * (1.0 - acceptance) / double(n));
+    // The cells (Gauss–Legendre 8×8 each, a smooth lobe: integration error ≪ 1e-3).
+    if (window) {
+      EXPECT_LE(r.pdf_integral, acceptance + 4.0 * se + 2e-3) << c.name;
+      EXPECT_GT(r.pdf_integral, 0.9) << c.name;  // the window holds the lobe
+    } else {
+      EXPECT_NEAR(r.pdf_integral, acceptance, 4.0 * se + 2e-3) << c.name;
+    }
+    EXPECT_LE(acceptance, 1.0);
+    // The whole hemisphere, adaptively (the lobe is narrow for α = 0.05).
+    test::IntegrationOptions io;
+    io.rel_tol = 1e-4;
+    io.abs_tol = 1e-5;
+    io.max_regions = 6000;
+    const auto full = test::integrate_rectangle(
+        [&](glm::dvec2 p) { return double(bsdf.pdf_mis(wo, frame.to_world(dir_from(p.x, p.y)))); },
+        {0.0, 0.0}, {1.0, 2.0 * kPi}, io);
+    EXPECT_NEAR(full.value, acceptance, 4.0 * se + 2e-3 + full.error) << c.name;
+    EXPECT_LE(full.value, 1.0 + 2e-3 + full.error) << c.name;
+    std::printf("chi2 %-14s p=%.4f cells=%.5f hemisphere=%.5f (err %.1e, %s) acceptance=%.5f±%.5f\n",
+                c.name, r.p_value, r.pdf_integral, full.value, full.error,
+                full.converged ? "converged" : "not converged", acceptance, se);
+  }
+}
+
+// ---- 3. The sample weight ---------------------------------------------------------------------
+// f |cos θi| / pdf = F(wo·m) G(wo, wi) |wo·m| / (cos θo cos θm) with m = normalize(wo + wi)
+// recomputed from the returned direction (local frame), and it agrees with eval / pdf_mis at
+// that direction (BruteForce: pdf_mis is the exact marginal, P̄ cancels).
+TEST(GlintBsdfSample, WeightMatchesRecomputed) {
+  const SurfaceInteraction si = make_si({0.71f, 0.12f}, 0.02f);
+  const Frame frame = frame_of(si);
+  for (bool bumps : {false, true}) {
+    for (glm::dvec2 alpha : {glm::dvec2(0.1), glm::dvec2(0.05, 0.2)}) {
+      for (NdfMode mode : {NdfMode::Rough, NdfMode::BruteForce}) {
+        const GlintParams params = make_params(bumps ? bumps_map() : flat_map(), alpha, mode);
+        const GlintBsdf bsdf(params, si, frame);
+        const GgxDistribution ggx(float(alpha.x), float(alpha.y));
+        Rng rng(31, 5);
+        int checked = 0;
+        double worst = 0.0, worst_eval = 0.0;
+        for (int i = 0; i < 3000; ++i) {
+          const glm::vec3 wo = random_upper(rng, frame);
+          double u[5];
+          for (double& x : u) x = rng.next_double();
+          const auto s = bsdf.sample(wo, u);
+          if (!s) continue;
+          ASSERT_GT(s->pdf, 0.0f);
+          EXPECT_FALSE(s->is_delta);
+          const glm::vec3 wo_l = frame.to_local(wo), wi_l = frame.to_local(s->wi);
+          ASSERT_GT(wi_l.z, 0.0f);
+          EXPECT_NEAR(glm::length(s->wi), 1.0f, 1e-5f);
+          if (wi_l.z < 1e-3f) continue;  // float grazing: 1/cos θi amplifies rounding
+          const glm::vec3 m = glm::normalize(wo_l + wi_l);
+          const float wo_m = glm::dot(wo_l, m);
+          const glm::vec3 expected = fresnel_conductor(wo_m, kCu.eta, kCu.k) *
+                                     (ggx.G(wo_l, wi_l) * std::abs(wo_m) / (wo_l.z * m.z));
+          const glm::vec3 weight = s->f * std::abs(wi_l.z) / s->pdf;
+          const double d = rel_diff(weight, expected);
+          worst = std::max(worst, d);
+          EXPECT_LE(d, 1e-3) << "bumps=" << bumps << " i=" << i;
+          if (mode == NdfMode::BruteForce) {
+            const GlintEval e = bsdf.eval(wo, s->wi, glm::dvec3(0.5));
+            if (e.pdf_mis > 0.0f) {
+              const double de = rel_diff(e.f * wi_l.z / e.pdf_mis, weight);
+              worst_eval = std::max(worst_eval, de);
+              EXPECT_LE(de, 2e-3) << "eval/pdf bumps=" << bumps << " i=" << i;
+            } else {
+              ADD_FAILURE() << "sampled direction with pdf_mis 0, bumps=" << bumps << " i=" << i;
+            }
+          }
+          ++checked;
+        }
+        EXPECT_GT(checked, 1500);
+        std::printf("weight bumps=%d alpha=(%.2f,%.2f) %-6s checked=%d worst=%.2e eval/pdf worst=%.2e\n",
+                    int(bumps), alpha.x, alpha.y, to_string(mode), checked, worst, worst_eval);
+      }
+    }
+  }
+}
+
+// ---- 4. Smooth (α = 0) on a bumps map -----------------------------------------------------------
+// P̄ is a sum of per-triangle Jacobians W_i/Z · area/area(Δ~_i) (piecewise constant in
+// slope space), so the density over wi has jumps but no singularity, and its support is
+// bounded (a truncated footprint on a smooth map). ∫ pdf_mis dω is estimated by jittered
+// (stratified, unbiased) sampling of (cos θ, φ) on 512 × 512 strata over the bounding box of
+// 200k samples (padded), plus a 256 × 512 jittered pass over the rest of the hemisphere
+// (must be ~0). The error is dominated by strata cut by the jumps: over 8 independent
+// jitters the box integral had std. dev. ≈ 0.003 (0.9626 … 0.9710, mean 0.9671 vs the
+// acceptance 0.9664 ± 0.0004), so the tolerance 0.015 (≈ 4.5σ) is coarse on purpose.
+TEST(GlintBsdfSmooth, EvalFiniteAndPdfIntegratesToAcceptance) {
+  const SurfaceInteraction si = make_si({0.52f, 0.77f}, 0.04f);
+  const Frame frame = frame_of(si);
+  const GlintParams params = make_params(bumps_map(), glm::dvec2(0.0), NdfMode::Rough);
+  const GlintBsdf bsdf(params, si, frame);
+  ASSERT_EQ(bsdf.query().mode, NdfMode::Smooth);
+
+  Rng rng(41, 9);
+  int nonzero = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const glm::vec3 wo = random_upper(rng, frame), wi = random_upper(rng, frame);
+    const GlintEval e = bsdf.eval(wo, wi, glm::dvec3(rng.next_double(), rng.next_double(), rng.next_double()));
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_TRUE(std::isfinite(e.f[c]) && e.f[c] >= 0.0f) << i;
+      ASSERT_TRUE(std::isfinite(e.f_deterministic[c]) && e.f_deterministic[c] >= 0.0f) << i;
+    }
+    ASSERT_TRUE(std::isfinite(e.pdf_mis) && e.pdf_mis >= 0.0f) << i;
+    const float p = bsdf.pdf_mis(wo, wi);
+    ASSERT_TRUE(std::isfinite(p) && p >= 0.0f);
+    if (e.f.x > 0.0f) ++nonzero;
+  }
+  std::printf("smooth random pairs with f > 0: %d / 2000\n", nonzero);
+
+  // Grazing enough (θo = 1.3) that the bumps send some reflections below the horizon.
+  const glm::vec3 wo = frame.to_world(dir_from(std::cos(1.3), 2.0));
+  // Sampled directions: eval finite, ≥ 0; their (cos θ, φ) bounding box (the support of
+  // the smooth density is bounded: a truncated footprint of a smooth map).
+  size_t accepted = 0;
+  const size_t n = 200000;
+  glm::dvec2 lo(2.0, 10.0), hi(-2.0, -10.0);
+  for (size_t i = 0; i < n; ++i) {
+    double u[5];
+    for (double& x : u) x = rng.next_double();
+    const auto s = bsdf.sample(wo, u);
+    if (!s) continue;
+    const glm::vec3 wi_l = frame.to_local(s->wi);
+    if (!(wi_l.z > 0.0f)) continue;
+    ++accepted;
+    const glm::dvec2 p(wi_l.z, phi_of(wi_l));
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+    if (i % 100 == 0) {
+      const GlintEval e = bsdf.eval(wo, s->wi, glm::dvec3(0.5));
+      EXPECT_TRUE(std::isfinite(e.f.x) && e.f.x >= 0.0f);
+      EXPECT_TRUE(std::isfinite(s->f.x) && s->f.x >= 0.0f);
+    }
+  }
+  const double acceptance = double(accepted) / double(n);
+  ASSERT_GT(accepted, 0u);
+  lo = glm::max(lo - glm::dvec2(0.02, 0.05), glm::dvec2(0.0, 0.0));
+  hi = glm::min(hi + glm::dvec2(0.02, 0.05), glm::dvec2(1.0, 2.0 * kPi));
+
+  // Jittered (stratified) estimate of ∫ pdf_mis over [lo, hi] (nc × np strata), and of the
+  // part of the hemisphere outside it (`outside` = true).
+  auto integrate = [&](uint64_t seed, glm::dvec2 a, glm::dvec2 b, int nc, int np, bool outside) {
+    Rng jr(seed, 1);
+    double sum = 0.0;
+    for (int i = 0; i < nc; ++i) {
+      for (int j = 0; j < np; ++j) {
+        const glm::dvec2 p(a.x + (b.x - a.x) * (i + jr.next_double()) / nc,
+                           a.y + (b.y - a.y) * (j + jr.next_double()) / np);
+        const bool in_box = p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
+        if (outside && in_box) continue;
+        sum += double(bsdf.pdf_mis(wo, frame.to_world(dir_from(p.x, p.y))));
+      }
+    }
+    return sum * (b.x - a.x) * (b.y - a.y) / (double(nc) * np);
+  };
+  const double i1 = integrate(101, lo, hi, 512, 512, false);
+  const double i2 = integrate(202, lo, hi, 512, 512, false);
+  const double out = integrate(303, {0.0, 0.0}, {1.0, 2.0 * kPi}, 256, 512, true);
+  std::printf("smooth: box cos[%.3f,%.3f] phi[%.3f,%.3f] acceptance=%.5f integral(jitter 1)=%.5f "
+              "(jitter 2)=%.5f outside box=%.2e\n",
+              lo.x, hi.x, lo.y, hi.y, acceptance, i1, i2, out);
+  EXPECT_GT(acceptance, 0.5);
+  EXPECT_LT(acceptance, 1.0);  // some reflections do go below the horizon here
+  EXPECT_LE(out, 1e-3);
+  const double kSmoothTolerance = 0.015;
+  EXPECT_NEAR(i1 + out, acceptance, kSmoothTolerance);
+  EXPECT_NEAR(i2 + out, acceptance, kSmoothTolerance);
+}
+
+// ---- 5. Linearization: a source 10⁶ units away is a source at infinity -------------------------
+// Eq. 24's ∂h~/∂u scales as 1/distance: at 10⁶ it shifts the slope triangles by ~1e-8 and
+// eval_linearized must equal the at-infinity value (which itself equals eval at fixed h, up
+// to h computed in double vs float). A near source (distance 2) must change some values
+// (the test is not vacuous).
+TEST(GlintBsdfLinearized, FarSourceEqualsInfinity) {
+  const SurfaceInteraction si = make_si({0.19f, 0.44f}, 0.03f);
+  const Frame frame = frame_of(si);
+  for (NdfMode mode : {NdfMode::Rough, NdfMode::BruteForce}) {
+    const GlintParams params = make_params(bumps_map(), glm::dvec2(0.1), mode);
+    const GlintBsdf bsdf(params, si, frame);
+    Rng rng(53, 2);
+    int compared = 0, changed_near = 0;
+    double worst_far = 0.0, worst_fixed = 0.0;
+    for (int i = 0; i < 300; ++i) {
+      const glm::vec3 wo = random_upper(rng, frame);
+      // Half of the pairs near the mirror direction of the mean bump normal, where f is large.
+      glm::vec3 wi = random_upper(rng, frame);
+      if (i % 2 == 0) wi = glm::normalize(reflect_dir(wo, frame.n) + 0.3f * (wi - frame.n * glm::dot(wi, frame.n)));
+      if (!(glm::dot(wi, frame.n) > 0.05f)) continue;
+      const glm::dvec3 ru(rng.next_double(), rng.next_double(), rng.next_double());
+      const DirectionSource inf{};
+      const DirectionSource far_o{si.p + 1e6f * wo, false}, far_i{si.p + 1e6f * wi, false};
+      const DirectionSource near_o{si.p + 2.0f * wo, false}, near_i{si.p + 2.0f * wi, false};
+      const GlintEval a = bsdf.eval_linearized(wo, wi, inf, inf, ru);
+      const GlintEval b = bsdf.eval_linearized(wo, wi, far_o, far_i, ru);
+      const GlintEval e = bsdf.eval(wo, wi, ru);
+      const GlintEval nr = bsdf.eval_linearized(wo, wi, near_o, near_i, ru);
+      const double scale = std::max({double(a.f.x), double(b.f.x), 1e-6});
+      if (a.f.x > 1e-6f) ++compared;
+      const double dfar = std::abs(double(a.f.x) - double(b.f.x)) / scale;
+      const double dfix = std::abs(double(a.f.x) - double(e.f.x)) / std::max(scale, double(e.f.x));
+      worst_far = std::max(worst_far, dfar);
+      worst_fixed = std::max(worst_fixed, dfix);
+      EXPECT_LE(dfar, 1e-3) << to_string(mode) << " i=" << i << " inf=" << a.f.x << " far=" << b.f.x;
+      EXPECT_LE(rel_diff(a.f_deterministic, b.f_deterministic), 1e-3) << to_string(mode) << " i=" << i;
+      EXPECT_LE(dfix, 1e-3) << to_string(mode) << " i=" << i << " inf=" << a.f.x << " fixed=" << e.f.x;
+      if (std::abs(double(nr.f.x) - double(a.f.x)) > 1e-3 * scale) ++changed_near;
+    }
+    EXPECT_GT(compared, 50) << to_string(mode);
+    EXPECT_GT(changed_near, 0) << to_string(mode);
+    std::printf("linearized %-6s compared(f>0)=%d worst far-vs-inf=%.2e inf-vs-fixed=%.2e near-changed=%d\n",
+                to_string(mode), compared, worst_far, worst_fixed, changed_near);
+  }
+}
+
+}  // namespace
+}  // namespace glint
