@@ -1,6 +1,7 @@
 // src/render/bsdfs.cpp — Lambert, conductors and dielectrics (see the header for measures).
 #include <glint/render/bsdfs.h>
 #include <glint/render/fresnel.h>
+#include <glint/core/sampling.h>
 
 namespace glint {
 
@@ -20,29 +21,6 @@ std::optional<glm::vec3> refract_dir(glm::vec3 w, glm::vec3 n, float eta, float*
   return -w / eta + (cos_i / eta - cos_t) * n;
 }
 
-namespace {
-
-// Concentric disk (Shirley & Chiu 1997) lifted to the hemisphere (Malley's method):
-// pdf = cos θ / π in solid angle.
-glm::vec3 sample_cosine_hemisphere(glm::vec2 u) {
-  const glm::vec2 d = 2.0f * u - 1.0f;
-  glm::vec2 p(0.0f);
-  if (d.x != 0.0f || d.y != 0.0f) {
-    float r, theta;
-    if (std::abs(d.x) > std::abs(d.y)) {
-      r = d.x;
-      theta = 0.25f * kPiF * (d.y / d.x);
-    } else {
-      r = d.y;
-      theta = 0.5f * kPiF - 0.25f * kPiF * (d.x / d.y);
-    }
-    p = r * glm::vec2(std::cos(theta), std::sin(theta));
-  }
-  return {p.x, p.y, std::sqrt(std::max(0.0f, 1.0f - glm::dot(p, p)))};
-}
-
-}  // namespace
-
 // ---- Lambert ---------------------------------------------------------------------------
 glm::vec3 Lambert::eval(glm::vec3 wo, glm::vec3 wi) const {
   if (wo.z <= 0.0f || wi.z <= 0.0f) return glm::vec3(0.0f);
@@ -55,7 +33,7 @@ float Lambert::pdf(glm::vec3 wo, glm::vec3 wi) const {
 std::optional<BsdfSample> Lambert::sample(glm::vec3 wo, float, glm::vec2 u2) const {
   if (wo.z <= 0.0f) return std::nullopt;
   BsdfSample s;
-  s.wi = sample_cosine_hemisphere(u2);
+  s.wi = square_to_cosine_hemisphere(u2);
   if (s.wi.z <= 0.0f) return std::nullopt;
   s.f = albedo * static_cast<float>(kInvPi);
   s.pdf = s.wi.z * static_cast<float>(kInvPi);

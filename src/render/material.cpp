@@ -162,18 +162,6 @@ ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame&
 
 // ---- building ------------------------------------------------------------------------------
 
-// Every conductor name Mitsuba documents (the parser's list, is_known_conductor): used to
-// tell which ones conductor_ior has data for.
-constexpr const char* kMitsubaConductors[] = {
-    "none", "a-C", "Ag", "Al", "AlAs", "AlAs_palik", "AlSb", "AlSb_palik", "Au", "Be",
-    "Be_palik", "Cr", "CsI", "CsI_palik", "Cu", "Cu_palik", "Cu2O", "Cu2O_palik", "CuO",
-    "CuO_palik", "d-C", "d-C_palik", "Hg", "Hg_palik", "HgTe", "HgTe_palik", "Ir",
-    "Ir_palik", "K", "K_palik", "Li", "Li_palik", "MgO", "MgO_palik", "Mo", "Mo_palik",
-    "Na_palik", "Nb", "Nb_palik", "Ni_palik", "Rh", "Rh_palik", "Se", "Se_palik", "SiC",
-    "SiC_palik", "SnTe", "SnTe_palik", "Ta", "Ta_palik", "Te", "Te_palik", "ThF4",
-    "ThF4_palik", "TiC", "TiC_palik", "TiN", "TiN_palik", "TiO2", "TiO2_palik", "VC",
-    "VC_palik", "V_palik", "VN", "VN_palik", "W",
-};
 
 std::string where(const BsdfDesc& d) { return d.file + ":" + std::to_string(d.line); }
 
@@ -208,8 +196,8 @@ ConductorIor conductor_param(const BsdfDesc& d) {
   const std::string name = p.get_string("material", "none");
   if (auto ior = conductor_ior(name)) return *ior;
   std::string known;
-  for (const char* n : kMitsubaConductors)
-    if (conductor_ior(n)) known += (known.empty() ? "" : ", ") + std::string(n);
+  for (const std::string& n : mitsuba_conductor_names())
+    if (conductor_ior(n)) known += (known.empty() ? "" : ", ") + n;
   const Properties::Entry* e = p.find("material");
   const std::string loc = e ? e->file + ":" + std::to_string(e->line) : where(d);
   throw Error(loc + ": conductor material '" + name + "' of bsdf '" + d.type +

@@ -137,8 +137,8 @@ std::optional<double> lookup_ior(const std::string& name) {
   return it->second;
 }
 
-bool is_known_conductor(const std::string& name) {
-  static const std::set<std::string> kConductors = {
+const std::vector<std::string>& mitsuba_conductor_names() {
+  static const std::vector<std::string> kConductors = {
       "none", "a-C", "Ag", "Al", "AlAs", "AlAs_palik", "AlSb", "AlSb_palik", "Au", "Be",
       "Be_palik", "Cr", "CsI", "CsI_palik", "Cu", "Cu_palik", "Cu2O", "Cu2O_palik", "CuO",
       "CuO_palik", "d-C", "d-C_palik", "Hg", "Hg_palik", "HgTe", "HgTe_palik", "Ir",
@@ -148,7 +148,12 @@ bool is_known_conductor(const std::string& name) {
       "ThF4_palik", "TiC", "TiC_palik", "TiN", "TiN_palik", "TiO2", "TiO2_palik", "VC",
       "VC_palik", "V_palik", "VN", "VN_palik", "W",
   };
-  return kConductors.count(name) != 0;
+  return kConductors;
+}
+
+bool is_known_conductor(const std::string& name) {
+  const auto& names = mitsuba_conductor_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 // ---- the plugin table --------------------------------------------------------------

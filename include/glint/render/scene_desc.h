@@ -170,5 +170,7 @@ SceneDesc parse_scene_string(const std::string& xml, const std::string& base_dir
 std::optional<double> lookup_ior(const std::string& name);
 // True for the conductor names Mitsuba documents ("Au", "Cu_palik", "none", ...).
 bool is_known_conductor(const std::string& name);
+// Those names, in Mitsuba's documentation order.
+const std::vector<std::string>& mitsuba_conductor_names();
 
 }  // namespace glint
