@@ -16,6 +16,28 @@ Footprint make_footprint(const GlintParams& p, const SurfaceInteraction& si) {
                                        glm::dvec2(si.diff.duvdy) * p.tiling, p.footprint_sigma);
 }
 
+// The query fields fixed at a shading point: footprint, roughness, mode, curvature.
+NdfQuery base_query(const GlintParams& p, const SurfaceInteraction& si, const Frame& frame) {
+  NdfQuery q;
+  q.footprint = make_footprint(p, si);
+  q.alpha = p.alpha;
+  q.mode = p.alpha.x > 0.0 || p.alpha.y > 0.0 ? p.mode : NdfMode::Smooth;
+  // Eq. 23: the base normal's slope over the footprint, n~_s(t) ≈ (−dn_l.x, −dn_l.y) per
+  // unit map uv (first order in the local frame at the centre).
+  const double inv_tiling = 1.0 / p.tiling;
+  const glm::dvec3 dndu = glm::dvec3(frame.to_local(si.dndu)) * inv_tiling;
+  const glm::dvec3 dndv = glm::dvec3(frame.to_local(si.dndv)) * inv_tiling;
+  q.dnormal_duv = glm::dmat2(-dndu.x, -dndu.y, -dndv.x, -dndv.y);
+  return q;
+}
+
+// Solid-angle density of wi from a slope density P̄ at h (DESIGN §6): slope area → solid
+// angle of h, d(slope area) = dω_h / cos³θh; reflection: 1/(4|wo·h|).
+float reflection_density(double slope_density, glm::vec3 wo_l, glm::vec3 h_l) {
+  return static_cast<float>(slope_density /
+                            (double(h_l.z) * h_l.z * h_l.z * 4.0 * std::abs(glm::dot(wo_l, h_l))));
+}
+
 // d(slope)/dh for slope(h) = (−hx/hz, −hy/hz).
 glm::dvec2 slope_derivative(glm::dvec3 h, glm::dvec3 dh) {
   const double iz = 1.0 / h.z;
@@ -31,29 +53,21 @@ glm::dvec3 direction_change(glm::dvec3 w, double distance, glm::dvec3 dp) {
 
 GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame)
     : m_params(&params), m_frame(frame), m_p(si.p),
-      m_kernel(make_footprint(params, si), params.map->map().width(), params.map->map().height()) {
-  const double inv_tiling = 1.0 / params.tiling;
-  m_dpdu_l = glm::dvec3(frame.to_local(si.dpdu)) * inv_tiling;
-  m_dpdv_l = glm::dvec3(frame.to_local(si.dpdv)) * inv_tiling;
-  m_query.footprint = make_footprint(params, si);
-  m_query.alpha = params.alpha;
-  m_query.mode = params.alpha.x > 0.0 || params.alpha.y > 0.0 ? params.mode : NdfMode::Smooth;
-  // Eq. 23: the base normal's slope over the footprint, n~_s(t) ≈ (−dn_l.x, −dn_l.y) per
-  // unit map uv (first order in the local frame at the centre).
-  const glm::dvec3 dndu = glm::dvec3(frame.to_local(si.dndu)) * inv_tiling;
-  const glm::dvec3 dndv = glm::dvec3(frame.to_local(si.dndv)) * inv_tiling;
-  m_query.dnormal_duv = glm::dmat2(-dndu.x, -dndu.y, -dndv.x, -dndv.y);
+      m_dpdu_l(glm::dvec3(frame.to_local(si.dpdu)) / params.tiling),
+      m_dpdv_l(glm::dvec3(frame.to_local(si.dpdv)) / params.tiling),
+      m_query(base_query(params, si, frame)),
+      m_kernel(m_query.footprint, params.map->map().width(), params.map->map().height()) {}
+
+glm::vec3 GlintBsdf::fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const {
+  const glm::vec3 F = fresnel_conductor(cos_oh, m_params->eta, m_params->k);
+  if (m_query.mode == NdfMode::Smooth) return F;
+  const GgxDistribution ggx(static_cast<float>(m_params->alpha.x), static_cast<float>(m_params->alpha.y));
+  return F * ggx.G(wo_l, wi_l);
 }
 
 glm::vec3 GlintBsdf::prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) const {
-  const glm::vec3 F = fresnel_conductor(glm::dot(wo_l, h_l), m_params->eta, m_params->k);
-  float G = 1.0f;
-  if (m_query.mode != NdfMode::Smooth) {
-    const GgxDistribution ggx(static_cast<float>(m_params->alpha.x), static_cast<float>(m_params->alpha.y));
-    G = ggx.G(wo_l, wi_l);
-  }
   const float c2 = h_l.z * h_l.z;
-  return F * (G / (4.0f * wo_l.z * wi_l.z * c2 * c2));
+  return fresnel_masking(wo_l, wi_l, glm::dot(wo_l, h_l)) / (4.0f * wo_l.z * wi_l.z * c2 * c2);
 }
 
 GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
@@ -94,9 +108,8 @@ GlintEval GlintBsdf::eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) con
   const NdfResult r = pdf_microfacet_slope(m_params->map->tree(), m_kernel, q,
                                            normal_to_slope(glm::dvec3(h)));
   const glm::vec3 pre = prefactor(wo_l, wi_l, h);
-  const float pdf = static_cast<float>(
-      r.deterministic / (double(h.z) * h.z * h.z * 4.0 * std::abs(glm::dot(wo_l, h))));
-  return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic), pdf};
+  return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic),
+          reflection_density(r.deterministic, wo_l, h)};
 }
 
 float GlintBsdf::pdf_mis(glm::vec3 wo, glm::vec3 wi) const {
@@ -106,8 +119,7 @@ float GlintBsdf::pdf_mis(glm::vec3 wo, glm::vec3 wi) const {
   if (!(h.z > 0.0f)) return 0.0f;
   const NdfResult r = pdf_microfacet_slope(m_params->map->tree(), m_kernel, m_query,
                                            normal_to_slope(glm::dvec3(h)));
-  // Slope area → solid angle of h: d(slope area) = dω_h / cos³θh; reflection: 1/(4|wo·h|).
-  return static_cast<float>(r.deterministic / (double(h.z) * h.z * h.z * 4.0 * std::abs(glm::dot(wo_l, h))));
+  return reflection_density(r.deterministic, wo_l, h);
 }
 
 std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5]) const {
@@ -121,15 +133,9 @@ std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5]) con
   if (!(wi_l.z > 0.0f)) return std::nullopt;
   BsdfSample s;
   s.wi = m_frame.to_world(wi_l);
-  const glm::vec3 F = fresnel_conductor(wo_m, m_params->eta, m_params->k);
-  float G = 1.0f;
-  if (m_query.mode != NdfMode::Smooth) {
-    const GgxDistribution ggx(static_cast<float>(m_params->alpha.x), static_cast<float>(m_params->alpha.y));
-    G = ggx.G(wo_l, wi_l);
-  }
   // f cos θi / pdf = F G |wo·m| / (cos θo cos θm): P̄ cancels between f and the marginal pdf.
   s.pdf = 1.0f;
-  s.f = F * (G * wo_m / (wo_l.z * m.z * wi_l.z));
+  s.f = fresnel_masking(wo_l, wi_l, wo_m) * (wo_m / (wo_l.z * m.z * wi_l.z));
   return s;
 }
 

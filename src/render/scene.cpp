@@ -110,7 +110,7 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
   // Materials: one per scene BSDF, built once, plus the default diffuse at the end.
   MaterialResources resources(options.map_cache_dir);
   resources.glints = options.glints;
-  std::vector<int> bsdf_material(desc.bsdfs.size(), -1);
+  std::vector<bool> built(desc.bsdfs.size(), false);
   const int default_index = static_cast<int>(desc.bsdfs.size());
   sc.m_materials.resize(desc.bsdfs.size() + 1);
   sc.m_materials[default_index] = default_material();
@@ -126,9 +126,9 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
     if (mesh.triangle_count() == 0) throw Error(where(s.file, s.line) + "shape has no triangles");
     int mat = default_index;
     if (s.bsdf >= 0) {
-      if (bsdf_material[s.bsdf] < 0) {
+      if (!built[s.bsdf]) {
         sc.m_materials[s.bsdf] = build_material(desc, s.bsdf, resources);
-        bsdf_material[s.bsdf] = s.bsdf;
+        built[s.bsdf] = true;
       }
       mat = s.bsdf;
     }

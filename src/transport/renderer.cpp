@@ -133,9 +133,9 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
                                          t.x0, t.y0, t.x1, t.y1, s0, s1, &tile_cancelled);
           rays.fetch_add(n, std::memory_order_relaxed);
           if (tile_cancelled) cancelled.store(true);
-          const uint64_t ps = pixel_samples_done.fetch_add(
-              uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0) * uint64_t(s1 - s0)) +
+          const uint64_t tile_samples =
               uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0) * uint64_t(s1 - s0);
+          const uint64_t ps = pixel_samples_done.fetch_add(tile_samples) + tile_samples;
           if (opt.progress) {
             double frac = double(ps) / (pixels * double(spp_target));
             if (timed) frac = std::max(frac, seconds_since(t0) / opt.time_limit);

@@ -55,7 +55,8 @@ struct GlintEval {
 
 class GlintBsdf {
  public:
-  // frame: the base shading frame at si (z = si.ns, s along si.dpdu).
+  // frame: the base shading frame at si (z = si.ns, s along si.dpdu). Keeps a pointer to
+  // `params` (a material's, which outlives every hit): never pass a temporary.
   GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame);
 
   // f with h~ linearized over the footprint (light sampling). wo, wi: unit, world.
@@ -84,6 +85,7 @@ class GlintBsdf {
   const NdfQuery& query() const { return m_query; }
 
  private:
+  glm::vec3 fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const;  // F G
   glm::vec3 prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) const;  // F G / (4 cos cos cos⁴)
 
   const GlintParams* m_params;
@@ -91,7 +93,7 @@ class GlintBsdf {
   glm::vec3 m_p;
   glm::dvec3 m_dpdu_l, m_dpdv_l;  // dp per unit map uv, local frame
   NdfQuery m_query;               // footprint, curvature, α, mode; h~ filled per call
-  FootprintKernel m_kernel;
+  FootprintKernel m_kernel;       // built from m_query.footprint (declared after it)
 };
 
 }  // namespace glint
