@@ -1,13 +1,14 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- Scratched metal: an aluminium plate with a 4096² generated scratch map (glint
-     BSDF, generated into normalmaps/cache on first use; -D map=scratches:8192:seed=3 for the
-     8k map, about 4x slower) under a small spherical light.
+<!-- Scratched metal, the README's default scene: an aluminium plate with an 8192² generated
+     scratch map (glint BSDF; generated into normalmaps/cache on first use, a few seconds)
+     under a small spherical light. At 256² a pixel covers ~30 texels across: the footprint
+     is subsampled on a random lattice (docs/scene-format.md, "Large footprints").
      `glint render scenes/scratched-plate.xml` (glints) vs `--glints off` (plain normal
-     mapping, the baseline). -D map=scratches:1024:seed=3 for a quick look. -->
+     mapping, the baseline); -D map=scratches:2048:seed=3 for a quick look. -->
 <scene version="3.0.0">
     <default name="spp" value="8"/>
     <default name="res" value="256"/>
-    <default name="map" value="scratches:4096:seed=3"/>
+    <default name="map" value="scratches:8192:seed=3"/>
     <default name="alpha" value="0.002"/>
 
     <integrator type="path">

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# tools/main-job.sh — renders the default scene (scenes/cornell-box.xml) into out/, then
+# tools/main-job.sh — renders the default scene (scenes/scratched-plate.xml) into out/ with
+# glints and, for the same wall time, with the plain path tracer (--glints off); then
 # generates the bundled normal maps (once, cached) and renders an NDF image of each, plus
 # two real third-party maps (tests/data/normalmaps).
 # Expects a built build/glint: run it through `bash tools/run.sh`.
@@ -37,10 +38,15 @@ cache=normalmaps/cache
 out=out
 mkdir -p "$cache" "$out"
 
-# ---- 0. the default scene ----------------------------------------------------------------
-SCENE=scenes/cornell-box.xml
-echo "main-job: rendering $SCENE"
-"$glint" render "$SCENE" -o "$out/cornell-box.exr"
+# ---- 0. the default scene, and the plain path tracer for the same wall time ---------------
+SCENE=scenes/scratched-plate.xml
+echo "main-job: rendering $SCENE (glints; the 8k scratch map is generated on first use)"
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+"$glint" render "$SCENE" -o "$out/scratched-plate.exr" 2>&1 | tee "$log"
+seconds=$(sed -n 's/.* spp in \([0-9.]*\) s .*/\1/p' "$log" | tail -1)
+echo "main-job: the same scene with --glints off (plain normal mapping) for the same ${seconds:-30} s"
+"$glint" render "$SCENE" --glints off --time "${seconds:-30}" -o "$out/scratched-plate-glints-off.exr"
 
 # ---- 1. the bundled maps (generated once) -------------------------------------------------
 for kind in "${KINDS[@]}"; do
@@ -74,6 +80,7 @@ for entry in "${REAL_MAPS[@]}"; do
   fi
 done
 
-echo "main-job: done. $SCENE rendered to $(pwd)/$out/cornell-box.exr (and .png)."
+echo "main-job: done. $SCENE rendered to $(pwd)/$out/scratched-plate.exr (and .png), the"
+echo "main-job: plain path tracer's equal-time image to $(pwd)/$out/scratched-plate-glints-off.exr (and .png)."
 echo "main-job: normal maps in $(pwd)/$cache/, NDF images (EXR, PNG preview beside each) in $(pwd)/$out/:"
 printf '  %s\n' "${outputs[@]}"

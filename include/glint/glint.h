@@ -11,6 +11,7 @@
 #include <glint/io/image_merge.h>
 #include <glint/ndf/footprint.h>
 #include <glint/ndf/generators.h>
+#include <glint/ndf/ndf_counters.h>
 #include <glint/ndf/ndf_query.h>
 #include <glint/ndf/normal_map.h>
 #include <glint/ndf/slope.h>

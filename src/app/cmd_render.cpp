@@ -6,6 +6,7 @@
 
 #include <glint/core/error.h>
 #include <glint/io/image.h>
+#include <glint/ndf/ndf_counters.h>
 #include <glint/render/scene.h>
 #include <glint/transport/renderer.h>
 
@@ -116,7 +117,9 @@ void run_render(const RenderCliOptions& o) {
 
   Progress progress("rendering", 1);
   if (!o.quiet) ro.progress = [&](double f) { progress.update(f); };
+  const NdfCounters ndf_before = ndf_counters_total();
   const RenderResult result = render(*scene, ro);
+  const NdfCounters ndf = ndf_counters_total() - ndf_before;
   if (!o.quiet) progress.finish();
   const RenderStats& st = result.stats;
 
@@ -151,6 +154,14 @@ void run_render(const RenderCliOptions& o) {
                st.interrupted ? "interrupted, saved " : "wrote ", output.c_str(), image.width,
                image.height, static_cast<long long>(st.spp), st.seconds, msamples, mrays,
                peak_memory_mib());
+  if (ndf.queries > 0) {
+    const double q = double(ndf.queries);
+    std::fprintf(stderr, "glint: ndf queries: %.4g (%.3g M/s, %.1f per sample), %.1f nodes/query, "
+                 "%.1f triangles tested/query, %.1f integrated/query\n",
+                 q, st.seconds > 0.0 ? q / st.seconds * 1e-6 : 0.0,
+                 st.samples > 0 ? q / double(st.samples) : 0.0, double(ndf.nodes_visited) / q,
+                 double(ndf.triangles_tested) / q, double(ndf.triangles_integrated) / q);
+  }
   if (st.interrupted) throw Interrupted();
 }
 

@@ -9,6 +9,8 @@ namespace {
 
 constexpr double kOneThird = 1.0 / 3.0;
 constexpr double kTwoThirds = 2.0 / 3.0;
+constexpr double kLatticeTruncation = 5.0;  // subsampled kernels (footprint.h)
+constexpr double kMinLatticeStride = 3.0;
 
 // Centroid offset inside its cell of triangle k (see TexelTriangle).
 glm::dvec2 centroid_offset(int k) {
@@ -53,12 +55,28 @@ Footprint Footprint::isotropic_texels(glm::dvec2 uv, double sigma_texels, int wi
   return f;
 }
 
-FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int height)
+FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int height,
+                                 const FootprintLattice& lattice)
     : m_width(width), m_height(height), m_truncation(footprint.truncation) {
   m_center = glm::dvec2(footprint.center.x * width - 0.5, footprint.center.y * height - 0.5);
   glm::dmat2 scale(double(width), 0.0, 0.0, double(height));
   m_covariance = clamp_eigenvalues(scale * footprint.covariance * scale, 1.0, &m_clamped);
   m_precision = glm::inverse(m_covariance);
+
+  if (lattice.sigma_per_stride > 0.0) {
+    // σ_minor from the smaller eigenvalue (>= 1 after clamping).
+    const double a = m_covariance[0][0], b = m_covariance[0][1], d = m_covariance[1][1];
+    const double minor = 0.5 * (a + d) - std::sqrt(0.25 * sqr(a - d) + b * b);
+    const double s = std::floor(std::sqrt(std::max(minor, 1.0)) / lattice.sigma_per_stride);
+    // Strides below 3 would save little: the wider truncation (5σ) takes back most of it.
+    m_stride = s < kMinLatticeStride ? 1 : int64_t(std::min(s, 1e9));
+    const glm::dvec2 u = glm::clamp(lattice.u, 0.0, 1.0);
+    m_lattice_offset = glm::min(glm::i64vec2(u * double(m_stride)), glm::i64vec2(m_stride - 1));
+    // A wider truncation makes the lattice sums track the full ones (footprint.h).
+    if (m_stride > 1) m_truncation = std::max(m_truncation, kLatticeTruncation);
+  }
+
+  m_walk_step = std::exp(-m_precision[0][0] * double(m_stride) * double(m_stride));
 
   double ex = m_truncation * std::sqrt(m_covariance[0][0]);
   double ey = m_truncation * std::sqrt(m_covariance[1][1]);
@@ -67,16 +85,19 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
   m_cell_hi = glm::i64vec2(int64_t(std::ceil(m_center.x + ex)), int64_t(std::ceil(m_center.y + ey)));
 
   double sum = 0.0, count = 0.0;
-  m_row_count = int(2 * (m_cell_hi.y - m_cell_lo.y + 1));
+  m_first_row_j = first_on_lattice(m_cell_lo.y, 1);
+  const int64_t lattice_rows =
+      m_first_row_j > m_cell_hi.y ? 0 : (m_cell_hi.y - m_first_row_j) / m_stride + 1;
+  m_row_count = int(2 * lattice_rows);
   for (int r = 0; r < m_row_count; ++r) {
-    int64_t j = m_cell_lo.y + r / 2, lo, hi;
+    int64_t j = m_first_row_j + (r / 2) * m_stride, lo, hi;
     int k = r % 2;
     Row row{0, 0, 0.0};
     if (row_range(j, k, &lo, &hi)) {
       sum += row_sum(j, k, lo, hi);
-      count += double(hi - lo + 1);
       row.i_lo = lo;
-      row.count = hi - lo + 1;
+      row.count = (hi - lo) / m_stride + 1;
+      count += double(row.count);
     }
     row.cumulative = sum;
     if (r < kMaxCachedRows) m_rows[r] = row;
@@ -85,36 +106,39 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
   m_z = 0.5 * sum;  // every triangle has texel-space area 1/2
 }
 
-double FootprintKernel::weight_exponent(const TexelTriangle& tri) const {
-  glm::dvec2 d = centroid(tri) - m_center;
-  double q = m_precision[0][0] * d.x * d.x + 2.0 * m_precision[0][1] * d.x * d.y +
-             m_precision[1][1] * d.y * d.y;
-  return m_truncation * m_truncation - q;
+double FootprintKernel::mahalanobis2(const TexelTriangle& tri) const {
+  // centroid(tri) − centre, inlined (hot).
+  const glm::dvec2 d(double(tri.i) + (tri.k == 0 ? kTwoThirds : kOneThird) - m_center.x,
+                     double(tri.j) + (tri.k == 0 ? kOneThird : kTwoThirds) - m_center.y);
+  return m_precision[0][0] * d.x * d.x + 2.0 * m_precision[0][1] * d.x * d.y +
+         m_precision[1][1] * d.y * d.y;
+}
+
+bool FootprintKernel::contains(const TexelTriangle& tri) const {
+  int64_t lo, hi;
+  return row_range(tri.j, tri.k, &lo, &hi) && tri.i >= lo && tri.i <= hi &&
+         (m_stride == 1 || on_lattice(tri.i, tri.j));
 }
 
 double FootprintKernel::weight(const TexelTriangle& tri) const {
-  double e = weight_exponent(tri);
-  if (e < 0.0) return 0.0;
-  return std::exp(-0.5 * (m_truncation * m_truncation - e));
+  if (!contains(tri)) return 0.0;
+  return std::exp(-0.5 * mahalanobis2(tri));
 }
 
 bool FootprintKernel::row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const {
-  glm::dvec2 off = centroid_offset(k);
-  double dy = double(j) + off.y - m_center.y;
-  double a = m_precision[0][0], b = m_precision[0][1] * dy;
-  double c = m_precision[1][1] * dy * dy - m_truncation * m_truncation;
-  double disc = b * b - a * c;
-  double mid = -b / a, half = disc > 0.0 ? std::sqrt(disc) / a : 0.0;
-  int64_t lo = int64_t(std::ceil(m_center.x + mid - half - off.x));
-  int64_t hi = int64_t(std::floor(m_center.x + mid + half - off.x));
-  if (lo > hi) lo = hi = int64_t(std::llround(m_center.x + mid - off.x));
-  // The quadratic's roots only suggest the range; contains() is the authority, so the
-  // ends agree exactly with the per-triangle test used by the queries.
-  auto in = [&](int64_t i) { return contains({i, j, k}); };
-  while (in(lo - 1)) --lo;
-  while (lo <= hi && !in(lo)) ++lo;
-  while (in(hi + 1)) ++hi;
-  while (hi >= lo && !in(hi)) --hi;
+  if (m_stride > 1 && floor_mod(j - m_lattice_offset.y) != 0) return false;
+  const glm::dvec2 off = centroid_offset(k);
+  const double dy = double(j) + off.y - m_center.y;
+  // Row quadratic in dx = i + off.x − c.x: a dx² + 2 b dx + c <= 0 inside.
+  const double a = m_precision[0][0], b = m_precision[0][1] * dy;
+  const double c = m_precision[1][1] * dy * dy - m_truncation * m_truncation;
+  const double disc = b * b - a * c;
+  if (!(disc >= 0.0)) return false;
+  const double mid = m_center.x - off.x - b / a, half = std::sqrt(disc) / a;
+  // Snapped to the lattice: lo up, hi down.
+  const int64_t lo = first_on_lattice(int64_t(std::ceil(mid - half)), 0);
+  int64_t hi = int64_t(std::floor(mid + half));
+  hi -= floor_mod(hi - m_lattice_offset.x);
   *i_lo = lo;
   *i_hi = hi;
   return lo <= hi;
@@ -126,14 +150,40 @@ FootprintKernel::RowWalk FootprintKernel::row_walk(int64_t j, int k, int64_t i_l
   double dx = double(i_lo) + off.x - m_center.x;
   double a = m_precision[0][0], b = m_precision[0][1] * dy;
   double q = a * dx * dx + 2.0 * b * dx + m_precision[1][1] * dy * dy;
-  return {std::exp(-0.5 * q), std::exp(-0.5 * (a * (2.0 * dx + 1.0) + 2.0 * b)), std::exp(-a)};
+  const double s = double(m_stride);
+  return {std::exp(-0.5 * q), std::exp(-0.5 * (a * s * (2.0 * dx + s) + 2.0 * b * s)), m_walk_step};
 }
 
 double FootprintKernel::row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const {
   RowWalk walk = row_walk(j, k, i_lo);
-  double sum = 0.0;
-  for (int64_t i = i_lo; i <= i_hi; ++i) sum += walk.next();
-  return sum;
+  const int64_t n = (i_hi - i_lo) / m_stride + 1;
+  if (n < 8) {
+    double sum = 0.0;
+    for (int64_t m = 0; m < n; ++m) sum += walk.next();
+    return sum;
+  }
+  // Four interleaved chains (the single recurrence is latency-bound): chain l holds the
+  // terms m ≡ l (mod 4), stepping by T(x + 4s) = T(x) R(x), R(x) = Π₀³ ratio(x + ls) =
+  // ratio(x)⁴ step⁶, and R(x + 4s) = R(x) step¹⁶.
+  double t[4], r[4];
+  const double step = walk.step, step2 = step * step, step4 = step2 * step2;
+  const double step6 = step4 * step2, step16 = step4 * step4 * step4 * step4;
+  for (int l = 0; l < 4; ++l) {
+    t[l] = walk.term;
+    const double r2 = walk.ratio * walk.ratio;
+    r[l] = r2 * r2 * step6;
+    walk.next();
+  }
+  double sum[4] = {0.0, 0.0, 0.0, 0.0};
+  int64_t m = 0;
+  for (; m + 4 <= n; m += 4)
+    for (int l = 0; l < 4; ++l) {
+      sum[l] += t[l];
+      t[l] *= r[l];
+      r[l] *= step16;
+    }
+  for (int l = 0; m < n; ++m, ++l) sum[0] += t[l];  // the last < 4 terms
+  return (sum[0] + sum[1]) + (sum[2] + sum[3]);
 }
 
 FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
@@ -151,13 +201,14 @@ FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
     r = int(it - m_rows);
     before = r > 0 ? m_rows[r - 1].cumulative : 0.0;
     lo = it->i_lo;
-    hi = it->i_lo + it->count - 1;
+    hi = it->i_lo + (it->count - 1) * m_stride;
   } else {
     double acc = 0.0;
     for (int q = 0; q < m_row_count; ++q) {
+      const int64_t qj = m_first_row_j + (q / 2) * m_stride;
       int64_t qlo, qhi;
-      if (!row_range(m_cell_lo.y + q / 2, q % 2, &qlo, &qhi)) continue;
-      double row = row_sum(m_cell_lo.y + q / 2, q % 2, qlo, qhi);
+      if (!row_range(qj, q % 2, &qlo, &qhi)) continue;
+      double row = row_sum(qj, q % 2, qlo, qhi);
       r = q;
       lo = qlo;
       hi = qhi;
@@ -166,13 +217,13 @@ FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
       acc += row;
     }
   }
-  const int64_t j = m_cell_lo.y + r / 2;
+  const int64_t j = m_first_row_j + (r / 2) * m_stride;
   const int k = r % 2;
   // Walk the row with the same recurrence as row_sum.
   RowWalk walk = row_walk(j, k, lo);
   double acc = before;
   int64_t i = lo;
-  for (; i < hi; ++i) {
+  for (; i < hi; i += m_stride) {
     if (acc + walk.term > target) break;
     acc += walk.next();
   }

@@ -10,8 +10,13 @@
 #include <tbb/parallel_for.h>
 
 #include <charconv>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
 #include <set>
+#include <thread>
 #include <vector>
 
 namespace glint {
@@ -126,18 +131,55 @@ std::vector<std::string> split(const std::string& s, char sep) {
   }
 }
 
-// What the cache loader does to stored float normals, applied in memory: the first
-// cached_normal_map call then returns the same bits as every later one.
-void round_trip_through_normals(NormalMap& map) {
-  float* sx = map.slopes_x();
-  float* sy = map.slopes_y();
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, map.texel_count()), [&](const auto& r) {
-    for (size_t i = r.begin(); i < r.end(); ++i) {
-      const glm::vec3 n = slope_to_normal(glm::vec2(sx[i], sy[i]));
-      sx[i] = float(-double(n.x) / double(n.z));
-      sy[i] = float(-double(n.y) / double(n.z));
+// The cache file: "GLINTSLP", format version, width, height (little-endian int32), then the
+// slope planes x and y (float32, row-major) exactly as the map holds them — read back with
+// two reads, bit-identical to the generated map (a float EXR of normals is 10x slower to
+// load and rounds the slopes).
+constexpr char kCacheMagic[8] = {'G', 'L', 'I', 'N', 'T', 'S', 'L', 'P'};
+constexpr int32_t kCacheFormat = 1;
+
+std::optional<NormalMap> read_slope_cache(const std::string& path, int size) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  char magic[8];
+  int32_t header[3];
+  in.read(magic, sizeof magic);
+  in.read(reinterpret_cast<char*>(header), sizeof header);
+  if (!in || std::memcmp(magic, kCacheMagic, sizeof magic) != 0 || header[0] != kCacheFormat ||
+      header[1] != size || header[2] != size)
+    return std::nullopt;
+  NormalMap map(size, size);
+  const std::streamsize bytes = std::streamsize(map.texel_count() * sizeof(float));
+  in.read(reinterpret_cast<char*>(map.slopes_x()), bytes);
+  in.read(reinterpret_cast<char*>(map.slopes_y()), bytes);
+  if (!in || in.peek() != std::char_traits<char>::eof()) return std::nullopt;  // truncated or longer
+  return map;
+}
+
+// Written to a temporary name, then renamed: readers never see a partial file.
+void write_slope_cache(const std::string& path, const NormalMap& map) {
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  const std::string tmp = path + ".tmp" + std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    const int32_t header[3] = {kCacheFormat, map.width(), map.height()};
+    out.write(kCacheMagic, sizeof kCacheMagic);
+    out.write(reinterpret_cast<const char*>(header), sizeof header);
+    const std::streamsize bytes = std::streamsize(map.texel_count() * sizeof(float));
+    out.write(reinterpret_cast<const char*>(map.slopes_x()), bytes);
+    out.write(reinterpret_cast<const char*>(map.slopes_y()), bytes);
+    if (!out) {
+      out.close();
+      std::filesystem::remove(tmp, ec);
+      throw Error("cannot write the normal-map cache file '" + path + "'");
     }
-  });
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw Error("cannot write the normal-map cache file '" + path + "'");
+  }
 }
 
 }  // namespace
@@ -264,20 +306,12 @@ NormalMap cached_normal_map(const GeneratorSpec& spec, const std::string& cache_
     else if (c == '=') c = '-';
   }
   const std::string path =
-      (std::filesystem::path(cache_dir) / (name + ".g" + std::to_string(kGeneratorVersion) + ".exr"))
+      (std::filesystem::path(cache_dir) / (name + ".g" + std::to_string(kGeneratorVersion) + ".slopes"))
           .string();
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec)) {
-    try {
-      NormalMap map = NormalMap::load(path);
-      if (map.width() == spec.size && map.height() == spec.size) return map;
-    } catch (const Error&) {
-      // Unreadable or corrupt (e.g. a foreign file): regenerate over it.
-    }
-  }
+  // Missing, foreign, truncated or wrong-sized: regenerate over it.
+  if (std::optional<NormalMap> map = read_slope_cache(path, spec.size)) return std::move(*map);
   NormalMap map = generate_normal_map(spec);
-  map.save_exr(path);
-  round_trip_through_normals(map);
+  write_slope_cache(path, map);
   return map;
 }
 

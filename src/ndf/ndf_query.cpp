@@ -2,6 +2,7 @@
 // sampling (DESIGN §6; paper §5.2–5.5).
 #include <glint/ndf/ndf_query.h>
 
+#include <glint/ndf/ndf_counters.h>
 #include <glint/ndf/slope.h>
 #include <glint/ndf/smooth_solve.h>
 #include <glint/ndf/triangle_integral.h>
@@ -199,7 +200,7 @@ template <class Visitor>
 class Traversal {
  public:
   Traversal(const SlopeTree& tree, const Geometry& geo, NdfStats* stats, Visitor& visit)
-      : m_tree(tree), m_geo(geo), m_stats(stats), m_visit(visit) {}
+      : m_tree(tree), m_geo(geo), m_stats(stats), m_visit(visit), m_stride(geo.kernel->stride()) {}
 
   void run() {
     const FootprintKernel& k = *m_geo.kernel;
@@ -213,14 +214,20 @@ class Traversal {
         m_lo = glm::max(lo - m_offset, glm::i64vec2(0));
         m_hi = glm::min(hi - m_offset, glm::i64vec2(w - 1, h - 1));
         if (m_lo.x > m_hi.x || m_lo.y > m_hi.y) continue;
-        if (m_geo.flat) {
+        // Lattice strides of a leaf block or more leave at most one cell per leaf: the
+        // tree would cost more node visits than it prunes.
+        if (m_geo.flat || m_stride >= (int64_t(1) << SlopeTree::kLeafLevel)) {
           if (!scan_cells(m_lo, m_hi, false)) return;
           continue;
         }
-        int top = m_tree.top_level();
-        for (int y = 0; y < m_tree.level_height(top); ++y)
-          for (int x = 0; x < m_tree.level_width(top); ++x)
-            if (!visit_node(top, x, y)) return;
+        // Start at the lowest level where the cell range spans at most 2 × 2 nodes: the
+        // levels above would contain the whole footprint and rarely prune.
+        int level = SlopeTree::kLeafLevel;
+        const int64_t extent = std::max(m_hi.x - m_lo.x, m_hi.y - m_lo.y) + 1;
+        while (level < m_tree.top_level() && (int64_t(1) << level) < extent) ++level;
+        for (int64_t y = m_lo.y >> level; y <= (m_hi.y >> level); ++y)
+          for (int64_t x = m_lo.x >> level; x <= (m_hi.x >> level); ++x)
+            if (!visit_node(level, int(x), int(y))) return;
       }
   }
 
@@ -232,6 +239,7 @@ class Traversal {
     c0 = glm::max(c0, m_lo);
     c1 = glm::min(c1, m_hi);
     if (c0.x > c1.x || c0.y > c1.y) return true;
+    if (m_stride > 1 && !holds_lattice_cell(c0, c1)) return true;  // subsampled footprint
     ++m_stats->nodes_visited;
     // Bound g over the vertices of the cells [c0, c1] (affine: its corners), minus the
     // node's slope box.
@@ -259,10 +267,15 @@ class Traversal {
   // the block's vertex slopes are formed once in single precision (structure of arrays)
   // and a conservative box test per cell, then per triangle, skips most triangles before
   // the exact double-precision test.
+  // A subsampled footprint (stride s, footprint.h) visits its lattice cells only: strides
+  // of 2–3 keep the block prefilter (most vertices are shared), larger ones test each
+  // lattice cell's triangles directly.
   bool scan_cells(glm::i64vec2 c0, glm::i64vec2 c1, bool prefilter) {
-    if (!prefilter || c1.x - c0.x + 2 > kMaxVertices || c1.y - c0.y + 2 > kMaxVertices) {
-      for (int64_t y = c0.y; y <= c1.y; ++y)
-        for (int64_t x = c0.x; x <= c1.x; ++x)
+    const int64_t s = m_stride;
+    if (!prefilter || s > 3 || c1.x - c0.x + 2 > kMaxVertices || c1.y - c0.y + 2 > kMaxVertices) {
+      const glm::i64vec2 first = first_lattice_cell(c0);
+      for (int64_t y = first.y; y <= c1.y; y += s)
+        for (int64_t x = first.x; x <= c1.x; x += s)
           for (int k = 0; k < 2; ++k)
             if (!test_triangle({x + m_offset.x, y + m_offset.y, k})) return false;
       return true;
@@ -302,7 +315,8 @@ class Traversal {
     // Single-precision error of the vertices, with a wide safety factor.
     const float margin = 1e-5f * (1.0f + smax);
     const BoxTest box(m_geo, margin);
-    for (int cy = 0; cy + 1 < nvy; ++cy) {
+    const glm::i64vec2 first = first_lattice_cell(c0) - c0;
+    for (int cy = int(first.y); cy + 1 < nvy; cy += int(s)) {
       const float* ax = m_sx[cy];
       const float* ay = m_sy[cy];
       const float* bx = m_sx[cy + 1];
@@ -315,7 +329,7 @@ class Traversal {
         case Test::Clamp: cell_row_pass<Test::Clamp>(box, ax, ay, bx, by, ncells, pass); break;
         case Test::All: cell_row_pass<Test::All>(box, ax, ay, bx, by, ncells, pass); break;
       }
-      for (int cx = 0; cx < ncells; ++cx) {
+      for (int cx = int(first.x); cx < ncells; cx += int(s)) {
         if (!pass[cx]) continue;
         // Cell corners a = (cx, cy), b = (cx+1, cy), c = (cx+1, cy+1), d = (cx, cy+1);
         // triangle 0 = (a, b, c), triangle 1 = (a, c, d).
@@ -344,11 +358,23 @@ class Traversal {
     return m_visit(tri, st, w * value);
   }
 
+  // The first lattice cell at or after local cell c (componentwise).
+  glm::i64vec2 first_lattice_cell(glm::i64vec2 c) const {
+    const FootprintKernel& k = *m_geo.kernel;
+    return {k.first_on_lattice(c.x + m_offset.x, 0) - m_offset.x,
+            k.first_on_lattice(c.y + m_offset.y, 1) - m_offset.y};
+  }
+  bool holds_lattice_cell(glm::i64vec2 c0, glm::i64vec2 c1) const {
+    const glm::i64vec2 f = first_lattice_cell(c0);
+    return f.x <= c1.x && f.y <= c1.y;
+  }
+
   static constexpr int64_t kMaxVertices = (int64_t(1) << SlopeTree::kLeafLevel) + 1;
   const SlopeTree& m_tree;
   const Geometry& m_geo;
   NdfStats* m_stats;
   Visitor& m_visit;
+  int64_t m_stride;
   glm::i64vec2 m_offset{0}, m_lo{0}, m_hi{0};
   float m_sx[kMaxVertices][kMaxVertices], m_sy[kMaxVertices][kMaxVertices];
 };
@@ -425,6 +451,7 @@ NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, con
     }
   }
   result.value = result.deterministic + result.residual;
+  count_ndf_query(result.stats);
   return result;
 }
 

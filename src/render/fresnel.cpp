@@ -2,7 +2,8 @@
 #include <glint/render/fresnel.h>
 
 #include <array>
-#include <complex>
+#include <algorithm>
+#include <cmath>
 
 namespace glint {
 
@@ -21,15 +22,22 @@ float fresnel_dielectric(float cos_theta_i, float eta) {
   return 0.5f * (r_parl * r_parl + r_perp * r_perp);
 }
 
+// The exact conductor Fresnel term in real arithmetic (the usual a², b² form of the complex
+// Snell law, as Mitsuba's fresnelConductorExact): with n = η + ik,
+//   a² + b² = √((η² − k² − sin²θ)² + 4η²k²),  a = √((a² + b² + η² − k² − sin²θ) / 2),
+//   R⊥ = (a² + b² − 2a cosθ + cos²θ) / (a² + b² + 2a cosθ + cos²θ),
+//   R∥ = R⊥ (cos²θ (a² + b²) − 2a cosθ sin²θ + sin⁴θ) / (cos²θ (a² + b²) + 2a cosθ sin²θ + sin⁴θ).
+// Double precision inside (cancellation in η² − k² − sin²θ for k ≫ η).
 float fresnel_conductor(float cos_theta_i, float eta, float k) {
-  using C = std::complex<float>;
-  const float c = std::clamp(cos_theta_i, 0.0f, 1.0f);
-  const C n(eta, k);
-  const C sin2_t = C(1.0f - c * c, 0.0f) / (n * n);
-  const C cos_t = std::sqrt(C(1.0f, 0.0f) - sin2_t);
-  const C r_parl = (n * c - cos_t) / (n * c + cos_t);
-  const C r_perp = (c - n * cos_t) / (c + n * cos_t);
-  return 0.5f * (std::norm(r_parl) + std::norm(r_perp));
+  const double c = std::clamp(double(cos_theta_i), 0.0, 1.0);
+  const double c2 = c * c, s2 = 1.0 - c2, e2 = double(eta) * eta, k2 = double(k) * k;
+  const double t0 = e2 - k2 - s2;
+  const double a2b2 = std::sqrt(t0 * t0 + 4.0 * e2 * k2);
+  const double a = std::sqrt(std::max(0.0, 0.5 * (a2b2 + t0)));
+  const double r_perp = (a2b2 - 2.0 * a * c + c2) / (a2b2 + 2.0 * a * c + c2);
+  const double t1 = c2 * a2b2 + s2 * s2, t2 = 2.0 * a * c * s2;
+  const double r_parl = r_perp * (t1 - t2) / (t1 + t2);
+  return float(0.5 * (r_perp + r_parl));
 }
 
 glm::vec3 fresnel_conductor(float cos_theta_i, glm::vec3 eta, glm::vec3 k) {

@@ -51,12 +51,14 @@ glm::dvec3 direction_change(glm::dvec3 w, double distance, glm::dvec3 dp) {
 
 }  // namespace
 
-GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame)
+GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame,
+                     glm::dvec2 lattice_u)
     : m_params(&params), m_frame(frame), m_p(si.p),
       m_dpdu_l(glm::dvec3(frame.to_local(si.dpdu)) / params.tiling),
       m_dpdv_l(glm::dvec3(frame.to_local(si.dpdv)) / params.tiling),
       m_query(base_query(params, si, frame)),
-      m_kernel(m_query.footprint, params.map->map().width(), params.map->map().height()) {}
+      m_kernel(m_query.footprint, params.map->map().width(), params.map->map().height(),
+               FootprintLattice{params.lattice_sigma, lattice_u}) {}
 
 glm::vec3 GlintBsdf::fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const {
   const glm::vec3 F = fresnel_conductor(cos_oh, m_params->eta, m_params->k);
@@ -73,6 +75,7 @@ glm::vec3 GlintBsdf::prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) co
 GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
                                      const DirectionSource& wi_source, glm::dvec3 residual_u) const {
   const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
+  if (m_params->is_dielectric()) return eval_linearized_dielectric(wo_l, wi_l, wo_source, wi_source, residual_u);
   if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return {};
   const glm::dvec3 sum = glm::dvec3(wo_l) + glm::dvec3(wi_l);
   const double len = glm::length(sum);
@@ -100,6 +103,7 @@ GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const Direction
 
 GlintEval GlintBsdf::eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const {
   const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
+  if (m_params->is_dielectric()) return eval_dielectric(wo_l, wi_l, residual_u);
   if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return {};
   const glm::vec3 h = glm::normalize(wo_l + wi_l);
   if (!(h.z > 0.0f)) return {};
@@ -114,6 +118,7 @@ GlintEval GlintBsdf::eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) con
 
 float GlintBsdf::pdf_mis(glm::vec3 wo, glm::vec3 wi) const {
   const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
+  if (m_params->is_dielectric()) return eval_dielectric(wo_l, wi_l, m_query.residual_u).pdf_mis;
   if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return 0.0f;
   const glm::vec3 h = glm::normalize(wo_l + wi_l);
   if (!(h.z > 0.0f)) return 0.0f;
@@ -122,8 +127,9 @@ float GlintBsdf::pdf_mis(glm::vec3 wo, glm::vec3 wi) const {
   return reflection_density(r.deterministic, wo_l, h);
 }
 
-std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5]) const {
+std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5], double u_lobe) const {
   const glm::vec3 wo_l = m_frame.to_local(wo);
+  if (m_params->is_dielectric()) return sample_dielectric(wo_l, u, u_lobe);
   if (wo_l.z <= 0.0f) return std::nullopt;
   const glm::dvec2 m_slope = sample_microfacet_slope(m_params->map->tree(), m_kernel, m_query, u);
   const glm::vec3 m = glm::vec3(slope_to_normal(m_slope));
@@ -136,6 +142,99 @@ std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5]) con
   // f cos θi / pdf = F G |wo·m| / (cos θo cos θm): P̄ cancels between f and the marginal pdf.
   s.pdf = 1.0f;
   s.f = fresnel_masking(wo_l, wi_l, wo_m) * (wo_m / (wo_l.z * m.z * wi_l.z));
+  return s;
+}
+
+// ---- Dielectric base -------------------------------------------------------------------------
+// The conductor's structure with the generalized half vector (Walter et al. 2007 Eq. 16) and
+// the terms of dielectric_terms (slope_lobe.h): f = D(h) · value with D = P̄/cos⁴θh, and the
+// fixed-h density P̄_det/cos³θh · jacobian (DESIGN §6, "Sampling and MIS").
+
+double GlintBsdf::masking(glm::vec3 wo_l, glm::vec3 wi_l) const {
+  if (m_query.mode == NdfMode::Smooth) return 1.0;
+  const GgxDistribution ggx(static_cast<float>(m_params->alpha.x), static_cast<float>(m_params->alpha.y));
+  return ggx.G(wo_l, wi_l);
+}
+
+GlintEval GlintBsdf::eval_linearized_dielectric(glm::vec3 wo_l, glm::vec3 wi_l,
+                                                const DirectionSource& wo_source,
+                                                const DirectionSource& wi_source,
+                                                glm::dvec3 residual_u) const {
+  const float eta = m_params->dielectric_eta;
+  const glm::dvec3 o(wo_l), i(wi_l);
+  const auto hv = dielectric_half(o, i, eta);
+  if (!hv) return {};
+  const glm::dvec3 h = hv->h;
+  NdfQuery q = m_query;
+  q.half_slope = normal_to_slope(h);
+  q.residual_u = residual_u;
+  // Eq. 24 for the generalized half vector: h = sign (wo + etap wi)/|wo + etap wi|, so
+  // ∂h = sign (I − h hᵀ)(∂wo + etap ∂wi)/|wo + etap wi|, with ∂w/∂p from each source point.
+  const double etap = hv->etap;
+  auto dhalf = [&](glm::dvec3 dp) {
+    glm::dvec3 dsum(0.0);
+    if (!wo_source.at_infinity)
+      dsum += direction_change(o, glm::length(glm::dvec3(wo_source.point - m_p)), dp);
+    if (!wi_source.at_infinity)
+      dsum += etap * direction_change(i, glm::length(glm::dvec3(wi_source.point - m_p)), dp);
+    const glm::dvec3 dh = hv->sign * (dsum - h * glm::dot(h, dsum)) / hv->len;
+    return slope_derivative(h, dh);
+  };
+  q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
+  const NdfResult r = evaluate_ndf(m_params->map->tree(), m_kernel, q);
+  const DielectricTerms t = dielectric_terms(*hv, o, i, eta, masking(wo_l, wi_l));
+  const double c2 = h.z * h.z, pre = t.value / (c2 * c2);
+  return {glm::vec3(static_cast<float>(pre * r.value)), glm::vec3(static_cast<float>(pre * r.deterministic))};
+}
+
+GlintEval GlintBsdf::eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const {
+  const float eta = m_params->dielectric_eta;
+  const glm::dvec3 o(wo_l), i(wi_l);
+  const auto hv = dielectric_half(o, i, eta);
+  if (!hv) return {};
+  const glm::dvec3 h = hv->h;
+  NdfQuery q = m_query;
+  q.residual_u = residual_u;
+  const NdfResult r = pdf_microfacet_slope(m_params->map->tree(), m_kernel, q, normal_to_slope(h));
+  const DielectricTerms t = dielectric_terms(*hv, o, i, eta, masking(wo_l, wi_l));
+  const double c2 = h.z * h.z, pre = t.value / (c2 * c2);
+  return {glm::vec3(static_cast<float>(pre * r.value)), glm::vec3(static_cast<float>(pre * r.deterministic)),
+          static_cast<float>(r.deterministic / (c2 * h.z) * t.jacobian)};
+}
+
+std::optional<BsdfSample> GlintBsdf::sample_dielectric(glm::vec3 wo_l, const double u[5],
+                                                       double u_lobe) const {
+  if (wo_l.z == 0.0f) return std::nullopt;
+  const float eta = m_params->dielectric_eta;
+  const glm::dvec3 m = slope_to_normal(sample_microfacet_slope(m_params->map->tree(), m_kernel, m_query, u));
+  const glm::dvec3 o(wo_l);
+  const double wo_m = glm::dot(o, m);
+  if (!(wo_m * o.z > 0.0)) return std::nullopt;  // m seen from behind
+  const double F = fresnel_dielectric(static_cast<float>(wo_m), eta);
+  BsdfSample s;
+  glm::dvec3 i;
+  double etap = 1.0;
+  if (u_lobe < F) {
+    i = 2.0 * wo_m * m - o;
+    if (!(i.z * o.z > 0.0)) return std::nullopt;
+  } else {
+    float etap_f = 1.0f;
+    const auto t = refract_dir(wo_l, glm::vec3(m), eta, &etap_f);
+    if (!t) return std::nullopt;
+    i = glm::dvec3(*t);
+    if (!(i.z * o.z < 0.0)) return std::nullopt;
+    etap = etap_f;
+    s.is_transmission = true;
+    s.eta = etap_f;
+  }
+  const glm::vec3 wi_l = glm::vec3(glm::normalize(i));
+  if (!(wi_l.z * wo_l.z != 0.0f) || (wi_l.z * wo_l.z < 0.0f) != s.is_transmission) return std::nullopt;
+  s.wi = m_frame.to_world(wi_l);
+  // f |cos θi| / pdf = G |wo·m| / (|cos θo| cos θm) / etap²: P̄ and the lobe choice (F or 1 − F)
+  // cancel between f and the marginal density (Walter et al. 2007 Eq. 41 with D-sampling).
+  s.pdf = 1.0f;
+  s.f = glm::vec3(static_cast<float>(masking(wo_l, wi_l) * std::abs(wo_m) /
+                                     (std::abs(o.z) * m.z * std::abs(double(wi_l.z)) * etap * etap)));
   return s;
 }
 

@@ -55,11 +55,11 @@ float ShadingBsdf::pdf(glm::vec3 wo, glm::vec3 wi) const {
 }
 
 std::optional<BsdfSample> ShadingBsdf::sample(glm::vec3 wo, float u_lobe, glm::vec2 u2,
-                                              glm::vec2 u2b) const {
+                                              glm::vec2 u2b, float u_glint_lobe) const {
   if (black) return std::nullopt;
   if (glint) {
     const double u[5] = {u_lobe, u2.x, u2.y, u2b.x, u2b.y};
-    return glint->sample(wo, u);
+    return glint->sample(wo, u, u_glint_lobe);
   }
   const glm::vec3 lo = frame.to_local(wo);
   if (!same_side(unperturbed_n, wo, lo.z)) return std::nullopt;
@@ -94,15 +94,17 @@ using Node = Material::Node;
 
 Frame flipped(const Frame& f) { return Frame{f.s, -f.t, -f.n}; }
 
-// A glint conductor: the filtered BSDF, or (glints off) the map's slope at the hit point
-// shifting the GGX lobe (α > 0) or tilting a mirror (α = 0).
-ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const Frame& frame) {
+// A glint conductor or dielectric: the filtered BSDF, or (glints off) the map's slope at the
+// hit point shifting the GGX lobe (α > 0) or tilting a mirror / smooth interface (α = 0).
+ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const Frame& frame,
+                          glm::vec2 u_glint) {
   ShadingBsdf out;
   out.frame = frame;
-  out.black = !(glm::dot(si.wo, frame.n) > 0.0f);
   const GlintParams& g = node.glint;
+  // A dielectric scatters from both sides (the camera may be inside); a conductor only above.
+  out.black = !g.is_dielectric() && !(glm::dot(si.wo, frame.n) > 0.0f);
   if (node.glints) {
-    out.glint.emplace(g, si, frame);
+    out.glint.emplace(g, si, frame, glm::dvec2(u_glint));
     return out;
   }
   const NormalMap& map = g.map->map();
@@ -111,6 +113,11 @@ ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const 
   const glm::vec2 slope = glm::vec2(g.map->slope_at(t));  // wraps: the map tiles
   // α = 0 gives the lobe's mirror limit (slope_lobe.h), in the same base frame: the glint
   // integrals are the footprint average of exactly these per-point BSDFs.
+  if (g.is_dielectric()) {
+    out.bsdf = SlopeTranslatedDielectric{slope, static_cast<float>(g.alpha.x), static_cast<float>(g.alpha.y),
+                                         g.dielectric_eta};
+    return out;
+  }
   out.bsdf = SlopeTranslatedConductor{slope, static_cast<float>(g.alpha.x), static_cast<float>(g.alpha.y),
                                       g.eta, g.k};
   return out;
@@ -118,7 +125,7 @@ ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const 
 
 // `is_back`: frame is a twosided back frame (flipped(...) of the front one).
 ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame& frame,
-                    glm::vec3 unperturbed_n, bool is_back) {
+                    glm::vec3 unperturbed_n, bool is_back, glm::vec2 u_glint) {
   switch (node.kind) {
     case Node::Kind::Diffuse:
     case Node::Kind::Scatter: {
@@ -138,21 +145,21 @@ ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame&
     }
     case Node::Kind::TwoSided:
       if (glm::dot(si.wo, frame.n) < 0.0f)
-        return resolve(*node.back, si, flipped(frame), -unperturbed_n, !is_back);
-      return resolve(*node.front, si, frame, unperturbed_n, is_back);
+        return resolve(*node.back, si, flipped(frame), -unperturbed_n, !is_back, u_glint);
+      return resolve(*node.front, si, frame, unperturbed_n, is_back, u_glint);
     case Node::Kind::NormalMap: {
       glm::vec3 nt = 2.0f * node.normalmap->eval(si.uv) - 1.0f;
       const float len2 = glm::dot(nt, nt);
       if (!(len2 > 1e-12f) || !std::isfinite(len2))
-        return resolve(*node.front, si, frame, unperturbed_n, is_back);
+        return resolve(*node.front, si, frame, unperturbed_n, is_back, u_glint);
       nt /= std::sqrt(len2);
       const Frame tangent = is_back ? flipped(frame) : frame;  // flipped() is an involution
       glm::vec3 np = glm::normalize(tangent.to_world(nt));
       if (is_back) np = -np;
-      return resolve(*node.front, si, Frame::from_normal_tangent(np, si.dpdu), frame.n, is_back);
+      return resolve(*node.front, si, Frame::from_normal_tangent(np, si.dpdu), frame.n, is_back, u_glint);
     }
     case Node::Kind::Glint:
-      return resolve_glint(node, si, frame);
+      return resolve_glint(node, si, frame, u_glint);
   }
   ShadingBsdf black;
   black.frame = frame;
@@ -228,9 +235,11 @@ struct BuildContext {
 
 GlintParams glint_param(const BsdfDesc& d, BuildContext& ctx) {
   const Properties& p = d.params;
-  if (p.has("int_ior") || p.has("ext_ior"))
-    throw Error(where(d) + ": glint BSDF: the dielectric base (int_ior/ext_ior) is not rendered yet; "
-                           "use a conductor base (material or eta/k)");
+  const bool dielectric = p.has("int_ior") || p.has("ext_ior");
+  // The parser rejects both (scene_parser.cpp); a SceneDesc built in code might not.
+  if (dielectric && (p.has("material") || p.has("eta") || p.has("k")))
+    throw Error(where(d) + ": glint BSDF: a conductor base (material, eta, k) and a dielectric base "
+                           "(int_ior, ext_ior) exclude each other");
   if (!ctx.glint_maps) throw Error(where(d) + ": glint BSDF: no normal-map cache available");
   GlintParams g;
   const std::string source = p.get_string("normalmap", "");
@@ -245,6 +254,14 @@ GlintParams glint_param(const BsdfDesc& d, BuildContext& ctx) {
   if ((g.alpha.x > 0.0) != (g.alpha.y > 0.0))
     throw Error(where(d) + ": glint BSDF: alpha_u and alpha_v must both be 0 (smooth) or both > 0");
   g.mode = p.get_string("mode", "rough") == "conservative" ? NdfMode::Conservative : NdfMode::Rough;
+  g.lattice_sigma = p.get_float("lattice_sigma", g.lattice_sigma);
+  if (dielectric) {
+    const float eta = eta_param(d);  // η_int/η_ext, Mitsuba's defaults (bk7 in air)
+    if (!(eta > 0.0f) || !std::isfinite(eta))
+      throw Error(where(d) + ": glint BSDF: int_ior and ext_ior must be positive");
+    g.dielectric_eta = eta;
+    return g;
+  }
   const ConductorIor ior = conductor_param(d);
   g.eta = ior.eta;
   g.k = ior.k;
@@ -307,6 +324,7 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
   } else if (t == "glint") {
     node->kind = Node::Kind::Glint;
     node->glint = glint_param(d, ctx);
+    node->transmits = node->glint.is_dielectric();  // not allowed in twosided
     node->glints = ctx.glints;
     // Footprint σ (DESIGN §6): half the pixel filter's σ² goes to the jitter, half to the
     // footprint (σ/√2); box and tent filters have no exact split: 0.5/√2 px, a little blur.
@@ -321,7 +339,7 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
 
 }  // namespace
 
-ShadingBsdf Material::at(const SurfaceInteraction& si) const {
+ShadingBsdf Material::at(const SurfaceInteraction& si, glm::vec2 u_glint) const {
   const Frame frame = Frame::from_normal_tangent(si.ns, si.dpdu);
   if (!m_root) {
     ShadingBsdf black;
@@ -329,7 +347,7 @@ ShadingBsdf Material::at(const SurfaceInteraction& si) const {
     black.black = true;
     return black;
   }
-  return resolve(*m_root, si, frame, glm::vec3(0.0f), false);
+  return resolve(*m_root, si, frame, glm::vec3(0.0f), false, u_glint);
 }
 
 std::shared_ptr<const BitmapTexture> TextureCache::get(const TextureRef& ref) {

@@ -37,8 +37,10 @@ glm::vec3 StandardNee::sample_light(const Scene& scene, size_t index, float pmf,
     if (m_mode == DirectMode::Mis && bsdf.glint->is_smooth() && !std::isfinite(ls->dist) && !ls->is_delta)
       return glm::vec3(0.0f);
     if (ls->is_delta || m_mode != DirectMode::Mis || bsdf.glint->is_smooth()) {
-      // The filtered BRDF with h~ linearized over the footprint (DESIGN §6, Eq. 24): the
-      // light is a point (or direction) the footprint sees under varying half vectors.
+      // The filtered BSDF with h~ linearized over the footprint (DESIGN §6, Eq. 24): the
+      // light is a point (or direction) the footprint sees under varying half vectors. A
+      // glint dielectric takes lights on either side (wi through the surface: refraction,
+      // the generalized half vector); light_visible offsets the shadow ray to wi's side.
       const DirectionSource from_prev{prev.p, false};
       const DirectionSource from_light{si.p + ls->wi * ls->dist, !std::isfinite(ls->dist)};
       f = bsdf.glint->eval_linearized(si.wo, ls->wi, from_prev, from_light, residual_u).f;

@@ -107,11 +107,15 @@ TEST(CliScenesBadInput, BadGlintInputExits2NamingTheLine) {
   write("seedneg", "flakes:64:seed=-1", "1", "0.01", al);
   write("rough", "flat:16", "1", "-0.1", al);
   write("tiling", "flat:16", "0", "0.01", al);
-  write("dielectric", "flat:16", "1", "0.01", "float name=\"int_ior\" value=\"1.5\"");
+  write("ior0", "flat:16", "1", "0.01", "float name=\"int_ior\" value=\"0\"");
+  write("bothbases", "flat:16", "1", "0.01", "float name=\"int_ior\" value=\"1.5\"/><" + al);
   const std::string cache = " --map-cache '" + dir + "/maps'";
   const std::string log = dir + "/log.txt";
   // The valid twin renders, so the failures below are the parameters'.
   ASSERT_EQ(test::run_cli("render '" + dir + "/ok.xml' -q" + cache + " -o '" + dir + "/ok.exr'", log), 0)
+      << test::read_text(log);
+  write("okglass", "flat:16", "1", "0.01", "string name=\"int_ior\" value=\"water\"");  // a named IOR
+  ASSERT_EQ(test::run_cli("render '" + dir + "/okglass.xml' -q" + cache + " -o '" + dir + "/okglass.exr'", log), 0)
       << test::read_text(log);
   const struct {
     std::string name, where, what;
@@ -121,7 +125,8 @@ TEST(CliScenesBadInput, BadGlintInputExits2NamingTheLine) {
       {"seedneg", "seedneg.xml:3:", "seed"},
       {"rough", "rough.xml:6:", "alpha"},
       {"tiling", "tiling.xml:5:", "tiling"},
-      {"dielectric", "dielectric.xml:3:", "dielectric"},
+      {"ior0", "ior0.xml:7:", "int_ior"},
+      {"bothbases", "bothbases.xml:3:", "exclude each other"},
   };
   for (const auto& c : cases) {
     const std::string exr = dir + "/" + c.name + ".exr";

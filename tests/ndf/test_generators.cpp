@@ -291,24 +291,26 @@ TEST(GeneratorCache, GeneratesOnceThenLoadsIdenticalSlopes) {
   const std::string dir = scratch_dir() + "/cache";  // created on demand
   const GeneratorSpec spec = parse_generator_spec("bumps:96:seed=4");
   const NormalMap first = cached_normal_map(spec, dir);
-  const std::string file = dir + "/bumps_96_seed-4_strength-0.15_feature-64.g1.exr";
+  const std::string file = dir + "/bumps_96_seed-4_strength-0.15_feature-64.g1.slopes";
   ASSERT_TRUE(fs::exists(file));
   const auto stamp = fs::last_write_time(file);
   const NormalMap second = cached_normal_map(spec, dir);
   EXPECT_EQ(fs::last_write_time(file), stamp);  // loaded, not rewritten
   EXPECT_TRUE(identical(first, second));
-  // Close to the uncached map (float normals in the file).
-  const NormalMap fresh = generate_normal_map(spec);
-  for (size_t i = 0; i < fresh.texel_count(); ++i)
-    EXPECT_NEAR(first.slopes_x()[i], fresh.slopes_x()[i], 1e-6f);
+  EXPECT_TRUE(identical(first, generate_normal_map(spec)));  // the slopes, bit for bit
 
-  // A corrupt cache file is regenerated.
-  std::ofstream(file, std::ios::binary | std::ios::trunc) << "junk";
-  EXPECT_TRUE(identical(cached_normal_map(spec, dir), first));
-  EXPECT_NO_THROW(NormalMap::load(file));
+  // Corrupt, truncated or foreign cache files are regenerated.
+  const auto size = fs::file_size(file);
+  for (int variant = 0; variant < 3; ++variant) {
+    if (variant == 0) std::ofstream(file, std::ios::binary | std::ios::trunc) << "junk";
+    if (variant == 1) fs::resize_file(file, size - 4);
+    if (variant == 2) std::ofstream(file, std::ios::binary | std::ios::app) << "tail";
+    EXPECT_TRUE(identical(cached_normal_map(spec, dir), first)) << "variant " << variant;
+    EXPECT_EQ(fs::file_size(file), size) << "variant " << variant;
+  }
   size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
-  EXPECT_EQ(files, 1u);
+  EXPECT_EQ(files, 1u);  // no temporary left behind
 }
 
 // ---- the command line -------------------------------------------------------

@@ -1,7 +1,9 @@
 // tests/render/test_glint_bsdf.cpp — the glint conductor at one shading point (GlintBsdf):
 // flat-map equality with the rough conductor, χ² of the sampler against its marginal
 // density, the sample weight, the smooth (α = 0) mode, and the far-field limit of the
-// linearized half vector.
+// linearized half vector; and the dielectric base (section 6): roughdielectric on a flat map,
+// the BTDF's η² relation, χ² of reflection + transmission, a white furnace, and Eq. 24 for the
+// generalized half vector against the exact footprint average.
 #include <glint/core/frame.h>
 #include <glint/core/rng.h>
 #include <glint/ndf/generators.h>
@@ -441,6 +443,313 @@ TEST(GlintBsdfLinearized, FarSourceEqualsInfinity) {
     std::printf("linearized %-6s compared(f>0)=%d worst far-vs-inf=%.2e inf-vs-fixed=%.2e near-changed=%d\n",
                 to_string(mode), compared, worst_far, worst_fixed, changed_near);
   }
+}
+
+// ---- 6. Dielectric base ----------------------------------------------------------------------
+constexpr float kGlassEta = 1.5f;
+
+GlintParams make_dielectric(std::shared_ptr<const GlintMap> map, glm::dvec2 alpha, NdfMode mode) {
+  GlintParams p = make_params(std::move(map), alpha, mode);
+  p.dielectric_eta = kGlassEta;
+  return p;
+}
+
+// Uniform direction on the whole sphere around `frame`, not closer than ~3° to its horizon.
+glm::vec3 random_sphere(Rng& rng, const Frame& frame) {
+  const glm::vec3 w = random_upper(rng, frame);
+  return rng.next_double() < 0.5 ? w : w - 2.0f * glm::dot(w, frame.n) * frame.n;
+}
+
+// A direction nearly tangent to the microfacet h: refraction there is at the critical angle,
+// where 1 − F has an infinite derivative, so float rounding of the directions (1e-7) changes
+// f by percents. Comparisons skip these pairs.
+bool ill_conditioned(glm::vec3 wo_l, glm::vec3 wi_l) {
+  const auto hv = dielectric_half(glm::dvec3(wo_l), glm::dvec3(wi_l), kGlassEta);
+  if (!hv) return false;
+  return std::min(std::abs(glm::dot(hv->h, glm::dvec3(wo_l))), std::abs(glm::dot(hv->h, glm::dvec3(wi_l)))) < 0.03;
+}
+
+// Flat map: the glint dielectric is roughdielectric pointwise (reflection and transmission,
+// wo and wi on both sides), at fixed h and linearized (sources at infinity), for every
+// residual draw (the argument of test 1).
+TEST(GlintBsdfDielectric, FlatEqualsRoughDielectric) {
+  const SurfaceInteraction si = make_si({0.37f, 0.61f}, 0.02f);
+  const Frame frame = frame_of(si);
+  for (glm::dvec2 alpha : {glm::dvec2(0.1), glm::dvec2(0.05, 0.2)}) {
+    for (NdfMode mode : {NdfMode::Rough, NdfMode::BruteForce}) {
+      const GlintParams params = make_dielectric(flat_map(), alpha, mode);
+      const GlintBsdf bsdf(params, si, frame);
+      const RoughDielectric rd{float(alpha.x), float(alpha.y), kGlassEta};
+      Rng rng(61, 4);
+      int counts[2][2] = {{0, 0}, {0, 0}};  // [wo below][transmission], f > 0
+      double worst = 0.0;
+      for (int i = 0; i < 2000; ++i) {
+        const glm::vec3 wo = random_sphere(rng, frame);
+        // Half of the pairs near the refraction or mirror direction, where f is large.
+        glm::vec3 wi = random_sphere(rng, frame);
+        const glm::vec3 wo_l = frame.to_local(wo);
+        if (i % 2 == 0) {
+          float etap = 1.0f;
+          const auto t = refract_dir(wo_l, glm::vec3(0, 0, 1), kGlassEta, &etap);
+          const glm::vec3 c = i % 4 == 0 && t ? *t : glm::vec3(-wo_l.x, -wo_l.y, wo_l.z);
+          wi = frame.to_world(glm::normalize(c + 0.3f * frame.to_local(wi)));
+        }
+        const glm::vec3 wi_l = frame.to_local(wi);
+        if (std::abs(wi_l.z) < 0.05f || ill_conditioned(wo_l, wi_l)) continue;
+        const glm::dvec3 ru(rng.next_double(), rng.next_double(), rng.next_double());
+        const glm::vec3 expected = rd.eval(wo_l, wi_l);
+        const GlintEval e = bsdf.eval(wo, wi, ru);
+        const GlintEval el = bsdf.eval_linearized(wo, wi, DirectionSource{}, DirectionSource{}, ru);
+        const double d = std::max(rel_diff(e.f, expected), rel_diff(el.f, expected));
+        worst = std::max(worst, d);
+        EXPECT_LE(d, 2e-4) << to_string(mode) << " i=" << i << " wo.z=" << wo_l.z << " wi.z=" << wi_l.z
+                           << " got " << e.f.x << " / " << el.f.x << " want " << expected.x;
+        EXPECT_TRUE(std::isfinite(e.pdf_mis) && e.pdf_mis >= 0.0f);
+        if (expected.x > 0.0f) ++counts[wo_l.z < 0.0f][wo_l.z * wi_l.z < 0.0f];
+      }
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) EXPECT_GT(counts[a][b], 50) << "side " << a << " transmission " << b;
+      std::printf("dielectric flat %-10s alpha=(%.2f,%.2f) worst rel=%.2e f>0: above R/T %d/%d below R/T %d/%d\n",
+                  to_string(mode), alpha.x, alpha.y, worst, counts[0][0], counts[0][1], counts[1][0], counts[1][1]);
+    }
+  }
+}
+
+// The BTDF's η² relation (bsdfs.h): f(wo, wi)/η_o² = f(wi, wo)/η_i², η_o, η_i the IORs on
+// the sides of wo, wi — on a bumps map, at fixed h (the same h~ both ways) and rough/smooth.
+TEST(GlintBsdfDielectric, ReciprocityEtaSquared) {
+  const SurfaceInteraction si = make_si({0.52f, 0.31f}, 0.03f);
+  const Frame frame = frame_of(si);
+  for (double a : {0.1, 0.0}) {
+    const GlintParams params = make_dielectric(bumps_map(), glm::dvec2(a), NdfMode::BruteForce);
+    const GlintBsdf bsdf(params, si, frame);
+    Rng rng(67, 1);
+    int nonzero = 0;
+    double worst = 0.0;
+    for (int i = 0; i < 2000; ++i) {
+      const glm::vec3 wo = random_upper(rng, frame);
+      float etap = 1.0f;
+      const auto t = refract_dir(frame.to_local(wo), glm::vec3(0, 0, 1), kGlassEta, &etap);
+      glm::vec3 wi = frame.to_world(glm::normalize(*t + 0.25f * frame.to_local(random_upper(rng, frame))));
+      if (!(glm::dot(wi, frame.n) < -0.05f)) continue;
+      const bool swap = i % 2 == 1;  // wo inside half of the time
+      const glm::vec3 a_dir = swap ? wi : wo, b_dir = swap ? wo : wi;
+      if (ill_conditioned(frame.to_local(a_dir), frame.to_local(b_dir))) continue;
+      const double eta_a = glm::dot(a_dir, frame.n) > 0.0f ? 1.0 : kGlassEta;
+      const double eta_b = glm::dot(b_dir, frame.n) > 0.0f ? 1.0 : kGlassEta;
+      const double f_ab = bsdf.eval(a_dir, b_dir, glm::dvec3(0.5)).f.x / sqr(eta_a);
+      const double f_ba = bsdf.eval(b_dir, a_dir, glm::dvec3(0.5)).f.x / sqr(eta_b);
+      if (f_ab <= 0.0 && f_ba <= 0.0) continue;
+      ++nonzero;
+      const double d = std::abs(f_ab - f_ba) / std::max(f_ab, f_ba);
+      worst = std::max(worst, d);
+      EXPECT_LE(d, 1e-3) << "alpha=" << a << " i=" << i << " " << f_ab << " vs " << f_ba;
+    }
+    EXPECT_GT(nonzero, 100) << "alpha=" << a;
+    std::printf("dielectric reciprocity alpha=%.2f pairs with f>0=%d worst rel=%.2e\n", a, nonzero, worst);
+  }
+}
+
+// χ² of sample() (reflection + transmission) against pdf_mis (BruteForce: the exact marginal)
+// over the whole sphere in (cos θi, φi), wo above and below, flat and bumps; and the sample
+// weight equals eval·|cos θi|/pdf_mis at the sampled direction.
+TEST(GlintBsdfDielectric, Chi2AndWeight) {
+  const SurfaceInteraction si = make_si({0.41f, 0.23f}, 0.02f);
+  const Frame frame = frame_of(si);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const size_t n = 200000;
+  struct Case {
+    const char* name;
+    bool bumps, below;
+  };
+  const std::vector<Case> cases = {{"flat above", false, false}, {"bumps above", true, false},
+                                   {"bumps below", true, true}};
+  for (const Case& c : cases) {
+    const GlintParams params = make_dielectric(c.bumps ? bumps_map() : flat_map(), glm::dvec2(0.25), NdfMode::BruteForce);
+    const GlintBsdf bsdf(params, si, frame);
+    // θo = 0.5 (below: the critical angle of glass is 0.73, so some of it refracts out).
+    const glm::vec3 wo_l = dir_from(std::cos(0.5), 4.4) * glm::vec3(1.0f, 1.0f, c.below ? -1.0f : 1.0f);
+    const glm::vec3 wo = frame.to_world(wo_l);
+    Rng rng(72, c.bumps + 2 * c.below);
+    size_t accepted = 0, transmitted = 0, weight_checked = 0;
+    double worst_weight = 0.0;
+    test::Chi2Options opt;
+    opt.test_count = int(cases.size());
+    opt.resolution = 6;
+    auto r = test::chi2_test(
+        [&](size_t k) {
+          double u[5];
+          for (double& x : u) x = rng.next_double();
+          const auto s = bsdf.sample(wo, u, rng.next_double());
+          if (!s) return glm::dvec2(nan, nan);
+          const glm::vec3 wi_l = frame.to_local(s->wi);
+          ++accepted;
+          transmitted += s->is_transmission;
+          EXPECT_EQ(s->is_transmission, wi_l.z * wo_l.z < 0.0f);
+          if (k % 50 == 0 && std::abs(wi_l.z) > 1e-2f) {
+            const GlintEval e = bsdf.eval(wo, s->wi, glm::dvec3(0.5));
+            const glm::vec3 weight = s->f * std::abs(wi_l.z) / s->pdf;
+            if (e.pdf_mis > 0.0f) {
+              const double d = rel_diff(e.f * std::abs(wi_l.z) / e.pdf_mis, weight);
+              worst_weight = std::max(worst_weight, d);
+              EXPECT_LE(d, 2e-3) << c.name << " k=" << k;
+              ++weight_checked;
+            }
+          }
+          return glm::dvec2(wi_l.z, phi_of(wi_l));
+        },
+        n,
+        [&](glm::dvec2 p) { return double(bsdf.pdf_mis(wo, frame.to_world(dir_from(p.x, p.y)))); },
+        test::Chi2Domain{{-1.0, 0.0}, {1.0, 2.0 * kPi}, 40, 40}, opt);
+    EXPECT_TRUE(r.passed) << c.name << "\n" << r.report;
+    EXPECT_GT(transmitted, n / 10) << c.name;
+    EXPECT_GT(weight_checked, 500u) << c.name;
+    const double acceptance = double(accepted) / double(n);
+    EXPECT_NEAR(r.pdf_integral, acceptance, 4.0 * std::sqrt(acceptance * (1 - acceptance) / n) + 3e-3) << c.name;
+    std::printf("dielectric chi2 %-12s p=%.4f cells=%.5f acceptance=%.5f transmitted=%.3f weight worst=%.2e\n",
+                c.name, r.p_value, r.pdf_integral, acceptance, double(transmitted) / n, worst_weight);
+  }
+}
+
+// White furnace (single scattering, lossless dielectric): the energy albedo
+// ∫ f_r cos + (η_i/η_o)² ∫ f_t cos (the flux; 1/η² is radiance compression) ≤ 1, ≈ 1 on a
+// flat map at normal incidence, from both sides, and equal to roughdielectric's (the same
+// integrand, estimated with its own visible-normal sampler). Smooth: exactly R + T = 1.
+// Measured (40k samples): α = 0.05: 0.9996 above, 0.997 below; α = 0.2: 0.995 above, 0.954
+// below (from inside, refraction widens the lobe towards the horizon: masking and
+// single-scattering loss).
+TEST(GlintBsdfDielectric, WhiteFurnace) {
+  const SurfaceInteraction si = make_si({0.62f, 0.17f}, 0.02f);
+  const Frame frame = frame_of(si);
+  const int n = 40000;
+  auto energy = [&](auto&& sample_weight, uint64_t seed, double* reflected) {
+    Rng rng(73, seed);
+    double s1 = 0.0, s2 = 0.0, refl = 0.0;
+    for (int k = 0; k < n; ++k) {
+      bool transmitted = false;
+      const double w = sample_weight(rng, &transmitted);
+      s1 += w;
+      s2 += w * w;
+      if (!transmitted) refl += w;
+    }
+    const double mean = s1 / n;
+    *reflected = refl / n;
+    return glm::dvec2(mean, std::sqrt(std::max(0.0, s2 / n - mean * mean) / n));
+  };
+  for (double a : {0.0, 0.05, 0.2}) {
+    const GlintParams params = make_dielectric(flat_map(), glm::dvec2(a), NdfMode::Rough);
+    const GlintBsdf bsdf(params, si, frame);
+    const RoughDielectric rd{float(a), float(a), kGlassEta};
+    for (float side : {1.0f, -1.0f}) {
+      const glm::vec3 wo = side * frame.n;
+      double refl = 0.0, refl_rd = 0.0;
+      const glm::dvec2 e = energy(
+          [&](Rng& rng, bool* t) {
+            double u[5];
+            for (double& x : u) x = rng.next_double();
+            const auto s = bsdf.sample(wo, u, rng.next_double());
+            if (!s) return 0.0;
+            *t = s->is_transmission;
+            return s->f.x * std::abs(glm::dot(s->wi, frame.n)) / s->pdf * (*t ? sqr(double(s->eta)) : 1.0);
+          },
+          side > 0.0f ? 1 : 2, &refl);
+      const glm::dvec2 er = energy(
+          [&](Rng& rng, bool* t) {
+            const float u_lobe = float(rng.next_double());
+            const glm::vec2 u2(float(rng.next_double()), float(rng.next_double()));
+            const auto s = rd.sample(glm::vec3(0.0f, 0.0f, side), u_lobe, u2);
+            if (!s) return 0.0;
+            *t = s->is_transmission;
+            return s->f.x * std::abs(s->wi.z) / s->pdf * (*t ? sqr(double(s->eta)) : 1.0);
+          },
+          side > 0.0f ? 3 : 4, &refl_rd);
+      const double R0 = sqr((kGlassEta - 1.0) / (kGlassEta + 1.0));
+      EXPECT_LE(e.x, 1.0 + 4.0 * e.y + 1e-5) << "alpha=" << a << " side=" << side;
+      EXPECT_GE(e.x, a == 0.0 ? 1.0 - 1e-5 : a <= 0.05 ? 0.99 : 0.93) << "alpha=" << a << " side=" << side;
+      EXPECT_NEAR(refl, R0, a == 0.0 ? 0.01 : 0.02) << "alpha=" << a << " side=" << side;
+      if (a > 0.0) {  // (roughdielectric with α = 0 is the delta Dielectric: not comparable)
+        EXPECT_NEAR(e.x, er.x, 4.0 * std::hypot(e.y, er.y) + 1e-4) << "alpha=" << a << " side=" << side;
+      }
+      std::printf("dielectric furnace alpha=%.2f side=%+.0f energy=%.5f±%.5f (roughdielectric %.5f±%.5f) "
+                  "reflected=%.4f (R0 %.4f)\n", a, side, e.x, e.y, er.x, er.y, refl, R0);
+    }
+  }
+}
+
+// Eq. 24 for the generalized half vector against the exact footprint average: on a flat map
+// with a narrow lobe (α = 0.01) and near sources, P̄ at the linearized h~(t) must match the mean
+// of P(h~_exact(t)) over t ~ W, with h~_exact from the directions towards the two source
+// points seen from each footprint point p(t) = p + dp/du Δu + dp/dv Δv (20k-sample Monte
+// Carlo, ~1% noise; second-order terms are far smaller here). A wrong ∂h~/∂u (e.g. without
+// etap on ∂wi) moves the transmission result by tens of percent. Reflection for comparison.
+TEST(GlintBsdfDielectric, LinearizedMatchesFootprintAverage) {
+  SurfaceInteraction si = make_si({0.3f, 0.7f}, 0.05f);
+  const Frame frame = frame_of(si);
+  const glm::dvec2 alpha(0.01);
+  const GlintParams params = make_dielectric(flat_map(), alpha, NdfMode::BruteForce);
+  const GlintBsdf bsdf(params, si, frame);
+  const FootprintKernel& kernel = bsdf.kernel();
+  const glm::vec3 wo = frame.to_world(glm::normalize(glm::vec3(0.3f, -0.2f, 0.9f)));
+  const glm::vec3 src_o = si.p + 1.5f * wo;
+  float etap = 1.0f;
+  const glm::vec3 wt = frame.to_world(*refract_dir(frame.to_local(wo), glm::vec3(0, 0, 1), kGlassEta, &etap));
+  const glm::vec3 wr = reflect_dir(wo, frame.n);
+  for (const glm::vec3 wi : {wt, wr}) {
+    const glm::vec3 src_i = si.p + 1.0f * wi;
+    const GlintEval lin = bsdf.eval_linearized(wo, wi, {src_o, false}, {src_i, false}, glm::dvec3(0.5));
+    const GlintEval fixed = bsdf.eval(wo, wi, glm::dvec3(0.5));
+    auto slope_at = [&](glm::dvec2 t) {
+      const glm::dvec2 d = (t - kernel.center()) / glm::dvec2(kernel.width(), kernel.height());
+      const glm::vec3 p = si.p + si.dpdu * float(d.x) + si.dpdv * float(d.y);
+      const auto hv = dielectric_half(glm::dvec3(frame.to_local(glm::normalize(src_o - p))),
+                                      glm::dvec3(frame.to_local(glm::normalize(src_i - p))), kGlassEta);
+      return hv ? normal_to_slope(hv->h) : glm::dvec2(1e9);
+    };
+    const double p_center = ggx_slope_pdf(slope_at(kernel.center()), alpha);
+    Rng rng(83, 1);
+    double sum = 0.0;
+    const int n = 20000;
+    for (int k = 0; k < n; ++k) {
+      const FootprintSample fs = kernel.sample(glm::dvec3(rng.next_double(), rng.next_double(), rng.next_double()));
+      sum += ggx_slope_pdf(slope_at(fs.t), alpha);
+    }
+    const double expected = double(fixed.f.x) * (sum / n) / p_center;
+    const bool transmission = glm::dot(wi, frame.n) < 0.0f;
+    std::printf("dielectric linearized %s: eval_linearized=%.5g footprint average=%.5g fixed h=%.5g\n",
+                transmission ? "transmission" : "reflection", lin.f.x, expected, fixed.f.x);
+    EXPECT_NEAR(lin.f.x, expected, 0.03 * expected) << (transmission ? "transmission" : "reflection");
+    // Not vacuous: the footprint's spread of h~ matters at this α.
+    EXPECT_LT(expected, 0.8 * fixed.f.x);
+  }
+}
+
+// Linearized transmission: sources 10⁶ away equal sources at infinity; near ones change it.
+TEST(GlintBsdfDielectric, LinearizedFarSourceEqualsInfinity) {
+  const SurfaceInteraction si = make_si({0.19f, 0.44f}, 0.03f);
+  const Frame frame = frame_of(si);
+  const GlintParams params = make_dielectric(bumps_map(), glm::dvec2(0.1), NdfMode::BruteForce);
+  const GlintBsdf bsdf(params, si, frame);
+  Rng rng(79, 2);
+  int compared = 0, changed_near = 0;
+  for (int i = 0; i < 300; ++i) {
+    const glm::vec3 wo = random_upper(rng, frame);
+    float etap = 1.0f;
+    const auto t = refract_dir(frame.to_local(wo), glm::vec3(0, 0, 1), kGlassEta, &etap);
+    const glm::vec3 wi = frame.to_world(glm::normalize(*t + 0.2f * frame.to_local(random_upper(rng, frame))));
+    if (!(glm::dot(wi, frame.n) < -0.05f)) continue;
+    const DirectionSource inf{};
+    const DirectionSource far_o{si.p + 1e6f * wo, false}, far_i{si.p + 1e6f * wi, false};
+    const DirectionSource near_o{si.p + 2.0f * wo, false}, near_i{si.p + 2.0f * wi, false};
+    const GlintEval a = bsdf.eval_linearized(wo, wi, inf, inf, glm::dvec3(0.5));
+    const GlintEval b = bsdf.eval_linearized(wo, wi, far_o, far_i, glm::dvec3(0.5));
+    const GlintEval nr = bsdf.eval_linearized(wo, wi, near_o, near_i, glm::dvec3(0.5));
+    const double scale = std::max({double(a.f.x), double(b.f.x), 1e-6});
+    if (a.f.x > 1e-6f) ++compared;
+    EXPECT_LE(std::abs(double(a.f.x) - double(b.f.x)) / scale, 1e-3) << i;
+    if (std::abs(double(nr.f.x) - double(a.f.x)) > 1e-3 * scale) ++changed_near;
+  }
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(changed_near, 0);
 }
 
 }  // namespace

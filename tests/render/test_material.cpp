@@ -285,9 +285,19 @@ TEST(Material, NormalMapNestedWithTwosided) {
 
 TEST(Material, Errors) {
   const std::string dir = test::scratch_dir("material");
+  // Glint dielectric base: not with a conductor base, IORs > 0 (the parser, naming the line).
   EXPECT_CONTAINS(build_error("<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n"
-                              "<float name=\"int_ior\" value=\"1.5\"/>\n</bsdf>\n"),
-                  "mat.xml:2: glint BSDF: the dielectric base (int_ior/ext_ior) is not rendered yet");
+                              "<float name=\"int_ior\" value=\"1.5\"/>\n<string name=\"material\" value=\"Al\"/>\n</bsdf>\n"),
+                  "mat.xml:2:");
+  EXPECT_CONTAINS(build_error("<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n"
+                              "<float name=\"int_ior\" value=\"1.5\"/>\n<string name=\"material\" value=\"Al\"/>\n</bsdf>\n"),
+                  "exclude each other");
+  for (const char* ior : {"0", "-1.5"}) {
+    const std::string e = build_error("<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n"
+                                      "<float name=\"ext_ior\" value=\"" + std::string(ior) + "\"/>\n</bsdf>\n");
+    EXPECT_CONTAINS(e, "mat.xml:4");  // the ext_ior line
+    EXPECT_CONTAINS(e, "ext_ior");
+  }
   EXPECT_CONTAINS(build_error("<bsdf type=\"twosided\">\n<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"scratches:0\"/>\n</bsdf></bsdf>\n"),
                   "mat.xml:3: glint BSDF: ");
   const std::string ni = build_error("<bsdf type=\"conductor\">\n<string name=\"material\" value=\"Ni_palik\"/>\n</bsdf>\n");

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <complex>
+
 #include "support/chi2.h"
 #include "support/directions.h"
 #include "support/numerical_integration.h"
@@ -130,6 +132,26 @@ TEST(Fresnel, ConductorLimitsAndNamedMetals) {
   const auto mirror = conductor_ior("none");
   ASSERT_TRUE(mirror);
   for (float c : {1.0f, 0.5f, 0.1f}) EXPECT_NEAR(fresnel_conductor(c, mirror->eta, mirror->k).y, 1.0f, 1e-5f);
+}
+
+// The real-arithmetic closed form equals the complex Fresnel equations (Snell's law with
+// n = η + ik, both polarizations), evaluated here in double complex arithmetic.
+TEST(Fresnel, ConductorClosedFormEqualsComplexFresnel) {
+  using C = std::complex<double>;
+  double worst = 0.0;
+  for (double eta : {0.05, 0.2, 1.0, 1.66, 4.4})
+    for (double k : {0.0, 0.5, 2.0, 4.8, 9.2})
+      for (int i = 0; i <= 200; ++i) {
+        const double c = double(float(i / 200.0));  // the argument the float API sees
+        const C n(eta, k);
+        const C cos_t = std::sqrt(1.0 - C(1.0 - c * c) / (n * n));
+        const double r_parl = std::norm((n * c - cos_t) / (n * c + cos_t));
+        const double r_perp = std::norm((c - n * cos_t) / (c + n * cos_t));
+        const double expected = 0.5 * (r_parl + r_perp);
+        const double got = fresnel_conductor(float(c), float(eta), float(k));
+        worst = std::max(worst, std::abs(got - expected));
+      }
+  EXPECT_LT(worst, 2e-6);
 }
 
 }  // namespace

@@ -351,5 +351,71 @@ TEST(SlopeLobe, Reciprocity) {
   }
 }
 
+// ---- Dielectric baseline (SlopeTranslatedDielectric) --------------------------------------------
+// n~ = 0: roughdielectric's eval (both sides, reflection and transmission) and the
+// D-sampling pdf; for tilted n~: the sample weight equals eval·|cos θi|/pdf, χ² of the sampler
+// over the sphere (wo above and below); α = 0 with n~ = 0 is the smooth Dielectric.
+TEST(SlopeLobeDielectric, ZeroSlopeEqualsRoughDielectricAndSamplerMatches) {
+  const float eta = 1.5f;
+  Rng rng(31, 32);
+  const SlopeTranslatedDielectric flat{{0.0f, 0.0f}, 0.2f, 0.2f, eta};
+  const RoughDielectric rd{0.2f, 0.2f, eta};
+  int nonzero = 0;
+  for (int n = 0; n < 20000; ++n) {
+    glm::vec3 wo = upper_hemisphere(rng), wi = upper_hemisphere(rng);
+    if (n % 2) wo.z = -wo.z;
+    if (n % 4 < 2) wi.z = -wi.z;
+    if (std::abs(wo.z) < 1e-2f || std::abs(wi.z) < 1e-2f) continue;
+    const auto hv = dielectric_half(glm::dvec3(wo), glm::dvec3(wi), eta);
+    // Skip microfacet-grazing pairs (refraction at the critical angle: ill-conditioned F).
+    if (hv && std::min(std::abs(glm::dot(hv->h, glm::dvec3(wo))), std::abs(glm::dot(hv->h, glm::dvec3(wi)))) < 0.03)
+      continue;
+    const float f = flat.eval(wo, wi).x, g = rd.eval(wo, wi).x;
+    EXPECT_LE(rel_err(f, g), 2e-4) << "wo.z=" << wo.z << " wi.z=" << wi.z;
+    nonzero += f > 0.0f;
+  }
+  EXPECT_GT(nonzero, 5000);
+  // α = 0, n~ = 0: the smooth Dielectric's samples (reflection and refraction).
+  const SlopeTranslatedDielectric smooth{{0.0f, 0.0f}, 0.0f, 0.0f, eta};
+  const Dielectric d{eta};
+  for (float wz : {0.8f, -0.8f}) {
+    const glm::vec3 wo = glm::normalize(glm::vec3(0.3f, 0.4f, wz));
+    for (float u : {0.01f, 0.9f}) {
+      const auto a = smooth.sample(wo, u, glm::vec2(0.5f)), b = d.sample(wo, u, glm::vec2(0.5f));
+      ASSERT_TRUE(a && b);
+      EXPECT_TRUE(a->is_delta);
+      EXPECT_EQ(a->is_transmission, b->is_transmission);
+      EXPECT_NEAR(glm::length(a->wi - b->wi), 0.0f, 1e-5f);
+      EXPECT_LE(rel_err(a->f.x * std::abs(a->wi.z) / a->pdf, b->f.x * std::abs(b->wi.z) / b->pdf), 1e-5);
+    }
+  }
+  // Tilted lobe: weight = eval cos / pdf and χ² over the sphere, wo above and below.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (float wz : {1.0f, -1.0f}) {
+    const SlopeTranslatedDielectric st{{0.3f, -0.1f}, 0.25f, 0.25f, eta};
+    const glm::vec3 wo = dir_theta(0.5, 1.0) * glm::vec3(1.0f, 1.0f, wz);
+    test::Chi2Options opt;
+    opt.test_count = 2;
+    double worst = 0.0;
+    const auto r = test::chi2_test(
+        [&](size_t) {
+          const float u_lobe = float(rng.next_double());
+          const auto smp = st.sample(wo, u_lobe, glm::vec2(float(rng.next_double()), float(rng.next_double())));
+          if (!smp) return glm::dvec2(nan, nan);
+          if (std::abs(smp->wi.z) > 1e-2f)
+            worst = std::max(worst, rel_err(smp->f.x * std::abs(smp->wi.z) / smp->pdf,
+                                            st.eval(wo, smp->wi).x * std::abs(smp->wi.z) / st.pdf(wo, smp->wi)));
+          double phi = std::atan2(double(smp->wi.y), double(smp->wi.x));
+          return glm::dvec2(smp->wi.z, phi < 0.0 ? phi + 2.0 * kPi : phi);
+        },
+        100000, [&](glm::dvec2 p) { return double(st.pdf(wo, dir_from(p.x, p.y))); },
+        test::Chi2Domain{{-1.0, 0.0}, {1.0, 2.0 * kPi}, 40, 40}, opt);
+    EXPECT_TRUE(r.passed) << "wo.z=" << wo.z << "\n" << r.report;
+    EXPECT_LE(worst, 1e-4);
+    std::printf("slope dielectric wo.z=%+.2f chi2 p=%.4f cells=%.4f weight worst=%.1e\n", wo.z, r.p_value,
+                r.pdf_integral, worst);
+  }
+}
+
 }  // namespace
 }  // namespace glint

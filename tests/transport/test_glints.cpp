@@ -1,11 +1,13 @@
 // tests/transport/test_glints.cpp — glint materials through the whole renderer: a flat map
-// renders as the rough conductor, and glint images converge to the plain normal-mapped
-// baseline (`--glints off`) for rough and smooth microfacets (DESIGN §6).
+// renders as the rough conductor (rough dielectric), and glint images converge to the plain
+// normal-mapped baseline (`--glints off`) for rough and smooth microfacets, conductor and
+// dielectric base (reflection and transmission to lights on both sides; DESIGN §6).
 #include "render_helpers.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -27,10 +29,11 @@ std::string plate_scene(const std::string& bsdf) {
                    "0, 3, 3", "0, 0, 0", kRes, kRes, 30.0, 2, "gaussian");
 }
 
-std::string glint_bsdf(const std::string& map, double alpha) {
+std::string glint_bsdf(const std::string& map, double alpha, double tiling = 4.0,
+                       const std::string& extra = "") {
   return "<bsdf type=\"glint\"><string name=\"normalmap\" value=\"" + map + "\"/><float name=\"alpha\" value=\"" +
-         std::to_string(alpha) + "\"/><float name=\"tiling\" value=\"4\"/><string name=\"material\" "
-         "value=\"Cu\"/></bsdf>";
+         std::to_string(alpha) + "\"/><float name=\"tiling\" value=\"" + std::to_string(tiling) +
+         "\"/><string name=\"material\" value=\"Cu\"/>" + extra + "</bsdf>";
 }
 
 std::unique_ptr<Scene> load(const std::string& xml, bool glints) {
@@ -92,6 +95,8 @@ void expect_agree(const BlockStats& a, const BlockStats& b, const std::string& w
     }
   }
   EXPECT_GT(nonzero, 16) << what << ": the light must reach a good part of the image";
+  std::printf("%s: image mean %.4f ± %.4f vs %.4f ± %.4f\n", what.c_str(), a.mean[n - 1], a.se[n - 1],
+              b.mean[n - 1], b.se[n - 1]);
 }
 
 TEST(Glints, FlatMapRendersAsTheRoughConductor) {
@@ -115,6 +120,69 @@ TEST(Glints, SmoothGlintsConvergeToGlintsOff) {
   const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2", 0.0));
   expect_agree(block_stats(*load(xml, true), 16, 48, 500), block_stats(*load(xml, false), 16, 64, 600),
                "smooth glints on vs off");
+}
+
+// Large footprints (tiling 12: ~50 texels per pixel, lattice stride ~17): the subsampled
+// kernel (footprint.h, FootprintLattice) renders the same image as the full footprint.
+TEST(Glints, SubsampledFootprintsRenderAsTheFullFootprint) {
+  for (double alpha : {0.03, 0.0}) {
+    const std::string map = "scratches:128:seed=4";
+    const auto sub = load(plate_scene(glint_bsdf(map, alpha, 12.0)), true);
+    const auto full = load(
+        plate_scene(glint_bsdf(map, alpha, 12.0, "<float name=\"lattice_sigma\" value=\"0\"/>")), true);
+    const std::string what = alpha > 0 ? "rough: subsampled vs full footprint"
+                                       : "smooth: subsampled vs full footprint";
+    expect_agree(block_stats(*sub, 16, alpha > 0 ? 8 : 32, 700), block_stats(*full, 16, 4, 800), what);
+  }
+}
+
+// ---- Dielectric base -------------------------------------------------------------------------
+// The plate as a single glass interface (interior below it) with one small light above it
+// (reflection) and one below it (seen by transmission). `camera`: the sensor's origin; from
+// below (0, −3, 3) the view centre is past the critical angle (total internal reflection) and
+// transmission reaches the upper light only where the incidence is steeper.
+std::string glass_scene(const std::string& bsdf, const std::string& camera = "0, 3, 3") {
+  return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"
+                   "<rotate x=\"1\" angle=\"-90\"/></transform>" + bsdf + "</shape>\n"
+                   "<shape type=\"sphere\"><point name=\"center\" x=\"0\" y=\"2.2\" z=\"-2\"/>"
+                   "<float name=\"radius\" value=\"0.3\"/><emitter type=\"area\"><rgb name=\"radiance\" "
+                   "value=\"20\"/></emitter></shape>\n"
+                   "<shape type=\"sphere\"><point name=\"center\" x=\"0\" y=\"-2.2\" z=\"-1.2\"/>"
+                   "<float name=\"radius\" value=\"0.3\"/><emitter type=\"area\"><rgb name=\"radiance\" "
+                   "value=\"4\"/></emitter></shape>\n",
+                   camera, "0, 0, 0", kRes, kRes, 30.0, 2, "gaussian");
+}
+
+std::string glint_glass(const std::string& map, double alpha) {
+  return "<bsdf type=\"glint\"><string name=\"normalmap\" value=\"" + map + "\"/><float name=\"alpha\" value=\"" +
+         std::to_string(alpha) + "\"/><float name=\"tiling\" value=\"4\"/><float name=\"int_ior\" "
+         "value=\"1.5\"/><float name=\"ext_ior\" value=\"1\"/></bsdf>";
+}
+
+TEST(GlintDielectric, FlatMapRendersAsTheRoughDielectric) {
+  const std::string rough = "<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.15\"/><float "
+                            "name=\"int_ior\" value=\"1.5\"/><float name=\"ext_ior\" value=\"1\"/></bsdf>";
+  for (const std::string camera : {"0, 3, 3", "0, -3, 3"}) {
+    const auto glint = load(glass_scene(glint_glass("flat:64", 0.15), camera), true);
+    const auto ref = load(glass_scene(rough, camera), true);
+    expect_agree(block_stats(*glint, 16, 8, 1700), block_stats(*ref, 16, 8, 1800),
+                 "flat glint glass vs roughdielectric, camera " + camera);
+  }
+}
+
+TEST(GlintDielectric, RoughGlintsConvergeToGlintsOff) {
+  const std::string xml = glass_scene(glint_glass("bumps:128:seed=2", 0.03));
+  expect_agree(block_stats(*load(xml, true), 16, 8, 900), block_stats(*load(xml, false), 16, 64, 1000),
+               "rough glint glass on vs off");
+}
+
+TEST(GlintDielectric, SmoothGlintsConvergeToGlintsOff) {
+  // α = 0: light sampling only through the glint material (reflected and refracted, with the
+  // linearized generalized half vector); the baseline's smooth interface finds the lights by
+  // BSDF sampling only.
+  const std::string xml = glass_scene(glint_glass("bumps:128:seed=2", 0.0));
+  expect_agree(block_stats(*load(xml, true), 16, 160, 1100), block_stats(*load(xml, false), 16, 64, 1200),
+               "smooth glint glass on vs off");
 }
 
 }  // namespace

@@ -37,6 +37,25 @@ struct TexelTriangle {
   int k = 0;
 };
 
+// Large footprints are subsampled (DESIGN §6, "Footprint"; an addition to the paper): of
+// the cells (i, j) only those of a sub-lattice i ≡ o.x, j ≡ o.y (mod s) are kept, with a
+// stride s = ⌊σ_minor / sigma_per_stride⌋ when that is at least 3, else 1 (σ_minor: the
+// footprint's smaller standard deviation in texels, after clamping) and an offset o placed by two uniforms. Over the
+// offsets each cell is kept with probability 1/s², so any lattice sum Σ_i W_i c_i is s⁻²
+// times the full sum in expectation; the discrete normalization Z over the same lattice
+// makes the kernel a proper density again. A subsampled kernel is truncated at 5σ instead
+// of 3σ (W < 4e-6 at the cut): the lattice sum of W then equals s⁻² times the full sum up
+// to the cut's discreteness, so the ratio (lattice sum / lattice Z) keeps the full
+// footprint's mean. Approximation, measured in tests/ndf/test_footprint_lattice.cpp:
+// |s² Z_lattice / Z − 1| ≤ 2.2e-6 for every offset (σ = 3.2–40 texels, anisotropic), and
+// queries averaged over all offsets match the full footprint's within 2e-5.
+// The cost of a query is then bounded by ~π (5·sigma_per_stride)² cells however large the
+// footprint (a whole 8k map in one pixel).
+struct FootprintLattice {
+  double sigma_per_stride = 0.0;  // ≤ 0: no subsampling (stride 1, every triangle)
+  glm::dvec2 u{0.0};              // uniforms in [0,1) placing the lattice offset
+};
+
 // A point drawn from the discrete footprint distribution.
 struct FootprintSample {
   TexelTriangle triangle;
@@ -49,13 +68,17 @@ struct FootprintSample {
 // Z = Σ_i W_i · area_i, so Σ_i (W_i/Z) area_i = 1 exactly (DESIGN §6).
 // Close-ups: the covariance is clamped from below to σ ≥ 1 texel in every direction
 // (eigenvalues of the texel-space covariance raised to at least 1), see was_clamped().
+// With a FootprintLattice, the triangles are those of the lattice's cells only (weight 0
+// elsewhere) and every statement above holds over them.
 class FootprintKernel {
  public:
-  FootprintKernel(const Footprint& footprint, int width, int height);
+  FootprintKernel(const Footprint& footprint, int width, int height,
+                  const FootprintLattice& lattice = {});
 
-  // Unnormalized weight W_i (0 outside the truncation).
+  // Unnormalized weight W_i (0 outside the truncation and off the lattice).
   double weight(const TexelTriangle& tri) const;
-  bool contains(const TexelTriangle& tri) const { return weight_exponent(tri) >= 0.0; }
+  // Inside the truncation (its row's interval, row_range) and on the lattice.
+  bool contains(const TexelTriangle& tri) const;
   double normalization() const { return m_z; }  // Z
 
   // Draws a triangle with probability W_i·area_i/Z and a uniform point inside it, from three
@@ -76,19 +99,36 @@ class FootprintKernel {
   int width() const { return m_width; }
   int height() const { return m_height; }
   double texel_count() const { return m_texel_count; }  // triangles inside the truncation / 2
+  // The sub-lattice (stride 1, offset 0 without subsampling).
+  int64_t stride() const { return m_stride; }
+  glm::i64vec2 lattice_offset() const { return m_lattice_offset; }
+  bool on_lattice(int64_t i, int64_t j) const {
+    return floor_mod(i - m_lattice_offset.x) == 0 && floor_mod(j - m_lattice_offset.y) == 0;
+  }
+  // The first lattice index >= a along x (axis 0) or y (axis 1).
+  int64_t first_on_lattice(int64_t a, int axis) const {
+    return a + floor_mod(m_lattice_offset[axis] - a);
+  }
 
   // The texel triangle holding the (unwrapped) texel-space point t.
   static TexelTriangle triangle_at(glm::dvec2 t);
   static glm::dvec2 centroid(const TexelTriangle& tri);
 
  private:
-  // k² − d² at the centroid: >= 0 inside the truncation. The single membership test.
-  double weight_exponent(const TexelTriangle& tri) const;
-  // Inclusive range of i with triangle (i, j, k) inside; false when the row is empty.
+  int64_t floor_mod(int64_t a) const {
+    if (m_stride == 1) return 0;
+    int64_t r = a % m_stride;
+    return r < 0 ? r + m_stride : r;
+  }
+  // d² at the centroid (the weight is exp(−d²/2)).
+  double mahalanobis2(const TexelTriangle& tri) const;
+  // Inclusive range of lattice i with triangle (i, j, k) inside the truncation ellipse, from
+  // the roots of the row's quadratic: the single membership test (every sum, sample and
+  // contains() agree on it exactly); false when the row is empty.
   bool row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const;
   double row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const;
-  // The weights exp(−q_i/2) of row (j, k) from i_lo on, by the recurrence
-  // q(x+1) − q(x) = a(2dx + 1) + 2b: two multiplications per term instead of an exp.
+  // The weights exp(−q_i/2) of row (j, k) from i_lo on in lattice steps s, by the
+  // recurrence q(x+s) − q(x) = a(2dx·s + s²) + 2bs: two multiplications per term, no exp.
   struct RowWalk {
     double term, ratio, step;
     double next() {  // returns the current weight and advances to the next triangle
@@ -100,7 +140,7 @@ class FootprintKernel {
   };
   RowWalk row_walk(int64_t j, int k, int64_t i_lo) const;
 
-  // Row r = 2 (j − cell_lo.y) + k of the triangle lattice: its first i and the running sum
+  // Row r = 2 (j − j_first)/s + k of the triangle lattice: its first i and the running sum
   // of W over rows 0..r (for sampling). Kept inline so a kernel needs no allocation.
   static constexpr int kMaxCachedRows = 256;
   struct Row {  // no initializers: only rows [0, m_row_count) are ever written and read
@@ -110,6 +150,10 @@ class FootprintKernel {
   };
   Row m_rows[kMaxCachedRows];
   int m_row_count = 0;     // rows in the lattice (may exceed kMaxCachedRows)
+  int64_t m_first_row_j = 0;  // j of row 0
+  int64_t m_stride = 1;
+  glm::i64vec2 m_lattice_offset{0};
+  double m_walk_step = 1.0;  // exp(−P₀₀ s²): RowWalk's constant second-order factor
   double m_texel_count = 0.0;
 
   int m_width, m_height;

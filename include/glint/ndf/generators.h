@@ -73,12 +73,13 @@ NormalMapKind parse_normal_map_kind(const std::string& name);  // throws glint::
 NormalMap generate_normal_map(const GeneratorSpec& spec);
 
 // Generates into `cache_dir` on first use and loads from there afterwards. The cache file
-// is a plain float RGB EXR of unit normals (NormalMap::save_exr) named
-// `<cache_dir>/<canonical spec, ':' -> '_', '=' -> '-'>.g<generator version>.exr`, written
-// atomically (concurrent callers are safe). A missing, unreadable or wrong-sized file is
-// regenerated. The returned slopes are the ones the file stores (float normals converted
-// back), so the first call and later calls give bit-identical maps. Throws glint::Error if
-// the spec is invalid or the file cannot be written.
+// holds the slope planes as they are in memory (a small header, then float32 x and y
+// planes), named `<cache_dir>/<canonical spec, ':' -> '_', '=' -> '-'>.g<generator
+// version>.slopes`, written atomically (concurrent callers are safe); loading it returns
+// the generated map bit for bit. A missing, foreign, truncated or wrong-sized file is
+// regenerated. (`glint normalmap` writes EXR normals for viewing; the cache is for speed:
+// an 8k map loads in well under a second.) Throws glint::Error if the spec is invalid or
+// the file cannot be written.
 NormalMap cached_normal_map(const GeneratorSpec& spec, const std::string& cache_dir);
 
 }  // namespace glint

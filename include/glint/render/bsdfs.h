@@ -69,10 +69,10 @@ struct RoughDielectric {
   std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
 };
 
-// SlopeTranslatedConductor (slope_lobe.h): the glint materials' plain-normal-mapping
-// baseline (`--glints off`).
+// SlopeTranslatedConductor, SlopeTranslatedDielectric (slope_lobe.h): the glint materials'
+// plain-normal-mapping baselines (`--glints off`).
 using Bsdf = std::variant<Lambert, Conductor, RoughConductor, Dielectric, RoughDielectric,
-                          SlopeTranslatedConductor>;
+                          SlopeTranslatedConductor, SlopeTranslatedDielectric>;
 
 inline glm::vec3 bsdf_eval(const Bsdf& b, glm::vec3 wo, glm::vec3 wi) {
   return std::visit([&](const auto& x) { return x.eval(wo, wi); }, b);
@@ -87,6 +87,7 @@ inline std::optional<BsdfSample> bsdf_sample(const Bsdf& b, glm::vec3 wo, float 
 // True when every lobe is a Dirac delta (no point in light sampling).
 inline bool bsdf_is_delta(const Bsdf& b) {
   if (const auto* s = std::get_if<SlopeTranslatedConductor>(&b)) return s->is_smooth();
+  if (const auto* s = std::get_if<SlopeTranslatedDielectric>(&b)) return s->is_smooth();
   return std::holds_alternative<Conductor>(b) || std::holds_alternative<Dielectric>(b);
 }
 

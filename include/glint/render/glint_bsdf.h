@@ -1,5 +1,5 @@
-// glint/render/glint_bsdf.h — the glint conductor at one shading point: the BRDF filtered
-// over the pixel footprint on a high-resolution normal map (DESIGN §6, paper §5).
+// glint/render/glint_bsdf.h — the glint conductor or dielectric at one shading point: the
+// BSDF filtered over the pixel footprint on a high-resolution normal map (DESIGN §6, paper §5).
 //
 //   f(wo, wi) = F(wo·h) G2(wo, wi) P̄(h~) / (4 cos θo cos θi cos⁴θh)
 //
@@ -9,6 +9,14 @@
 // G2 is the height-correlated Smith term of GGX(α) in the base frame (1 for α = 0): an
 // approximation (the translated lobes' exact masking is not a Smith term) that makes a flat
 // map equal the rough conductor exactly. F is the conductor's Fresnel term at wo·h.
+//
+// Dielectric base (GlintParams::dielectric_eta, the interior below the shading normal; wo
+// and wi on either side): F is the dielectric Fresnel term at wo·h, and transmission adds
+// Walter et al. 2007's Eq. 21 at the generalized half vector h ∝ wo + etap·wi (Eq. 16,
+// oriented to the base normal's side; etap = η_i/η_o), with D(h) = P̄(h~)/cos⁴θh:
+//   f_t = (1 − F) G2 |wi·h||wo·h| P̄ / (|cos θo cos θi| (wi·h + wo·h/etap)² cos⁴θh) / etap²
+// (the 1/etap² is the radiance factor of bsdfs.h, so a flat map equals roughdielectric).
+// Terms: dielectric_terms (slope_lobe.h). Sides and masking as RoughDielectric.
 //
 // Two evaluations differ by the far-field approximation (DESIGN §6):
 //  * eval_linearized (light sampling): h~ linearized over the footprint from where wo and
@@ -30,14 +38,21 @@
 
 namespace glint {
 
-// What a `glint` scene BSDF holds (conductor base).
+// What a `glint` scene BSDF holds (conductor or dielectric base).
 struct GlintParams {
   std::shared_ptr<const GlintMap> map;
   double tiling = 1.0;            // map repetitions per unit uv
   glm::dvec2 alpha{0.0};          // microfacet roughness; (0, 0) = smooth
   NdfMode mode = NdfMode::Rough;  // Rough or Conservative (α > 0); α = 0 is always Smooth
   glm::vec3 eta{0.0f}, k{1.0f};   // conductor IOR
+  // Dielectric base (int_ior/ext_ior): η_int/η_ext > 0, the interior below the shading
+  // normal (bsdfs.h); eta and k are then unused. 0: the conductor base.
+  float dielectric_eta = 0.0f;
+  bool is_dielectric() const { return dielectric_eta > 0.0f; }
   double footprint_sigma = 0.3536;  // footprint std. dev. in pixels (DESIGN §6: σ_filter/√2)
+  // Large footprints are subsampled on a random lattice with at least this many lattice
+  // steps per footprint standard deviation (footprint.h, FootprintLattice); 0 = never.
+  double lattice_sigma = 1.0;
 };
 
 // Where the directions at a glint point come from, for the linearized half vector: a point
@@ -57,7 +72,10 @@ class GlintBsdf {
  public:
   // frame: the base shading frame at si (z = si.ns, s along si.dpdu). Keeps a pointer to
   // `params` (a material's, which outlives every hit): never pass a temporary.
-  GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame);
+  // lattice_u: two uniforms placing a large footprint's sub-lattice (one draw per hit, so
+  // every evaluation, sample and density at this hit uses the same kernel).
+  GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame,
+            glm::dvec2 lattice_u = glm::dvec2(0.5));
 
   // f with h~ linearized over the footprint (light sampling). wo, wi: unit, world.
   // residual_u: the rough mode's residual uniforms.
@@ -66,20 +84,25 @@ class GlintBsdf {
   // f at fixed h (no linearization): consistent with sample() and pdf().
   GlintEval eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const;
   // Density of sample() in solid angle of wi, from the deterministic part of P̄ at fixed h
-  // (P̄_det / (cos³θh · 4 |wo·h|), DESIGN §6): for MIS weights.
+  // (P̄_det / (cos³θh · 4 |wo·h|), DESIGN §6): for MIS weights. Dielectric base: P̄_det/cos³θh
+  // times F/(4|wo·h|) (reflection) or (1 − F)|wi·h|/(wi·h + wo·h/etap)² (refraction).
   float pdf_mis(glm::vec3 wo, glm::vec3 wi) const;
   // t ~ W, then the GGX lobe translated to the map's slope at t (and the curvature), then
   // mirror reflection. The returned f·|cos θi|/pdf is the exact weight F G |wo·m| /
   // (cos θo cos θm) (P̄ cancels); pdf is set to 1. mis_pdf is left unset (< 0): it costs a
   // query, so the path tracer asks pdf_mis(wo, wi) only when the ray finds an emitter.
   // u: 5 uniforms. wi in world space.
-  std::optional<BsdfSample> sample(glm::vec3 wo, const double u[5]) const;
+  // Dielectric base: wo on either side; the reflect/refract choice takes u_lobe
+  // (probability F(wo·m)), the weight is G |wo·m| / (|cos θo| cos θm), × 1/etap² for
+  // transmission (F or 1 − F cancels against the choice), is_transmission and eta set.
+  std::optional<BsdfSample> sample(glm::vec3 wo, const double u[5], double u_lobe = 0.5) const;
 
   // α = 0: the smooth Jacobian. Its fixed-h density is singular on flat facets (a flat map
   // is a mirror: P̄ at fixed h is a Dirac peak), so smooth glints are not combined with BSDF
   // sampling by MIS: light sampling (linearized h, where the footprint's change of h~
   // spreads the peak) takes every emitter it can sample (standard_nee.cpp).
   bool is_smooth() const { return m_query.mode == NdfMode::Smooth; }
+  bool is_dielectric() const { return m_params->is_dielectric(); }
 
   const FootprintKernel& kernel() const { return m_kernel; }
   const NdfQuery& query() const { return m_query; }
@@ -87,6 +110,12 @@ class GlintBsdf {
  private:
   glm::vec3 fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const;  // F G
   glm::vec3 prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) const;  // F G / (4 cos cos cos⁴)
+  // The dielectric base (glint_bsdf.cpp, "Dielectric base").
+  GlintEval eval_linearized_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, const DirectionSource& wo_source,
+                                       const DirectionSource& wi_source, glm::dvec3 residual_u) const;
+  GlintEval eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const;
+  std::optional<BsdfSample> sample_dielectric(glm::vec3 wo_l, const double u[5], double u_lobe) const;
+  double masking(glm::vec3 wo_l, glm::vec3 wi_l) const;  // G2 of GGX(α) in the base frame; 1 if smooth
 
   const GlintParams* m_params;
   Frame m_frame;

@@ -39,9 +39,10 @@ struct ShadingBsdf {
 
   glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
   float pdf(glm::vec3 wo, glm::vec3 wi) const;
-  // u_lobe, u2: the closed-form BSDFs' numbers; u2b: two more (glint materials use 5).
+  // u_lobe, u2: the closed-form BSDFs' numbers; u2b: two more (glint materials use 5);
+  // u_glint_lobe: a glint dielectric's reflect/refract choice (GlintBsdf::sample).
   std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2,
-                                   glm::vec2 u2b = glm::vec2(0.5f)) const;
+                                   glm::vec2 u2b = glm::vec2(0.5f), float u_glint_lobe = 0.5f) const;
   bool is_delta() const { return !glint && bsdf_is_delta(bsdf); }
 };
 
@@ -49,8 +50,9 @@ struct ShadingBsdf {
 class Material {
  public:
   Material() = default;
-  // The BSDF at a hit with outgoing direction si.wo.
-  ShadingBsdf at(const SurfaceInteraction& si) const;
+  // The BSDF at a hit with outgoing direction si.wo. u_glint: two uniforms for a glint
+  // material's footprint lattice (GlintBsdf; ignored by the other BSDFs).
+  ShadingBsdf at(const SurfaceInteraction& si, glm::vec2 u_glint = glm::vec2(0.5f)) const;
 
   // Building (scene load): see build_material.
   struct Node;  // private representation of the BSDF tree (defined in material.cpp)

@@ -60,4 +60,58 @@ struct SlopeTranslatedConductor {
   bool is_smooth() const { return alpha_u <= 0.0f && alpha_v <= 0.0f; }
 };
 
+// ---- Dielectric base -------------------------------------------------------------------------
+// The generalized half vector of a dielectric pair (Walter et al. 2007 Eq. 16) in a local
+// frame whose z is the base normal; the interior (η_int) is below (z < 0), eta = η_int/η_ext
+// (bsdfs.h). h ∝ wo + etap·wi, oriented to z > 0, etap = η_i/η_o (the IORs on the sides of
+// wi and wo; 1 for reflection).
+struct DielectricHalf {
+  glm::dvec3 h{0.0, 0.0, 1.0};  // unit, h.z > 0
+  double len = 1.0;             // |wo + etap·wi|
+  double sign = 1.0;            // h = sign · (wo + etap·wi) / len
+  float etap = 1.0f;            // η_i / η_o
+  bool reflect = true;          // wo and wi on the same side
+};
+// nullopt for grazing or degenerate pairs and for microfacets seen from behind by wo or wi
+// ((h·w) cos θ ≤ 0, as RoughDielectric).
+std::optional<DielectricHalf> dielectric_half(glm::dvec3 wo, glm::dvec3 wi, float eta);
+
+// Walter et al. 2007 terms of a dielectric pair without the normal distribution D(h):
+//   value:    f / D — reflection F G / (4 |cos θo cos θi|) (Eq. 20); transmission
+//             (1 − F) G |wi·h||wo·h| / (|cos θo cos θi| (wi·h + wo·h/etap)²) / etap² (Eq. 21
+//             with η_i² factored out, then the radiance factor 1/etap², bsdfs.h);
+//   jacobian: density of wi per solid-angle density of h, times the lobe's choice
+//             probability — F / (4 |wo·h|) (Eq. 14), (1 − F) |wi·h| / (wi·h + wo·h/etap)²
+//             (Eq. 17).
+// F = fresnel_dielectric(wo·h, eta); G: the masking-shadowing term (1 for smooth lobes).
+struct DielectricTerms {
+  double value = 0.0;
+  double jacobian = 0.0;
+};
+DielectricTerms dielectric_terms(const DielectricHalf& hv, glm::dvec3 wo, glm::dvec3 wi, float eta,
+                                 double G);
+
+// The slope-translated GGX dielectric: the `--glints off` baseline of a glint material with a
+// dielectric base. The same translated normal distribution D_t(m) = P(m~ − n~)/cos⁴θm as
+// SlopeTranslatedConductor (see above: base-frame G2, the same approximation), with Walter et
+// al. 2007's reflection and transmission (dielectric_terms) at the generalized half vector.
+// Both sides: wo.z < 0 is the camera inside (η swapped through etap; D_t is a density over
+// the upward microfacet normals, the same surface seen from below).
+// Sampling: s ~ P, m~ = n~ + s, reflect with probability F(wo·m) else refract; rejected when
+// wo sees m from behind or the direction leaves on the wrong side. Density:
+//     p(wi) = D_t(h) cos θh · jacobian
+// α = 0 (is_smooth): a single smooth interface of normal m = slope_to_normal(n~) (Dirac lobes;
+// eval and pdf are 0; sample picks reflection with probability F, weight
+// |wo·m| / (|cos θo| cos θm) (× 1/etap² for transmission): the limit of the rough weight).
+struct SlopeTranslatedDielectric {
+  glm::vec2 slope{0.0f};
+  float alpha_u = 0.1f, alpha_v = 0.1f;
+  float eta = 1.5f;  // η_int / η_ext
+  glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
+  float pdf(glm::vec3 wo, glm::vec3 wi) const;
+  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
+  double D(glm::dvec3 m) const;  // as SlopeTranslatedConductor::D
+  bool is_smooth() const { return alpha_u <= 0.0f && alpha_v <= 0.0f; }
+};
+
 }  // namespace glint

@@ -83,7 +83,7 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     if (settings.max_depth >= 0 && depth >= settings.max_depth) break;
 
     ShadingBsdf& bsdf = slots[depth & 1];
-    bsdf = scene.material_of(si.mesh_id).at(si);
+    bsdf = scene.material_of(si.mesh_id).at(si, sampler.next2d());
     if (bsdf.black) break;
     if (depth == 1 && bsdf.glint) beta *= footprint_weight;
     if (!bsdf.is_delta()) L += beta * strategy.direct(scene, si, bsdf, prev, sampler, rays);
@@ -91,7 +91,9 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     const float u_lobe = sampler.next1d();
     const glm::vec2 u2 = sampler.next2d();
     const glm::vec2 u2b = sampler.next2d();
-    const std::optional<BsdfSample> bs = bsdf.sample(si.wo, u_lobe, u2, u2b);
+    // A glint dielectric also chooses reflection or refraction (the other BSDFs' streams stay).
+    const float u_glint_lobe = bsdf.glint && bsdf.glint->is_dielectric() ? sampler.next1d() : 0.5f;
+    const std::optional<BsdfSample> bs = bsdf.sample(si.wo, u_lobe, u2, u2b, u_glint_lobe);
     if (!bs || !(bs->pdf > 0.0f)) break;
     beta *= bs->f * (std::abs(glm::dot(bs->wi, bsdf.frame.n)) / bs->pdf);
     if (bs->is_transmission) eta_scale *= sqr(bs->eta);
