@@ -5,12 +5,11 @@
      a weak constant emitter. The brushing direction is along the map's x (u): the brushed
      generator's correlation length is along x and its slopes vary mostly across it (y),
      so the highlight stretches across the brushing. alpha_u/alpha_v are the roughness
-     along u/v. `glint render scenes/brushed-plate.xml` (glints) vs `--glints off`. Glint
-     evaluation is costly and costlier per sample at low res (bigger pixel footprints), hence
-     128², 1 spp (~50 s on 2 shared cores); raise spp for a clean image. -->
+     along u/v. `glint render scenes/brushed-plate.xml` (glints) vs `--glints off`.
+     Defaults: 256², 8 spp (~15 s on 2 cores). -->
 <scene version="3.0.0">
-    <default name="spp" value="1"/>
-    <default name="res" value="128"/>
+    <default name="spp" value="8"/>
+    <default name="res" value="256"/>
     <default name="map" value="brushed:2048:seed=2"/>
     <default name="alpha_u" value="0.002"/>
     <default name="alpha_v" value="0.01"/>

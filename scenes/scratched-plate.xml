@@ -6,7 +6,7 @@
      `glint render scenes/scratched-plate.xml` (glints) vs `--glints off` (plain normal
      mapping, the baseline); -D map=scratches:2048:seed=3 for a quick look. -->
 <scene version="3.0.0">
-    <default name="spp" value="8"/>
+    <default name="spp" value="16"/>
     <default name="res" value="256"/>
     <default name="map" value="scratches:8192:seed=3"/>
     <default name="alpha" value="0.002"/>
@@ -20,7 +20,7 @@
         <transform name="to_world">
             <lookat origin="0, 3.2, 3.2" target="0, 0, 0" up="0, 1, 0"/>
         </transform>
-        <sampler type="independent">
+        <sampler type="stratified">
             <integer name="sample_count" value="$spp"/>
         </sampler>
         <film type="hdrfilm">

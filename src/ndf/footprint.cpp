@@ -10,7 +10,7 @@ namespace {
 constexpr double kOneThird = 1.0 / 3.0;
 constexpr double kTwoThirds = 2.0 / 3.0;
 constexpr double kLatticeTruncation = 5.0;  // subsampled kernels (footprint.h)
-constexpr double kMinLatticeStride = 3.0;
+constexpr double kMinLatticeCells = 9.0;  // s.x s.y below 9 saves little against 5σ
 
 // Centroid offset inside its cell of triangle k (see TexelTriangle).
 glm::dvec2 centroid_offset(int k) {
@@ -33,7 +33,56 @@ glm::dmat2 clamp_eigenvalues(const glm::dmat2& m, double lo, bool* clamped) {
   return l0 * glm::outerProduct(v0, v0) + l1 * glm::outerProduct(v1, v1);
 }
 
+// min over nonzero dual-lattice vectors k = (m/s.x, n/s.y) of kᵀΣk >= c²? Only the m with
+// |m| ≤ c s.x / √λ_min can fail (kᵀΣk ≥ λ_min |k|²), and for each m the quadratic in n is
+// smallest next to its vertex.
+bool dual_lattice_clear(const glm::dmat2& cov, double lambda_min, glm::i64vec2 s, double c2) {
+  const double sxx = cov[0][0], sxy = cov[0][1], syy = cov[1][1];
+  const double mmax = std::floor(std::sqrt(c2 / lambda_min) * double(s.x));
+  for (double m = 0.0; m <= mmax; m += 1.0) {
+    const double kx = m / double(s.x);
+    // kᵀΣk = sxx kx² + 2 sxy kx ky + syy ky², ky = n / s.y; vertex at ky = −sxy kx / syy.
+    const double n0 = std::floor(-sxy * kx / syy * double(s.y));
+    for (double n = n0 - 1.0; n <= n0 + 2.0; n += 1.0) {
+      if (m == 0.0 && n == 0.0) continue;
+      const double ky = n / double(s.y);
+      if (sxx * kx * kx + 2.0 * sxy * kx * ky + syy * ky * ky < c2) return false;
+    }
+  }
+  return true;
+}
+
+
 }  // namespace
+
+glm::i64vec2 FootprintKernel::lattice_strides(const glm::dmat2& cov, double c) {
+  const double a = cov[0][0], b = cov[0][1], d = cov[1][1];
+  const double lambda_min = std::max(0.5 * (a + d) - std::sqrt(0.25 * sqr(a - d) + b * b), 1e-12);
+  const double c2 = c * c;
+  const double max_x = std::min(std::floor(std::sqrt(a) / c), 1e9);
+  const double max_y = std::min(std::floor(std::sqrt(d) / c), 1e9);
+  glm::i64vec2 best(1);
+  double best_n = 1.0;
+  auto consider = [&](double sx, double sy) {
+    sx = std::max(1.0, std::floor(sx));
+    sy = std::max(1.0, std::floor(sy));
+    if (sx * sy <= best_n) return;
+    const glm::i64vec2 s{int64_t(sx), int64_t(sy)};
+    if (dual_lattice_clear(cov, lambda_min, s, c2)) {
+      best = s;
+      best_n = sx * sy;
+    }
+  };
+  // Candidates: the per-axis maxima scaled down (axis-aligned and mildly rotated
+  // footprints), one axis only (grazing footprints along a diagonal), isotropic.
+  for (double t = 1.0; t >= 0.09; t *= 0.8) consider(t * max_x, t * max_y);
+  for (double t = 1.0; t >= 0.09; t *= 0.8) {
+    consider(t * max_x, 1.0);
+    consider(1.0, t * max_y);
+  }
+  consider(std::sqrt(lambda_min) / c, std::sqrt(lambda_min) / c);
+  return best_n >= kMinLatticeCells ? best : glm::i64vec2(1);
+}
 
 Footprint Footprint::from_differentials(glm::dvec2 uv, glm::dvec2 duv_dx, glm::dvec2 duv_dy,
                                         double sigma_pixels, double truncation) {
@@ -64,19 +113,14 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
   m_precision = glm::inverse(m_covariance);
 
   if (lattice.sigma_per_stride > 0.0) {
-    // σ_minor from the smaller eigenvalue (>= 1 after clamping).
-    const double a = m_covariance[0][0], b = m_covariance[0][1], d = m_covariance[1][1];
-    const double minor = 0.5 * (a + d) - std::sqrt(0.25 * sqr(a - d) + b * b);
-    const double s = std::floor(std::sqrt(std::max(minor, 1.0)) / lattice.sigma_per_stride);
-    // Strides below 3 would save little: the wider truncation (5σ) takes back most of it.
-    m_stride = s < kMinLatticeStride ? 1 : int64_t(std::min(s, 1e9));
+    m_stride = lattice_strides(m_covariance, lattice.sigma_per_stride);
     const glm::dvec2 u = glm::clamp(lattice.u, 0.0, 1.0);
-    m_lattice_offset = glm::min(glm::i64vec2(u * double(m_stride)), glm::i64vec2(m_stride - 1));
+    m_lattice_offset = glm::min(glm::i64vec2(u * glm::dvec2(m_stride)), m_stride - int64_t(1));
     // A wider truncation makes the lattice sums track the full ones (footprint.h).
-    if (m_stride > 1) m_truncation = std::max(m_truncation, kLatticeTruncation);
+    if (subsampled()) m_truncation = std::max(m_truncation, kLatticeTruncation);
   }
 
-  m_walk_step = std::exp(-m_precision[0][0] * double(m_stride) * double(m_stride));
+  m_walk_step = std::exp(-m_precision[0][0] * double(m_stride.x) * double(m_stride.x));
 
   double ex = m_truncation * std::sqrt(m_covariance[0][0]);
   double ey = m_truncation * std::sqrt(m_covariance[1][1]);
@@ -87,16 +131,16 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
   double sum = 0.0, count = 0.0;
   m_first_row_j = first_on_lattice(m_cell_lo.y, 1);
   const int64_t lattice_rows =
-      m_first_row_j > m_cell_hi.y ? 0 : (m_cell_hi.y - m_first_row_j) / m_stride + 1;
+      m_first_row_j > m_cell_hi.y ? 0 : (m_cell_hi.y - m_first_row_j) / m_stride.y + 1;
   m_row_count = int(2 * lattice_rows);
   for (int r = 0; r < m_row_count; ++r) {
-    int64_t j = m_first_row_j + (r / 2) * m_stride, lo, hi;
+    int64_t j = m_first_row_j + (r / 2) * m_stride.y, lo, hi;
     int k = r % 2;
     Row row{0, 0, 0.0};
     if (row_range(j, k, &lo, &hi)) {
       sum += row_sum(j, k, lo, hi);
       row.i_lo = lo;
-      row.count = (hi - lo) / m_stride + 1;
+      row.count = (hi - lo) / m_stride.x + 1;
       count += double(row.count);
     }
     row.cumulative = sum;
@@ -117,7 +161,7 @@ double FootprintKernel::mahalanobis2(const TexelTriangle& tri) const {
 bool FootprintKernel::contains(const TexelTriangle& tri) const {
   int64_t lo, hi;
   return row_range(tri.j, tri.k, &lo, &hi) && tri.i >= lo && tri.i <= hi &&
-         (m_stride == 1 || on_lattice(tri.i, tri.j));
+         (!subsampled() || on_lattice(tri.i, tri.j));
 }
 
 double FootprintKernel::weight(const TexelTriangle& tri) const {
@@ -126,7 +170,7 @@ double FootprintKernel::weight(const TexelTriangle& tri) const {
 }
 
 bool FootprintKernel::row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const {
-  if (m_stride > 1 && floor_mod(j - m_lattice_offset.y) != 0) return false;
+  if (m_stride.y > 1 && floor_mod(j - m_lattice_offset.y, 1) != 0) return false;
   const glm::dvec2 off = centroid_offset(k);
   const double dy = double(j) + off.y - m_center.y;
   // Row quadratic in dx = i + off.x − c.x: a dx² + 2 b dx + c <= 0 inside.
@@ -138,7 +182,7 @@ bool FootprintKernel::row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) 
   // Snapped to the lattice: lo up, hi down.
   const int64_t lo = first_on_lattice(int64_t(std::ceil(mid - half)), 0);
   int64_t hi = int64_t(std::floor(mid + half));
-  hi -= floor_mod(hi - m_lattice_offset.x);
+  hi -= floor_mod(hi - m_lattice_offset.x, 0);
   *i_lo = lo;
   *i_hi = hi;
   return lo <= hi;
@@ -150,13 +194,13 @@ FootprintKernel::RowWalk FootprintKernel::row_walk(int64_t j, int k, int64_t i_l
   double dx = double(i_lo) + off.x - m_center.x;
   double a = m_precision[0][0], b = m_precision[0][1] * dy;
   double q = a * dx * dx + 2.0 * b * dx + m_precision[1][1] * dy * dy;
-  const double s = double(m_stride);
+  const double s = double(m_stride.x);
   return {std::exp(-0.5 * q), std::exp(-0.5 * (a * s * (2.0 * dx + s) + 2.0 * b * s)), m_walk_step};
 }
 
 double FootprintKernel::row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const {
   RowWalk walk = row_walk(j, k, i_lo);
-  const int64_t n = (i_hi - i_lo) / m_stride + 1;
+  const int64_t n = (i_hi - i_lo) / m_stride.x + 1;
   if (n < 8) {
     double sum = 0.0;
     for (int64_t m = 0; m < n; ++m) sum += walk.next();
@@ -201,11 +245,11 @@ FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
     r = int(it - m_rows);
     before = r > 0 ? m_rows[r - 1].cumulative : 0.0;
     lo = it->i_lo;
-    hi = it->i_lo + (it->count - 1) * m_stride;
+    hi = it->i_lo + (it->count - 1) * m_stride.x;
   } else {
     double acc = 0.0;
     for (int q = 0; q < m_row_count; ++q) {
-      const int64_t qj = m_first_row_j + (q / 2) * m_stride;
+      const int64_t qj = m_first_row_j + (q / 2) * m_stride.y;
       int64_t qlo, qhi;
       if (!row_range(qj, q % 2, &qlo, &qhi)) continue;
       double row = row_sum(qj, q % 2, qlo, qhi);
@@ -217,13 +261,13 @@ FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
       acc += row;
     }
   }
-  const int64_t j = m_first_row_j + (r / 2) * m_stride;
+  const int64_t j = m_first_row_j + (r / 2) * m_stride.y;
   const int k = r % 2;
   // Walk the row with the same recurrence as row_sum.
   RowWalk walk = row_walk(j, k, lo);
   double acc = before;
   int64_t i = lo;
-  for (; i < hi; i += m_stride) {
+  for (; i < hi; i += m_stride.x) {
     if (acc + walk.term > target) break;
     acc += walk.next();
   }

@@ -200,7 +200,8 @@ template <class Visitor>
 class Traversal {
  public:
   Traversal(const SlopeTree& tree, const Geometry& geo, NdfStats* stats, Visitor& visit)
-      : m_tree(tree), m_geo(geo), m_stats(stats), m_visit(visit), m_stride(geo.kernel->stride()) {}
+      : m_tree(tree), m_geo(geo), m_stats(stats), m_visit(visit), m_stride(geo.kernel->stride()),
+        m_subsampled(geo.kernel->subsampled()) {}
 
   void run() {
     const FootprintKernel& k = *m_geo.kernel;
@@ -214,9 +215,9 @@ class Traversal {
         m_lo = glm::max(lo - m_offset, glm::i64vec2(0));
         m_hi = glm::min(hi - m_offset, glm::i64vec2(w - 1, h - 1));
         if (m_lo.x > m_hi.x || m_lo.y > m_hi.y) continue;
-        // Lattice strides of a leaf block or more leave at most one cell per leaf: the
-        // tree would cost more node visits than it prunes.
-        if (m_geo.flat || m_stride >= (int64_t(1) << SlopeTree::kLeafLevel)) {
+        // Lattice strides of a leaf block or more (both axes) leave at most one cell per
+        // leaf: the tree would cost more node visits than it prunes.
+        if (m_geo.flat || std::min(m_stride.x, m_stride.y) >= (int64_t(1) << SlopeTree::kLeafLevel)) {
           if (!scan_cells(m_lo, m_hi, false)) return;
           continue;
         }
@@ -239,7 +240,7 @@ class Traversal {
     c0 = glm::max(c0, m_lo);
     c1 = glm::min(c1, m_hi);
     if (c0.x > c1.x || c0.y > c1.y) return true;
-    if (m_stride > 1 && !holds_lattice_cell(c0, c1)) return true;  // subsampled footprint
+    if (m_subsampled && !holds_lattice_cell(c0, c1)) return true;  // subsampled footprint
     ++m_stats->nodes_visited;
     // Bound g over the vertices of the cells [c0, c1] (affine: its corners), minus the
     // node's slope box.
@@ -267,15 +268,16 @@ class Traversal {
   // the block's vertex slopes are formed once in single precision (structure of arrays)
   // and a conservative box test per cell, then per triangle, skips most triangles before
   // the exact double-precision test.
-  // A subsampled footprint (stride s, footprint.h) visits its lattice cells only: strides
-  // of 2–3 keep the block prefilter (most vertices are shared), larger ones test each
+  // A subsampled footprint (strides s, footprint.h) visits its lattice cells only: strides
+  // up to 3 keep the block prefilter (most vertices are shared), larger ones test each
   // lattice cell's triangles directly.
   bool scan_cells(glm::i64vec2 c0, glm::i64vec2 c1, bool prefilter) {
-    const int64_t s = m_stride;
-    if (!prefilter || s > 3 || c1.x - c0.x + 2 > kMaxVertices || c1.y - c0.y + 2 > kMaxVertices) {
+    const glm::i64vec2 s = m_stride;
+    if (!prefilter || s.x > 3 || s.y > 3 || c1.x - c0.x + 2 > kMaxVertices ||
+        c1.y - c0.y + 2 > kMaxVertices) {
       const glm::i64vec2 first = first_lattice_cell(c0);
-      for (int64_t y = first.y; y <= c1.y; y += s)
-        for (int64_t x = first.x; x <= c1.x; x += s)
+      for (int64_t y = first.y; y <= c1.y; y += s.y)
+        for (int64_t x = first.x; x <= c1.x; x += s.x)
           for (int k = 0; k < 2; ++k)
             if (!test_triangle({x + m_offset.x, y + m_offset.y, k})) return false;
       return true;
@@ -316,7 +318,7 @@ class Traversal {
     const float margin = 1e-5f * (1.0f + smax);
     const BoxTest box(m_geo, margin);
     const glm::i64vec2 first = first_lattice_cell(c0) - c0;
-    for (int cy = int(first.y); cy + 1 < nvy; cy += int(s)) {
+    for (int cy = int(first.y); cy + 1 < nvy; cy += int(s.y)) {
       const float* ax = m_sx[cy];
       const float* ay = m_sy[cy];
       const float* bx = m_sx[cy + 1];
@@ -329,7 +331,7 @@ class Traversal {
         case Test::Clamp: cell_row_pass<Test::Clamp>(box, ax, ay, bx, by, ncells, pass); break;
         case Test::All: cell_row_pass<Test::All>(box, ax, ay, bx, by, ncells, pass); break;
       }
-      for (int cx = int(first.x); cx < ncells; cx += int(s)) {
+      for (int cx = int(first.x); cx < ncells; cx += int(s.x)) {
         if (!pass[cx]) continue;
         // Cell corners a = (cx, cy), b = (cx+1, cy), c = (cx+1, cy+1), d = (cx, cy+1);
         // triangle 0 = (a, b, c), triangle 1 = (a, c, d).
@@ -374,7 +376,8 @@ class Traversal {
   const Geometry& m_geo;
   NdfStats* m_stats;
   Visitor& m_visit;
-  int64_t m_stride;
+  glm::i64vec2 m_stride;
+  bool m_subsampled;
   glm::i64vec2 m_offset{0}, m_lo{0}, m_hi{0};
   float m_sx[kMaxVertices][kMaxVertices], m_sy[kMaxVertices][kMaxVertices];
 };

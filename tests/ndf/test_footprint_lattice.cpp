@@ -11,6 +11,7 @@
 
 #include <map>
 #include <memory>
+#include <vector>
 
 namespace glint {
 namespace {
@@ -29,16 +30,34 @@ Footprint rotated(glm::dvec2 center, double s1, double s2, double phi, int size)
   return f;
 }
 
-TEST(FootprintLattice, StrideFollowsTheMinorAxisAndWeightsLieOnTheLattice) {
+// Every nonzero dual-lattice vector k = (m/s.x, n/s.y) has kᵀΣk ≥ c² (brute force).
+bool dual_lattice_clear(const FootprintKernel& k, double c) {
+  const glm::dmat2 cov = k.covariance();
+  const glm::i64vec2 s = k.stride();
+  for (int64_t m = -3 * s.x; m <= 3 * s.x; ++m)
+    for (int64_t n = -3 * s.y; n <= 3 * s.y; ++n) {
+      if (m == 0 && n == 0) continue;
+      const glm::dvec2 v(double(m) / double(s.x), double(n) / double(s.y));
+      if (glm::dot(v, cov * v) < c * c * (1.0 - 1e-12)) return false;
+    }
+  return true;
+}
+
+TEST(FootprintLattice, StridesKeepTheDualLatticeClearAndWeightsLieOnTheLattice) {
   Rng rng(7);
+  int subsampled = 0;
   for (int it = 0; it < 60; ++it) {
     const double s1 = 2.0 + 60.0 * rng.next_double(), s2 = 2.0 + 30.0 * rng.next_double();
     const double c = it % 2 ? 1.0 : 0.5;
     const Footprint f = rotated({rng.next_double(), rng.next_double()}, s1, s2,
                                 6.28 * rng.next_double(), 512);
     FootprintKernel k(f, 512, 512, FootprintLattice{c, {rng.next_double(), rng.next_double()}});
-    const int64_t expected = int64_t(std::floor(std::min(s1, s2) / c + 1e-9));
-    EXPECT_EQ(k.stride(), expected >= 3 ? expected : 1) << "footprint " << it;
+    const glm::i64vec2 st = k.stride();
+    if (k.subsampled()) {
+      ++subsampled;
+      EXPECT_GE(st.x * st.y, 9) << "footprint " << it;
+      EXPECT_TRUE(dual_lattice_clear(k, c)) << "footprint " << it << ": strides " << st.x << " " << st.y;
+    }
     // Direct sum over every triangle of the cell range: the lattice ones only.
     double z = 0.0;
     size_t count = 0;
@@ -58,45 +77,67 @@ TEST(FootprintLattice, StrideFollowsTheMinorAxisAndWeightsLieOnTheLattice) {
     ASSERT_NEAR(k.normalization(), z, 1e-11 * z) << "footprint " << it;
     EXPECT_DOUBLE_EQ(k.texel_count(), 0.5 * double(count));
   }
+  EXPECT_GT(subsampled, 40);
+  // Isotropic footprints: ⌊σ/c⌋ on both axes.
+  for (double sigma : {3.2, 7.5, 40.0}) {
+    FootprintKernel k(rotated({0.5, 0.5}, sigma, sigma, 0.3, 1024), 1024, 1024, FootprintLattice{1.0, {0.5, 0.5}});
+    EXPECT_EQ(k.stride(), glm::i64vec2(int64_t(std::floor(sigma)))) << sigma;
+  }
+}
+
+// A grazing footprint along a diagonal (σ 400 × 1.5 texels): long strides along one axis
+// only, the dual lattice kept clear.
+TEST(FootprintLattice, GrazingFootprintsGetLongStrides) {
+  const Footprint f = rotated({0.5, 0.5}, 400.0, 1.5, 0.785, 4096);
+  const FootprintKernel k(f, 4096, 4096, FootprintLattice{1.0, {0.3, 0.6}});
+  EXPECT_GE(k.stride().x * k.stride().y, 100) << k.stride().x << " " << k.stride().y;
+  EXPECT_TRUE(dual_lattice_clear(k, 1.0));
+  const FootprintKernel full(f, 4096, 4096);
+  EXPECT_LT(k.texel_count(), 0.05 * full.texel_count());
 }
 
 TEST(FootprintLattice, NoSubsamplingIsTheFullKernel) {
   const Footprint f = rotated({0.3, 0.6}, 25.0, 9.0, 0.4, 1024);
   FootprintKernel full(f, 1024, 1024);
   FootprintKernel off(f, 1024, 1024, FootprintLattice{0.0, {0.7, 0.2}});
-  EXPECT_EQ(off.stride(), 1);
+  EXPECT_FALSE(off.subsampled());
   EXPECT_EQ(off.normalization(), full.normalization());
   // A footprint smaller than one stride per σ keeps stride 1 too.
   FootprintKernel small(rotated({0.3, 0.6}, 1.5, 1.2, 0.4, 1024), 1024, 1024,
                         FootprintLattice{1.0, {0.7, 0.2}});
-  EXPECT_EQ(small.stride(), 1);
+  EXPECT_FALSE(small.subsampled());
 }
 
 // Over all s² offsets, s² Z_lattice tracks the full Z (both truncated at 5σ): the
 // approximation footprint.h documents.
 TEST(FootprintLattice, LatticeNormalizationTracksTheFullOne) {
   double worst = 0.0, worst_mean = 0.0;
-  for (double sigma : {3.2, 7.5, 16.0, 40.0}) {
-    for (double phi : {0.0, 0.5, 1.1}) {
-      Footprint f = rotated({0.41, 0.37}, 1.8 * sigma, sigma, phi, 2048);
-      Footprint f5 = f;
-      f5.truncation = 5.0;  // what a subsampled kernel uses
-      FootprintKernel full(f5, 2048, 2048);
-      const int s = int(std::floor(sigma));
-      double mean = 0.0;
-      for (int oy = 0; oy < s; ++oy)
-        for (int ox = 0; ox < s; ++ox) {
-          FootprintKernel k(f, 2048, 2048, FootprintLattice{1.0, {(ox + 0.5) / s, (oy + 0.5) / s}});
-          ASSERT_EQ(k.stride(), s);
-          const double r = double(s) * s * k.normalization() / full.normalization();
-          worst = std::max(worst, std::abs(r - 1.0));
-          mean += r / (double(s) * s);
-        }
-      worst_mean = std::max(worst_mean, std::abs(mean - 1.0));
-    }
+  struct Case { double s1, s2, phi; };
+  std::vector<Case> cases;
+  for (double sigma : {3.2, 7.5, 16.0, 40.0})
+    for (double phi : {0.0, 0.5, 1.1}) cases.push_back({1.8 * sigma, sigma, phi});
+  cases.push_back({300.0, 1.5, 0.785});  // grazing, diagonal
+  cases.push_back({200.0, 2.0, 0.2});
+  for (const Case& cs : cases) {
+    Footprint f = rotated({0.41, 0.37}, cs.s1, cs.s2, cs.phi, 2048);
+    Footprint f5 = f;
+    f5.truncation = 5.0;  // what a subsampled kernel uses
+    FootprintKernel full(f5, 2048, 2048);
+    const glm::i64vec2 s = FootprintKernel(f, 2048, 2048, FootprintLattice{1.0, {0.0, 0.0}}).stride();
+    ASSERT_GE(s.x * s.y, 9);
+    const double n = double(s.x) * double(s.y);
+    double mean = 0.0;
+    for (int64_t oy = 0; oy < s.y; ++oy)
+      for (int64_t ox = 0; ox < s.x; ++ox) {
+        const glm::dvec2 u((double(ox) + 0.5) / double(s.x), (double(oy) + 0.5) / double(s.y));
+        FootprintKernel k(f, 2048, 2048, FootprintLattice{1.0, u});
+        const double r = n * k.normalization() / full.normalization();
+        worst = std::max(worst, std::abs(r - 1.0));
+        mean += r / n;
+      }
+    worst_mean = std::max(worst_mean, std::abs(mean - 1.0));
   }
-  RecordProperty("worst_relative_deviation", std::to_string(worst));
-  std::printf("lattice Z: worst |s^2 Z_o / Z - 1| = %.3g, worst |mean - 1| = %.3g\n", worst,
+  std::printf("lattice Z: worst |s.x s.y Z_o / Z - 1| = %.3g, worst |mean - 1| = %.3g\n", worst,
               worst_mean);
   EXPECT_LT(worst, 1e-4);
   EXPECT_LT(worst_mean, 1e-6);
@@ -105,13 +146,14 @@ TEST(FootprintLattice, LatticeNormalizationTracksTheFullOne) {
 // The sampler draws lattice triangles with probability W_i area_i / Z (discrete χ²).
 TEST(FootprintLattice, SamplingMatchesTheWeights) {
   for (int variant = 0; variant < 2; ++variant) {
-    // Variant 1: a tall thin footprint of more than the 256 cached lattice rows (the
-    // row-walking path), stride 3.
+    // Variant 1: strides (9, 1) and more than the 256 cached lattice rows (the row-walking
+    // path).
     const Footprint f = variant == 0 ? rotated({0.52, 0.48}, 9.0, 6.3, 0.3, 4096)
-                                     : rotated({0.52, 0.48}, 3.0, 39.0, 0.0, 4096);
-    FootprintKernel k(f, 4096, 4096, FootprintLattice{variant == 0 ? 1.5 : 1.0, {0.31, 0.77}});
-    ASSERT_GT(k.stride(), 1);
-    if (variant == 1) { ASSERT_GT(2 * (k.cell_hi().y - k.cell_lo().y + 1) / k.stride(), 256); }
+                                     : rotated({0.52, 0.48}, 60.0, 13.0, 0.0, 4096);
+    FootprintKernel k(f, 4096, 4096, FootprintLattice{variant == 0 ? 1.5 : 6.6, {0.31, 0.77}});
+    if (variant == 1) { ASSERT_EQ(k.stride(), glm::i64vec2(9, 1)); }
+    ASSERT_TRUE(k.subsampled());
+    if (variant == 1) { ASSERT_GT(2 * (k.cell_hi().y - k.cell_lo().y + 1) / k.stride().y, 256); }
     std::map<std::tuple<int64_t, int64_t, int>, int> counts;
     Rng rng(11, uint64_t(variant));
     const int n = 200000;
@@ -214,16 +256,17 @@ TEST(FootprintLattice, AverageOverOffsetsIsTheFullQuery) {
     const FootprintKernel full(f5, 256, 256);
     const double reference = evaluate_ndf(*g.tree, full, q).value;
     const FootprintKernel probe(q.footprint, 256, 256, FootprintLattice{1.0, {0.0, 0.0}});
-    const int64_t s = probe.stride();
+    const glm::i64vec2 s = probe.stride();
+    const double n = double(s.x) * double(s.y);
     double mean = 0.0;
-    for (int64_t oy = 0; oy < s; ++oy)
-      for (int64_t ox = 0; ox < s; ++ox) {
-        const glm::dvec2 u((double(ox) + 0.5) / double(s), (double(oy) + 0.5) / double(s));
+    for (int64_t oy = 0; oy < s.y; ++oy)
+      for (int64_t ox = 0; ox < s.x; ++ox) {
+        const glm::dvec2 u((double(ox) + 0.5) / double(s.x), (double(oy) + 0.5) / double(s.y));
         const FootprintKernel k(q.footprint, 256, 256, FootprintLattice{1.0, u});
-        mean += evaluate_ndf(*g.tree, k, q).value / double(s * s);
+        mean += evaluate_ndf(*g.tree, k, q).value / n;
       }
     if (reference > 0.0) ++compared;
-    EXPECT_NEAR(mean, reference, 2e-5 * reference + 1e-12) << "query " << it << ", stride " << s;
+    EXPECT_NEAR(mean, reference, 2e-5 * reference + 1e-12) << "query " << it << ", strides " << s.x << " " << s.y;
   }
   EXPECT_GT(compared, 10);
 }

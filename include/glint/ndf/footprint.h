@@ -38,21 +38,24 @@ struct TexelTriangle {
 };
 
 // Large footprints are subsampled (DESIGN §6, "Footprint"; an addition to the paper): of
-// the cells (i, j) only those of a sub-lattice i ≡ o.x, j ≡ o.y (mod s) are kept, with a
-// stride s = ⌊σ_minor / sigma_per_stride⌋ when that is at least 3, else 1 (σ_minor: the
-// footprint's smaller standard deviation in texels, after clamping) and an offset o placed by two uniforms. Over the
-// offsets each cell is kept with probability 1/s², so any lattice sum Σ_i W_i c_i is s⁻²
-// times the full sum in expectation; the discrete normalization Z over the same lattice
-// makes the kernel a proper density again. A subsampled kernel is truncated at 5σ instead
-// of 3σ (W < 4e-6 at the cut): the lattice sum of W then equals s⁻² times the full sum up
-// to the cut's discreteness, so the ratio (lattice sum / lattice Z) keeps the full
+// the cells (i, j) only those of a sub-lattice i ≡ o.x (mod s.x), j ≡ o.y (mod s.y) are
+// kept, with an offset o placed by two uniforms. Over the offsets each cell is kept with
+// probability 1/(s.x s.y), so any lattice sum Σ_i W_i c_i is that fraction of the full sum
+// in expectation; the discrete normalization Z over the same lattice makes the kernel a
+// proper density again. The strides are the largest (by s.x s.y, at least 9) for which
+// every nonzero vector k of the dual lattice {(m/s.x, n/s.y)} has kᵀΣk ≥ c², c =
+// sigma_per_stride, Σ the texel covariance: by Poisson summation the lattice sums of the
+// Gaussian then equal the full sums up to e^(−2π²c²) (3e-9 for c = 1) — this allows long
+// strides along a grazing footprint's major axis, not just the isotropic ⌊σ_minor/c⌋. A
+// subsampled kernel is truncated at 5σ instead of 3σ (W < 4e-6 at the cut), so the cut's
+// discreteness is negligible too, and the ratio (lattice sum / lattice Z) keeps the full
 // footprint's mean. Approximation, measured in tests/ndf/test_footprint_lattice.cpp:
-// |s² Z_lattice / Z − 1| ≤ 2.2e-6 for every offset (σ = 3.2–40 texels, anisotropic), and
-// queries averaged over all offsets match the full footprint's within 2e-5.
-// The cost of a query is then bounded by ~π (5·sigma_per_stride)² cells however large the
-// footprint (a whole 8k map in one pixel).
+// |s.x s.y Z_lattice / Z − 1| ≤ 2.2e-6 for every offset (σ = 3.2–40 texels, anisotropic,
+// and grazing), and queries averaged over all offsets match the full footprint's within
+// 2e-5. A query then costs ~π (5c)² cells (a whole 8k map in one pixel, or a sliver
+// thousands of texels long).
 struct FootprintLattice {
-  double sigma_per_stride = 0.0;  // ≤ 0: no subsampling (stride 1, every triangle)
+  double sigma_per_stride = 0.0;  // c; ≤ 0: no subsampling (stride 1, every triangle)
   glm::dvec2 u{0.0};              // uniforms in [0,1) placing the lattice offset
 };
 
@@ -99,26 +102,30 @@ class FootprintKernel {
   int width() const { return m_width; }
   int height() const { return m_height; }
   double texel_count() const { return m_texel_count; }  // triangles inside the truncation / 2
-  // The sub-lattice (stride 1, offset 0 without subsampling).
-  int64_t stride() const { return m_stride; }
+  // The sub-lattice (strides (1, 1), offset 0 without subsampling).
+  glm::i64vec2 stride() const { return m_stride; }
+  bool subsampled() const { return m_stride.x > 1 || m_stride.y > 1; }
   glm::i64vec2 lattice_offset() const { return m_lattice_offset; }
   bool on_lattice(int64_t i, int64_t j) const {
-    return floor_mod(i - m_lattice_offset.x) == 0 && floor_mod(j - m_lattice_offset.y) == 0;
+    return floor_mod(i - m_lattice_offset.x, 0) == 0 && floor_mod(j - m_lattice_offset.y, 1) == 0;
   }
   // The first lattice index >= a along x (axis 0) or y (axis 1).
   int64_t first_on_lattice(int64_t a, int axis) const {
-    return a + floor_mod(m_lattice_offset[axis] - a);
+    return a + floor_mod(m_lattice_offset[axis] - a, axis);
   }
+  // The strides the kernel of texel covariance `covariance` uses (see FootprintLattice).
+  static glm::i64vec2 lattice_strides(const glm::dmat2& covariance, double sigma_per_stride);
 
   // The texel triangle holding the (unwrapped) texel-space point t.
   static TexelTriangle triangle_at(glm::dvec2 t);
   static glm::dvec2 centroid(const TexelTriangle& tri);
 
  private:
-  int64_t floor_mod(int64_t a) const {
-    if (m_stride == 1) return 0;
-    int64_t r = a % m_stride;
-    return r < 0 ? r + m_stride : r;
+  int64_t floor_mod(int64_t a, int axis) const {
+    const int64_t s = m_stride[axis];
+    if (s == 1) return 0;
+    const int64_t r = a % s;
+    return r < 0 ? r + s : r;
   }
   // d² at the centroid (the weight is exp(−d²/2)).
   double mahalanobis2(const TexelTriangle& tri) const;
@@ -127,7 +134,7 @@ class FootprintKernel {
   // contains() agree on it exactly); false when the row is empty.
   bool row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const;
   double row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const;
-  // The weights exp(−q_i/2) of row (j, k) from i_lo on in lattice steps s, by the
+  // The weights exp(−q_i/2) of row (j, k) from i_lo on in lattice steps s = s.x, by the
   // recurrence q(x+s) − q(x) = a(2dx·s + s²) + 2bs: two multiplications per term, no exp.
   struct RowWalk {
     double term, ratio, step;
@@ -140,7 +147,7 @@ class FootprintKernel {
   };
   RowWalk row_walk(int64_t j, int k, int64_t i_lo) const;
 
-  // Row r = 2 (j − j_first)/s + k of the triangle lattice: its first i and the running sum
+  // Row r = 2 (j − j_first)/s.y + k of the triangle lattice: its first i and the running sum
   // of W over rows 0..r (for sampling). Kept inline so a kernel needs no allocation.
   static constexpr int kMaxCachedRows = 256;
   struct Row {  // no initializers: only rows [0, m_row_count) are ever written and read
@@ -151,9 +158,9 @@ class FootprintKernel {
   Row m_rows[kMaxCachedRows];
   int m_row_count = 0;     // rows in the lattice (may exceed kMaxCachedRows)
   int64_t m_first_row_j = 0;  // j of row 0
-  int64_t m_stride = 1;
+  glm::i64vec2 m_stride{1};
   glm::i64vec2 m_lattice_offset{0};
-  double m_walk_step = 1.0;  // exp(−P₀₀ s²): RowWalk's constant second-order factor
+  double m_walk_step = 1.0;  // exp(−P₀₀ s.x²): RowWalk's constant second-order factor
   double m_texel_count = 0.0;
 
   int m_width, m_height;

@@ -23,8 +23,9 @@ class PathSampler {
  public:
   // `stratified`: the first 2D sample (the pixel filter offset) is jittered in one stratum
   // of a k × k grid, k = ⌊√sample_count⌋; the pixel's samples visit the strata in a
-  // pixel-specific order (sample s of the pixel takes stratum perm(s mod k²)), so any
-  // prefix of the samples (an interrupted render) is spread over the pixel too. Other
+  // pixel-specific order (sample s of the pixel takes stratum perm(s mod k²)), so every run
+  // of k² consecutive samples covers the grid once (renders longer than sample_count, by
+  // --spp or --time, stay stratified) and any prefix is spread over the pixel too. Other
   // dimensions are independent (Mitsuba's stratified sampler stratifies all of them; its
   // gain beyond the first bounce is small).
   PathSampler(uint64_t seed, uint64_t pixel_index, uint64_t sample_index, SamplerType type,
@@ -33,7 +34,7 @@ class PathSampler {
     if (type == SamplerType::Stratified && sample_count > 1) {
       const auto k = static_cast<uint64_t>(std::sqrt(static_cast<double>(sample_count)));
       const uint64_t n = k * k;
-      if (k > 1 && sample_index < n * (uint64_t(sample_count) / n)) {
+      if (k > 1) {
         // perm(s) = (a s + b) mod n with a coprime to n: a bijection of the strata.
         const uint64_t h = mix_bits(seed * 0x2545f4914f6cdd1dULL + pixel_index);
         uint64_t a = (h % n) | 1;
