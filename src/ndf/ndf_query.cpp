@@ -128,6 +128,10 @@ bool triangle_contribution(const Geometry& geo, const SlopeTriangle& st, double*
   }
   if (geo.test == Test::Clamp) {
     glm::dvec2 u[3] = {st.s[0] * geo.inv_alpha, st.s[1] * geo.inv_alpha, st.s[2] * geo.inv_alpha};
+    // The bounding box first (cheap, rejects most), then the exact test.
+    const glm::dvec2 lo = glm::min(glm::min(u[0], u[1]), u[2]), hi = glm::max(glm::max(u[0], u[1]), u[2]);
+    const double cx = std::max({lo.x, -hi.x, 0.0}), cy = std::max({lo.y, -hi.y, 0.0});
+    if (cx * cx + cy * cy > geo.radius2) return false;
     if (!triangle_meets_disk(u, geo.radius2)) return false;
   }
   *value = kTexelTriangleArea * ggx_triangle_mean_density(st.s[0], st.s[1], st.s[2], geo.alpha);
@@ -276,6 +280,25 @@ class Traversal {
     if (!prefilter || s.x > 3 || s.y > 3 || c1.x - c0.x + 2 > kMaxVertices ||
         c1.y - c0.y + 2 > kMaxVertices) {
       const glm::i64vec2 first = first_lattice_cell(c0);
+      // Sparse lattice cells are far apart in memory: ask for all their texels first, so
+      // the cache misses overlap instead of being paid one after another.
+      if (m_subsampled && (s.x > 3 || s.y > 3)) {
+        prefetch_cells(first, c1);
+        // Row by row: the kernel's row intervals instead of a membership test per triangle.
+        const FootprintKernel& kernel = *m_geo.kernel;
+        for (int64_t y = first.y; y <= c1.y; y += s.y)
+          for (int k = 0; k < 2; ++k) {
+            int64_t lo, hi;
+            if (!kernel.row_interval(y + m_offset.y, k, &lo, &hi)) continue;
+            lo = std::max(lo - m_offset.x, first.x);  // both on the lattice
+            hi = std::min(hi - m_offset.x, c1.x);
+            for (int64_t x = lo; x <= hi; x += s.x) {
+              const TexelTriangle tri{x + m_offset.x, y + m_offset.y, k};
+              if (!test_inside_triangle(tri, kernel.weight_inside(tri))) return false;
+            }
+          }
+        return true;
+      }
       for (int64_t y = first.y; y <= c1.y; y += s.y)
         for (int64_t x = first.x; x <= c1.x; x += s.x)
           for (int k = 0; k < 2; ++k)
@@ -352,6 +375,10 @@ class Traversal {
   bool test_triangle(const TexelTriangle& tri) {
     double w = m_geo.kernel->weight(tri);
     if (w <= 0.0) return true;
+    return test_inside_triangle(tri, w);
+  }
+  // A triangle of the kernel (weight w > 0): the exact test and its contribution.
+  bool test_inside_triangle(const TexelTriangle& tri, double w) {
     ++m_stats->triangles_tested;
     SlopeTriangle st = slope_triangle(m_geo, tri);
     double value;
@@ -359,6 +386,24 @@ class Traversal {
     ++m_stats->triangles_integrated;
     return m_visit(tri, st, w * value);
   }
+
+  // Prefetches the four vertex texels (both slope planes) of the lattice cells from `first`
+  // to c1 (local map coordinates), at most kMaxPrefetchCells of them.
+  void prefetch_cells(glm::i64vec2 first, glm::i64vec2 c1) const {
+    const NormalMap& map = *m_geo.map;
+    const int w = map.width(), h = map.height();
+    int budget = kMaxPrefetchCells;
+    for (int64_t y = first.y; y <= c1.y; y += m_stride.y)
+      for (int64_t x = first.x; x <= c1.x && budget > 0; x += m_stride.x, --budget) {
+        const size_t r0 = size_t(y) * size_t(w), r1 = size_t(NormalMap::wrap(int(y) + 1, h)) * size_t(w);
+        const size_t x0 = size_t(x), x1 = size_t(NormalMap::wrap(int(x) + 1, w));
+        for (size_t i : {r0 + x0, r0 + x1, r1 + x0, r1 + x1}) {
+          __builtin_prefetch(map.slopes_x() + i);
+          __builtin_prefetch(map.slopes_y() + i);
+        }
+      }
+  }
+  static constexpr int kMaxPrefetchCells = 512;
 
   // The first lattice cell at or after local cell c (componentwise).
   glm::i64vec2 first_lattice_cell(glm::i64vec2 c) const {

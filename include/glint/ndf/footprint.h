@@ -4,6 +4,7 @@
 
 #include <glint/core/math.h>
 
+#include <cmath>
 #include <cstdint>
 
 namespace glint {
@@ -82,6 +83,11 @@ class FootprintKernel {
   double weight(const TexelTriangle& tri) const;
   // Inside the truncation (its row's interval, row_range) and on the lattice.
   bool contains(const TexelTriangle& tri) const;
+  // The lattice triangles (i, j, k) of row (j, k) the kernel contains: i in [lo, hi] on
+  // the lattice (stepping by stride().x); false when there are none.
+  bool row_interval(int64_t j, int k, int64_t* lo, int64_t* hi) const { return row_range(j, k, lo, hi); }
+  // W of a triangle known to be contained (no membership test).
+  double weight_inside(const TexelTriangle& tri) const { return std::exp(-0.5 * mahalanobis2(tri)); }
   double normalization() const { return m_z; }  // Z
 
   // Draws a triangle with probability W_i·area_i/Z and a uniform point inside it, from three
