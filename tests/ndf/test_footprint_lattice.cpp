@@ -1,5 +1,6 @@
 // Subsampled footprints (footprint.h, FootprintLattice): the kernel over a random
 // sub-lattice of cells, and NDF queries through it.
+#include "../support/generated_map.h"
 #include "../support/chi2.h"
 
 #include <glint/core/rng.h>
@@ -193,21 +194,8 @@ TEST(FootprintLattice, SamplingMatchesTheWeights) {
   }
 }
 
-struct GeneratedMap {
-  std::unique_ptr<NormalMap> map;
-  std::unique_ptr<SlopeTree> tree;
-};
-
-GeneratedMap make_map(NormalMapKind kind, int size, uint64_t seed) {
-  GeneratorSpec spec;
-  spec.kind = kind;
-  spec.size = size;
-  spec.seed = seed;
-  GeneratedMap g;
-  g.map = std::make_unique<NormalMap>(generate_normal_map(spec));
-  g.tree = std::make_unique<SlopeTree>(*g.map);
-  return g;
-}
+using test::GeneratedMap;
+using test::make_map;
 
 NdfQuery lattice_query(Rng& rng, const NormalMap& map, bool smooth) {
   NdfQuery q;

@@ -1,5 +1,6 @@
 // NDF queries against their references (DESIGN §6): flat map = analytic GGX, ∫ P̄ dh~ = 1,
 // tree = flat traversal, the residual estimator is unbiased.
+#include "../support/generated_map.h"
 #include <glint/core/rng.h>
 #include <glint/ndf/generators.h>
 #include <glint/ndf/ndf_query.h>
@@ -21,21 +22,8 @@ NdfQuery make_query(glm::dvec2 uv, double sigma_texels, int size, glm::dvec2 alp
   return q;
 }
 
-struct GeneratedMap {
-  std::unique_ptr<NormalMap> map;
-  std::unique_ptr<SlopeTree> tree;
-};
-
-GeneratedMap make_map(NormalMapKind kind, int size, uint64_t seed) {
-  GeneratorSpec spec;
-  spec.kind = kind;
-  spec.size = size;
-  spec.seed = seed;
-  GeneratedMap g;
-  g.map = std::make_unique<NormalMap>(generate_normal_map(spec));
-  g.tree = std::make_unique<SlopeTree>(*g.map);
-  return g;
-}
+using test::GeneratedMap;
+using test::make_map;
 
 // A random query: footprint anywhere (also across the wrap seam), anisotropic and rotated
 // covariance, half vector near the map's slopes, linear half-vector variation, curvature.
