@@ -69,7 +69,7 @@ TEST(FootprintLattice, StridesKeepTheDualLatticeClearAndWeightsLieOnTheLattice) 
           const bool inside = exponent(k, tri) <= k.truncation() * k.truncation();
           const bool lattice = k.on_lattice(i, j);
           ASSERT_EQ(k.contains(tri), inside && lattice);
-          if (!lattice) ASSERT_EQ(k.weight(tri), 0.0);
+          if (!lattice) { ASSERT_EQ(k.weight(tri), 0.0); }
           if (inside && lattice) {
             z += 0.5 * std::exp(-0.5 * exponent(k, tri));
             ++count;
