@@ -52,7 +52,6 @@ bool dual_lattice_clear(const glm::dmat2& cov, double lambda_min, glm::i64vec2 s
   return true;
 }
 
-
 }  // namespace
 
 glm::i64vec2 FootprintKernel::lattice_strides(const glm::dmat2& cov, double c) {
