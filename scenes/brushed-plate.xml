@@ -6,7 +6,7 @@
      generator's correlation length is along x and its slopes vary mostly across it (y),
      so the highlight stretches across the brushing. alpha_u/alpha_v are the roughness
      along u/v. `glint render scenes/brushed-plate.xml` (glints) vs `--glints off`.
-     Defaults: 256², 8 spp (~15 s on 2 cores). -->
+     Defaults: 256², 8 spp (4.0 s on 2 cores in one run). -->
 <scene version="3.0.0">
     <default name="spp" value="8"/>
     <default name="res" value="256"/>

@@ -5,7 +5,7 @@
      light and the environment map textures/sky.exr. The sphere's uv is (φ/2π, θ/π), so
      the map tiles `tiling` times per unit uv (flakes are stretched ~2× along φ, squeezed
      near the poles). `glint render scenes/flakes-sphere.xml` (glints) vs `--glints off`
-     (plain normal mapping, the baseline). Defaults: 256², 16 spp (~20 s on 2 cores). -->
+     (plain normal mapping, the baseline). Defaults: 256², 16 spp (4.4 s on 2 cores in one run). -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
     <default name="res" value="256"/>

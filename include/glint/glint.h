@@ -6,6 +6,7 @@
 #include <glint/core/math.h>
 #include <glint/core/rng.h>
 #include <glint/core/sampling.h>
+#include <glint/io/atomic_write.h>
 #include <glint/io/image.h>
 #include <glint/io/image_compare.h>
 #include <glint/io/image_merge.h>

@@ -2,6 +2,7 @@
 // OpenImageIO for PNG). Writers go through a temporary file in the target directory and
 // rename it over the target, so readers never see a partial file.
 #include <glint/core/error.h>
+#include <glint/io/atomic_write.h>
 #include <glint/io/image.h>
 
 #include <OpenEXR/ImfChannelList.h>
@@ -57,44 +58,6 @@ void check_image(const std::string& path, const Image& image, int max_channels) 
 struct WriteFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-// Writes through `<path>.<pid>-<n>.tmp` (unique per process and call, so concurrent
-// writers of one target never share a temp file; '*.tmp' is git-ignored), then renames.
-// `write` throws on failure; the temp file is removed and the error names the path.
-void write_atomically(const std::string& path,
-                      const std::function<void(const std::string& tmp)>& write) {
-  static std::atomic<unsigned> counter{0};
-  fs::path target(path);
-  fs::path dir = target.parent_path();
-  if (!dir.empty()) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) {
-      fs::create_directories(dir, ec);
-      if (ec || !fs::is_directory(dir))
-        throw Error("cannot write " + quoted(path) + ": cannot create directory " +
-                    quoted(dir.string()) + ": " +
-                    (ec ? ec.message() : std::string("not a directory")));
-    }
-  }
-  std::string tmp = path + "." + std::to_string(::getpid()) + "-" +
-                    std::to_string(counter.fetch_add(1)) + ".tmp";
-  auto remove_tmp = [&] {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-  };
-  try {
-    write(tmp);
-  } catch (const std::exception& e) {
-    remove_tmp();
-    throw Error("cannot write " + quoted(path) + ": " + e.what());
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    int err = errno;
-    remove_tmp();
-    throw Error("cannot write " + quoted(path) + ": rename from temporary file failed: " +
-                std::strerror(err));
-  }
-}
 
 // OpenEXR compresses blocks on its global pool, which is empty by default.
 void ensure_exr_threads() {

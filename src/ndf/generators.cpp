@@ -1,6 +1,7 @@
 // Procedural normal maps: spec parsing and canonical form, defaults, dispatch to the
 // per-kind generators (src/ndf/generators/), and the on-disk cache.
 #include <glint/core/error.h>
+#include <glint/io/atomic_write.h>
 #include <glint/ndf/generators.h>
 #include <glint/ndf/slope.h>
 
@@ -13,10 +14,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <optional>
 #include <set>
-#include <thread>
+#include <stdexcept>
 #include <vector>
 
 namespace glint {
@@ -156,12 +156,9 @@ std::optional<NormalMap> read_slope_cache(const std::string& path, int size) {
   return map;
 }
 
-// Written to a temporary name, then renamed: readers never see a partial file.
+// Written atomically (a temporary file, then a rename): readers never see a partial file.
 void write_slope_cache(const std::string& path, const NormalMap& map) {
-  std::error_code ec;
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-  const std::string tmp = path + ".tmp" + std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
-  {
+  write_atomically(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     const int32_t header[3] = {kCacheFormat, map.width(), map.height()};
     out.write(kCacheMagic, sizeof kCacheMagic);
@@ -169,17 +166,9 @@ void write_slope_cache(const std::string& path, const NormalMap& map) {
     const std::streamsize bytes = std::streamsize(map.texel_count() * sizeof(float));
     out.write(reinterpret_cast<const char*>(map.slopes_x()), bytes);
     out.write(reinterpret_cast<const char*>(map.slopes_y()), bytes);
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp, ec);
-      throw Error("cannot write the normal-map cache file '" + path + "'");
-    }
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Error("cannot write the normal-map cache file '" + path + "'");
-  }
+    out.close();
+    if (!out) throw std::runtime_error("write failed (disk full?)");
+  });
 }
 
 }  // namespace

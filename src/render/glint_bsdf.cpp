@@ -61,10 +61,7 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
                FootprintLattice{params.lattice_sigma, lattice_u}) {}
 
 glm::vec3 GlintBsdf::fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const {
-  const glm::vec3 F = fresnel_conductor(cos_oh, m_params->eta, m_params->k);
-  if (m_query.mode == NdfMode::Smooth) return F;
-  const GgxDistribution ggx(static_cast<float>(m_params->alpha.x), static_cast<float>(m_params->alpha.y));
-  return F * ggx.G(wo_l, wi_l);
+  return fresnel_conductor(cos_oh, m_params->eta, m_params->k) * static_cast<float>(masking(wo_l, wi_l));
 }
 
 glm::vec3 GlintBsdf::prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) const {
