@@ -60,6 +60,7 @@ glm::i64vec2 FootprintKernel::lattice_strides(const glm::dmat2& cov, double c) {
   const double c2 = c * c;
   const double max_x = std::min(std::floor(std::sqrt(a) / c), 1e9);
   const double max_y = std::min(std::floor(std::sqrt(d) / c), 1e9);
+  if (max_x * max_y < kMinLatticeCells) return glm::i64vec2(1);  // no candidate can qualify
   glm::i64vec2 best(1);
   double best_n = 1.0;
   auto consider = [&](double sx, double sy) {
@@ -103,6 +104,71 @@ Footprint Footprint::isotropic_texels(glm::dvec2 uv, double sigma_texels, int wi
   return f;
 }
 
+// Walks the lattice point (i, j) of one triangle kind along the rows' first triangles with
+// W = exp(−q/2) and its ratios to the next lattice point right (R) and down (C): moving
+// right multiplies W by R, R by e^(−P₀₀ s.x²), C by e^(−P₀₁ s.x s.y); moving down multiplies
+// W by C, C by e^(−P₁₁ s.y²), R by e^(−P₀₁ s.x s.y) (q is quadratic). The rows' first
+// triangles follow the truncation ellipse's edge, a few steps apart; longer moves (the
+// ellipse's top and bottom, sheared lattices) restart from exps.
+struct FootprintKernel::KernelWalker {
+  static constexpr int64_t kMaxSteps = 6;
+  const FootprintKernel& f;
+  int k;
+  bool started = false;
+  int64_t i = 0, j = 0;
+  double w = 0.0, right = 0.0, down = 0.0;
+  double e_xx, inv_e_xx, e_xy, inv_e_xy, e_yy;
+
+  KernelWalker(const FootprintKernel& kernel, int kind) : f(kernel), k(kind) {
+    const double sx = double(f.m_stride.x), sy = double(f.m_stride.y);
+    e_xx = f.m_walk_step;
+    inv_e_xx = 1.0 / e_xx;
+    e_xy = std::exp(-f.m_precision[0][1] * sx * sy);
+    inv_e_xy = 1.0 / e_xy;
+    e_yy = std::exp(-f.m_precision[1][1] * sy * sy);
+  }
+
+  void restart(int64_t ri, int64_t rj) {
+    const glm::dvec2 off = centroid_offset(k);
+    const double dx = double(ri) + off.x - f.m_center.x, dy = double(rj) + off.y - f.m_center.y;
+    const double a = f.m_precision[0][0], b = f.m_precision[0][1], d = f.m_precision[1][1];
+    const double sx = double(f.m_stride.x), sy = double(f.m_stride.y);
+    w = std::exp(-0.5 * (a * dx * dx + 2.0 * b * dx * dy + d * dy * dy));
+    right = std::exp(-0.5 * (a * sx * (2.0 * dx + sx) + 2.0 * b * sx * dy));
+    down = std::exp(-0.5 * (d * sy * (2.0 * dy + sy) + 2.0 * b * sy * dx));
+    i = ri;
+    j = rj;
+    started = true;
+  }
+
+  // The RowWalk of row rj from its first lattice triangle ri (rows in increasing order).
+  RowWalk row_start(int64_t rj, int64_t ri) {
+    const int64_t sx = f.m_stride.x, sy = f.m_stride.y;
+    const int64_t steps = (rj - j) / sy + std::abs(ri - i) / sx;
+    if (!started || rj < j || steps > kMaxSteps) {
+      restart(ri, rj);
+    } else {
+      for (; j < rj; j += sy) {
+        w *= down;
+        down *= e_yy;
+        right *= e_xy;
+      }
+      for (; i < ri; i += sx) {
+        w *= right;
+        right *= e_xx;
+        down *= e_xy;
+      }
+      for (; i > ri; i -= sx) {
+        right *= inv_e_xx;
+        w /= right;
+        down *= inv_e_xy;
+      }
+      if (!(w > 1e-250)) restart(ri, rj);  // never reached with σ ≥ 1 texel; a guard
+    }
+    return {w, right, e_xx};
+  }
+};
+
 FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int height,
                                  const FootprintLattice& lattice)
     : m_width(width), m_height(height), m_truncation(footprint.truncation) {
@@ -120,6 +186,7 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
   }
 
   m_walk_step = std::exp(-m_precision[0][0] * double(m_stride.x) * double(m_stride.x));
+  m_inv_p00 = 1.0 / m_precision[0][0];
 
   double ex = m_truncation * std::sqrt(m_covariance[0][0]);
   double ey = m_truncation * std::sqrt(m_covariance[1][1]);
@@ -132,12 +199,13 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
   const int64_t lattice_rows =
       m_first_row_j > m_cell_hi.y ? 0 : (m_cell_hi.y - m_first_row_j) / m_stride.y + 1;
   m_row_count = int(2 * lattice_rows);
+  KernelWalker walkers[2] = {KernelWalker(*this, 0), KernelWalker(*this, 1)};
   for (int r = 0; r < m_row_count; ++r) {
     int64_t j = m_first_row_j + (r / 2) * m_stride.y, lo, hi;
     int k = r % 2;
     Row row{0, 0, 0.0};
     if (row_range(j, k, &lo, &hi)) {
-      sum += row_sum(j, k, lo, hi);
+      sum += row_sum(walkers[k].row_start(j, lo), lo, hi);
       row.i_lo = lo;
       row.count = (hi - lo) / m_stride.x + 1;
       count += double(row.count);
@@ -157,7 +225,27 @@ double FootprintKernel::mahalanobis2(const TexelTriangle& tri) const {
          m_precision[1][1] * d.y * d.y;
 }
 
+bool FootprintKernel::cached_contains(const TexelTriangle& tri) const {
+  int64_t q = tri.j - m_first_row_j;
+  if (q < 0) return false;
+  if (m_stride.y > 1) {
+    if (q % m_stride.y != 0) return false;
+    q /= m_stride.y;
+  }
+  const int64_t r = 2 * q + tri.k;
+  if (r >= m_row_count) return false;
+  const Row& row = m_rows[r];
+  int64_t di = tri.i - row.i_lo;
+  if (row.count == 0 || di < 0) return false;
+  if (m_stride.x > 1) {
+    if (di % m_stride.x != 0) return false;
+    di /= m_stride.x;
+  }
+  return di < row.count;
+}
+
 bool FootprintKernel::contains(const TexelTriangle& tri) const {
+  if (m_row_count <= kMaxCachedRows) return cached_contains(tri);
   int64_t lo, hi;
   return row_range(tri.j, tri.k, &lo, &hi) && tri.i >= lo && tri.i <= hi &&
          (!subsampled() || on_lattice(tri.i, tri.j));
@@ -177,7 +265,7 @@ bool FootprintKernel::row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) 
   const double c = m_precision[1][1] * dy * dy - m_truncation * m_truncation;
   const double disc = b * b - a * c;
   if (!(disc >= 0.0)) return false;
-  const double mid = m_center.x - off.x - b / a, half = std::sqrt(disc) / a;
+  const double mid = m_center.x - off.x - b * m_inv_p00, half = std::sqrt(disc) * m_inv_p00;
   // Snapped to the lattice: lo up, hi down.
   const int64_t lo = first_on_lattice(int64_t(std::ceil(mid - half)), 0);
   int64_t hi = int64_t(std::floor(mid + half));
@@ -197,8 +285,7 @@ FootprintKernel::RowWalk FootprintKernel::row_walk(int64_t j, int k, int64_t i_l
   return {std::exp(-0.5 * q), std::exp(-0.5 * (a * s * (2.0 * dx + s) + 2.0 * b * s)), m_walk_step};
 }
 
-double FootprintKernel::row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const {
-  RowWalk walk = row_walk(j, k, i_lo);
+double FootprintKernel::row_sum(RowWalk walk, int64_t i_lo, int64_t i_hi) const {
   const int64_t n = (i_hi - i_lo) / m_stride.x + 1;
   if (n < 8) {
     double sum = 0.0;

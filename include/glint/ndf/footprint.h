@@ -139,7 +139,9 @@ class FootprintKernel {
   // the roots of the row's quadratic: the single membership test (every sum, sample and
   // contains() agree on it exactly); false when the row is empty.
   bool row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const;
-  double row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const;
+  double row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const {
+    return row_sum(row_walk(j, k, i_lo), i_lo, i_hi);
+  }
   // The weights exp(−q_i/2) of row (j, k) from i_lo on in lattice steps s = s.x, by the
   // recurrence q(x+s) − q(x) = a(2dx·s + s²) + 2bs: two multiplications per term, no exp.
   struct RowWalk {
@@ -152,6 +154,7 @@ class FootprintKernel {
     }
   };
   RowWalk row_walk(int64_t j, int k, int64_t i_lo) const;
+  double row_sum(RowWalk walk, int64_t i_lo, int64_t i_hi) const;
 
   // Row r = 2 (j − j_first)/s.y + k of the triangle lattice: its first i and the running sum
   // of W over rows 0..r (for sampling). Kept inline so a kernel needs no allocation.
@@ -162,11 +165,17 @@ class FootprintKernel {
     double cumulative;
   };
   Row m_rows[kMaxCachedRows];
+  // The first weights of successive rows of one triangle kind, by recurrences over the
+  // lattice instead of two exps per row (footprint.cpp).
+  struct KernelWalker;
+  // contains() from the cached rows (m_row_count ≤ kMaxCachedRows): no square root.
+  bool cached_contains(const TexelTriangle& tri) const;
   int m_row_count = 0;     // rows in the lattice (may exceed kMaxCachedRows)
   int64_t m_first_row_j = 0;  // j of row 0
   glm::i64vec2 m_stride{1};
   glm::i64vec2 m_lattice_offset{0};
   double m_walk_step = 1.0;  // exp(−P₀₀ s.x²): RowWalk's constant second-order factor
+  double m_inv_p00 = 1.0;    // 1 / P₀₀ (row_range)
   double m_texel_count = 0.0;
 
   int m_width, m_height;
