@@ -17,6 +17,9 @@ glm::dvec2 centroid_offset(int k) {
   return k == 0 ? glm::dvec2(kTwoThirds, kOneThird) : glm::dvec2(kOneThird, kTwoThirds);
 }
 
+// W is taken at the cell's centre for both of its triangles (footprint.h).
+constexpr double kCellCentre = 0.5;
+
 // Raises the eigenvalues of a symmetric 2×2 matrix to at least `lo`.
 glm::dmat2 clamp_eigenvalues(const glm::dmat2& m, double lo, bool* clamped) {
   double a = m[0][0], b = 0.5 * (m[0][1] + m[1][0]), d = m[1][1];
@@ -104,22 +107,21 @@ Footprint Footprint::isotropic_texels(glm::dvec2 uv, double sigma_texels, int wi
   return f;
 }
 
-// Walks the lattice point (i, j) of one triangle kind along the rows' first triangles with
+// Walks the lattice cell (i, j) along the rows' first cells with
 // W = exp(−q/2) and its ratios to the next lattice point right (R) and down (C): moving
 // right multiplies W by R, R by e^(−P₀₀ s.x²), C by e^(−P₀₁ s.x s.y); moving down multiplies
 // W by C, C by e^(−P₁₁ s.y²), R by e^(−P₀₁ s.x s.y) (q is quadratic). The rows' first
-// triangles follow the truncation ellipse's edge, a few steps apart; longer moves (the
+// cells follow the truncation ellipse's edge, a few steps apart; longer moves (the
 // ellipse's top and bottom, sheared lattices) restart from exps.
 struct FootprintKernel::KernelWalker {
   static constexpr int64_t kMaxSteps = 6;
   const FootprintKernel& f;
-  int k;
   bool started = false;
   int64_t i = 0, j = 0;
   double w = 0.0, right = 0.0, down = 0.0;
   double e_xx, inv_e_xx, e_xy, inv_e_xy, e_yy;
 
-  KernelWalker(const FootprintKernel& kernel, int kind) : f(kernel), k(kind) {
+  explicit KernelWalker(const FootprintKernel& kernel) : f(kernel) {
     const double sx = double(f.m_stride.x), sy = double(f.m_stride.y);
     e_xx = f.m_walk_step;
     inv_e_xx = 1.0 / e_xx;
@@ -129,8 +131,7 @@ struct FootprintKernel::KernelWalker {
   }
 
   void restart(int64_t ri, int64_t rj) {
-    const glm::dvec2 off = centroid_offset(k);
-    const double dx = double(ri) + off.x - f.m_center.x, dy = double(rj) + off.y - f.m_center.y;
+    const double dx = double(ri) + kCellCentre - f.m_center.x, dy = double(rj) + kCellCentre - f.m_center.y;
     const double a = f.m_precision[0][0], b = f.m_precision[0][1], d = f.m_precision[1][1];
     const double sx = double(f.m_stride.x), sy = double(f.m_stride.y);
     w = std::exp(-0.5 * (a * dx * dx + 2.0 * b * dx * dy + d * dy * dy));
@@ -141,7 +142,7 @@ struct FootprintKernel::KernelWalker {
     started = true;
   }
 
-  // The RowWalk of row rj from its first lattice triangle ri (rows in increasing order).
+  // The RowWalk of row rj from its first lattice cell ri (rows in increasing order).
   RowWalk row_start(int64_t rj, int64_t ri) {
     const int64_t sx = f.m_stride.x, sy = f.m_stride.y;
     const int64_t steps = (rj - j) / sy + std::abs(ri - i) / sx;
@@ -194,18 +195,19 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
                            int64_t(std::floor(m_center.y - ey - 1.0)));
   m_cell_hi = glm::i64vec2(int64_t(std::ceil(m_center.x + ex)), int64_t(std::ceil(m_center.y + ey)));
 
-  double sum = 0.0, count = 0.0;
   m_first_row_j = first_on_lattice(m_cell_lo.y, 1);
-  const int64_t lattice_rows =
-      m_first_row_j > m_cell_hi.y ? 0 : (m_cell_hi.y - m_first_row_j) / m_stride.y + 1;
-  m_row_count = int(2 * lattice_rows);
-  KernelWalker walkers[2] = {KernelWalker(*this, 0), KernelWalker(*this, 1)};
+  m_row_count = m_first_row_j > m_cell_hi.y ? 0 : int((m_cell_hi.y - m_first_row_j) / m_stride.y + 1);
+}
+
+void FootprintKernel::build_rows() const {
+  double sum = 0.0, count = 0.0;
+  KernelWalker walker(*this);
   for (int r = 0; r < m_row_count; ++r) {
-    int64_t j = m_first_row_j + (r / 2) * m_stride.y, lo, hi;
-    int k = r % 2;
+    const int64_t j = m_first_row_j + r * m_stride.y;
+    int64_t lo, hi;
     Row row{0, 0, 0.0};
-    if (row_range(j, k, &lo, &hi)) {
-      sum += row_sum(walkers[k].row_start(j, lo), lo, hi);
+    if (row_range(j, &lo, &hi)) {
+      sum += row_sum(walker.row_start(j, lo), lo, hi);
       row.i_lo = lo;
       row.count = (hi - lo) / m_stride.x + 1;
       count += double(row.count);
@@ -213,26 +215,25 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
     row.cumulative = sum;
     if (r < kMaxCachedRows) m_rows[r] = row;
   }
-  m_texel_count = 0.5 * count;
-  m_z = 0.5 * sum;  // every triangle has texel-space area 1/2
+  m_texel_count = count;  // cells: two triangles of area 1/2 each
+  m_z = sum;
+  m_rows_ready = true;
 }
 
 double FootprintKernel::mahalanobis2(const TexelTriangle& tri) const {
-  // centroid(tri) − centre, inlined (hot).
-  const glm::dvec2 d(double(tri.i) + (tri.k == 0 ? kTwoThirds : kOneThird) - m_center.x,
-                     double(tri.j) + (tri.k == 0 ? kOneThird : kTwoThirds) - m_center.y);
+  // cell centre − kernel centre, inlined (hot).
+  const glm::dvec2 d(double(tri.i) + kCellCentre - m_center.x, double(tri.j) + kCellCentre - m_center.y);
   return m_precision[0][0] * d.x * d.x + 2.0 * m_precision[0][1] * d.x * d.y +
          m_precision[1][1] * d.y * d.y;
 }
 
 bool FootprintKernel::cached_contains(const TexelTriangle& tri) const {
-  int64_t q = tri.j - m_first_row_j;
-  if (q < 0) return false;
+  int64_t r = tri.j - m_first_row_j;
+  if (r < 0) return false;
   if (m_stride.y > 1) {
-    if (q % m_stride.y != 0) return false;
-    q /= m_stride.y;
+    if (r % m_stride.y != 0) return false;
+    r /= m_stride.y;
   }
-  const int64_t r = 2 * q + tri.k;
   if (r >= m_row_count) return false;
   const Row& row = m_rows[r];
   int64_t di = tri.i - row.i_lo;
@@ -245,9 +246,9 @@ bool FootprintKernel::cached_contains(const TexelTriangle& tri) const {
 }
 
 bool FootprintKernel::contains(const TexelTriangle& tri) const {
-  if (m_row_count <= kMaxCachedRows) return cached_contains(tri);
+  if (m_rows_ready && m_row_count <= kMaxCachedRows) return cached_contains(tri);
   int64_t lo, hi;
-  return row_range(tri.j, tri.k, &lo, &hi) && tri.i >= lo && tri.i <= hi &&
+  return row_range(tri.j, &lo, &hi) && tri.i >= lo && tri.i <= hi &&
          (!subsampled() || on_lattice(tri.i, tri.j));
 }
 
@@ -256,16 +257,15 @@ double FootprintKernel::weight(const TexelTriangle& tri) const {
   return std::exp(-0.5 * mahalanobis2(tri));
 }
 
-bool FootprintKernel::row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const {
+bool FootprintKernel::row_range(int64_t j, int64_t* i_lo, int64_t* i_hi) const {
   if (m_stride.y > 1 && floor_mod(j - m_lattice_offset.y, 1) != 0) return false;
-  const glm::dvec2 off = centroid_offset(k);
-  const double dy = double(j) + off.y - m_center.y;
-  // Row quadratic in dx = i + off.x − c.x: a dx² + 2 b dx + c <= 0 inside.
+  const double dy = double(j) + kCellCentre - m_center.y;
+  // Row quadratic in dx = i + ½ − c.x: a dx² + 2 b dx + c <= 0 inside.
   const double a = m_precision[0][0], b = m_precision[0][1] * dy;
   const double c = m_precision[1][1] * dy * dy - m_truncation * m_truncation;
   const double disc = b * b - a * c;
   if (!(disc >= 0.0)) return false;
-  const double mid = m_center.x - off.x - b * m_inv_p00, half = std::sqrt(disc) * m_inv_p00;
+  const double mid = m_center.x - kCellCentre - b * m_inv_p00, half = std::sqrt(disc) * m_inv_p00;
   // Snapped to the lattice: lo up, hi down.
   const int64_t lo = first_on_lattice(int64_t(std::ceil(mid - half)), 0);
   int64_t hi = int64_t(std::floor(mid + half));
@@ -275,12 +275,11 @@ bool FootprintKernel::row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) 
   return lo <= hi;
 }
 
-FootprintKernel::RowWalk FootprintKernel::row_walk(int64_t j, int k, int64_t i_lo) const {
-  glm::dvec2 off = centroid_offset(k);
-  double dy = double(j) + off.y - m_center.y;
-  double dx = double(i_lo) + off.x - m_center.x;
-  double a = m_precision[0][0], b = m_precision[0][1] * dy;
-  double q = a * dx * dx + 2.0 * b * dx + m_precision[1][1] * dy * dy;
+FootprintKernel::RowWalk FootprintKernel::row_walk(int64_t j, int64_t i_lo) const {
+  const double dy = double(j) + kCellCentre - m_center.y;
+  const double dx = double(i_lo) + kCellCentre - m_center.x;
+  const double a = m_precision[0][0], b = m_precision[0][1] * dy;
+  const double q = a * dx * dx + 2.0 * b * dx + m_precision[1][1] * dy * dy;
   const double s = double(m_stride.x);
   return {std::exp(-0.5 * q), std::exp(-0.5 * (a * s * (2.0 * dx + s) + 2.0 * b * s)), m_walk_step};
 }
@@ -317,28 +316,30 @@ double FootprintKernel::row_sum(RowWalk walk, int64_t i_lo, int64_t i_hi) const 
 }
 
 FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
-  const double target = u.x * (2.0 * m_z);  // in units of Σ W
+  ensure_rows();
+  const double target = u.x * m_z;  // Σ W over cells (each of area 1)
   // The row: binary search of the cached running sums, else a walk over the rows.
   int r = -1;
   int64_t lo = 0, hi = -1;
   double before = 0.0;
   if (m_row_count <= kMaxCachedRows) {
-    const Row* end = m_rows + m_row_count;
-    const Row* it = std::upper_bound(m_rows, end, target,
+    const Row* rows = m_rows;
+    const Row* end = rows + m_row_count;
+    const Row* it = std::upper_bound(rows, end, target,
                                      [](double t, const Row& row) { return t < row.cumulative; });
     if (it == end) it = end - 1;  // rounding: the target at the very end
-    while (it > m_rows && it->count == 0) --it;
-    r = int(it - m_rows);
-    before = r > 0 ? m_rows[r - 1].cumulative : 0.0;
+    while (it > rows && it->count == 0) --it;
+    r = int(it - rows);
+    before = r > 0 ? rows[r - 1].cumulative : 0.0;
     lo = it->i_lo;
     hi = it->i_lo + (it->count - 1) * m_stride.x;
   } else {
     double acc = 0.0;
     for (int q = 0; q < m_row_count; ++q) {
-      const int64_t qj = m_first_row_j + (q / 2) * m_stride.y;
+      const int64_t qj = m_first_row_j + q * m_stride.y;
       int64_t qlo, qhi;
-      if (!row_range(qj, q % 2, &qlo, &qhi)) continue;
-      double row = row_sum(qj, q % 2, qlo, qhi);
+      if (!row_range(qj, &qlo, &qhi)) continue;
+      double row = row_sum(qj, qlo, qhi);
       r = q;
       lo = qlo;
       hi = qhi;
@@ -347,21 +348,18 @@ FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
       acc += row;
     }
   }
-  const int64_t j = m_first_row_j + (r / 2) * m_stride.y;
-  const int k = r % 2;
+  const int64_t j = m_first_row_j + r * m_stride.y;
   // Walk the row with the same recurrence as row_sum.
-  RowWalk walk = row_walk(j, k, lo);
+  RowWalk walk = row_walk(j, lo);
   double acc = before;
   int64_t i = lo;
   for (; i < hi; i += m_stride.x) {
     if (acc + walk.term > target) break;
     acc += walk.next();
   }
-  TexelTriangle chosen{i, j, k};
-  // Uniform point in the triangle: (max, min) lies below the diagonal (k = 0).
-  double p = std::max(u.y, u.z), q = std::min(u.y, u.z);
-  glm::dvec2 local = k == 0 ? glm::dvec2(p, q) : glm::dvec2(q, p);
-  return {chosen, glm::dvec2(double(i), double(j)) + local};
+  // A uniform point in the cell; its triangle: k = 0 below the diagonal (TexelTriangle).
+  const glm::dvec2 local(u.y, u.z);
+  return {TexelTriangle{i, j, local.x >= local.y ? 0 : 1}, glm::dvec2(double(i), double(j)) + local};
 }
 
 TexelTriangle FootprintKernel::triangle_at(glm::dvec2 t) {

@@ -483,13 +483,16 @@ NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, con
     return true;
   };
   traverse(tree, geo, &result.stats, accumulate);
-  const double z = kernel.normalization();
+  const bool residual = geo.test == Test::Clamp && query.mode == NdfMode::Rough;
+  // Z only when needed: most smooth queries of a sparse map find nothing (the kernel's rows
+  // are built lazily, footprint.h).
+  const double z = sum > 0.0 || residual ? kernel.normalization() : 0.0;
   result.deterministic = z > 0.0 ? sum / z : 0.0;
 
   // Residual (§5.3, Fig. 11): t drawn from the discrete footprint density W_i/Z, so the
   // estimate P(s(t)) of a triangle the clamp rejected has the expectation of exactly the
   // term the deterministic sum left out.
-  if (geo.test == Test::Clamp && query.mode == NdfMode::Rough && z > 0.0) {
+  if (residual && z > 0.0) {
     FootprintSample fs = kernel.sample(query.residual_u);
     SlopeTriangle st = slope_triangle(geo, fs.triangle);
     glm::dvec2 u[3] = {st.s[0] * geo.inv_alpha, st.s[1] * geo.inv_alpha, st.s[2] * geo.inv_alpha};

@@ -151,6 +151,7 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
     }
     sc.m_mesh_light[i] = static_cast<int>(sc.m_lights.size());
     sc.m_lights.push_back(std::move(light));
+    sc.m_has_area_lights = true;
   }
   for (const EmitterDesc& e : desc.emitters) {
     sc.m_lights.push_back(build_emitter(e));

@@ -17,7 +17,7 @@ double direct_normalization(const FootprintKernel& k, size_t* count) {
     for (int64_t i = k.cell_lo().x - 2; i <= k.cell_hi().x + 2; ++i)
       for (int t = 0; t < 2; ++t) {
         TexelTriangle tri{i, j, t};
-        glm::dvec2 d = FootprintKernel::centroid(tri) - k.center();
+        glm::dvec2 d = FootprintKernel::weight_point(tri) - k.center();
         glm::dmat2 p = k.precision();
         double q = d.x * (p[0][0] * d.x + p[1][0] * d.y) + d.y * (p[0][1] * d.x + p[1][1] * d.y);
         if (q > k.truncation() * k.truncation()) continue;

@@ -18,7 +18,7 @@ namespace glint {
 namespace {
 
 double exponent(const FootprintKernel& k, const TexelTriangle& tri) {
-  glm::dvec2 d = FootprintKernel::centroid(tri) - k.center();
+  glm::dvec2 d = FootprintKernel::weight_point(tri) - k.center();
   glm::dmat2 p = k.precision();
   return d.x * (p[0][0] * d.x + p[1][0] * d.y) + d.y * (p[0][1] * d.x + p[1][1] * d.y);
 }

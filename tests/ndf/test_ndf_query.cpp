@@ -74,7 +74,7 @@ TEST(NdfQuery, FlatMapSmoothIsDelta) {
   q.dhalf_duv = glm::dmat2(0.3 * 128, 0.0, 0.0, 0.2 * 128);  // per texel: 0.3, 0.2
   NdfResult r = evaluate_ndf(tree, q);
   FootprintKernel k(q.footprint, 128, 128);
-  // t* = centre; W there ≈ exp(0) at the containing triangle's centroid.
+  // t* = centre; W there ≈ exp(0) at the containing cell's centre.
   TexelTriangle tri = FootprintKernel::triangle_at(k.center());
   double expect = k.weight(tri) / k.normalization() / (0.3 * 0.2);
   EXPECT_NEAR(r.value, expect, 1e-9 * expect);

@@ -679,8 +679,8 @@ TEST(GlintBsdfDielectric, WhiteFurnace) {
 // Eq. 24 for the generalized half vector against the exact footprint average: on a flat map
 // with a narrow lobe (α = 0.01) and near sources, P̄ at the linearized h~(t) must match the mean
 // of P(h~_exact(t)) over t ~ W, with h~_exact from the directions towards the two source
-// points seen from each footprint point p(t) = p + dp/du Δu + dp/dv Δv (20k-sample Monte
-// Carlo, ~1% noise; second-order terms are far smaller here). A wrong ∂h~/∂u (e.g. without
+// points seen from each footprint point p(t) = p + dp/du Δu + dp/dv Δv (Monte
+// Carlo over 400k points, ~0.3% noise; second-order terms are far smaller here). A wrong ∂h~/∂u (e.g. without
 // etap on ∂wi) moves the transmission result by tens of percent. Reflection for comparison.
 TEST(GlintBsdfDielectric, LinearizedMatchesFootprintAverage) {
   SurfaceInteraction si = make_si({0.3f, 0.7f}, 0.05f);
@@ -708,7 +708,7 @@ TEST(GlintBsdfDielectric, LinearizedMatchesFootprintAverage) {
     const double p_center = ggx_slope_pdf(slope_at(kernel.center()), alpha);
     Rng rng(83, 1);
     double sum = 0.0;
-    const int n = 20000;
+    const int n = 400000;
     for (int k = 0; k < n; ++k) {
       const FootprintSample fs = kernel.sample(glm::dvec3(rng.next_double(), rng.next_double(), rng.next_double()));
       sum += ggx_slope_pdf(slope_at(fs.t), alpha);

@@ -67,9 +67,11 @@ struct FootprintSample {
 };
 
 // The footprint in a map's texel coordinates, with the weights the NDF query uses:
-// W is treated as constant over each texel triangle, W_i = exp(−d_i²/2) at the centroid
-// (d = Mahalanobis distance), 0 when d_i > truncation, and normalized discretely,
-// Z = Σ_i W_i · area_i, so Σ_i (W_i/Z) area_i = 1 exactly (DESIGN §6).
+// W is treated as constant over each texel cell — both of its triangles —, W_i =
+// exp(−d_i²/2) at the cell's centre (d = Mahalanobis distance), 0 when d_i > truncation, and
+// normalized discretely, Z = Σ_i W_i · area_i, so Σ_i (W_i/Z) area_i = 1 exactly (DESIGN §6,
+// which takes W per triangle: per cell halves the kernel's rows and keeps Σ W·area exact;
+// at σ ≥ 1 texel the discrete sum is the continuous integral to ~1e-4 either way).
 // Close-ups: the covariance is clamped from below to σ ≥ 1 texel in every direction
 // (eigenvalues of the texel-space covariance raised to at least 1), see was_clamped().
 // With a FootprintLattice, the triangles are those of the lattice's cells only (weight 0
@@ -85,17 +87,22 @@ class FootprintKernel {
   bool contains(const TexelTriangle& tri) const;
   // The lattice triangles (i, j, k) of row (j, k) the kernel contains: i in [lo, hi] on
   // the lattice (stepping by stride().x); false when there are none.
-  bool row_interval(int64_t j, int k, int64_t* lo, int64_t* hi) const { return row_range(j, k, lo, hi); }
+  bool row_interval(int64_t j, int /*k: both triangles of a cell*/, int64_t* lo, int64_t* hi) const {
+    return row_range(j, lo, hi);
+  }
   // W of a triangle known to be contained (no membership test).
   double weight_inside(const TexelTriangle& tri) const { return std::exp(-0.5 * mahalanobis2(tri)); }
-  double normalization() const { return m_z; }  // Z
+  double normalization() const {  // Z
+    ensure_rows();
+    return m_z;
+  }
 
-  // Draws a triangle with probability W_i·area_i/Z and a uniform point inside it, from three
-  // uniforms in [0,1): u.x selects, (u.y, u.z) place. The density of t (texel-area measure)
+  // Draws a cell with probability W_i·area_i/Z and a uniform point inside it (and so the
+  // triangle holding it), from three uniforms in [0,1): u.x selects, (u.y, u.z) place. The density of t (texel-area measure)
   // is W_i/Z — see pdf(). Cost: a binary search over the rows' cumulative sums, then a walk
   // along one row (footprints of more than kMaxCachedRows rows walk the rows too).
   FootprintSample sample(glm::dvec3 u) const;
-  double pdf(const TexelTriangle& tri) const { return weight(tri) / m_z; }
+  double pdf(const TexelTriangle& tri) const { return weight(tri) / normalization(); }
 
   // Cells that may hold a triangle of positive weight: [cell_lo, cell_hi] inclusive.
   glm::i64vec2 cell_lo() const { return m_cell_lo; }
@@ -107,7 +114,10 @@ class FootprintKernel {
   bool was_clamped() const { return m_clamped; }
   int width() const { return m_width; }
   int height() const { return m_height; }
-  double texel_count() const { return m_texel_count; }  // triangles inside the truncation / 2
+  double texel_count() const {  // cells inside the truncation
+    ensure_rows();
+    return m_texel_count;
+  }
   // The sub-lattice (strides (1, 1), offset 0 without subsampling).
   glm::i64vec2 stride() const { return m_stride; }
   bool subsampled() const { return m_stride.x > 1 || m_stride.y > 1; }
@@ -125,46 +135,59 @@ class FootprintKernel {
   // The texel triangle holding the (unwrapped) texel-space point t.
   static TexelTriangle triangle_at(glm::dvec2 t);
   static glm::dvec2 centroid(const TexelTriangle& tri);
+  // Where W of a triangle is taken: its cell's centre.
+  static glm::dvec2 weight_point(const TexelTriangle& tri) {
+    return glm::dvec2(double(tri.i) + 0.5, double(tri.j) + 0.5);
+  }
 
  private:
+  // The rows' ranges and running sums (and Z) are built on first use (normalization(),
+  // sample(), pdf(), texel_count()): a query that finds no contributing triangle never
+  // needs them. Before, contains() takes each row's range from its roots; after, from the
+  // cache — the same integers. A kernel is used by one thread (a shading point's).
+  void ensure_rows() const {
+    if (!m_rows_ready) build_rows();
+  }
+  void build_rows() const;
   int64_t floor_mod(int64_t a, int axis) const {
     const int64_t s = m_stride[axis];
     if (s == 1) return 0;
     const int64_t r = a % s;
     return r < 0 ? r + s : r;
   }
-  // d² at the centroid (the weight is exp(−d²/2)).
+  // d² at the cell's centre (the weight is exp(−d²/2)).
   double mahalanobis2(const TexelTriangle& tri) const;
-  // Inclusive range of lattice i with triangle (i, j, k) inside the truncation ellipse, from
-  // the roots of the row's quadratic: the single membership test (every sum, sample and
+  // Inclusive range of lattice i with cell (i, j) inside the truncation ellipse, from the
+  // roots of the row's quadratic: the single membership test (every sum, sample and
   // contains() agree on it exactly); false when the row is empty.
-  bool row_range(int64_t j, int k, int64_t* i_lo, int64_t* i_hi) const;
-  double row_sum(int64_t j, int k, int64_t i_lo, int64_t i_hi) const {
-    return row_sum(row_walk(j, k, i_lo), i_lo, i_hi);
+  bool row_range(int64_t j, int64_t* i_lo, int64_t* i_hi) const;
+  double row_sum(int64_t j, int64_t i_lo, int64_t i_hi) const {
+    return row_sum(row_walk(j, i_lo), i_lo, i_hi);
   }
-  // The weights exp(−q_i/2) of row (j, k) from i_lo on in lattice steps s = s.x, by the
+  // The weights exp(−q_i/2) of row j from i_lo on in lattice steps s = s.x, by the
   // recurrence q(x+s) − q(x) = a(2dx·s + s²) + 2bs: two multiplications per term, no exp.
   struct RowWalk {
     double term, ratio, step;
-    double next() {  // returns the current weight and advances to the next triangle
+    double next() {  // returns the current weight and advances to the next cell
       double w = term;
       term *= ratio;
       ratio *= step;
       return w;
     }
   };
-  RowWalk row_walk(int64_t j, int k, int64_t i_lo) const;
+  RowWalk row_walk(int64_t j, int64_t i_lo) const;
   double row_sum(RowWalk walk, int64_t i_lo, int64_t i_hi) const;
 
-  // Row r = 2 (j − j_first)/s.y + k of the triangle lattice: its first i and the running sum
-  // of W over rows 0..r (for sampling). Kept inline so a kernel needs no allocation.
+  // Row r = (j − j_first)/s.y of the cell lattice: its first i and the running sum of W over
+  // rows 0..r (for sampling). Kept inline so a kernel needs no allocation.
   static constexpr int kMaxCachedRows = 256;
   struct Row {  // no initializers: only rows [0, m_row_count) are ever written and read
     int64_t i_lo;
     int64_t count;  // 0 for an empty row
     double cumulative;
   };
-  Row m_rows[kMaxCachedRows];
+  mutable Row m_rows[kMaxCachedRows];
+  mutable bool m_rows_ready = false;
   // The first weights of successive rows of one triangle kind, by recurrences over the
   // lattice instead of two exps per row (footprint.cpp).
   struct KernelWalker;
@@ -176,13 +199,13 @@ class FootprintKernel {
   glm::i64vec2 m_lattice_offset{0};
   double m_walk_step = 1.0;  // exp(−P₀₀ s.x²): RowWalk's constant second-order factor
   double m_inv_p00 = 1.0;    // 1 / P₀₀ (row_range)
-  double m_texel_count = 0.0;
+  mutable double m_texel_count = 0.0;
 
   int m_width, m_height;
   glm::dvec2 m_center;
   glm::dmat2 m_covariance, m_precision;
   double m_truncation;
-  double m_z = 0.0;
+  mutable double m_z = 0.0;
   bool m_clamped = false;
   glm::i64vec2 m_cell_lo, m_cell_hi;
 };

@@ -47,6 +47,9 @@ class Scene {
   int light_of(uint32_t mesh_id) const { return m_mesh_light[mesh_id]; }
   const std::vector<Light>& lights() const { return m_lights; }
   const std::vector<uint32_t>& infinite_lights() const { return m_infinite_lights; }
+  // Whether a ray can find emission at all (an area light or an infinite light): without,
+  // a path's last vertex need not sample a continuation that could only look for emission.
+  bool has_hittable_emitters() const { return m_has_area_lights || !m_infinite_lights.empty(); }
   const LightSampler& light_sampler() const { return m_light_sampler; }
   SceneSphere bounding_sphere() const { return m_sphere; }
   size_t triangle_count() const { return m_accel.triangle_count(); }
@@ -61,6 +64,7 @@ class Scene {
   std::vector<int> m_mesh_light;        // per mesh: index into m_lights or −1
   std::vector<Light> m_lights;          // area lights point into m_meshes
   std::vector<uint32_t> m_infinite_lights;
+  bool m_has_area_lights = false;
   LightSampler m_light_sampler;
   SceneSphere m_sphere;
   Accel m_accel;                        // declared last: destroyed before the meshes

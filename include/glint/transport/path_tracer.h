@@ -87,6 +87,9 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     if (bsdf.black) break;
     if (depth == 1 && bsdf.glint) beta *= footprint_weight;
     if (!bsdf.is_delta()) L += beta * strategy.direct(scene, si, bsdf, prev, sampler, rays);
+    // The next ray could only find emission (its vertex is past max_depth): pointless when
+    // nothing emits where a ray can reach (point and directional lights only).
+    if (settings.max_depth >= 0 && depth + 1 >= settings.max_depth && !scene.has_hittable_emitters()) break;
 
     const float u_lobe = sampler.next1d();
     const glm::vec2 u2 = sampler.next2d();
