@@ -58,7 +58,11 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
       m_dpdv_l(glm::dvec3(frame.to_local(si.dpdv)) / params.tiling),
       m_query(base_query(params, si, frame)),
       m_kernel(m_query.footprint, params.map->map().width(), params.map->map().height(),
-               FootprintLattice{params.lattice_sigma, lattice_u}) {}
+               FootprintLattice{params.lattice_sigma, lattice_u}),
+      m_alpha_mis(glm::sqrt(params.alpha * params.alpha +
+                            2.0 * params.map->rms_slope() * params.map->rms_slope())) {
+  m_alpha_mis = glm::max(m_alpha_mis, glm::dvec2(1e-3));  // a flat smooth map: still a density
+}
 
 glm::vec3 GlintBsdf::fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const {
   return fresnel_conductor(cos_oh, m_params->eta, m_params->k) * static_cast<float>(masking(wo_l, wi_l));
@@ -122,6 +126,22 @@ float GlintBsdf::pdf_mis(glm::vec3 wo, glm::vec3 wi) const {
   const NdfResult r = pdf_microfacet_slope(m_params->map->tree(), m_kernel, m_query,
                                            normal_to_slope(glm::dvec3(h)));
   return reflection_density(r.deterministic, wo_l, h);
+}
+
+float GlintBsdf::pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const {
+  const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
+  if (m_params->is_dielectric()) {
+    const glm::dvec3 o(wo_l), i(wi_l);
+    const auto hv = dielectric_half(o, i, m_params->dielectric_eta);
+    if (!hv) return 0.0f;
+    const glm::dvec3 h = hv->h;
+    const DielectricTerms t = dielectric_terms(*hv, o, i, m_params->dielectric_eta, masking(wo_l, wi_l));
+    return static_cast<float>(ggx_slope_pdf(normal_to_slope(h), m_alpha_mis) / (h.z * h.z * h.z) * t.jacobian);
+  }
+  if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return 0.0f;
+  const glm::vec3 h = glm::normalize(wo_l + wi_l);
+  if (!(h.z > 0.0f)) return 0.0f;
+  return reflection_density(ggx_slope_pdf(normal_to_slope(glm::dvec3(h)), m_alpha_mis), wo_l, h);
 }
 
 std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5], double u_lobe) const {

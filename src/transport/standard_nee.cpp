@@ -51,7 +51,7 @@ glm::vec3 StandardNee::sample_light(const Scene& scene, size_t index, float pmf,
       // weak: measured +13% at α = 0.005. The two integrands differ by the far-field error.
       const GlintEval e = bsdf.glint->eval(si.wo, ls->wi, residual_u);
       f = e.f;
-      bsdf_pdf = e.pdf_mis;
+      bsdf_pdf = std::isfinite(ls->dist) ? e.pdf_mis : bsdf.glint->pdf_mis_infinite(si.wo, ls->wi);
     }
   } else {
     f = bsdf.eval(si.wo, ls->wi);
@@ -106,7 +106,7 @@ float StandardNee::emission_weight(const Scene& scene, const PrevVertex& prev, i
   const Light& light = scene.lights()[static_cast<size_t>(light_index)];
   const float pdf_light = selection_pmf(scene, static_cast<size_t>(light_index)) *
                           light_pdf_li(light, LightSampleContext{prev.p}, dir, p_light, n_light);
-  return mis(prev.pdf_towards(dir), pdf_light);
+  return mis(light_is_infinite(light) ? prev.pdf_towards_infinite(dir) : prev.pdf_towards(dir), pdf_light);
 }
 
 }  // namespace glint

@@ -20,12 +20,12 @@ constexpr int kRes = 32, kGrid = 8;
 // where the surface is not (the map wraps), which the plain baseline never sees. Tiling 4:
 // ~6 texels per pixel, so the footprint (σ/√2 px) is not clamped to its 1-texel minimum,
 // which blurs close-ups on purpose (measured: block means up to 50% off at 0.7 texel/px).
-std::string plate_scene(const std::string& bsdf) {
+std::string plate_scene(const std::string& bsdf, const std::string& extra_emitters = "") {
   return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"
                    "<rotate x=\"1\" angle=\"-90\"/></transform>" + bsdf + "</shape>\n"
                    "<shape type=\"sphere\"><point name=\"center\" x=\"0\" y=\"2.2\" z=\"-2\"/>"
                    "<float name=\"radius\" value=\"0.3\"/><emitter type=\"area\"><rgb name=\"radiance\" "
-                   "value=\"20\"/></emitter></shape>\n",
+                   "value=\"20\"/></emitter></shape>\n" + extra_emitters,
                    "0, 3, 3", "0, 0, 0", kRes, kRes, 30.0, 2, "gaussian");
 }
 
@@ -110,6 +110,18 @@ TEST(Glints, RoughGlintsConvergeToGlintsOff) {
   const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2", 0.03));
   expect_agree(block_stats(*load(xml, true), 16, 8, 300), block_stats(*load(xml, false), 16, 64, 400),
                "rough glints on vs off");
+}
+
+// An environment as well: MIS against infinite emitters weighs with the query-free stand-in
+// density (GlintBsdf::pdf_mis_infinite), which must leave the image unbiased. The
+// environment map (not constant) makes light sampling and BSDF sampling see different
+// radiance, so a wrong weight would show.
+TEST(Glints, RoughGlintsUnderAnEnvironmentConvergeToGlintsOff) {
+  const std::string env = "<emitter type=\"envmap\"><string name=\"filename\" value=\"" GLINT_SOURCE_DIR
+                          "/scenes/textures/sky.exr\"/><float name=\"scale\" value=\"2\"/></emitter>\n";
+  const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2", 0.03), env);
+  expect_agree(block_stats(*load(xml, true), 16, 8, 1300), block_stats(*load(xml, false), 16, 64, 1400),
+               "rough glints under an environment, on vs off");
 }
 
 TEST(Glints, SmoothGlintsConvergeToGlintsOff) {

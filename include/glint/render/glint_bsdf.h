@@ -87,6 +87,14 @@ class GlintBsdf {
   // (P̄_det / (cos³θh · 4 |wo·h|), DESIGN §6): for MIS weights. Dielectric base: P̄_det/cos³θh
   // times F/(4|wo·h|) (reflection) or (1 − F)|wi·h|/(wi·h + wo·h/etap)² (refraction).
   float pdf_mis(glm::vec3 wo, glm::vec3 wi) const;
+  // The density MIS weights use against infinite emitters (environments), in place of
+  // pdf_mis: the same formula with P̄_det replaced by one smooth GGX slope density of the
+  // map's spread, α_mis = √(α² + 2 rms_slope²) per axis, centred on the base normal. MIS
+  // stays unbiased with any density shared by both techniques' weights (Veach 1997 §9.2:
+  // they only need to sum to one); this one costs no NDF query, where pdf_mis would cost
+  // one for every BSDF-sampled ray that escapes. It gives BSDF sampling the broad
+  // environment and light sampling the concentrated parts (a sun) it samples well.
+  float pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const;
   // t ~ W, then the GGX lobe translated to the map's slope at t (and the curvature), then
   // mirror reflection. The returned f·|cos θi|/pdf is the exact weight F G |wo·m| /
   // (cos θo cos θm) (P̄ cancels); pdf is set to 1. mis_pdf is left unset (< 0): it costs a
@@ -123,6 +131,7 @@ class GlintBsdf {
   glm::dvec3 m_dpdu_l, m_dpdv_l;  // dp per unit map uv, local frame
   NdfQuery m_query;               // footprint, curvature, α, mode; h~ filled per call
   FootprintKernel m_kernel;       // built from m_query.footprint (declared after it)
+  glm::dvec2 m_alpha_mis;         // pdf_mis_infinite's roughness
 };
 
 }  // namespace glint

@@ -40,6 +40,11 @@ struct PrevVertex {
 
   // The density MIS weights use for the direction `dir` (unit) sampled at this vertex.
   float pdf_towards(glm::vec3 dir) const { return glint ? glint->pdf_mis(wo, dir) : bsdf_pdf; }
+  // The same towards an infinite emitter (a glint vertex: its query-free stand-in,
+  // GlintBsdf::pdf_mis_infinite).
+  float pdf_towards_infinite(glm::vec3 dir) const {
+    return glint ? glint->pdf_mis_infinite(wo, dir) : bsdf_pdf;
+  }
 };
 
 enum class MisHeuristic { Balance, Power };
