@@ -32,11 +32,12 @@ glm::vec3 StandardNee::sample_light(const Scene& scene, size_t index, float pmf,
   } else if (bsdf.glint) {
     const glm::vec2 r2 = sampler.next2d();
     const glm::dvec3 residual_u(sampler.next1d(), r2.x, r2.y);
-    // Smooth glints: no MIS (glint_bsdf.h, is_smooth). Infinite emitters are left to BSDF
-    // sampling (light sampling a near-mirror under an environment is hopeless).
-    if (m_mode == DirectMode::Mis && bsdf.glint->is_smooth() && !std::isfinite(ls->dist) && !ls->is_delta)
-      return glm::vec3(0.0f);
-    if (ls->is_delta || m_mode != DirectMode::Mis || bsdf.glint->is_smooth()) {
+    // Which technique takes which emitter at a glint vertex: light_alone() (glint_bsdf.h,
+    // "Light sampling and MIS"). Smooth glints leave infinite emitters to BSDF sampling
+    // (light sampling a near-mirror under an environment is hopeless).
+    const bool infinite = !std::isfinite(ls->dist) && !ls->is_delta;
+    if (m_mode == DirectMode::Mis && bsdf.glint->is_smooth() && infinite) return glm::vec3(0.0f);
+    if (ls->is_delta || m_mode != DirectMode::Mis || bsdf.glint->light_alone(infinite)) {
       // The filtered BSDF with h~ linearized over the footprint (DESIGN §6, Eq. 24): the
       // light is a point (or direction) the footprint sees under varying half vectors. A
       // glint dielectric takes lights on either side (wi through the surface: refraction,
@@ -48,7 +49,8 @@ glm::vec3 StandardNee::sample_light(const Scene& scene, size_t index, float pmf,
       // Combined with BSDF sampling by MIS: the same integrand BSDF sampling estimates (h
       // fixed over the footprint). Weights that partition two different integrands (fixed
       // and linearized h) bias the sum towards the linearized one where BSDF sampling is
-      // weak: measured +13% at α = 0.005. The two integrands differ by the far-field error.
+      // weak: measured +13% at α = 0.005. The two integrands differ by the far-field error,
+      // and the fixed one filters a highlight by only half the pixel filter (glint_bsdf.h).
       const GlintEval e = bsdf.glint->eval(si.wo, ls->wi, residual_u);
       f = e.f;
       bsdf_pdf = std::isfinite(ls->dist) ? e.pdf_mis : bsdf.glint->pdf_mis_infinite(si.wo, ls->wi);
@@ -62,8 +64,8 @@ glm::vec3 StandardNee::sample_light(const Scene& scene, size_t index, float pmf,
   if (!light_visible(scene, si.p, si.ng, *ls)) return glm::vec3(0.0f);
   const float p_light = pmf * ls->pdf;
   float w = 1.0f;
-  const bool smooth_glint = bsdf.glint && bsdf.glint->is_smooth();
-  if (!ls->is_delta && m_mode == DirectMode::Mis && !smooth_glint)
+  const bool glint_alone = bsdf.glint && (bsdf.glint->is_smooth() || bsdf.glint->light_alone(!std::isfinite(ls->dist)));
+  if (!ls->is_delta && m_mode == DirectMode::Mis && !glint_alone)
     w = mis(p_light, bsdf_pdf >= 0.0f ? bsdf_pdf : bsdf.pdf(si.wo, ls->wi));
   return f * ls->Li * (w / p_light);
 }
@@ -93,10 +95,12 @@ float StandardNee::selection_pmf(const Scene& scene, size_t index) {
 float StandardNee::emission_weight(const Scene& scene, const PrevVertex& prev, int light_index,
                                    glm::vec3 dir, glm::vec3 p_light, glm::vec3 n_light) const {
   if (prev.is_delta) return 1.0f;
-  if (prev.glint && prev.glint->is_smooth() && m_mode == DirectMode::Mis) {
-    // Light sampling took every finite emitter, BSDF sampling keeps the infinite ones
-    // (see direct()).
-    return light_is_infinite(scene.lights()[static_cast<size_t>(light_index)]) ? 1.0f : 0.0f;
+  if (prev.glint && m_mode == DirectMode::Mis) {
+    // Emitters light sampling took alone (see sample_light), and the infinite ones a smooth
+    // glint leaves to BSDF sampling alone.
+    const bool infinite = light_is_infinite(scene.lights()[static_cast<size_t>(light_index)]);
+    if (prev.glint->is_smooth()) return infinite ? 1.0f : 0.0f;
+    if (prev.glint->light_alone(infinite)) return 0.0f;
   }
   switch (m_mode) {
     case DirectMode::BsdfOnly: return 1.0f;

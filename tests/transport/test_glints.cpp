@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -122,6 +123,46 @@ TEST(Glints, RoughGlintsUnderAnEnvironmentConvergeToGlintsOff) {
   const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2", 0.03), env);
   expect_agree(block_stats(*load(xml, true), 16, 8, 1300), block_stats(*load(xml, false), 16, 64, 1400),
                "rough glints under an environment, on vs off");
+}
+
+// The pixel filter applied once, pixel by pixel (not only in block means): a small light
+// mirrored by a flat rough map is a highlight a few pixels wide. Estimated at fixed h (MIS
+// with BSDF sampling) the footprint did not spread it, and its centre came out ~15% too
+// bright (glint_bsdf.h, light_alone).
+TEST(Glints, SmallHighlightMatchesTheRoughConductorPixelByPixel) {
+  auto xml = [](const std::string& bsdf) {
+    return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"
+                     "<rotate x=\"1\" angle=\"-90\"/></transform>" + bsdf + "</shape>\n"
+                     "<shape type=\"sphere\"><point name=\"center\" x=\"0\" y=\"2.2\" z=\"-2.2\"/>"
+                     "<float name=\"radius\" value=\"0.01\"/><emitter type=\"area\"><rgb name=\"radiance\" "
+                     "value=\"20000\"/></emitter></shape>\n",
+                     "0, 3, 3", "0, 0, 0", kRes, kRes, 30.0, 2, "gaussian");
+  };
+  const auto glint = load(xml(glint_bsdf("flat:64", 0.01)), true);
+  const auto rough = load(xml("<bsdf type=\"roughconductor\"><string name=\"material\" value=\"Cu\"/>"
+                              "<float name=\"alpha\" value=\"0.01\"/></bsdf>"), true);
+  const int seeds = 16;
+  std::vector<double> a1(kRes * kRes, 0.0), a2(a1), b1(a1), b2(a1);
+  for (int k = 0; k < seeds; ++k) {
+    const Image ia = render_image(*glint, 256, 2100 + uint64_t(k)), ib = render_image(*rough, 256, 2200 + uint64_t(k));
+    for (int i = 0; i < kRes * kRes; ++i) {
+      const double va = ia.pixels[3 * size_t(i)], vb = ib.pixels[3 * size_t(i)];
+      a1[i] += va / seeds, a2[i] += va * va / seeds, b1[i] += vb / seeds, b2[i] += vb * vb / seeds;
+    }
+  }
+  const double peak = *std::max_element(b1.begin(), b1.end());
+  int bright = 0;
+  for (int i = 0; i < kRes * kRes; ++i) {
+    if (b1[i] < 0.1 * peak) continue;
+    ++bright;
+    const double se = std::sqrt((std::max(0.0, a2[i] - a1[i] * a1[i]) + std::max(0.0, b2[i] - b1[i] * b1[i])) /
+                                (seeds - 1));
+    EXPECT_LT(std::abs(a1[i] - b1[i]), 4.5 * se + 0.01 * b1[i])
+        << "pixel " << i % kRes << "," << i / kRes << ": glint " << a1[i] << " vs " << b1[i] << " ± " << se;
+  }
+  EXPECT_GE(bright, 4) << "the highlight must cover a few pixels";
+  EXPECT_LE(bright, 64) << "and stay small";
+  std::printf("small highlight: %d bright pixels, peak %.1f\n", bright, peak);
 }
 
 TEST(Glints, SmoothGlintsConvergeToGlintsOff) {

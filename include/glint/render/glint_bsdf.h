@@ -110,6 +110,18 @@ class GlintBsdf {
   // sampling by MIS: light sampling (linearized h, where the footprint's change of h~
   // spreads the peak) takes every emitter it can sample (standard_nee.cpp).
   bool is_smooth() const { return m_query.mode == NdfMode::Smooth; }
+  // Light sampling and MIS. Whether light sampling takes a (non-delta) emitter alone, with
+  // h~ linearized (eval_linearized), instead of MIS with BSDF sampling at fixed h (eval):
+  // smooth glints, and rough conductors for finite emitters. At fixed h the footprint does
+  // not spread a highlight over the pixel — of the pixel filter only the jitter's half
+  // would apply (DESIGN §6's split): a small light mirrored in a flat rough map came out
+  // 15% too bright at its centre, and right with light sampling alone (a 32² crop at 2048
+  // spp against --glints off: RMS difference 40 → 5). Rough dielectrics keep MIS for finite
+  // emitters: near the critical angle the linearized h~ of refraction is ill-conditioned
+  // (∂h~ ∝ 1/|wo + η wi|) and light sampling alone throws fireflies. Environments: MIS.
+  bool light_alone(bool infinite_emitter) const {
+    return is_smooth() || (!infinite_emitter && !is_dielectric());
+  }
   bool is_dielectric() const { return m_params->is_dielectric(); }
 
   const FootprintKernel& kernel() const { return m_kernel; }
