@@ -10,6 +10,10 @@
     <default name="res" value="256"/>
     <default name="map" value="scratches:8192:seed=3"/>
     <default name="alpha" value="0.002"/>
+    <!-- the light: 0.014 rad seen from the plate; -D light_radius=0.005
+         -D light_radiance=200000 is the same power from a light smaller than the lobe -->
+    <default name="light_radius" value="0.05"/>
+    <default name="light_radiance" value="2000"/>
 
     <integrator type="path">
         <integer name="max_depth" value="4"/>
@@ -43,9 +47,9 @@
 
     <shape type="sphere">
         <point name="center" x="0" y="2.5" z="-2.5"/>
-        <float name="radius" value="0.05"/>
+        <float name="radius" value="$light_radius"/>
         <emitter type="area">
-            <rgb name="radiance" value="2000, 2000, 2000"/>
+            <rgb name="radiance" value="$light_radiance"/>
         </emitter>
     </shape>
 
