@@ -64,7 +64,7 @@ glm::vec3 StandardNee::sample_light(const Scene& scene, size_t index, float pmf,
   if (!light_visible(scene, si.p, si.ng, *ls)) return glm::vec3(0.0f);
   const float p_light = pmf * ls->pdf;
   float w = 1.0f;
-  const bool glint_alone = bsdf.glint && (bsdf.glint->is_smooth() || bsdf.glint->light_alone(!std::isfinite(ls->dist)));
+  const bool glint_alone = bsdf.glint && bsdf.glint->light_alone(!std::isfinite(ls->dist));
   if (!ls->is_delta && m_mode == DirectMode::Mis && !glint_alone)
     w = mis(p_light, bsdf_pdf >= 0.0f ? bsdf_pdf : bsdf.pdf(si.wo, ls->wi));
   return f * ls->Li * (w / p_light);
