@@ -131,12 +131,10 @@ float GlintBsdf::pdf_mis(glm::vec3 wo, glm::vec3 wi) const {
 float GlintBsdf::pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const {
   const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
   if (m_params->is_dielectric()) {
-    const glm::dvec3 o(wo_l), i(wi_l);
-    const auto hv = dielectric_half(o, i, m_params->dielectric_eta);
-    if (!hv) return 0.0f;
-    const glm::dvec3 h = hv->h;
-    const DielectricTerms t = dielectric_terms(*hv, o, i, m_params->dielectric_eta, masking(wo_l, wi_l));
-    return static_cast<float>(ggx_slope_pdf(normal_to_slope(h), m_alpha_mis) / (h.z * h.z * h.z) * t.jacobian);
+    const auto d = dielectric_at(wo_l, wi_l);
+    if (!d) return 0.0f;
+    const glm::dvec3 h = d->half.h;
+    return static_cast<float>(ggx_slope_pdf(normal_to_slope(h), m_alpha_mis) / (h.z * h.z * h.z) * d->terms.jacobian);
   }
   if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return 0.0f;
   const glm::vec3 h = glm::normalize(wo_l + wi_l);
@@ -173,15 +171,22 @@ double GlintBsdf::masking(glm::vec3 wo_l, glm::vec3 wi_l) const {
   return ggx.G(wo_l, wi_l);
 }
 
+std::optional<GlintBsdf::DielectricAt> GlintBsdf::dielectric_at(glm::vec3 wo_l, glm::vec3 wi_l) const {
+  const float eta = m_params->dielectric_eta;
+  const glm::dvec3 o(wo_l), i(wi_l);
+  const auto hv = dielectric_half(o, i, eta);
+  if (!hv) return std::nullopt;
+  return DielectricAt{*hv, dielectric_terms(*hv, o, i, eta, masking(wo_l, wi_l))};
+}
+
 GlintEval GlintBsdf::eval_linearized_dielectric(glm::vec3 wo_l, glm::vec3 wi_l,
                                                 const DirectionSource& wo_source,
                                                 const DirectionSource& wi_source,
                                                 glm::dvec3 residual_u) const {
-  const float eta = m_params->dielectric_eta;
-  const glm::dvec3 o(wo_l), i(wi_l);
-  const auto hv = dielectric_half(o, i, eta);
-  if (!hv) return {};
-  const glm::dvec3 h = hv->h;
+  const auto d = dielectric_at(wo_l, wi_l);
+  if (!d) return {};
+  const DielectricHalf* hv = &d->half;
+  const glm::dvec3 o(wo_l), i(wi_l), h = hv->h;
   NdfQuery q = m_query;
   q.half_slope = normal_to_slope(h);
   q.residual_u = residual_u;
@@ -199,21 +204,18 @@ GlintEval GlintBsdf::eval_linearized_dielectric(glm::vec3 wo_l, glm::vec3 wi_l,
   };
   q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
   const NdfResult r = evaluate_ndf(m_params->map->tree(), m_kernel, q);
-  const DielectricTerms t = dielectric_terms(*hv, o, i, eta, masking(wo_l, wi_l));
-  const double c2 = h.z * h.z, pre = t.value / (c2 * c2);
+  const double c2 = h.z * h.z, pre = d->terms.value / (c2 * c2);
   return {glm::vec3(static_cast<float>(pre * r.value)), glm::vec3(static_cast<float>(pre * r.deterministic))};
 }
 
 GlintEval GlintBsdf::eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const {
-  const float eta = m_params->dielectric_eta;
-  const glm::dvec3 o(wo_l), i(wi_l);
-  const auto hv = dielectric_half(o, i, eta);
-  if (!hv) return {};
-  const glm::dvec3 h = hv->h;
+  const auto d = dielectric_at(wo_l, wi_l);
+  if (!d) return {};
+  const glm::dvec3 h = d->half.h;
+  const DielectricTerms& t = d->terms;
   NdfQuery q = m_query;
   q.residual_u = residual_u;
   const NdfResult r = pdf_microfacet_slope(m_params->map->tree(), m_kernel, q, normal_to_slope(h));
-  const DielectricTerms t = dielectric_terms(*hv, o, i, eta, masking(wo_l, wi_l));
   const double c2 = h.z * h.z, pre = t.value / (c2 * c2);
   return {glm::vec3(static_cast<float>(pre * r.value)), glm::vec3(static_cast<float>(pre * r.deterministic)),
           static_cast<float>(r.deterministic / (c2 * h.z) * t.jacobian)};

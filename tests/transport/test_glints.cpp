@@ -127,8 +127,8 @@ TEST(Glints, RoughGlintsUnderAnEnvironmentConvergeToGlintsOff) {
 
 // The pixel filter applied once, pixel by pixel (not only in block means): a small light
 // mirrored by a flat rough map is a highlight a few pixels wide. Estimated at fixed h (MIS
-// with BSDF sampling) the footprint did not spread it, and its centre came out ~15% too
-// bright (glint_bsdf.h, light_alone).
+// with BSDF sampling) the footprint did not spread it: here its edge pixels came out a
+// third too dark (glint_bsdf.h, light_alone).
 TEST(Glints, SmallHighlightMatchesTheRoughConductorPixelByPixel) {
   auto xml = [](const std::string& bsdf) {
     return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"

@@ -115,8 +115,8 @@ class GlintBsdf {
   // smooth glints, and rough conductors for finite emitters. At fixed h the footprint does
   // not spread a highlight over the pixel — of the pixel filter only the jitter's half
   // would apply (DESIGN §6's split): a small light mirrored in a flat rough map came out
-  // 15% too bright at its centre, and right with light sampling alone (a 32² crop at 2048
-  // spp against --glints off: RMS difference 40 → 5). Rough dielectrics keep MIS for finite
+  // ~10% too bright at its centre (14–17% on the scratch map), and right with light
+  // sampling alone (a 32² crop at 2048 spp against --glints off: RMS difference 40 → 5). Rough dielectrics keep MIS for finite
   // emitters: near the critical angle the linearized h~ of refraction is ill-conditioned
   // (∂h~ ∝ 1/|wo + η wi|) and light sampling alone throws fireflies. Environments: MIS.
   bool light_alone(bool infinite_emitter) const {
@@ -136,6 +136,13 @@ class GlintBsdf {
   GlintEval eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const;
   std::optional<BsdfSample> sample_dielectric(glm::vec3 wo_l, const double u[5], double u_lobe) const;
   double masking(glm::vec3 wo_l, glm::vec3 wi_l) const;  // G2 of GGX(α) in the base frame; 1 if smooth
+  // The dielectric base at (wo, wi), local: the generalized half vector and the terms
+  // besides P̄ (slope_lobe.h); nullopt where there is none.
+  struct DielectricAt {
+    DielectricHalf half;
+    DielectricTerms terms;
+  };
+  std::optional<DielectricAt> dielectric_at(glm::vec3 wo_l, glm::vec3 wi_l) const;
 
   const GlintParams* m_params;
   Frame m_frame;
