@@ -284,19 +284,17 @@ class Traversal {
       // the cache misses overlap instead of being paid one after another.
       if (m_subsampled && (s.x > 3 || s.y > 3)) {
         prefetch_cells(first, c1);
-        // Row by row: the kernel's row intervals instead of a membership test per triangle.
+        // Row by row: the kernel's row intervals instead of a membership test per triangle
+        // (both triangles of a cell share its row).
         const FootprintKernel& kernel = *m_geo.kernel;
-        for (int64_t y = first.y; y <= c1.y; y += s.y)
-          for (int k = 0; k < 2; ++k) {
-            int64_t lo, hi;
-            if (!kernel.row_interval(y + m_offset.y, k, &lo, &hi)) continue;
-            lo = std::max(lo - m_offset.x, first.x);  // both on the lattice
-            hi = std::min(hi - m_offset.x, c1.x);
-            for (int64_t x = lo; x <= hi; x += s.x) {
-              const TexelTriangle tri{x + m_offset.x, y + m_offset.y, k};
-              if (!test_inside_triangle(tri, kernel.weight_inside(tri))) return false;
-            }
-          }
+        for (int64_t y = first.y; y <= c1.y; y += s.y) {
+          int64_t lo, hi;
+          if (!kernel.row_interval(y + m_offset.y, 0, &lo, &hi)) continue;
+          lo = std::max(lo - m_offset.x, first.x);  // both on the lattice
+          hi = std::min(hi - m_offset.x, c1.x);
+          for (int64_t x = lo; x <= hi; x += s.x)
+            if (!scan_lattice_cell(x, y)) return false;
+        }
         return true;
       }
       for (int64_t y = first.y; y <= c1.y; y += s.y)
@@ -368,6 +366,48 @@ class Traversal {
           if (!test_triangle({c0.x + cx + m_offset.x, c0.y + cy + m_offset.y, k})) return false;
         }
       }
+    }
+    return true;
+  }
+
+  // One cell of a sparse lattice (local map coordinates, inside the kernel): its four
+  // vertex slopes in single precision and the conservative box tests of the leaf-block
+  // prefilter (same margin), per cell and then per triangle; the exact test and the weight
+  // (one exp per cell) only for triangles that pass. Most cells of a large footprint miss
+  // the clamp region, so this skips the double-precision triangle setup for them.
+  bool scan_lattice_cell(int64_t x, int64_t y) {
+    const NormalMap& map = *m_geo.map;
+    const int w = map.width(), h = map.height();
+    const size_t r0 = size_t(y) * size_t(w), r1 = size_t(y + 1 < h ? y + 1 : 0) * size_t(w);
+    const size_t x0 = size_t(x), x1 = size_t(x + 1 < w ? x + 1 : 0);
+    const float* nx = map.slopes_x();
+    const float* ny = map.slopes_y();
+    const glm::dvec2 g0d = m_geo.g(glm::dvec2(x + m_offset.x, y + m_offset.y));
+    const float g0x = float(g0d.x), g0y = float(g0d.y);
+    const float axx = float(m_geo.A[0].x), axy = float(m_geo.A[0].y);
+    const float ayx = float(m_geo.A[1].x), ayy = float(m_geo.A[1].y);
+    // Corners a = (x, y), b = (x+1, y), c = (x+1, y+1), d = (x, y+1).
+    const float ax = g0x - nx[r0 + x0], ay = g0y - ny[r0 + x0];
+    const float bx = g0x + axx - nx[r0 + x1], by = g0y + axy - ny[r0 + x1];
+    const float cx = g0x + axx + ayx - nx[r1 + x1], cy = g0y + axy + ayy - ny[r1 + x1];
+    const float dx = g0x + ayx - nx[r1 + x0], dy = g0y + ayy - ny[r1 + x0];
+    const float smax = std::max(std::max(std::max(std::abs(ax), std::abs(ay)), std::max(std::abs(bx), std::abs(by))),
+                                std::max(std::max(std::abs(cx), std::abs(cy)), std::max(std::abs(dx), std::abs(dy))));
+    const BoxTest box(m_geo, 1e-5f * (1.0f + smax));
+    const float acx_lo = std::min(ax, cx), acx_hi = std::max(ax, cx);
+    const float acy_lo = std::min(ay, cy), acy_hi = std::max(ay, cy);
+    if (!box.may_contribute(std::min(acx_lo, std::min(bx, dx)), std::min(acy_lo, std::min(by, dy)),
+                            std::max(acx_hi, std::max(bx, dx)), std::max(acy_hi, std::max(by, dy))))
+      return true;
+    double weight = -1.0;  // W of the cell, once a triangle passes
+    for (int k = 0; k < 2; ++k) {
+      const float px = k == 0 ? bx : dx, py = k == 0 ? by : dy;
+      if (!box.may_contribute(std::min(acx_lo, px), std::min(acy_lo, py), std::max(acx_hi, px),
+                              std::max(acy_hi, py)))
+        continue;
+      const TexelTriangle tri{x + m_offset.x, y + m_offset.y, k};
+      if (weight < 0.0) weight = m_geo.kernel->weight_inside(tri);
+      if (!test_inside_triangle(tri, weight)) return false;
     }
     return true;
   }
