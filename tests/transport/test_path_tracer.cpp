@@ -248,15 +248,26 @@ TEST(PathTracerMis, LightOnlyBsdfOnlyAndMisAgree) {
 TEST(PathTracerMis, BalanceAndPowerHeuristicsAgree) {
   const auto scene = load_scene_xml(mis_scene());
   RenderOptions o;
-  o.spp = 256;
+  o.spp = 1024;
   o.seed = 7;
   const Image power = render(*scene, o).film.develop();
   o.heuristic = MisHeuristic::Balance;
   o.seed = 8;
   const Image balance = render(*scene, o).film.develop();
+  // Pixel by pixel both estimate the same value with independent samples: the mean of the
+  // differences is 0 within its standard error (the pixels' differences are independent).
+  const int n = power.width * power.height;
   for (int c = 0; c < 3; ++c) {
-    const double a = channel_mean(power, 0, 0, 16, 16, c), b = channel_mean(balance, 0, 0, 16, 16, c);
-    EXPECT_NEAR(a / b, 1.0, 0.02);
+    double sum = 0.0, sum2 = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double d = double(power.pixels[3 * size_t(i) + size_t(c)]) - balance.pixels[3 * size_t(i) + size_t(c)];
+      sum += d, sum2 += d * d;
+    }
+    const double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / (n - 1));
+    const double level = channel_mean(balance, 0, 0, 16, 16, c);
+    EXPECT_LT(std::abs(mean), 4.0 * se) << "channel " << c << ": power − balance " << mean << " ± " << se
+                                        << " (image mean " << level << ")";
+    EXPECT_LT(se, 0.01 * level) << "too noisy to see a 4% difference";
   }
 }
 

@@ -19,6 +19,10 @@ inline uint64_t mix_bits(uint64_t x) {
   return x ^ (x >> 31);
 }
 
+// The stream's state mixes all three numbers, not only (seed, sample index): PCG32 streams
+// that start from the same state and differ only in the increment are correlated (measured:
+// −0.06 between dimensions 5 and 9 of pixels 256 apart, vertical neighbours of a 256² film,
+// which gave neighbouring pixels errors of the same sign).
 class PathSampler {
  public:
   // `stratified`: the first 2D sample (the pixel filter offset) is jittered in one stratum
@@ -30,7 +34,7 @@ class PathSampler {
   // gain beyond the first bounce is small).
   PathSampler(uint64_t seed, uint64_t pixel_index, uint64_t sample_index, SamplerType type,
               int64_t sample_count)
-      : m_rng(mix_bits(seed ^ mix_bits(sample_index)), pixel_index) {
+      : m_rng(mix_bits(seed ^ mix_bits(sample_index ^ mix_bits(pixel_index))), pixel_index) {
     if (type == SamplerType::Stratified && sample_count > 1) {
       const auto k = static_cast<uint64_t>(std::sqrt(static_cast<double>(sample_count)));
       const uint64_t n = k * k;
