@@ -5,6 +5,8 @@
 #include <glint/render/fresnel.h>
 #include <glint/render/microfacet.h>
 
+#include <algorithm>
+
 namespace glint {
 
 namespace {
@@ -49,10 +51,13 @@ glm::dvec3 direction_change(glm::dvec3 w, double distance, glm::dvec3 dp) {
   return -(dp - w * glm::dot(w, dp)) / distance;
 }
 
+// The pixel footprint is used when its lattice keeps at most one cell in this many.
+constexpr double kPixelLatticeMinCells = 36.0;
+
 }  // namespace
 
 GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame,
-                     glm::dvec2 lattice_u)
+                     glm::dvec2 lattice_u, const PixelSample* pixel)
     : m_params(&params), m_frame(frame), m_p(si.p),
       m_dpdu_l(glm::dvec3(frame.to_local(si.dpdu)) / params.tiling),
       m_dpdv_l(glm::dvec3(frame.to_local(si.dpdv)) / params.tiling),
@@ -62,6 +67,75 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
       m_alpha_mis(glm::sqrt(params.alpha * params.alpha +
                             2.0 * params.map->rms_slope() * params.map->rms_slope())) {
   m_alpha_mis = glm::max(m_alpha_mis, glm::dvec2(1e-3));  // a flat smooth map: still a density
+  if (!pixel || !(pixel->filter_sigma > 0.0f)) return;
+  // DESIGN §6: w(x) = K_{σ/√2}(x) / K_σ(x) for what the hit's own footprint filters.
+  const float s = pixel->filter_sigma;
+  m_fixed_h_weight = 2.0f * std::exp(-glm::dot(pixel->offset, pixel->offset) / (2.0f * s * s));
+  // The pixel footprint, from the pixel-centre ray met with the tangent plane (the hit's
+  // differentials are computed the same way, scene.cpp). Without it (no differentials, a
+  // ray parallel to the plane) eval_linearized keeps the hit's footprint and w(x).
+  // The pixel footprint is used only subsampled (see the header): skip the set-up where
+  // no lattice could qualify (FootprintKernel::lattice_strides's own first test, on the
+  // hit's differentials).
+  const double c_lattice = params.lattice_sigma * std::sqrt(2.0);
+  if (!(c_lattice > 0.0)) return;
+  const glm::dvec2 size(params.map->map().width(), params.map->map().height());
+  const glm::dvec2 jx = glm::dvec2(si.diff.duvdx) * params.tiling * size, jy = glm::dvec2(si.diff.duvdy) * params.tiling * size;
+  const double sd_u = s * std::sqrt(jx.x * jx.x + jy.x * jy.x), sd_v = s * std::sqrt(jx.y * jx.y + jy.y * jy.y);
+  if (std::floor(sd_u / c_lattice) * std::floor(sd_v / c_lattice) < kPixelLatticeMinCells) return;
+  const RayDifferential& c = pixel->centre;
+  glm::vec3 dp;
+  glm::vec2 duv;
+  if (!c.has_differentials || !tangent_plane_offset(c.ray.o, c.ray.d, si.p, si.ng, si.dpdu, si.dpdv, &dp, &duv))
+    return;
+  const SurfaceDifferentials sd = compute_surface_differentials(c, si.p + dp, si.ng, si.dpdu, si.dpdv);
+  if (sd.duvdx == glm::vec2(0.0f) && sd.duvdy == glm::vec2(0.0f)) return;
+  const glm::dvec2 shift = glm::dvec2(duv) * params.tiling;
+  // Wrapped on its own (not the hit's wrapped uv plus the shift): every sample of the pixel
+  // then names the same cells, and so the same lattice for the same uniforms.
+  glm::dvec2 centre = glm::dvec2(si.uv) * params.tiling + shift;
+  centre -= glm::floor(centre);
+  const Footprint pf = Footprint::from_differentials(centre,
+                                                     glm::dvec2(sd.duvdx) * params.tiling,
+                                                     glm::dvec2(sd.duvdy) * params.tiling, double(s),
+                                                     std::clamp(double(pixel->filter_radius / s), 3.0, 5.0));
+  m_pixel_kernel.emplace(pf, params.map->map().width(), params.map->map().height(),
+                         FootprintLattice{c_lattice, lattice_u});
+  // Only where the lattice bounds its cost: unsubsampled, its 2 × (4/3)² the hit
+  // footprint's area made the throughput benchmark's queries 2.5× slower, and with short
+  // strides (a few texels per pixel, grazing) 1.5×.
+  const glm::i64vec2 stride = m_pixel_kernel->stride();
+  if (double(stride.x * stride.y) < kPixelLatticeMinCells) {
+    m_pixel_kernel.reset();
+    return;
+  }
+  m_pixel_shift = shift;
+  m_pixel_offset_l = glm::dvec3(frame.to_local(dp));
+}
+
+NdfQuery GlintBsdf::linearized_query(const NdfQuery& at_centre) const {
+  if (!m_pixel_kernel) return at_centre;
+  // g(t) = h~(t) − n~_s(t) (Eq. 23–24), with h~ taken at the pixel centre and the base
+  // normal's slope n~_s, linear and 0 at the hit, equal to its derivative times the shift.
+  NdfQuery q = at_centre;
+  q.half_slope -= q.dnormal_duv * m_pixel_shift;
+  return q;
+}
+
+GlintBsdf::LinearizationPoint GlintBsdf::linearization_point(glm::vec3 wo, glm::vec3 wi,
+                                                             const DirectionSource& wo_source,
+                                                             const DirectionSource& wi_source) const {
+  LinearizationPoint lp;
+  const glm::dvec3 offset = m_pixel_offset_l;  // 0 without a pixel footprint
+  auto aim = [&](glm::vec3 w, const DirectionSource& src, double* distance) {
+    if (src.at_infinity) return m_frame.to_local(w);
+    const glm::dvec3 d = glm::dvec3(m_frame.to_local(src.point - m_p)) - offset;
+    *distance = glm::length(d);
+    return *distance > 0.0 ? glm::vec3(d / *distance) : m_frame.to_local(w);
+  };
+  lp.wo_l = aim(wo, wo_source, &lp.dist_o);
+  lp.wi_l = aim(wi, wi_source, &lp.dist_i);
+  return lp;
 }
 
 glm::vec3 GlintBsdf::fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const {
@@ -75,8 +149,9 @@ glm::vec3 GlintBsdf::prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) co
 
 GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
                                      const DirectionSource& wi_source, glm::dvec3 residual_u) const {
-  const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
-  if (m_params->is_dielectric()) return eval_linearized_dielectric(wo_l, wi_l, wo_source, wi_source, residual_u);
+  const LinearizationPoint lp = linearization_point(wo, wi, wo_source, wi_source);
+  const glm::vec3 wo_l = lp.wo_l, wi_l = lp.wi_l;
+  if (m_params->is_dielectric()) return eval_linearized_dielectric(lp, residual_u);
   if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return {};
   const glm::dvec3 sum = glm::dvec3(wo_l) + glm::dvec3(wi_l);
   const double len = glm::length(sum);
@@ -89,15 +164,13 @@ GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const Direction
   // Eq. 24: ∂h~/∂u = (∂slope/∂h)(∂h/∂p)(∂p/∂u), h = (wo + wi)/|wo + wi|.
   auto dhalf = [&](glm::dvec3 dp) {
     glm::dvec3 dsum(0.0);
-    if (!wo_source.at_infinity)
-      dsum += direction_change(glm::dvec3(wo_l), glm::length(glm::dvec3(wo_source.point - m_p)), dp);
-    if (!wi_source.at_infinity)
-      dsum += direction_change(glm::dvec3(wi_l), glm::length(glm::dvec3(wi_source.point - m_p)), dp);
+    if (lp.dist_o > 0.0) dsum += direction_change(glm::dvec3(wo_l), lp.dist_o, dp);
+    if (lp.dist_i > 0.0) dsum += direction_change(glm::dvec3(wi_l), lp.dist_i, dp);
     const glm::dvec3 dh = (dsum - h * glm::dot(h, dsum)) / len;
     return slope_derivative(h, dh);
   };
   q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
-  const NdfResult r = evaluate_ndf(m_params->map->tree(), m_kernel, q);
+  const NdfResult r = evaluate_ndf(m_params->map->tree(), linearized_kernel(), linearized_query(q));
   const glm::vec3 pre = prefactor(wo_l, wi_l, glm::vec3(h));
   return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic)};
 }
@@ -179,14 +252,11 @@ std::optional<GlintBsdf::DielectricAt> GlintBsdf::dielectric_at(glm::vec3 wo_l, 
   return DielectricAt{*hv, dielectric_terms(*hv, o, i, eta, masking(wo_l, wi_l))};
 }
 
-GlintEval GlintBsdf::eval_linearized_dielectric(glm::vec3 wo_l, glm::vec3 wi_l,
-                                                const DirectionSource& wo_source,
-                                                const DirectionSource& wi_source,
-                                                glm::dvec3 residual_u) const {
-  const auto d = dielectric_at(wo_l, wi_l);
+GlintEval GlintBsdf::eval_linearized_dielectric(const LinearizationPoint& lp, glm::dvec3 residual_u) const {
+  const auto d = dielectric_at(lp.wo_l, lp.wi_l);
   if (!d) return {};
   const DielectricHalf* hv = &d->half;
-  const glm::dvec3 o(wo_l), i(wi_l), h = hv->h;
+  const glm::dvec3 o(lp.wo_l), i(lp.wi_l), h = hv->h;
   NdfQuery q = m_query;
   q.half_slope = normal_to_slope(h);
   q.residual_u = residual_u;
@@ -195,15 +265,13 @@ GlintEval GlintBsdf::eval_linearized_dielectric(glm::vec3 wo_l, glm::vec3 wi_l,
   const double etap = hv->etap;
   auto dhalf = [&](glm::dvec3 dp) {
     glm::dvec3 dsum(0.0);
-    if (!wo_source.at_infinity)
-      dsum += direction_change(o, glm::length(glm::dvec3(wo_source.point - m_p)), dp);
-    if (!wi_source.at_infinity)
-      dsum += etap * direction_change(i, glm::length(glm::dvec3(wi_source.point - m_p)), dp);
+    if (lp.dist_o > 0.0) dsum += direction_change(o, lp.dist_o, dp);
+    if (lp.dist_i > 0.0) dsum += etap * direction_change(i, lp.dist_i, dp);
     const glm::dvec3 dh = hv->sign * (dsum - h * glm::dot(h, dsum)) / hv->len;
     return slope_derivative(h, dh);
   };
   q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
-  const NdfResult r = evaluate_ndf(m_params->map->tree(), m_kernel, q);
+  const NdfResult r = evaluate_ndf(m_params->map->tree(), linearized_kernel(), linearized_query(q));
   const double c2 = h.z * h.z, pre = d->terms.value / (c2 * c2);
   return {glm::vec3(static_cast<float>(pre * r.value)), glm::vec3(static_cast<float>(pre * r.deterministic))};
 }

@@ -97,14 +97,14 @@ Frame flipped(const Frame& f) { return Frame{f.s, -f.t, -f.n}; }
 // A glint conductor or dielectric: the filtered BSDF, or (glints off) the map's slope at the
 // hit point shifting the GGX lobe (α > 0) or tilting a mirror / smooth interface (α = 0).
 ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const Frame& frame,
-                          glm::vec2 u_glint) {
+                          glm::vec2 u_glint, const PixelSample* pixel) {
   ShadingBsdf out;
   out.frame = frame;
   const GlintParams& g = node.glint;
   // A dielectric scatters from both sides (the camera may be inside); a conductor only above.
   out.black = !g.is_dielectric() && !(glm::dot(si.wo, frame.n) > 0.0f);
   if (node.glints) {
-    out.glint.emplace(g, si, frame, glm::dvec2(u_glint));
+    out.glint.emplace(g, si, frame, glm::dvec2(u_glint), pixel);
     return out;
   }
   const NormalMap& map = g.map->map();
@@ -125,7 +125,8 @@ ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const 
 
 // `is_back`: frame is a twosided back frame (flipped(...) of the front one).
 ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame& frame,
-                    glm::vec3 unperturbed_n, bool is_back, glm::vec2 u_glint) {
+                    glm::vec3 unperturbed_n, bool is_back, glm::vec2 u_glint,
+                    const PixelSample* pixel) {
   switch (node.kind) {
     case Node::Kind::Diffuse:
     case Node::Kind::Scatter: {
@@ -145,21 +146,21 @@ ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame&
     }
     case Node::Kind::TwoSided:
       if (glm::dot(si.wo, frame.n) < 0.0f)
-        return resolve(*node.back, si, flipped(frame), -unperturbed_n, !is_back, u_glint);
-      return resolve(*node.front, si, frame, unperturbed_n, is_back, u_glint);
+        return resolve(*node.back, si, flipped(frame), -unperturbed_n, !is_back, u_glint, pixel);
+      return resolve(*node.front, si, frame, unperturbed_n, is_back, u_glint, pixel);
     case Node::Kind::NormalMap: {
       glm::vec3 nt = 2.0f * node.normalmap->eval(si.uv) - 1.0f;
       const float len2 = glm::dot(nt, nt);
       if (!(len2 > 1e-12f) || !std::isfinite(len2))
-        return resolve(*node.front, si, frame, unperturbed_n, is_back, u_glint);
+        return resolve(*node.front, si, frame, unperturbed_n, is_back, u_glint, pixel);
       nt /= std::sqrt(len2);
       const Frame tangent = is_back ? flipped(frame) : frame;  // flipped() is an involution
       glm::vec3 np = glm::normalize(tangent.to_world(nt));
       if (is_back) np = -np;
-      return resolve(*node.front, si, Frame::from_normal_tangent(np, si.dpdu), frame.n, is_back, u_glint);
+      return resolve(*node.front, si, Frame::from_normal_tangent(np, si.dpdu), frame.n, is_back, u_glint, pixel);
     }
     case Node::Kind::Glint:
-      return resolve_glint(node, si, frame, u_glint);
+      return resolve_glint(node, si, frame, u_glint, pixel);
   }
   ShadingBsdf black;
   black.frame = frame;
@@ -339,7 +340,7 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
 
 }  // namespace
 
-ShadingBsdf Material::at(const SurfaceInteraction& si, glm::vec2 u_glint) const {
+ShadingBsdf Material::at(const SurfaceInteraction& si, glm::vec2 u_glint, const PixelSample* pixel) const {
   const Frame frame = Frame::from_normal_tangent(si.ns, si.dpdu);
   if (!m_root) {
     ShadingBsdf black;
@@ -347,7 +348,7 @@ ShadingBsdf Material::at(const SurfaceInteraction& si, glm::vec2 u_glint) const 
     black.black = true;
     return black;
   }
-  return resolve(*m_root, si, frame, glm::vec3(0.0f), false, u_glint);
+  return resolve(*m_root, si, frame, glm::vec3(0.0f), false, u_glint, pixel);
 }
 
 std::shared_ptr<const BitmapTexture> TextureCache::get(const TextureRef& ref) {

@@ -83,30 +83,31 @@ bool triangle_dnduv(glm::vec3 n0, glm::vec3 n1, glm::vec3 n2, glm::vec2 uv0, glm
   return true;
 }
 
+bool tangent_plane_offset(glm::vec3 o, glm::vec3 d, glm::vec3 p, glm::vec3 n, glm::vec3 dpdu,
+                          glm::vec3 dpdv, glm::vec3* dp, glm::vec2* duv) {
+  const float nd = glm::dot(n, d);
+  if (nd == 0.0f) return false;
+  // Tangent plane n·x = n·p (Igehy 1999 Eq. 11 transfer, evaluated exactly).
+  const float t = (glm::dot(n, p) - glm::dot(n, o)) / nd;
+  *dp = o + t * d - p;
+  if (!finite(*dp)) return false;
+  // Least squares: AᵀA [du dv]ᵀ = Aᵀ dp with A = [dpdu dpdv] (pbrt-v4).
+  const float a00 = glm::dot(dpdu, dpdu), a01 = glm::dot(dpdu, dpdv), a11 = glm::dot(dpdv, dpdv);
+  float inv_det = 1.0f / (a00 * a11 - a01 * a01);
+  if (!std::isfinite(inv_det)) inv_det = 0.0f;
+  const float b0 = glm::dot(dpdu, *dp), b1 = glm::dot(dpdv, *dp);
+  *duv = {clamp_finite((a11 * b0 - a01 * b1) * inv_det), clamp_finite((a00 * b1 - a01 * b0) * inv_det)};
+  return true;
+}
+
 SurfaceDifferentials compute_surface_differentials(const RayDifferential& rd, glm::vec3 p,
                                                    glm::vec3 n, glm::vec3 dpdu,
                                                    glm::vec3 dpdv) {
   SurfaceDifferentials sd;
   if (!rd.has_differentials) return sd;
-  const float nx = glm::dot(n, rd.rx_d), ny = glm::dot(n, rd.ry_d);
-  if (nx == 0.0f || ny == 0.0f) return sd;
-  // Tangent plane n·x = n·p (Igehy 1999 Eq. 11 transfer, evaluated exactly).
-  const float d = glm::dot(n, p);
-  const float tx = (d - glm::dot(n, rd.rx_o)) / nx;
-  const float ty = (d - glm::dot(n, rd.ry_o)) / ny;
-  sd.dpdx = rd.rx_o + tx * rd.rx_d - p;
-  sd.dpdy = rd.ry_o + ty * rd.ry_d - p;
-  if (!finite(sd.dpdx) || !finite(sd.dpdy)) return SurfaceDifferentials{};
-  // Least squares: AᵀA [du dv]ᵀ = Aᵀ dp with A = [dpdu dpdv] (pbrt-v4).
-  const float a00 = glm::dot(dpdu, dpdu), a01 = glm::dot(dpdu, dpdv), a11 = glm::dot(dpdv, dpdv);
-  float inv_det = 1.0f / (a00 * a11 - a01 * a01);
-  if (!std::isfinite(inv_det)) inv_det = 0.0f;
-  const float b0x = glm::dot(dpdu, sd.dpdx), b1x = glm::dot(dpdv, sd.dpdx);
-  const float b0y = glm::dot(dpdu, sd.dpdy), b1y = glm::dot(dpdv, sd.dpdy);
-  sd.duvdx = {clamp_finite((a11 * b0x - a01 * b1x) * inv_det),
-              clamp_finite((a00 * b1x - a01 * b0x) * inv_det)};
-  sd.duvdy = {clamp_finite((a11 * b0y - a01 * b1y) * inv_det),
-              clamp_finite((a00 * b1y - a01 * b0y) * inv_det)};
+  if (!tangent_plane_offset(rd.rx_o, rd.rx_d, p, n, dpdu, dpdv, &sd.dpdx, &sd.duvdx) ||
+      !tangent_plane_offset(rd.ry_o, rd.ry_d, p, n, dpdu, dpdv, &sd.dpdy, &sd.duvdy))
+    return SurfaceDifferentials{};
   return sd;
 }
 

@@ -41,14 +41,20 @@ uint64_t render_tile(const Scene& scene, const Strategy& strategy, const PathSet
       const int fx = film.x0() + x, fy = film.y0() + y;  // film pixel
       const uint64_t pixel_index = uint64_t(fy) * uint64_t(film_width) + uint64_t(fx);
       glm::dvec3 sum(0.0);
+      // The pixel centre's ray, for glint materials' pixel footprints (glint_bsdf.h).
+      PixelSample pixel;
+      pixel.filter_sigma = filter.gaussian_sigma();
+      pixel.filter_radius = filter.radius;
+      if (pixel.filter_sigma > 0.0f)
+        pixel.centre = scene.camera().generate_ray(glm::vec2(float(fx) + 0.5f, float(fy) + 0.5f));
       for (int64_t s = s0; s < s1; ++s) {
         PathSampler sampler(opt.seed, pixel_index, uint64_t(s), sensor.sampler, sensor.sample_count);
         const glm::vec2 offset = filter.sample(sampler.pixel2d(), [&] { return sampler.next2d(); });
         const glm::vec2 film_pos(static_cast<float>(fx) + 0.5f + offset.x,
                                  static_cast<float>(fy) + 0.5f + offset.y);
         const RayDifferential rd = scene.camera().generate_ray(film_pos);
-        const glm::vec3 L = trace_path(scene, strategy, path, rd, sampler, &rays,
-                                       filter.footprint_weight(offset));
+        pixel.offset = offset;
+        const glm::vec3 L = trace_path(scene, strategy, path, rd, sampler, &rays, pixel);
         // A sample that is not finite is dropped as zero (counted): never poison a pixel.
         if (std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z)) sum += glm::dvec3(L);
       }

@@ -39,20 +39,23 @@ glm::vec3 StandardNee::sample_light(const Scene& scene, size_t index, float pmf,
     if (m_mode == DirectMode::Mis && bsdf.glint->is_smooth() && infinite) return glm::vec3(0.0f);
     if (ls->is_delta || m_mode != DirectMode::Mis || bsdf.glint->light_alone(infinite)) {
       // The filtered BSDF with h~ linearized over the footprint (DESIGN §6, Eq. 24): the
-      // light is a point (or direction) the footprint sees under varying half vectors. A
+      // light is a point (or direction) the footprint sees under varying half vectors. At a
+      // first hit this is the pixel footprint, which filters the whole pixel (weight 1). A
       // glint dielectric takes lights on either side (wi through the surface: refraction,
       // the generalized half vector); light_visible offsets the shadow ray to wi's side.
       const DirectionSource from_prev{prev.p, false};
       const DirectionSource from_light{si.p + ls->wi * ls->dist, !std::isfinite(ls->dist)};
-      f = bsdf.glint->eval_linearized(si.wo, ls->wi, from_prev, from_light, residual_u).f;
+      f = bsdf.glint->eval_linearized(si.wo, ls->wi, from_prev, from_light, residual_u).f *
+          bsdf.glint->linearized_weight();
     } else {
       // Combined with BSDF sampling by MIS: the same integrand BSDF sampling estimates (h
       // fixed over the footprint). Weights that partition two different integrands (fixed
       // and linearized h) bias the sum towards the linearized one where BSDF sampling is
       // weak: measured +13% at α = 0.005. The two integrands differ by the far-field error,
       // and the fixed one filters a highlight by only half the pixel filter (glint_bsdf.h).
+      // It is filtered by the hit's own footprint: weighted by w(x) (glint_bsdf.h).
       const GlintEval e = bsdf.glint->eval(si.wo, ls->wi, residual_u);
-      f = e.f;
+      f = e.f * bsdf.glint->fixed_h_weight();
       bsdf_pdf = std::isfinite(ls->dist) ? e.pdf_mis : bsdf.glint->pdf_mis_infinite(si.wo, ls->wi);
     }
   } else {

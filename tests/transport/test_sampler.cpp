@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace glint {
 namespace {
@@ -33,6 +35,34 @@ TEST(PathSampler, NeighbouringPixelsAreUncorrelated) {
       const double c = stream_correlation(dim, offset);
       EXPECT_LT(std::abs(c), bound) << "pixels " << offset << " apart, dimension " << dim << ": " << c;
     }
+}
+
+// The first hit's lattice placement (PathSampler::lattice2d): uniform over pixels for any
+// one sample index (so every estimate stays unbiased), and within a pixel its samples cover
+// the unit square evenly — every one of 16 × 16 cells holds 1 ± 2 of 256 samples, where
+// independent uniforms would leave ~95 cells empty.
+TEST(PathSampler, LatticePlacementIsUniformAndEvenWithinAPixel) {
+  constexpr int kBins = 8, kPixels = 64000;
+  for (uint64_t s : {uint64_t(0), uint64_t(7), uint64_t(1000)}) {
+    std::vector<int> count(kBins * kBins, 0);
+    for (uint64_t pixel = 0; pixel < kPixels; ++pixel) {
+      const glm::vec2 u = PathSampler(3, pixel, s, SamplerType::Independent, 1).lattice2d();
+      ASSERT_TRUE(u.x >= 0.0f && u.x < 1.0f && u.y >= 0.0f && u.y < 1.0f);
+      ++count[int(u.y * kBins) * kBins + int(u.x * kBins)];
+    }
+    const double expected = double(kPixels) / (kBins * kBins);
+    double chi2 = 0.0;
+    for (int c : count) chi2 += (c - expected) * (c - expected) / expected;
+    EXPECT_LT(chi2, 63.0 + 5.0 * std::sqrt(2.0 * 63.0)) << "sample " << s;  // 63 dof, ~5σ
+  }
+  for (uint64_t pixel : {uint64_t(5), uint64_t(65535)}) {
+    std::vector<int> count(16 * 16, 0);
+    for (uint64_t s = 0; s < 256; ++s) {
+      const glm::vec2 u = PathSampler(3, pixel, s, SamplerType::Independent, 1).lattice2d();
+      ++count[int(u.y * 16) * 16 + int(u.x * 16)];
+    }
+    EXPECT_LE(*std::max_element(count.begin(), count.end()), 3) << "pixel " << pixel;
+  }
 }
 
 }  // namespace

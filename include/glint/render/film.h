@@ -43,13 +43,9 @@ struct PixelFilter {
     return glm::vec2(0.0f);
   }
 
-  // DESIGN §6: a glint footprint of std σ/√2 filters once more what the jitter already
-  // filtered; weighting footprint-filtered terms by w(x) = K_{σ/√2}(x) / K_σ(x) =
-  // 2 exp(−|x|²/(2σ²)) makes the two together the gaussian K_σ exactly. Other filters: 1.
-  float footprint_weight(glm::vec2 x) const {
-    if (type != FilterType::Gaussian) return 1.0f;
-    return 2.0f * std::exp(-glm::dot(x, x) / (2.0f * stddev * stddev));
-  }
+  // The σ of DESIGN §6's filter split for glint footprints (glint_bsdf.h, PixelSample): the
+  // gaussian's; 0 for the other filters, which have no exact split.
+  float gaussian_sigma() const { return type == FilterType::Gaussian ? stddev : 0.0f; }
 
   // Inverse CDF of the unit tent 1 − |x| on [−1, 1].
   static float tent_inverse_cdf(float u) {

@@ -62,6 +62,16 @@ struct DirectionSource {
   bool at_infinity = true;
 };
 
+// The camera sample behind a first hit, for DESIGN §6's filter split: its offset x from the
+// pixel centre, the Gaussian pixel filter's σ (0 for box and tent filters: no split), and
+// the camera ray through the pixel centre (with its one-pixel differentials).
+struct PixelSample {
+  glm::vec2 offset{0.0f};  // pixels
+  float filter_sigma = 0.0f;
+  float filter_radius = 0.0f;  // where the filter is cut, pixels (Mitsuba's gaussian: 4σ)
+  RayDifferential centre;
+};
+
 struct GlintEval {
   glm::vec3 f{0.0f};                // unbiased filtered BRDF (no cosine)
   glm::vec3 f_deterministic{0.0f};  // its clamped part
@@ -74,11 +84,28 @@ class GlintBsdf {
   // `params` (a material's, which outlives every hit): never pass a temporary.
   // lattice_u: two uniforms placing a large footprint's sub-lattice (one draw per hit, so
   // every evaluation, sample and density at this hit uses the same kernel).
+  // pixel: the camera sample of a first hit (nullptr elsewhere). With a Gaussian pixel
+  // filter it gives the hit a second footprint for eval_linearized, the pixel footprint:
+  // centred where the pixel-centre ray meets the hit's tangent plane, with that ray's
+  // differentials and the filter's whole σ. A linearized evaluation then filters the pixel
+  // completely and no longer depends on where in the pixel the sample landed; DESIGN §6's
+  // split (jitter σ/√2, footprint σ/√2, weight w(x) = 2 exp(−|x|²/(2σ²))) is kept for what
+  // is evaluated at fixed h (eval, sample, pdf_mis). For a point light, or a small light
+  // taken by light sampling alone, this removes the jitter's variance and that of w(x)
+  // itself (E[w²] = 4/3: a third of the estimate's square even where the image is smooth).
+  // The pixel footprint is cut where the filter is (radius/σ standard deviations, 3 to 5),
+  // not at the hit footprint's 3σ: a pixel beside a small highlight sees it through the
+  // filter's tail, and a 3σ cut made such pixels 10% too dark. Its lattice has the hit
+  // footprint's density in texels (√2 lattice_sigma steps per σ). It is used only when
+  // its lattice keeps at most 1 cell in 36 (a pixel of ≳ 8 texels across: 256² on an 8k
+  // map), where the lattice bounds its cost; smaller footprints keep the split, whose query
+  // covers half the area.
   GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame,
-            glm::dvec2 lattice_u = glm::dvec2(0.5));
+            glm::dvec2 lattice_u = glm::dvec2(0.5), const PixelSample* pixel = nullptr);
 
-  // f with h~ linearized over the footprint (light sampling). wo, wi: unit, world.
-  // residual_u: the rough mode's residual uniforms.
+  // f with h~ linearized over the footprint (light sampling) — the pixel footprint when
+  // there is one, linearized about the pixel centre (linearization_point). wo, wi: unit,
+  // world, at the hit. residual_u: the rough mode's residual uniforms.
   GlintEval eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
                             const DirectionSource& wi_source, glm::dvec3 residual_u) const;
   // f at fixed h (no linearization): consistent with sample() and pdf().
@@ -124,6 +151,13 @@ class GlintBsdf {
   }
   bool is_dielectric() const { return m_params->is_dielectric(); }
 
+  // The weights of the estimates made with the hit's own footprint (eval, sample, pdf at
+  // fixed h) and with eval_linearized: w(x) under a Gaussian pixel filter at a first hit,
+  // else 1; eval_linearized's is 1 when it has the pixel footprint.
+  float fixed_h_weight() const { return m_fixed_h_weight; }
+  float linearized_weight() const { return m_pixel_kernel ? 1.0f : m_fixed_h_weight; }
+  bool has_pixel_footprint() const { return m_pixel_kernel.has_value(); }
+
   const FootprintKernel& kernel() const { return m_kernel; }
   const NdfQuery& query() const { return m_query; }
 
@@ -131,8 +165,16 @@ class GlintBsdf {
   glm::vec3 fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const;  // F G
   glm::vec3 prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) const;  // F G / (4 cos cos cos⁴)
   // The dielectric base (glint_bsdf.cpp, "Dielectric base").
-  GlintEval eval_linearized_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, const DirectionSource& wo_source,
-                                       const DirectionSource& wi_source, glm::dvec3 residual_u) const;
+  // Where eval_linearized linearizes h~: the centre of its footprint — the hit, or with a
+  // pixel footprint the pixel centre's point on the tangent plane, wo and wi re-aimed from
+  // there at their sources (distance 0: a source at infinity).
+  struct LinearizationPoint {
+    glm::vec3 wo_l{0.0f}, wi_l{0.0f};  // local frame
+    double dist_o = 0.0, dist_i = 0.0;
+  };
+  LinearizationPoint linearization_point(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
+                                         const DirectionSource& wi_source) const;
+  GlintEval eval_linearized_dielectric(const LinearizationPoint& lp, glm::dvec3 residual_u) const;
   GlintEval eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const;
   std::optional<BsdfSample> sample_dielectric(glm::vec3 wo_l, const double u[5], double u_lobe) const;
   double masking(glm::vec3 wo_l, glm::vec3 wi_l) const;  // G2 of GGX(α) in the base frame; 1 if smooth
@@ -151,6 +193,16 @@ class GlintBsdf {
   NdfQuery m_query;               // footprint, curvature, α, mode; h~ filled per call
   FootprintKernel m_kernel;       // built from m_query.footprint (declared after it)
   glm::dvec2 m_alpha_mis;         // pdf_mis_infinite's roughness
+  // The pixel footprint (see the constructor), its centre minus the hit's (map uv) and the
+  // pixel centre's point minus the hit (local frame).
+  std::optional<FootprintKernel> m_pixel_kernel;
+  glm::dvec2 m_pixel_shift{0.0};
+  glm::dvec3 m_pixel_offset_l{0.0};
+  float m_fixed_h_weight = 1.0f;
+  // The kernel eval_linearized uses, and its query (h~ at that kernel's centre) with the
+  // base normal's slope there subtracted.
+  const FootprintKernel& linearized_kernel() const { return m_pixel_kernel ? *m_pixel_kernel : m_kernel; }
+  NdfQuery linearized_query(const NdfQuery& at_hit) const;
 };
 
 }  // namespace glint

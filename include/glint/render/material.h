@@ -51,8 +51,10 @@ class Material {
  public:
   Material() = default;
   // The BSDF at a hit with outgoing direction si.wo. u_glint: two uniforms for a glint
-  // material's footprint lattice (GlintBsdf; ignored by the other BSDFs).
-  ShadingBsdf at(const SurfaceInteraction& si, glm::vec2 u_glint = glm::vec2(0.5f)) const;
+  // material's footprint lattice (GlintBsdf; ignored by the other BSDFs). pixel: the camera
+  // sample of a first hit, for a glint material's pixel footprint (glint_bsdf.h).
+  ShadingBsdf at(const SurfaceInteraction& si, glm::vec2 u_glint = glm::vec2(0.5f),
+                 const PixelSample* pixel = nullptr) const;
 
   // Building (scene load): see build_material.
   struct Node;  // private representation of the BSDF tree (defined in material.cpp)

@@ -54,6 +54,10 @@ bool triangle_dnduv(glm::vec3 n0, glm::vec3 n1, glm::vec3 n2, glm::vec2 uv0, glm
 // equations of dpdx ≈ dpdu·du/dx + dpdv·dv/dx in the least-squares sense (pbrt-v4), zero
 // when singular, clamped to ±1e8. Without differentials, or when an offset ray is parallel to
 // the plane, everything is zero (the footprint then falls back to its 1-texel clamp).
+// Where the ray o + t d meets that tangent plane: *dp its offset from p, *duv the uv offset
+// (the same least squares). False when the ray is parallel to the plane or dp not finite.
+bool tangent_plane_offset(glm::vec3 o, glm::vec3 d, glm::vec3 p, glm::vec3 n, glm::vec3 dpdu,
+                          glm::vec3 dpdv, glm::vec3* dp, glm::vec2* duv);
 SurfaceDifferentials compute_surface_differentials(const RayDifferential& rd, glm::vec3 p,
                                                    glm::vec3 n, glm::vec3 dpdu,
                                                    glm::vec3 dpdv);

@@ -41,14 +41,15 @@ RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteract
 
 // Radiance along the camera ray `rd` (world units: W/(m² sr)). *rays is incremented by the
 // number of rays traced (camera + continuation + shadow).
-// footprint_weight: DESIGN §6's w(x) = K_{σ/√2}(x)/K_σ(x) for this camera sample's offset
-// x from the pixel centre. Everything scattered by a glint material at the first hit is
-// filtered by the footprint there, so it is weighted by w(x) (E[w · footprint-filtered] =
-// the pixel filter applied once); 1 for other filters (a little extra blur, documented).
+// pixel: where in its pixel the camera sample lies, for a glint material at the first hit
+// (DESIGN §6, "Filter the glint term once"; glint_bsdf.h, PixelSample): what that hit
+// filters with its own footprint is weighted by GlintBsdf::fixed_h_weight() = w(x) (the
+// strategy does so for light sampling at fixed h, this loop for the sampled continuation);
+// its linearized light sampling uses the pixel footprint, weight 1.
 template <class Strategy>
 glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSettings& settings,
                      RayDifferential rd, PathSampler& sampler, uint64_t* rays,
-                     float footprint_weight = 1.0f) {
+                     const PixelSample& pixel = {}) {
   glm::vec3 L(0.0f), beta(1.0f);
   float eta_scale = 1.0f;
   PrevVertex prev;  // the camera: emission found by the first ray has weight 1
@@ -83,9 +84,10 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     if (settings.max_depth >= 0 && depth >= settings.max_depth) break;
 
     ShadingBsdf& bsdf = slots[depth & 1];
-    bsdf = scene.material_of(si.mesh_id).at(si, sampler.next2d());
+    // A first hit's lattice placement follows the pixel's samples (PathSampler::lattice2d).
+    const glm::vec2 u_lattice = depth == 1 ? sampler.lattice2d() : sampler.next2d();
+    bsdf = scene.material_of(si.mesh_id).at(si, u_lattice, depth == 1 ? &pixel : nullptr);
     if (bsdf.black) break;
-    if (depth == 1 && bsdf.glint) beta *= footprint_weight;
     if (!bsdf.is_delta()) L += beta * strategy.direct(scene, si, bsdf, prev, sampler, rays);
     // The next ray could only find emission (its vertex is past max_depth): pointless when
     // nothing emits where a ray can reach (point and directional lights only).
@@ -99,6 +101,7 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     const std::optional<BsdfSample> bs = bsdf.sample(si.wo, u_lobe, u2, u2b, u_glint_lobe);
     if (!bs || !(bs->pdf > 0.0f)) break;
     beta *= bs->f * (std::abs(glm::dot(bs->wi, bsdf.frame.n)) / bs->pdf);
+    if (bsdf.glint) beta *= bsdf.glint->fixed_h_weight();
     if (bs->is_transmission) eta_scale *= sqr(bs->eta);
     if (!(beta.x > 0.0f || beta.y > 0.0f || beta.z > 0.0f)) break;
     if (!std::isfinite(beta.x + beta.y + beta.z)) break;  // guard: a NaN never reaches the film

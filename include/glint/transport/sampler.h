@@ -7,6 +7,7 @@
 #include <glint/core/rng.h>
 #include <glint/render/scene_desc.h>
 
+#include <cmath>
 #include <cstdint>
 
 namespace glint {
@@ -34,7 +35,10 @@ class PathSampler {
   // gain beyond the first bounce is small).
   PathSampler(uint64_t seed, uint64_t pixel_index, uint64_t sample_index, SamplerType type,
               int64_t sample_count)
-      : m_rng(mix_bits(seed ^ mix_bits(sample_index ^ mix_bits(pixel_index))), pixel_index) {
+      : m_rng(mix_bits(seed ^ mix_bits(sample_index ^ mix_bits(pixel_index))), pixel_index),
+        m_sample_index(sample_index) {
+    const uint64_t h = mix_bits(mix_bits(seed + 0x632be59bd9b4e019ULL) ^ pixel_index);
+    m_lattice_shift = {double(h >> 11) * 0x1.0p-53, double(mix_bits(h) >> 11) * 0x1.0p-53};
     if (type == SamplerType::Stratified && sample_count > 1) {
       const auto k = static_cast<uint64_t>(std::sqrt(static_cast<double>(sample_count)));
       const uint64_t n = k * k;
@@ -51,6 +55,17 @@ class PathSampler {
     }
   }
 
+  // The sub-lattice placement of a large footprint at the first hit (footprint.h,
+  // FootprintLattice): the pixel's samples take the points of a 2D rank-1 sequence (Roberts'
+  // R2, the plastic number's inverse powers), rotated by a per-pixel random shift
+  // (Cranley–Patterson). Each sample's pair is uniform, so every estimate stays unbiased,
+  // and over a pixel's samples the lattice offsets cover the strides evenly instead of
+  // repeating by chance: the lattice's sampling noise cancels across the pixel.
+  glm::vec2 lattice2d() const {
+    const double x = m_lattice_shift.x + 0.7548776662466927 * double(m_sample_index % (uint64_t(1) << 40));
+    const double y = m_lattice_shift.y + 0.5698402909980532 * double(m_sample_index % (uint64_t(1) << 40));
+    return glm::min(glm::vec2(float(x - std::floor(x)), float(y - std::floor(y))), glm::vec2(0x1.fffffep-1f));
+  }
   float next1d() { return m_rng.next_float(); }
   glm::vec2 next2d() { return {m_rng.next_float(), m_rng.next_float()}; }
   // The pixel-filter sample (stratified when requested).
@@ -70,6 +85,8 @@ class PathSampler {
     return a;
   }
   Rng m_rng;
+  uint64_t m_sample_index;
+  glm::dvec2 m_lattice_shift{0.0};
   bool m_stratified = false;
   glm::vec2 m_stratum{0.0f};
   float m_inv_k = 1.0f;
