@@ -145,27 +145,27 @@ TEST(Glints, SmallHighlightMatchesTheRoughConductorPixelByPixel) {
   const auto rough = load(xml("<bsdf type=\"roughconductor\"><string name=\"material\" value=\"Cu\"/>"
                               "<float name=\"alpha\" value=\"0.0025\"/></bsdf>"), true);
   const int seeds = 16;
-  std::vector<double> b1(kRes * kRes, 0.0), b2(b1);
-  for (int k = 0; k < seeds; ++k) {
-    const Image ib = render_image(*rough, 256, 2200 + uint64_t(k));
-    for (int i = 0; i < kRes * kRes; ++i) {
-      const double vb = ib.pixels[3 * size_t(i)];
-      b1[i] += vb / seeds, b2[i] += vb * vb / seeds;
+  // Per pixel: the mean over the seeds of the red channel and of its square.
+  auto pixel_moments = [&](const Scene& scene, uint64_t seed0, std::vector<double>* m1, std::vector<double>* m2) {
+    m1->assign(kRes * kRes, 0.0);
+    m2->assign(kRes * kRes, 0.0);
+    for (int k = 0; k < seeds; ++k) {
+      const Image img = render_image(scene, 256, seed0 + uint64_t(k));
+      for (int i = 0; i < kRes * kRes; ++i) {
+        const double v = img.pixels[3 * size_t(i)];
+        (*m1)[i] += v / seeds, (*m2)[i] += v * v / seeds;
+      }
     }
-  }
+  };
+  std::vector<double> b1, b2;
+  pixel_moments(*rough, 2200, &b1, &b2);
   const double peak = *std::max_element(b1.begin(), b1.end());
   // Tiling 1: ~4 texels per pixel, the split (jitter + footprint σ/√2, weight w(x));
   // tiling 8: ~33, the pixel footprint (glint_bsdf.h).
   for (double tiling : {1.0, 8.0}) {
     const auto glint = load(xml(glint_bsdf("flat:1024", 0.0025, tiling)), true);
-    std::vector<double> a1(kRes * kRes, 0.0), a2(a1);
-    for (int k = 0; k < seeds; ++k) {
-      const Image ia = render_image(*glint, 256, 2100 + uint64_t(k));
-      for (int i = 0; i < kRes * kRes; ++i) {
-        const double va = ia.pixels[3 * size_t(i)];
-        a1[i] += va / seeds, a2[i] += va * va / seeds;
-      }
-    }
+    std::vector<double> a1, a2;
+    pixel_moments(*glint, 2100, &a1, &a2);
     int bright = 0;
     for (int i = 0; i < kRes * kRes; ++i) {
       if (b1[i] < 0.1 * peak) continue;
