@@ -71,18 +71,17 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
   // DESIGN §6: w(x) = K_{σ/√2}(x) / K_σ(x) for what the hit's own footprint filters.
   const float s = pixel->filter_sigma;
   m_fixed_h_weight = 2.0f * std::exp(-glm::dot(pixel->offset, pixel->offset) / (2.0f * s * s));
-  // The pixel footprint, from the pixel-centre ray met with the tangent plane (the hit's
-  // differentials are computed the same way, scene.cpp). Without it (no differentials, a
-  // ray parallel to the plane) eval_linearized keeps the hit's footprint and w(x).
-  // The pixel footprint is used only subsampled (see the header): skip the set-up where
-  // no lattice could qualify (FootprintKernel::lattice_strides's own first test, on the
-  // hit's differentials).
+  // The pixel footprint is used only with a sparse lattice (see the header): skip the
+  // set-up where none could qualify (FootprintKernel::lattice_strides's own first test, on
+  // the hit's differentials). Without it eval_linearized keeps the hit's footprint and w(x).
   const double c_lattice = params.lattice_sigma * std::sqrt(2.0);
   if (!(c_lattice > 0.0)) return;
   const glm::dvec2 size(params.map->map().width(), params.map->map().height());
   const glm::dvec2 jx = glm::dvec2(si.diff.duvdx) * params.tiling * size, jy = glm::dvec2(si.diff.duvdy) * params.tiling * size;
   const double sd_u = s * std::sqrt(jx.x * jx.x + jy.x * jy.x), sd_v = s * std::sqrt(jx.y * jx.y + jy.y * jy.y);
   if (std::floor(sd_u / c_lattice) * std::floor(sd_v / c_lattice) < kPixelLatticeMinCells) return;
+  // From the pixel-centre ray met with the hit's tangent plane (the hit's differentials
+  // are computed the same way, scene.cpp); not where it is parallel to the plane.
   const RayDifferential& c = pixel->centre;
   glm::vec3 dp;
   glm::vec2 duv;

@@ -202,7 +202,7 @@ class GlintBsdf {
   // The kernel eval_linearized uses, and its query (h~ at that kernel's centre) with the
   // base normal's slope there subtracted.
   const FootprintKernel& linearized_kernel() const { return m_pixel_kernel ? *m_pixel_kernel : m_kernel; }
-  NdfQuery linearized_query(const NdfQuery& at_hit) const;
+  NdfQuery linearized_query(const NdfQuery& at_centre) const;
 };
 
 }  // namespace glint

@@ -37,8 +37,8 @@ class PathSampler {
               int64_t sample_count)
       : m_rng(mix_bits(seed ^ mix_bits(sample_index ^ mix_bits(pixel_index))), pixel_index),
         m_sample_index(sample_index) {
-    const uint64_t h = mix_bits(mix_bits(seed + 0x632be59bd9b4e019ULL) ^ pixel_index);
-    m_lattice_shift = {double(h >> 11) * 0x1.0p-53, double(mix_bits(h) >> 11) * 0x1.0p-53};
+    const uint64_t shift_bits = mix_bits(mix_bits(seed + 0x632be59bd9b4e019ULL) ^ pixel_index);
+    m_lattice_shift = {double(shift_bits >> 11) * 0x1.0p-53, double(mix_bits(shift_bits) >> 11) * 0x1.0p-53};
     if (type == SamplerType::Stratified && sample_count > 1) {
       const auto k = static_cast<uint64_t>(std::sqrt(static_cast<double>(sample_count)));
       const uint64_t n = k * k;
