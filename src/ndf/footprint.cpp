@@ -17,9 +17,6 @@ glm::dvec2 centroid_offset(int k) {
   return k == 0 ? glm::dvec2(kTwoThirds, kOneThird) : glm::dvec2(kOneThird, kTwoThirds);
 }
 
-// W is taken at the cell's centre for both of its triangles (footprint.h).
-constexpr double kCellCentre = 0.5;
-
 // Raises the eigenvalues of a symmetric 2×2 matrix to at least `lo`.
 glm::dmat2 clamp_eigenvalues(const glm::dmat2& m, double lo, bool* clamped) {
   double a = m[0][0], b = 0.5 * (m[0][1] + m[1][0]), d = m[1][1];

@@ -136,8 +136,9 @@ class FootprintKernel {
   static TexelTriangle triangle_at(glm::dvec2 t);
   static glm::dvec2 centroid(const TexelTriangle& tri);
   // Where W of a triangle is taken: its cell's centre.
+  static constexpr double kCellCentre = 0.5;
   static glm::dvec2 weight_point(const TexelTriangle& tri) {
-    return glm::dvec2(double(tri.i) + 0.5, double(tri.j) + 0.5);
+    return glm::dvec2(double(tri.i) + kCellCentre, double(tri.j) + kCellCentre);
   }
 
  private:

@@ -97,7 +97,7 @@ class GlintBsdf {
   // not at the hit footprint's 3σ: a pixel beside a small highlight sees it through the
   // filter's tail, and a 3σ cut made such pixels 10% too dark. Its lattice has the hit
   // footprint's density in texels (√2 lattice_sigma steps per σ). It is used only when
-  // its lattice keeps at most 1 cell in 36 (a pixel of ≳ 8 texels across: 256² on an 8k
+  // its lattice keeps at most 1 cell in 36 (a pixel of ≳ 17 texels across: 256² on an 8k
   // map), where the lattice bounds its cost; smaller footprints keep the split, whose query
   // covers half the area.
   GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame,

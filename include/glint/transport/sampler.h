@@ -62,8 +62,8 @@ class PathSampler {
   // and over a pixel's samples the lattice offsets cover the strides evenly instead of
   // repeating by chance: the lattice's sampling noise cancels across the pixel.
   glm::vec2 lattice2d() const {
-    const double x = m_lattice_shift.x + 0.7548776662466927 * double(m_sample_index % (uint64_t(1) << 40));
-    const double y = m_lattice_shift.y + 0.5698402909980532 * double(m_sample_index % (uint64_t(1) << 40));
+    const double n = double(m_sample_index % (uint64_t(1) << 40));
+    const double x = m_lattice_shift.x + 0.7548776662466927 * n, y = m_lattice_shift.y + 0.5698402909980532 * n;
     return glm::min(glm::vec2(float(x - std::floor(x)), float(y - std::floor(y))), glm::vec2(0x1.fffffep-1f));
   }
   float next1d() { return m_rng.next_float(); }
