@@ -219,9 +219,11 @@ class Traversal {
         m_lo = glm::max(lo - m_offset, glm::i64vec2(0));
         m_hi = glm::min(hi - m_offset, glm::i64vec2(w - 1, h - 1));
         if (m_lo.x > m_hi.x || m_lo.y > m_hi.y) continue;
-        // Lattice strides of a leaf block or more (both axes) leave at most one cell per
-        // leaf: the tree would cost more node visits than it prunes.
-        if (m_geo.flat || std::min(m_stride.x, m_stride.y) >= (int64_t(1) << SlopeTree::kLeafLevel)) {
+        // Lattice strides of half a leaf block or more (both axes) leave at most four cells
+        // per leaf: the tree would cost more node visits than it prunes (strides 5 × 7 to
+        // 10 × 15, the 256² plate's pixel footprints on a lattice twice as dense: the scan
+        // made the render 25% faster than the tree).
+        if (m_geo.flat || std::min(m_stride.x, m_stride.y) >= (int64_t(1) << (SlopeTree::kLeafLevel - 1))) {
           if (!scan_cells(m_lo, m_hi, false)) return;
           continue;
         }
@@ -623,9 +625,10 @@ double pdf_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
 }
 
 glm::dvec2 sample_microfacet_slope(const SlopeTree& tree, const FootprintKernel& kernel,
-                                   const NdfQuery& query, const double u[5]) {
+                                   const NdfQuery& query, const double u[5], glm::dvec2* texel) {
   const NormalMap& map = tree.map();
   FootprintSample fs = kernel.sample(glm::dvec3(u[0], u[1], u[2]));
+  if (texel) *texel = fs.t;
   // n~(t): barycentric interpolation of the map slopes; n~_s(t): curvature (Eq. 23).
   Geometry geo = make_geometry(tree, kernel, query);
   geo.g_center = glm::dvec2(0.0);

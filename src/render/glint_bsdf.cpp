@@ -51,7 +51,10 @@ glm::dvec3 direction_change(glm::dvec3 w, double distance, glm::dvec3 dp) {
   return -(dp - w * glm::dot(w, dp)) / distance;
 }
 
-// The pixel footprint is used when its lattice keeps at most one cell in this many.
+// The pixel footprint is used when its lattice keeps at most one cell in this many. (A
+// lattice twice as dense per axis cut the lattice noise of a small light's mirrored core,
+// 16² crop, 256 spp, seed-to-seed RMS difference 3.5 → 1.6 over 7 pairs, for 3.4× the time;
+// at equal time the whole frame came out no better, 0.29 vs 0.22 between two seeds.)
 constexpr double kPixelLatticeMinCells = 36.0;
 
 }  // namespace
@@ -110,6 +113,7 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
   }
   m_pixel_shift = shift;
   m_pixel_offset_l = glm::dvec3(frame.to_local(dp));
+  m_camera_l = glm::dvec3(frame.to_local(c.ray.o - si.p));
 }
 
 NdfQuery GlintBsdf::linearized_query(const NdfQuery& at_centre) const {
@@ -217,6 +221,7 @@ float GlintBsdf::pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const {
 std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5], double u_lobe) const {
   const glm::vec3 wo_l = m_frame.to_local(wo);
   if (m_params->is_dielectric()) return sample_dielectric(wo_l, u, u_lobe);
+  if (samples_pixel()) return sample_pixel(u);
   if (wo_l.z <= 0.0f) return std::nullopt;
   const glm::dvec2 m_slope = sample_microfacet_slope(m_params->map->tree(), m_kernel, m_query, u);
   const glm::vec3 m = glm::vec3(slope_to_normal(m_slope));
@@ -229,6 +234,33 @@ std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5], dou
   // f cos θi / pdf = F G |wo·m| / (cos θo cos θm): P̄ cancels between f and the marginal pdf.
   s.pdf = 1.0f;
   s.f = fresnel_masking(wo_l, wi_l, wo_m) * (wo_m / (wo_l.z * m.z * wi_l.z));
+  return s;
+}
+
+std::optional<BsdfSample> GlintBsdf::sample_pixel(const double u[5]) const {
+  // t ~ W of the pixel footprint, the lobe at the map's slope there plus the base normal's
+  // (its curvature taken from the hit, as linearized_query does: shifted to the pixel centre).
+  glm::dvec2 texel;
+  const FootprintKernel& kernel = *m_pixel_kernel;
+  const glm::dvec2 m_slope = sample_microfacet_slope(m_params->map->tree(), kernel, m_query, u, &texel) +
+                             m_query.dnormal_duv * m_pixel_shift;
+  // The point of the tangent plane at t and the view from the camera there: the same
+  // first-order surface as the linearized evaluation's, without its linearized h~.
+  const NormalMap& map = m_params->map->map();
+  const glm::dvec2 duv = (texel - kernel.center()) / glm::dvec2(map.width(), map.height());
+  const glm::dvec3 p_l = m_pixel_offset_l + m_dpdu_l * duv.x + m_dpdv_l * duv.y;
+  const glm::vec3 wo_l = glm::vec3(glm::normalize(m_camera_l - p_l));
+  if (wo_l.z <= 0.0f) return std::nullopt;
+  const glm::vec3 m = glm::vec3(slope_to_normal(m_slope));
+  const float wo_m = glm::dot(wo_l, m);
+  if (!(wo_m > 0.0f)) return std::nullopt;
+  const glm::vec3 wi_l = reflect_dir(wo_l, m);
+  if (!(wi_l.z > 0.0f)) return std::nullopt;
+  BsdfSample s;
+  s.wi = m_frame.to_world(wi_l);
+  s.pdf = 1.0f;
+  s.f = fresnel_masking(wo_l, wi_l, wo_m) * (wo_m / (wo_l.z * m.z * wi_l.z));
+  s.origin_offset = m_frame.to_world(glm::vec3(p_l));
   return s;
 }
 

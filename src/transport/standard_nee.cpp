@@ -37,16 +37,19 @@ glm::vec3 StandardNee::sample_light(const Scene& scene, size_t index, float pmf,
     // (light sampling a near-mirror under an environment is hopeless).
     const bool infinite = !std::isfinite(ls->dist) && !ls->is_delta;
     if (m_mode == DirectMode::Mis && bsdf.glint->is_smooth() && infinite) return glm::vec3(0.0f);
-    if (ls->is_delta || m_mode != DirectMode::Mis || bsdf.glint->light_alone(infinite)) {
+    const GlintBsdf& glint = *bsdf.glint;
+    if (ls->is_delta || m_mode != DirectMode::Mis || glint.light_alone(infinite) || glint.samples_pixel()) {
       // The filtered BSDF with h~ linearized over the footprint (DESIGN §6, Eq. 24): the
       // light is a point (or direction) the footprint sees under varying half vectors. At a
       // first hit this is the pixel footprint, which filters the whole pixel (weight 1). A
       // glint dielectric takes lights on either side (wi through the surface: refraction,
       // the generalized half vector); light_visible offsets the shadow ray to wi's side.
+      // With a pixel footprint BSDF sampling draws the same pixel integral (glint_bsdf.h,
+      // samples_pixel): an environment combines the two by MIS.
       const DirectionSource from_prev{prev.p, false};
       const DirectionSource from_light{si.p + ls->wi * ls->dist, !std::isfinite(ls->dist)};
-      f = bsdf.glint->eval_linearized(si.wo, ls->wi, from_prev, from_light, residual_u).f *
-          bsdf.glint->linearized_weight();
+      f = glint.eval_linearized(si.wo, ls->wi, from_prev, from_light, residual_u).f * glint.linearized_weight();
+      if (glint.samples_pixel() && infinite) bsdf_pdf = glint.pdf_mis_infinite(si.wo, ls->wi);
     } else {
       // Combined with BSDF sampling by MIS: the same integrand BSDF sampling estimates (h
       // fixed over the footprint). Weights that partition two different integrands (fixed
@@ -78,14 +81,15 @@ glm::vec3 StandardNee::direct(const Scene& scene, const SurfaceInteraction& si,
                               PathSampler& sampler, uint64_t* rays) const {
   const size_t n = scene.lights().size();
   if (n == 0) return glm::vec3(0.0f);
+  // A first hit's light points follow the pixel's samples (PathSampler::light2d).
+  auto light_u = [&] { return prev.is_camera ? sampler.light2d() : sampler.next2d(); };
   if (n <= kAllLightsMax) {
     glm::vec3 L(0.0f);
-    for (size_t i = 0; i < n; ++i)
-      L += sample_light(scene, i, 1.0f, si, bsdf, prev, sampler.next2d(), sampler, rays);
+    for (size_t i = 0; i < n; ++i) L += sample_light(scene, i, 1.0f, si, bsdf, prev, light_u(), sampler, rays);
     return L;
   }
   const float u_light = sampler.next1d();
-  const glm::vec2 u2 = sampler.next2d();
+  const glm::vec2 u2 = light_u();
   float pmf = 0.0f;
   const size_t index = scene.light_sampler().sample(u_light, &pmf);
   return sample_light(scene, index, pmf, si, bsdf, prev, u2, sampler, rays);

@@ -50,11 +50,12 @@ struct BlockStats {
   std::vector<double> mean, se;
 };
 
-BlockStats block_stats(const Scene& scene, int seeds, int64_t spp, uint64_t seed0) {
+BlockStats block_stats(const Scene& scene, int seeds, int64_t spp, uint64_t seed0,
+                       DirectMode mode = DirectMode::Mis) {
   const int n = kGrid * kGrid + 1, bw = kRes / kGrid;
   std::vector<double> s1(n, 0.0), s2(n, 0.0);
   for (int k = 0; k < seeds; ++k) {
-    const Image img = render_image(scene, spp, seed0 + uint64_t(k));
+    const Image img = render_image(scene, spp, seed0 + uint64_t(k), mode);
     std::vector<double> v(n, 0.0);
     for (int y = 0; y < kRes; ++y)
       for (int x = 0; x < kRes; ++x) {
@@ -218,6 +219,34 @@ TEST(Glints, PixelFootprintDoesNotDependOnTheJitter) {
     }
   }
   EXPECT_GE(nonzero, 2) << "the light must be seen";
+}
+
+// Pixels of ~35 texels (tiling 24): a first hit has the pixel footprint, and the conductor
+// samples its BSDF from it (GlintBsdf::samples_pixel: t ~ the pixel footprint, wo(t) from
+// the camera, the ray from the tangent plane's p(t)). BSDF sampling alone (the light is
+// large enough for it) and the environment's MIS with linearized light sampling must both
+// converge to glints off.
+TEST(Glints, PixelFootprintSamplingConvergesToGlintsOff) {
+  const std::string env = "<emitter type=\"envmap\"><string name=\"filename\" value=\"" GLINT_SOURCE_DIR
+                          "/scenes/textures/sky.exr\"/><float name=\"scale\" value=\"2\"/></emitter>\n";
+  const std::string bsdf = glint_bsdf("bumps:128:seed=2", 0.03, 24.0);
+  const auto on = load(plate_scene(bsdf, env), true), off = load(plate_scene(bsdf, env), false);
+  {
+    PixelSample pixel;
+    pixel.filter_sigma = 0.5f;
+    pixel.filter_radius = 2.0f;
+    pixel.centre = on->camera().generate_ray(glm::vec2(16.5f));
+    SurfaceInteraction si;
+    ASSERT_TRUE(on->intersect(pixel.centre, &si));
+    const ShadingBsdf at_centre = on->material_of(si.mesh_id).at(si, glm::vec2(0.5f), &pixel);
+    ASSERT_TRUE(at_centre.glint && at_centre.glint->samples_pixel()) << "the pixel footprint must be in use";
+  }
+  // BSDF sampling alone without the environment: its sun would make it heavy-tailed.
+  const auto on_light = load(plate_scene(bsdf), true), off_light = load(plate_scene(bsdf), false);
+  expect_agree(block_stats(*on_light, 32, 8, 1500, DirectMode::BsdfOnly), block_stats(*off_light, 16, 64, 1800),
+               "BSDF sampling from the pixel footprint alone vs glints off");
+  expect_agree(block_stats(*on, 16, 8, 1700), block_stats(*off, 16, 64, 1600),
+               "the pixel footprint under an environment (MIS) vs glints off");
 }
 
 TEST(Glints, SmoothGlintsConvergeToGlintsOff) {

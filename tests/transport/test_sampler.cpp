@@ -37,31 +37,52 @@ TEST(PathSampler, NeighbouringPixelsAreUncorrelated) {
     }
 }
 
-// The first hit's lattice placement (PathSampler::lattice2d): uniform over pixels for any
-// one sample index (so every estimate stays unbiased), and within a pixel its samples cover
-// the unit square evenly — every one of 16 × 16 cells holds 1 ± 2 of 256 samples, where
-// independent uniforms would leave ~95 cells empty.
-TEST(PathSampler, LatticePlacementIsUniformAndEvenWithinAPixel) {
-  constexpr int kBins = 8, kPixels = 64000;
+// The first hit's lattice placement and light point (PathSampler::lattice2d, light2d):
+// uniform over pixels for any one sample index, each pair and the two jointly (4D; so every
+// estimate stays unbiased), and within a pixel its samples cover the unit square evenly —
+// every one of 16 × 16 cells holds 1 ± 2 of 256 samples, where independent uniforms would
+// leave ~95 cells empty — and the 4D cube too (4⁴ cells of 256 samples: at most 4 in one,
+// where two shifted copies of one 2D sequence put 13 into one and filled only 56).
+struct FirstHitPoint {
+  glm::vec2 lattice, light;
+};
+FirstHitPoint first_hit_point(uint64_t pixel, uint64_t s) {
+  const PathSampler p(3, pixel, s, SamplerType::Independent, 1);
+  return {p.lattice2d(), p.light2d()};
+}
+int cell4(const FirstHitPoint& q, int bins) {
+  auto b = [&](float u) { return std::min(int(u * float(bins)), bins - 1); };
+  return ((b(q.lattice.x) * bins + b(q.lattice.y)) * bins + b(q.light.x)) * bins + b(q.light.y);
+}
+
+TEST(PathSampler, FirstHitPointsAreUniformOverPixels) {
+  constexpr int kPixels = 64000;
   for (uint64_t s : {uint64_t(0), uint64_t(7), uint64_t(1000)}) {
-    std::vector<int> count(kBins * kBins, 0);
+    std::vector<int> count(256, 0);
     for (uint64_t pixel = 0; pixel < kPixels; ++pixel) {
-      const glm::vec2 u = PathSampler(3, pixel, s, SamplerType::Independent, 1).lattice2d();
-      ASSERT_TRUE(u.x >= 0.0f && u.x < 1.0f && u.y >= 0.0f && u.y < 1.0f);
-      ++count[int(u.y * kBins) * kBins + int(u.x * kBins)];
+      const FirstHitPoint q = first_hit_point(pixel, s);
+      for (float u : {q.lattice.x, q.lattice.y, q.light.x, q.light.y}) ASSERT_TRUE(u >= 0.0f && u < 1.0f);
+      ++count[cell4(q, 4)];
     }
-    const double expected = double(kPixels) / (kBins * kBins);
+    const double expected = double(kPixels) / 256.0;
     double chi2 = 0.0;
     for (int c : count) chi2 += (c - expected) * (c - expected) / expected;
-    EXPECT_LT(chi2, 63.0 + 5.0 * std::sqrt(2.0 * 63.0)) << "sample " << s;  // 63 dof, ~5σ
+    EXPECT_LT(chi2, 255.0 + 5.0 * std::sqrt(2.0 * 255.0)) << "sample " << s;  // 255 dof, ~5σ
   }
+}
+
+TEST(PathSampler, FirstHitPointsAreEvenWithinAPixel) {
   for (uint64_t pixel : {uint64_t(5), uint64_t(65535)}) {
-    std::vector<int> count(16 * 16, 0);
+    std::vector<int> lattice(256, 0), light(256, 0), joint(256, 0);
     for (uint64_t s = 0; s < 256; ++s) {
-      const glm::vec2 u = PathSampler(3, pixel, s, SamplerType::Independent, 1).lattice2d();
-      ++count[int(u.y * 16) * 16 + int(u.x * 16)];
+      const FirstHitPoint q = first_hit_point(pixel, s);
+      ++lattice[int(q.lattice.y * 16) * 16 + int(q.lattice.x * 16)];
+      ++light[int(q.light.y * 16) * 16 + int(q.light.x * 16)];
+      ++joint[cell4(q, 4)];
     }
-    EXPECT_LE(*std::max_element(count.begin(), count.end()), 3) << "pixel " << pixel;
+    EXPECT_LE(*std::max_element(lattice.begin(), lattice.end()), 3) << "pixel " << pixel;
+    EXPECT_LE(*std::max_element(light.begin(), light.end()), 3) << "pixel " << pixel;
+    EXPECT_LE(*std::max_element(joint.begin(), joint.end()), 4) << "pixel " << pixel;
   }
 }
 

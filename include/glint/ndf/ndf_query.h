@@ -79,9 +79,11 @@ double pdf_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
 // --- Sampling a microfacet slope from the footprint (DESIGN §6, "Sampling and MIS") ----
 // t ~ W (discrete footprint), then m~ = n~(t) + n~_s(t) + s with s ~ P (the translated
 // lobe). For α = 0, s = 0. The marginal density of m~ (slope-area measure) is P̄ at
-// fixed h~ = m~: pdf_microfacet_slope. u: five uniforms (3 for t, 2 for s).
+// fixed h~ = m~: pdf_microfacet_slope. u: five uniforms (3 for t, 2 for s). texel: if
+// given, receives t (texel coordinates, unwrapped, as FootprintKernel::center()).
 glm::dvec2 sample_microfacet_slope(const SlopeTree& tree, const FootprintKernel& kernel,
-                                   const NdfQuery& query, const double u[5]);
+                                   const NdfQuery& query, const double u[5],
+                                   glm::dvec2* texel = nullptr);
 // P̄(m~) with dhalf_duv = 0 (only the curvature and roughness of `query` are used; its
 // mode picks exact/brute-force, clamped or residual evaluation).
 NdfResult pdf_microfacet_slope(const SlopeTree& tree, const FootprintKernel& kernel,

@@ -15,6 +15,9 @@ struct BsdfSample {
   // The density MIS weights should use for this direction, when it is not `pdf` (glint
   // BSDFs: the deterministic part of the filtered density); < 0: use pdf.
   float mis_pdf = -1.0f;
+  // Where the sampled ray leaves from, relative to the shading point (world): a glint
+  // BSDF's point of its pixel footprint (GlintBsdf::sample); 0 elsewhere.
+  glm::vec3 origin_offset{0.0f};
   float pdf_for_mis() const { return mis_pdf >= 0.0f ? mis_pdf : pdf; }
 };
 

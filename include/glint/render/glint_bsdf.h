@@ -146,6 +146,12 @@ class GlintBsdf {
   // sampling alone (a 32² crop at 2048 spp against --glints off: RMS difference 40 → 5). Rough dielectrics keep MIS for finite
   // emitters: near the critical angle the linearized h~ of refraction is ill-conditioned
   // (∂h~ ∝ 1/|wo + η wi|) and light sampling alone throws fireflies. Environments: MIS.
+  // With the pixel footprint the two techniques estimate the same pixel integral
+  // (samples_pixel), and MIS for finite emitters would be unbiased, but it lost: light
+  // sampling's points are spread over the pixel's samples (PathSampler::light2d), BSDF
+  // sampling's are not, and the balance heuristic gives the core of a light wider than the
+  // lobe to BSDF sampling (the scratched plate's core, 64² crop, 64 spp: seed-to-seed RMS
+  // difference 5.3 alone, 8.7 with MIS; BSDF sampling alone 18.2, plain 16.2).
   bool light_alone(bool infinite_emitter) const {
     return is_smooth() || (!infinite_emitter && !is_dielectric());
   }
@@ -157,6 +163,20 @@ class GlintBsdf {
   float fixed_h_weight() const { return m_fixed_h_weight; }
   float linearized_weight() const { return m_pixel_kernel ? 1.0f : m_fixed_h_weight; }
   bool has_pixel_footprint() const { return m_pixel_kernel.has_value(); }
+
+  // BSDF sampling from the pixel footprint (a conductor with one; the dielectric keeps the
+  // hit's footprint). The pixel integral that light sampling takes with h~ linearized is
+  //   ∫ K(t) ∫ f(p(t); wo(t), wi) L cos dwi dt   (K: the pixel footprint, t texture space),
+  // which sample() then draws directly: t ~ K (the pixel footprint's cells, as the
+  // linearized query weighs them), the lobe at the map's slope at t, wo(t) from the camera
+  // to the tangent plane's point p(t), and the ray leaves from p(t)
+  // (BsdfSample::origin_offset). Its weight is the exact F G |wo·m|/(cos θo cos θm), with
+  // no linearization and no w(x) (sample_weight() = 1): the sample does not depend on where
+  // in the pixel the camera sample landed. Environments combine it by MIS with linearized
+  // light sampling of the same pixel footprint (pdf_mis_infinite's weights); the path's
+  // continuation is the pixel's too.
+  bool samples_pixel() const { return m_pixel_kernel.has_value() && !is_dielectric(); }
+  float sample_weight() const { return samples_pixel() ? 1.0f : m_fixed_h_weight; }
 
   const FootprintKernel& kernel() const { return m_kernel; }
   const NdfQuery& query() const { return m_query; }
@@ -177,6 +197,7 @@ class GlintBsdf {
   GlintEval eval_linearized_dielectric(const LinearizationPoint& lp, glm::dvec3 residual_u) const;
   GlintEval eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const;
   std::optional<BsdfSample> sample_dielectric(glm::vec3 wo_l, const double u[5], double u_lobe) const;
+  std::optional<BsdfSample> sample_pixel(const double u[5]) const;  // see samples_pixel()
   double masking(glm::vec3 wo_l, glm::vec3 wi_l) const;  // G2 of GGX(α) in the base frame; 1 if smooth
   // The dielectric base at (wo, wi), local: the generalized half vector and the terms
   // besides P̄ (slope_lobe.h); nullopt where there is none.
@@ -198,6 +219,7 @@ class GlintBsdf {
   std::optional<FootprintKernel> m_pixel_kernel;
   glm::dvec2 m_pixel_shift{0.0};
   glm::dvec3 m_pixel_offset_l{0.0};
+  glm::dvec3 m_camera_l{0.0};  // the pixel-centre ray's origin minus the hit (local frame)
   float m_fixed_h_weight = 1.0f;
   // The kernel eval_linearized uses, and its query (h~ at that kernel's centre) with the
   // base normal's slope there subtracted.

@@ -44,8 +44,9 @@ RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteract
 // pixel: where in its pixel the camera sample lies, for a glint material at the first hit
 // (DESIGN §6, "Filter the glint term once"; glint_bsdf.h, PixelSample): what that hit
 // filters with its own footprint is weighted by GlintBsdf::fixed_h_weight() = w(x) (the
-// strategy does so for light sampling at fixed h, this loop for the sampled continuation);
-// its linearized light sampling uses the pixel footprint, weight 1.
+// strategy does so for light sampling at fixed h, this loop for the sampled continuation:
+// sample_weight()); with a pixel footprint, linearized light sampling and a conductor's
+// BSDF sampling filter the whole pixel, weight 1.
 template <class Strategy>
 glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSettings& settings,
                      RayDifferential rd, PathSampler& sampler, uint64_t* rays,
@@ -54,6 +55,7 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
   float eta_scale = 1.0f;
   PrevVertex prev;  // the camera: emission found by the first ray has weight 1
   prev.p = rd.ray.o;
+  prev.is_camera = true;
   // Two BSDF slots, alternating by depth: the previous vertex's BSDF stays alive while the
   // next ray's emission is weighted (a glint vertex's MIS density is computed lazily).
   ShadingBsdf slots[2];
@@ -101,7 +103,7 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     const std::optional<BsdfSample> bs = bsdf.sample(si.wo, u_lobe, u2, u2b, u_glint_lobe);
     if (!bs || !(bs->pdf > 0.0f)) break;
     beta *= bs->f * (std::abs(glm::dot(bs->wi, bsdf.frame.n)) / bs->pdf);
-    if (bsdf.glint) beta *= bsdf.glint->fixed_h_weight();
+    if (bsdf.glint) beta *= bsdf.glint->sample_weight();
     if (bs->is_transmission) eta_scale *= sqr(bs->eta);
     if (!(beta.x > 0.0f || beta.y > 0.0f || beta.z > 0.0f)) break;
     if (!std::isfinite(beta.x + beta.y + beta.z)) break;  // guard: a NaN never reaches the film
@@ -113,7 +115,15 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     }
     prev = PrevVertex{si.p, bs->pdf_for_mis(), bs->is_delta, nullptr, si.wo};
     if (bsdf.glint) prev.glint = &*bsdf.glint;
-    rd = spawn_ray(rd, si, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
+    // A glint pixel-footprint sample leaves from its own point (GlintBsdf::samples_pixel).
+    const SurfaceInteraction* from = &si;
+    SurfaceInteraction moved;
+    if (bs->origin_offset != glm::vec3(0.0f)) {
+      moved = si;
+      moved.p += bs->origin_offset;
+      from = &moved;
+    }
+    rd = spawn_ray(rd, *from, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
                    settings.rough_spread);
   }
   return L;

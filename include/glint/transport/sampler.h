@@ -39,6 +39,8 @@ class PathSampler {
         m_sample_index(sample_index) {
     const uint64_t shift_bits = mix_bits(mix_bits(seed + 0x632be59bd9b4e019ULL) ^ pixel_index);
     m_lattice_shift = {double(shift_bits >> 11) * 0x1.0p-53, double(mix_bits(shift_bits) >> 11) * 0x1.0p-53};
+    const uint64_t light_bits = mix_bits(shift_bits ^ 0x5851f42d4c957f2dULL);
+    m_light_shift = {double(light_bits >> 11) * 0x1.0p-53, double(mix_bits(light_bits) >> 11) * 0x1.0p-53};
     if (type == SamplerType::Stratified && sample_count > 1) {
       const auto k = static_cast<uint64_t>(std::sqrt(static_cast<double>(sample_count)));
       const uint64_t n = k * k;
@@ -56,16 +58,19 @@ class PathSampler {
   }
 
   // The sub-lattice placement of a large footprint at the first hit (footprint.h,
-  // FootprintLattice): the pixel's samples take the points of a 2D rank-1 sequence (Roberts'
-  // R2, the plastic number's inverse powers), rotated by a per-pixel random shift
-  // (Cranley–Patterson). Each sample's pair is uniform, so every estimate stays unbiased,
-  // and over a pixel's samples the lattice offsets cover the strides evenly instead of
-  // repeating by chance: the lattice's sampling noise cancels across the pixel.
-  glm::vec2 lattice2d() const {
-    const double n = double(m_sample_index % (uint64_t(1) << 40));
-    const double x = m_lattice_shift.x + 0.7548776662466927 * n, y = m_lattice_shift.y + 0.5698402909980532 * n;
-    return glm::min(glm::vec2(float(x - std::floor(x)), float(y - std::floor(y))), glm::vec2(0x1.fffffep-1f));
-  }
+  // FootprintLattice) and the first hit's light point (StandardNee): the pixel's samples
+  // take the points of a 4D rank-1 sequence (Roberts' R4: α_i = g^−i, g the root of
+  // x⁵ = x + 1), dimensions 1–2 for the lattice and 3–4 for the light, each pair rotated by
+  // a per-pixel random shift (Cranley–Patterson). Each sample's pairs are uniform, so every
+  // estimate stays unbiased, and over a pixel's samples the lattice offsets cover the strides
+  // evenly, and the light points the light, instead of repeating by chance: their sampling
+  // noise cancels across the pixel. A small light's mirrored core is a few pixels wide and
+  // its pixels change quickly with the light point. One 4D sequence, not two shifted copies
+  // of R2 (the light pair a constant shift of the lattice pair): the core's seed-to-seed RMS
+  // difference (16² crop, 256 spp) was 10.4 with random light points, 4.6 with the shifted
+  // R2 copy, 1.4 with R4 (1.2 for a point light: the lattice's part).
+  glm::vec2 lattice2d() const { return roberts_pair(m_lattice_shift, 0.8566748838545029, 0.733891856627126); }
+  glm::vec2 light2d() const { return roberts_pair(m_light_shift, 0.6287067210378086, 0.53859725722361); }
   float next1d() { return m_rng.next_float(); }
   glm::vec2 next2d() { return {m_rng.next_float(), m_rng.next_float()}; }
   // The pixel-filter sample (stratified when requested).
@@ -76,6 +81,12 @@ class PathSampler {
   }
 
  private:
+  // Two coordinates (steps a, b) of point m_sample_index of the Roberts sequence, shifted.
+  glm::vec2 roberts_pair(glm::dvec2 shift, double a, double b) const {
+    const double n = double(m_sample_index % (uint64_t(1) << 40));
+    const double x = shift.x + a * n, y = shift.y + b * n;
+    return glm::min(glm::vec2(float(x - std::floor(x)), float(y - std::floor(y))), glm::vec2(0x1.fffffep-1f));
+  }
   static uint64_t gcd(uint64_t a, uint64_t b) {
     while (b != 0) {
       const uint64_t t = a % b;
@@ -86,7 +97,7 @@ class PathSampler {
   }
   Rng m_rng;
   uint64_t m_sample_index;
-  glm::dvec2 m_lattice_shift{0.0};
+  glm::dvec2 m_lattice_shift{0.0}, m_light_shift{0.0};
   bool m_stratified = false;
   glm::vec2 m_stratum{0.0f};
   float m_inv_k = 1.0f;

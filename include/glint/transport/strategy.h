@@ -37,6 +37,7 @@ struct PrevVertex {
   // (pdf_towards) from the vertex's BSDF, which the path tracer keeps alive meanwhile.
   const GlintBsdf* glint = nullptr;
   glm::vec3 wo{0.0f};
+  bool is_camera = false;   // the camera: the ray is a camera ray, its hit the first
 
   // The density MIS weights use for the direction `dir` (unit) sampled at this vertex.
   float pdf_towards(glm::vec3 dir) const { return glint ? glint->pdf_mis(wo, dir) : bsdf_pdf; }
