@@ -10,10 +10,11 @@
     <default name="res" value="256"/>
     <default name="map" value="scratches:8192:seed=3"/>
     <default name="alpha" value="0.002"/>
-    <!-- the light: 0.014 rad seen from the plate; -D light_radius=0.005
-         -D light_radiance=200000 is the same power from a light smaller than the lobe -->
-    <default name="light_radius" value="0.05"/>
-    <default name="light_radiance" value="2000"/>
+    <!-- the light: 0.0014 rad seen from the plate, smaller than the microfacet lobe, where a
+         plain path tracer's BSDF sampling rarely finds it; -D light_radius=0.05
+         -D light_radiance=2000 is the same power from a light wider than the lobe -->
+    <default name="light_radius" value="0.005"/>
+    <default name="light_radiance" value="200000"/>
 
     <integrator type="path">
         <integer name="max_depth" value="4"/>

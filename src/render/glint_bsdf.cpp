@@ -223,7 +223,10 @@ std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5], dou
   if (m_params->is_dielectric()) return sample_dielectric(wo_l, u, u_lobe);
   if (samples_pixel()) return sample_pixel(u);
   if (wo_l.z <= 0.0f) return std::nullopt;
-  const glm::dvec2 m_slope = sample_microfacet_slope(m_params->map->tree(), m_kernel, m_query, u);
+  return reflect_sample(wo_l, sample_microfacet_slope(m_params->map->tree(), m_kernel, m_query, u));
+}
+
+std::optional<BsdfSample> GlintBsdf::reflect_sample(glm::vec3 wo_l, glm::dvec2 m_slope) const {
   const glm::vec3 m = glm::vec3(slope_to_normal(m_slope));
   const float wo_m = glm::dot(wo_l, m);
   if (!(wo_m > 0.0f)) return std::nullopt;
@@ -251,16 +254,8 @@ std::optional<BsdfSample> GlintBsdf::sample_pixel(const double u[5]) const {
   const glm::dvec3 p_l = m_pixel_offset_l + m_dpdu_l * duv.x + m_dpdv_l * duv.y;
   const glm::vec3 wo_l = glm::vec3(glm::normalize(m_camera_l - p_l));
   if (wo_l.z <= 0.0f) return std::nullopt;
-  const glm::vec3 m = glm::vec3(slope_to_normal(m_slope));
-  const float wo_m = glm::dot(wo_l, m);
-  if (!(wo_m > 0.0f)) return std::nullopt;
-  const glm::vec3 wi_l = reflect_dir(wo_l, m);
-  if (!(wi_l.z > 0.0f)) return std::nullopt;
-  BsdfSample s;
-  s.wi = m_frame.to_world(wi_l);
-  s.pdf = 1.0f;
-  s.f = fresnel_masking(wo_l, wi_l, wo_m) * (wo_m / (wo_l.z * m.z * wi_l.z));
-  s.origin_offset = m_frame.to_world(glm::vec3(p_l));
+  std::optional<BsdfSample> s = reflect_sample(wo_l, m_slope);
+  if (s) s->origin_offset = m_frame.to_world(glm::vec3(p_l));
   return s;
 }
 

@@ -122,8 +122,8 @@ class GlintBsdf {
   // one for every BSDF-sampled ray that escapes. It gives BSDF sampling the broad
   // environment and light sampling the concentrated parts (a sun) it samples well.
   float pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const;
-  // t ~ W, then the GGX lobe translated to the map's slope at t (and the curvature), then
-  // mirror reflection. The returned f·|cos θi|/pdf is the exact weight F G |wo·m| /
+  // t ~ W (the pixel footprint where samples_pixel()), then the GGX lobe translated to the
+  // map's slope at t (and the curvature), then mirror reflection. The returned f·|cos θi|/pdf is the exact weight F G |wo·m| /
   // (cos θo cos θm) (P̄ cancels); pdf is set to 1. mis_pdf is left unset (< 0): it costs a
   // query, so the path tracer asks pdf_mis(wo, wi) only when the ray finds an emitter.
   // u: 5 uniforms. wi in world space.
@@ -198,6 +198,9 @@ class GlintBsdf {
   GlintEval eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const;
   std::optional<BsdfSample> sample_dielectric(glm::vec3 wo_l, const double u[5], double u_lobe) const;
   std::optional<BsdfSample> sample_pixel(const double u[5]) const;  // see samples_pixel()
+  // The conductor's mirror reflection of wo_l about the microfacet of slope m_slope, with
+  // sample()'s weight.
+  std::optional<BsdfSample> reflect_sample(glm::vec3 wo_l, glm::dvec2 m_slope) const;
   double masking(glm::vec3 wo_l, glm::vec3 wi_l) const;  // G2 of GGX(α) in the base frame; 1 if smooth
   // The dielectric base at (wo, wi), local: the generalized half vector and the terms
   // besides P̄ (slope_lobe.h); nullopt where there is none.
