@@ -123,8 +123,8 @@ class GlintBsdf {
   // environment and light sampling the concentrated parts (a sun) it samples well.
   float pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const;
   // t ~ W (the pixel footprint where samples_pixel()), then the GGX lobe translated to the
-  // map's slope at t (and the curvature), then mirror reflection. The returned f·|cos θi|/pdf is the exact weight F G |wo·m| /
-  // (cos θo cos θm) (P̄ cancels); pdf is set to 1. mis_pdf is left unset (< 0): it costs a
+  // map's slope at t (and the curvature), then mirror reflection. The returned f·|cos θi|/pdf
+  // is the exact weight F G |wo·m| / (cos θo cos θm) (P̄ cancels); pdf is set to 1. mis_pdf is left unset (< 0): it costs a
   // query, so the path tracer asks pdf_mis(wo, wi) only when the ray finds an emitter.
   // u: 5 uniforms. wi in world space.
   // Dielectric base: wo on either side; the reflect/refract choice takes u_lobe
@@ -149,9 +149,10 @@ class GlintBsdf {
   // With the pixel footprint the two techniques estimate the same pixel integral
   // (samples_pixel), and MIS for finite emitters would be unbiased, but it lost: light
   // sampling's points are spread over the pixel's samples (PathSampler::light2d), BSDF
-  // sampling's are not, and the balance heuristic gives the core of a light wider than the
-  // lobe to BSDF sampling (the scratched plate's core, 64² crop, 64 spp: seed-to-seed RMS
-  // difference 5.3 alone, 8.7 with MIS; BSDF sampling alone 18.2, plain 16.2).
+  // sampling's are not, and the power heuristic gives the core of a light wider than the
+  // lobe to BSDF sampling (the scratched plate's core, 64² crop, 64 spp, with a pixel
+  // lattice twice as dense as now: seed-to-seed RMS difference 5.3 alone, 8.7 with MIS;
+  // BSDF sampling alone 18.2, plain 16.2).
   bool light_alone(bool infinite_emitter) const {
     return is_smooth() || (!infinite_emitter && !is_dielectric());
   }

@@ -67,8 +67,9 @@ class PathSampler {
   // noise cancels across the pixel. A small light's mirrored core is a few pixels wide and
   // its pixels change quickly with the light point. One 4D sequence, not two shifted copies
   // of R2 (the light pair a constant shift of the lattice pair): the core's seed-to-seed RMS
-  // difference (16² crop, 256 spp) was 10.4 with random light points, 4.6 with the shifted
-  // R2 copy, 1.4 with R4 (1.2 for a point light: the lattice's part).
+  // difference (16² crop, 256 spp, with a pixel lattice twice as dense as now) was 10.4 with
+  // random light points, 4.6 with the shifted R2 copy, 1.4 with R4 (1.2 for a point light:
+  // the lattice's part).
   glm::vec2 lattice2d() const { return roberts_pair(m_lattice_shift, 0.8566748838545029, 0.733891856627126); }
   glm::vec2 light2d() const { return roberts_pair(m_light_shift, 0.6287067210378086, 0.53859725722361); }
   float next1d() { return m_rng.next_float(); }
