@@ -5,16 +5,18 @@ namespace glint {
 
 RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteraction& si,
                           const glm::vec3& shading_n, glm::vec3 wi, bool is_delta,
-                          bool is_transmission, float eta, float rough_spread) {
+                          bool is_transmission, float eta, float rough_spread,
+                          glm::vec3 origin_offset) {
+  const glm::vec3 p = si.p + origin_offset;
   Ray ray;
-  ray.o = offset_ray_origin(si.p, si.ng, wi);
+  ray.o = offset_ray_origin(p, si.ng, wi);
   ray.d = wi;
   if (!incident.has_differentials) {
     RayDifferential rd;
     rd.ray = ray;
     return rd;
   }
-  if (!is_delta) return widen_differentials(ray, si.p, si.diff, rough_spread);
+  if (!is_delta) return widen_differentials(ray, p, si.diff, rough_spread);
   // Specular: Igehy's propagation with the shading normal's screen-space derivatives.
   const NormalDifferentials dn = normal_differentials(si.diff, si.dndu, si.dndv);
   RayDifferential unit = incident;
@@ -24,8 +26,8 @@ RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteract
     unit.rx_d = glm::normalize(unit.rx_d);
     unit.ry_d = glm::normalize(unit.ry_d);
   }
-  if (is_transmission) return refract_differentials(unit, ray, si.p, shading_n, eta, si.diff, dn);
-  return reflect_differentials(unit, ray, si.p, shading_n, si.diff, dn);
+  if (is_transmission) return refract_differentials(unit, ray, p, shading_n, eta, si.diff, dn);
+  return reflect_differentials(unit, ray, p, shading_n, si.diff, dn);
 }
 
 }  // namespace glint

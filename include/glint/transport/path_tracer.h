@@ -35,9 +35,11 @@ struct PathSettings {
 
 // The ray spawned from si along the unit direction wi, with differentials propagated
 // through a specular reflection/refraction or widened after a rough/diffuse bounce.
+// origin_offset: where the ray leaves from, relative to si.p (BsdfSample::origin_offset).
 RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteraction& si,
                           const glm::vec3& shading_n, glm::vec3 wi, bool is_delta,
-                          bool is_transmission, float eta, float rough_spread);
+                          bool is_transmission, float eta, float rough_spread,
+                          glm::vec3 origin_offset = glm::vec3(0.0f));
 
 // Radiance along the camera ray `rd` (world units: W/(m² sr)). *rays is incremented by the
 // number of rays traced (camera + continuation + shadow).
@@ -116,15 +118,8 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     prev = PrevVertex{si.p, bs->pdf_for_mis(), bs->is_delta, nullptr, si.wo};
     if (bsdf.glint) prev.glint = &*bsdf.glint;
     // A glint pixel-footprint sample leaves from its own point (GlintBsdf::samples_pixel).
-    const SurfaceInteraction* from = &si;
-    SurfaceInteraction moved;
-    if (bs->origin_offset != glm::vec3(0.0f)) {
-      moved = si;
-      moved.p += bs->origin_offset;
-      from = &moved;
-    }
-    rd = spawn_ray(rd, *from, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
-                   settings.rough_spread);
+    rd = spawn_ray(rd, si, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
+                   settings.rough_spread, bs->origin_offset);
   }
   return L;
 }
