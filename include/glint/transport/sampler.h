@@ -30,17 +30,17 @@ class PathSampler {
   // of a k × k grid, k = ⌊√sample_count⌋; the pixel's samples visit the strata in a
   // pixel-specific order (sample s of the pixel takes stratum perm(s mod k²)), so every run
   // of k² consecutive samples covers the grid once (renders longer than sample_count, by
-  // --spp or --time, stay stratified) and any prefix is spread over the pixel too. Other
-  // dimensions are independent (Mitsuba's stratified sampler stratifies all of them; its
-  // gain beyond the first bounce is small).
+  // --spp or --time, stay stratified) and any prefix is spread over the pixel too. The first
+  // hit's lattice placement and light point are low-discrepancy whatever the type
+  // (lattice2d, light2d); other dimensions are independent (Mitsuba's stratified sampler
+  // stratifies all of them; its gain beyond the first bounce is small).
   PathSampler(uint64_t seed, uint64_t pixel_index, uint64_t sample_index, SamplerType type,
               int64_t sample_count)
       : m_rng(mix_bits(seed ^ mix_bits(sample_index ^ mix_bits(pixel_index))), pixel_index),
         m_sample_index(sample_index) {
     const uint64_t shift_bits = mix_bits(mix_bits(seed + 0x632be59bd9b4e019ULL) ^ pixel_index);
-    m_lattice_shift = {double(shift_bits >> 11) * 0x1.0p-53, double(mix_bits(shift_bits) >> 11) * 0x1.0p-53};
-    const uint64_t light_bits = mix_bits(shift_bits ^ 0x5851f42d4c957f2dULL);
-    m_light_shift = {double(light_bits >> 11) * 0x1.0p-53, double(mix_bits(light_bits) >> 11) * 0x1.0p-53};
+    m_lattice_shift = unit_pair(shift_bits);
+    m_light_shift = unit_pair(mix_bits(shift_bits ^ 0x5851f42d4c957f2dULL));
     if (type == SamplerType::Stratified && sample_count > 1) {
       const auto k = static_cast<uint64_t>(std::sqrt(static_cast<double>(sample_count)));
       const uint64_t n = k * k;
@@ -82,6 +82,10 @@ class PathSampler {
   }
 
  private:
+  // Two uniforms in [0, 1) from 64 random bits (and their remix), for the per-pixel shifts.
+  static glm::dvec2 unit_pair(uint64_t bits) {
+    return {double(bits >> 11) * 0x1.0p-53, double(mix_bits(bits) >> 11) * 0x1.0p-53};
+  }
   // Two coordinates (steps a, b) of point m_sample_index of the Roberts sequence, shifted.
   glm::vec2 roberts_pair(glm::dvec2 shift, double a, double b) const {
     const double n = double(m_sample_index % (uint64_t(1) << 40));
