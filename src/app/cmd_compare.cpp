@@ -19,6 +19,7 @@ namespace {
 struct CompareOptions {
   std::vector<std::string> files;
   std::string ref;
+  std::vector<std::string> ref_halves;  // A B: the reference is their mean (image_compare.h)
   std::vector<int> crop;
   bool json = false;
 };
@@ -59,7 +60,9 @@ std::string json_number(double v) {
 std::string json_stats(const ChannelStats& s) {
   return "{\"mean\": " + json_number(s.mean) + ", \"mean_ref\": " + json_number(s.mean_ref) +
          ", \"rmse\": " + json_number(s.rmse) + ", \"rel_mse\": " + json_number(s.rel_mse) +
-         ", \"max_abs\": " + json_number(s.max_abs) + ", \"count\": " + std::to_string(s.count) +
+         ", \"max_abs\": " + json_number(s.max_abs) + ", \"rmse_corrected\": " + json_number(s.rmse_corrected) +
+         ", \"rel_mse_corrected\": " + json_number(s.rel_mse_corrected) +
+         ", \"ref_noise_rms\": " + json_number(s.ref_noise_rms) + ", \"count\": " + std::to_string(s.count) +
          ", \"nonfinite\": " + std::to_string(s.nonfinite) +
          ", \"nonfinite_ref\": " + std::to_string(s.nonfinite_ref) + "}";
 }
@@ -85,15 +88,40 @@ void print_json(const std::string& ref, const std::vector<std::string>& files,
   std::printf("\n]}\n");
 }
 
-void row(const char* label, int label_width, const ChannelStats& s, bool with_ref_mean) {
+void row(const char* label, int label_width, const ChannelStats& s, bool with_ref_mean, bool corrected) {
   std::printf("%-*s %11.6g", label_width, label, s.mean);
   if (with_ref_mean) std::printf(" %11.6g", s.mean_ref);
-  std::printf(" %11.4e %11.4e %11.4e %11lld %11lld\n", s.rmse, s.rel_mse, s.max_abs,
-              static_cast<long long>(s.nonfinite), static_cast<long long>(s.nonfinite_ref));
+  std::printf(" %11.4e %11.4e", s.rmse, s.rel_mse);
+  if (corrected) std::printf(" %11.4e %11.4e", s.rmse_corrected, s.rel_mse_corrected);
+  std::printf(" %11.4e %11lld %11lld\n", s.max_abs, static_cast<long long>(s.nonfinite),
+              static_cast<long long>(s.nonfinite_ref));
+}
+
+// The reference of --ref-halves: the halves' mean, placed on the film as they are (they
+// must cover the same window), and their variance estimate.
+struct HalvesInput {
+  CompareInput mean;
+  Image variance;
+};
+HalvesInput load_halves(const std::string& path_a, const std::string& path_b) {
+  const CompareInput a = load(path_a), b = load(path_b);
+  const FilmPlacement pa = film_placement(a.image, a.metadata, a.name, true);
+  const FilmPlacement pb = film_placement(b.image, b.metadata, b.name, true);
+  if (pa.has_crop != pb.has_crop || (pa.has_crop && pa.crop != pb.crop))
+    throw Error("reference halves " + path_a + " and " + path_b + " cover different windows of the film");
+  HalvesReference h = reference_from_halves(a.image, b.image, path_a, path_b);
+  HalvesInput in;
+  in.mean.name = "mean of " + path_a + " and " + path_b;
+  in.mean.image = std::move(h.mean);
+  in.mean.metadata = a.metadata;
+  in.variance = std::move(h.variance);
+  return in;
 }
 
 void run_compare(const CompareOptions& o) {
-  const bool ref_mode = !o.ref.empty();
+  const bool halves = !o.ref_halves.empty();
+  if (halves && !o.ref.empty()) throw Error("give either --ref or --ref-halves, not both");
+  const bool ref_mode = !o.ref.empty() || halves;
   if (!ref_mode && o.files.size() != 2)
     throw Error("give two images (A B, B the reference) or --ref R and one or more images; got " +
                 std::to_string(o.files.size()) + " image" + (o.files.size() == 1 ? "" : "s"));
@@ -101,11 +129,14 @@ void run_compare(const CompareOptions& o) {
   std::optional<PixelWindow> crop;
   if (!o.crop.empty()) crop = PixelWindow{o.crop[0], o.crop[1], o.crop[2], o.crop[3]};
 
-  const std::string ref_path = ref_mode ? o.ref : o.files[1];
-  const std::vector<std::string> files = ref_mode ? o.files : std::vector<std::string>{o.files[0]};
-  const CompareInput ref = load(ref_path);
+  std::vector<std::string> files = ref_mode ? o.files : std::vector<std::string>{o.files[0]};
+  HalvesInput ref;
+  if (halves) ref = load_halves(o.ref_halves[0], o.ref_halves[1]);
+  else ref.mean = load(ref_mode ? o.ref : o.files[1]);
+  const std::string ref_path = ref.mean.name;
   std::vector<ImageStats> stats;
-  for (const std::string& f : files) stats.push_back(compare_inputs(load(f), ref, crop));
+  for (const std::string& f : files)
+    stats.push_back(compare_inputs(load(f), ref.mean, crop, halves ? &ref.variance : nullptr));
 
   if (o.json) return print_json(ref_path, files, stats, crop);
 
@@ -118,17 +149,22 @@ void run_compare(const CompareOptions& o) {
     std::printf("%-8s %11s %11s %11s %11s %11s %11s %11s\n", "channel", "mean A", "mean B", "RMSE", "relMSE",
                 "max|A-B|", "NaN/Inf A", "NaN/Inf B");
     const auto names = channel_names(s0.channels);
-    for (size_t c = 0; c < s0.channel.size(); ++c) row(names[c].c_str(), 8, s0.channel[c], true);
-    row("overall", 8, s0.overall, true);
+    for (size_t c = 0; c < s0.channel.size(); ++c) row(names[c].c_str(), 8, s0.channel[c], true, false);
+    row("overall", 8, s0.overall, true, false);
     return;
   }
   int width = 5;
   for (const std::string& f : files) width = std::max(width, int(f.size()));
   std::printf("mean of the reference: %.6g (all channels); NaN/Inf counts are pixels\n",
               stats.front().overall.mean_ref);
-  std::printf("%-*s %11s %11s %11s %11s %11s %11s\n", width, "image", "mean", "RMSE", "relMSE", "max|A-R|",
-              "NaN/Inf", "ref NaN/Inf");
-  for (size_t i = 0; i < files.size(); ++i) row(files[i].c_str(), width, stats[i].overall, false);
+  if (halves)
+    std::printf("the reference's own RMS noise, (A-B)^2/4 per value: %.4e; \"corrected\" subtracts it "
+                "from the squared errors\n",
+                stats.front().overall.ref_noise_rms);
+  std::printf("%-*s %11s %11s %11s", width, "image", "mean", "RMSE", "relMSE");
+  if (halves) std::printf(" %11s %11s", "RMSE corr.", "relMSE corr.");
+  std::printf(" %11s %11s %11s\n", "max|A-R|", "NaN/Inf", "ref NaN/Inf");
+  for (size_t i = 0; i < files.size(); ++i) row(files[i].c_str(), width, stats[i].overall, false, halves);
 }
 
 }  // namespace
@@ -140,6 +176,12 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("images", opts->files,
                   "A B (B is the reference), or with --ref: the images to compare with it");
   cmd->add_option("--ref", opts->ref, "Reference image; one table row per image");
+  cmd->add_option("--ref-halves", opts->ref_halves,
+                  "A B: two independent renders of the reference (equal spp, different seeds); the "
+                  "reference is their mean, and the corrected measures subtract its own noise, "
+                  "(A-B)^2/4 per value")
+      ->expected(2)
+      ->allow_extra_args(false);
   cmd->add_option("--crop", opts->crop, "Compare only the film window X Y W H")
       ->expected(4)
       ->allow_extra_args(false);  // not greedy: images may follow

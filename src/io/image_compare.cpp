@@ -30,14 +30,18 @@ std::optional<std::vector<int>> parse_ints(const std::string& text, size_t n) {
 // Running sums of one channel (or of all).
 struct Accum {
   double sa = 0, sr = 0, se = 0, srel = 0, max_abs = 0;
+  double sv = 0, srelv = 0;  // the reference's variance estimate v, plain and relative
+  bool has_variance = false;
   int64_t n = 0;
 
-  void add(double a, double r) {
-    const double d = a - r;
+  void add(double a, double r, double v) {
+    const double d = a - r, rel = 1.0 / (r * r + rel_mse_epsilon);
     sa += a;
     sr += r;
     se += d * d;
-    srel += d * d / (r * r + rel_mse_epsilon);
+    srel += d * d * rel;
+    sv += v;
+    srelv += v * rel;
     max_abs = std::max(max_abs, std::abs(d));
     ++n;
   }
@@ -49,6 +53,10 @@ struct Accum {
     s.rmse = n ? std::sqrt(se / double(n)) : nan;
     s.rel_mse = n ? srel / double(n) : nan;
     s.max_abs = n ? max_abs : nan;
+    if (!has_variance || !n) return;
+    s.rmse_corrected = std::sqrt(std::max(0.0, se - sv) / double(n));
+    s.rel_mse_corrected = std::max(0.0, srel - srelv) / double(n);
+    s.ref_noise_rms = std::sqrt(sv / double(n));
   }
 };
 
@@ -112,9 +120,14 @@ std::vector<std::string> channel_names(int channels) {
   return names;
 }
 
-ImageStats compare_images(const Image& a, const Image& ref, std::optional<PixelWindow> window) {
+ImageStats compare_images(const Image& a, const Image& ref, std::optional<PixelWindow> window,
+                          const Image* ref_variance) {
   if (a.width != ref.width || a.height != ref.height || a.channels != ref.channels)
     throw Error("images differ in size: " + size_text(a) + " against a reference of " + size_text(ref));
+  if (ref_variance && (ref_variance->width != ref.width || ref_variance->height != ref.height ||
+                       ref_variance->channels != ref.channels))
+    throw Error("the reference's variance image is " + size_text(*ref_variance) + ", the reference " +
+                size_text(ref));
   const PixelWindow w = window.value_or(PixelWindow{0, 0, a.width, a.height});
   if (w.empty() || !PixelWindow{0, 0, a.width, a.height}.contains(w))
     throw Error("window " + to_string(w) + " is not inside the " + std::to_string(a.width) + "x" +
@@ -123,6 +136,8 @@ ImageStats compare_images(const Image& a, const Image& ref, std::optional<PixelW
   const int nc = a.channels;
   std::vector<Accum> acc(static_cast<size_t>(nc));
   Accum all;
+  all.has_variance = ref_variance != nullptr;
+  for (Accum& c : acc) c.has_variance = all.has_variance;
   ImageStats s;
   s.width = w.w;
   s.height = w.h;
@@ -139,8 +154,9 @@ ImageStats compare_images(const Image& a, const Image& ref, std::optional<PixelW
         bad_a |= !fa;
         bad_r |= !fr;
         if (fa && fr) {
-          acc[size_t(c)].add(va, vr);
-          all.add(va, vr);
+          const double v = ref_variance ? ref_variance->at(x, y, c) : 0.0;
+          acc[size_t(c)].add(va, vr, v);
+          all.add(va, vr, v);
         }
       }
       s.overall.nonfinite += bad_a;
@@ -151,8 +167,25 @@ ImageStats compare_images(const Image& a, const Image& ref, std::optional<PixelW
   return s;
 }
 
+HalvesReference reference_from_halves(const Image& a, const Image& b, const std::string& name_a,
+                                      const std::string& name_b) {
+  if (a.width != b.width || a.height != b.height || a.channels != b.channels)
+    throw Error("reference halves " + name_a + " (" + size_text(a) + ") and " + name_b + " (" +
+                size_text(b) + ") differ in size");
+  HalvesReference h;
+  h.mean = a;
+  h.variance = a;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    const double va = a.pixels[i], vb = b.pixels[i];
+    const bool finite = std::isfinite(va) && std::isfinite(vb);
+    h.mean.pixels[i] = finite ? static_cast<float>(0.5 * (va + vb)) : std::nanf("");
+    h.variance.pixels[i] = finite ? static_cast<float>(0.25 * (va - vb) * (va - vb)) : 0.0f;
+  }
+  return h;
+}
+
 ImageStats compare_inputs(const CompareInput& a, const CompareInput& ref,
-                          std::optional<PixelWindow> film_window) {
+                          std::optional<PixelWindow> film_window, const Image* ref_variance) {
   if (a.image.width != ref.image.width || a.image.height != ref.image.height ||
       a.image.channels != ref.image.channels)
     throw Error("cannot compare " + a.name + " (" + size_text(a.image) + ") with " + ref.name + " (" +
@@ -172,7 +205,7 @@ ImageStats compare_inputs(const CompareInput& a, const CompareInput& ref,
     window = PixelWindow{film_window->x - placed.x, film_window->y - placed.y, film_window->w,
                          film_window->h};
   }
-  return compare_images(a.image, ref.image, window);
+  return compare_images(a.image, ref.image, window, ref_variance);
 }
 
 }  // namespace glint

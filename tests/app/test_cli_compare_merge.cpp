@@ -78,6 +78,28 @@ TEST(CliCompare, JsonCropAndReferenceTable) {
   std::printf("%s", out.c_str());
 }
 
+TEST(CliCompare, ReferenceHalvesGiveCorrectedMeasures) {
+  const std::string dir = test::scratch_dir("cli_compare"), log = dir + "/log.txt";
+  // Halves 1 and 3 (reference 2, its noise estimate 1 per value), a test image at 5:
+  // RMSE 3, corrected sqrt(9 − 1).
+  Image ha = image(2, 1, 1, 1.0f), hb = image(2, 1, 1, 3.0f), t = image(2, 1, 1, 5.0f);
+  write_exr(dir + "/ha.exr", ha);
+  write_exr(dir + "/hb.exr", hb);
+  write_exr(dir + "/t.exr", t);
+  const std::string args = "--ref-halves " + q(dir + "/ha.exr") + " " + q(dir + "/hb.exr") + " " + q(dir + "/t.exr");
+  ASSERT_EQ(test::run_cli("compare " + args, log), 0) << test::read_text(log);
+  std::string out = test::read_text(log);
+  EXPECT_CONTAINS(out, "RMSE corr.");
+  EXPECT_CONTAINS(out, "own RMS noise, (A-B)^2/4 per value: 1.0000e+00");
+  EXPECT_CONTAINS(out, "3.0000e+00");
+  EXPECT_CONTAINS(out, "2.8284e+00");
+  ASSERT_EQ(test::run_cli("compare --json " + args, log), 0) << test::read_text(log);
+  out = test::read_text(log);
+  EXPECT_CONTAINS(out, "\"rmse_corrected\": 2.82842712");
+  EXPECT_CONTAINS(out, "\"ref_noise_rms\": 1,");
+  std::printf("%s", out.c_str());
+}
+
 TEST(CliCompare, BadInputExits2) {
   const std::string dir = test::scratch_dir("cli_compare"), log = dir + "/log.txt";
   write_exr(dir + "/a.exr", image(4, 3, 3, 0.0f));
@@ -92,6 +114,10 @@ TEST(CliCompare, BadInputExits2) {
       {q(dir + "/c1.exr") + " " + q(dir + "/c2.exr"), "different windows"},
       {a, "give two images"},
       {"--crop 3 0 2 1 " + a + " " + a, "--crop 3 0 2 1"},
+      {"--ref " + a + " --ref-halves " + a + " " + a + " " + a, "either --ref or --ref-halves"},
+      {"--ref-halves " + a + " " + q(dir + "/b.exr") + " " + a, "reference halves"},
+      {"--ref-halves " + q(dir + "/c1.exr") + " " + q(dir + "/c2.exr") + " " + q(dir + "/c1.exr"),
+       "cover different windows"},
   };
   for (const auto& c : cases) {
     EXPECT_EQ(test::run_cli("compare " + c.args, log), 2) << c.args;

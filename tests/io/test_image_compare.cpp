@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace glint {
 namespace {
@@ -137,6 +138,51 @@ TEST(ImageCompare, FilmPlacementChecksTheMetadata) {
   EXPECT_CONTAINS(test::error_of([&] { film_placement(img, {{"glint:film", "8 6"}}, "x.exr"); }), "x.exr");
   EXPECT_CONTAINS(test::error_of([&] { film_placement(img, {{"glint:film", "8"}}, "x.exr"); }), "'W H'");
   EXPECT_CONTAINS(test::error_of([&] { film_placement(img, {{"glint:crop", "0 0 2 1"}}, "x.exr"); }), "no glint:film");
+}
+
+TEST(ImageCompare, HalvesReferenceHandComputed) {
+  // Halves 1 and 3: reference 2, variance estimate (1 − 3)²/4 = 1; the test image's
+  // squared error 9 → corrected sqrt(9 − 1); relative (9 − 1)/(4 + ε).
+  const Image ha = make(2, 1, 1, {1.0f, 5.0f}), hb = make(2, 1, 1, {3.0f, 5.0f});
+  const HalvesReference h = reference_from_halves(ha, hb, "a.exr", "b.exr");
+  EXPECT_FLOAT_EQ(h.mean.at(0, 0, 0), 2.0f);
+  EXPECT_FLOAT_EQ(h.variance.at(0, 0, 0), 1.0f);
+  EXPECT_FLOAT_EQ(h.variance.at(1, 0, 0), 0.0f);
+  const Image a = make(2, 1, 1, {5.0f, 5.0f});
+  const ChannelStats s = compare_images(a, h.mean, std::nullopt, &h.variance).overall;
+  EXPECT_DOUBLE_EQ(s.rmse, std::sqrt(9.0 / 2.0));
+  EXPECT_DOUBLE_EQ(s.rmse_corrected, std::sqrt(8.0 / 2.0));
+  EXPECT_DOUBLE_EQ(s.rel_mse_corrected, 8.0 / 4.01 / 2.0);
+  EXPECT_DOUBLE_EQ(s.ref_noise_rms, std::sqrt(0.5));
+  // A test image closer than the reference's noise: clamped at 0, never negative.
+  const ChannelStats z = compare_images(h.mean, h.mean, std::nullopt, &h.variance).overall;
+  EXPECT_EQ(z.rmse_corrected, 0.0);
+  EXPECT_EQ(z.rel_mse_corrected, 0.0);
+  // Without halves the corrected measures are undefined.
+  EXPECT_TRUE(std::isnan(compare_images(a, h.mean).overall.rmse_corrected));
+  EXPECT_CONTAINS(test::error_of([&] { reference_from_halves(ha, make(1, 1, 1, {0.0f}), "a.exr", "b.exr"); }),
+                  "a.exr");
+}
+
+TEST(ImageCompare, HalvesCorrectionRecoversTheErrorAgainstTheTruth) {
+  // Truth 10 everywhere; reference halves with noise σ_r = 2 each (their mean: √2), a test
+  // image with noise σ_t = 0.5. Against the noisy reference RMSE ≈ √(0.25 + 2); corrected ≈ 0.5.
+  const int w = 256, h = 256;
+  std::mt19937 rng(7);
+  std::normal_distribution<float> ref_noise(0.0f, 2.0f), test_noise(0.0f, 0.5f);
+  Image ha = make(w, h, 1, std::vector<float>(size_t(w) * h)), hb = ha, t = ha;
+  for (size_t i = 0; i < ha.pixels.size(); ++i) {
+    ha.pixels[i] = 10.0f + ref_noise(rng);
+    hb.pixels[i] = 10.0f + ref_noise(rng);
+    t.pixels[i] = 10.0f + test_noise(rng);
+  }
+  const HalvesReference ref = reference_from_halves(ha, hb, "a", "b");
+  const ChannelStats s = compare_images(t, ref.mean, std::nullopt, &ref.variance).overall;
+  EXPECT_NEAR(s.rmse, std::sqrt(2.25), 0.02);
+  EXPECT_NEAR(s.ref_noise_rms, std::sqrt(2.0), 0.02);
+  EXPECT_NEAR(s.rmse_corrected, 0.5, 0.05);
+  std::printf("RMSE %.4f, corrected %.4f (truth 0.5), reference noise %.4f\n", s.rmse, s.rmse_corrected,
+              s.ref_noise_rms);
 }
 
 }  // namespace

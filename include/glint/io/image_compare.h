@@ -9,10 +9,21 @@
 //               reference pixels from dominating; the convention of Rousselle et al. 2011)
 //   max_abs   = max |a − r|
 // "overall" applies the same formulas to every (pixel, channel) value together.
+//
+// A reference rendered as two independent halves A and B (equal sample counts, different
+// seeds) is their mean r = (A + B)/2, and v = (A − B)²/4 estimates its variance without
+// bias: E[(A − B)²] = 2 Var A = 4 Var r. Subtracting it removes the reference's own noise
+// from the squared errors, in expectation, so a test image is measured against the
+// converged image rather than against a noisy one:
+//   rmse_corrected    = sqrt(max(0, Σ ((a − r)² − v) / n))
+//   rel_mse_corrected = max(0, Σ ((a − r)² − v) / (r² + ε) / n)
+// (NaN when the reference has no halves). The estimate is only as good as the number of
+// pixels carrying the reference's noise: where a few pixels hold it, it scatters.
 #pragma once
 
 #include <glint/io/image.h>
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -55,6 +66,8 @@ FilmPlacement film_placement(const Image& image, const std::map<std::string, std
 
 struct ChannelStats {
   double mean = 0, mean_ref = 0, rmse = 0, rel_mse = 0, max_abs = 0;
+  double rmse_corrected = std::nan(""), rel_mse_corrected = std::nan("");  // with halves
+  double ref_noise_rms = std::nan("");  // sqrt(Σ v / n): the reference's own RMS noise
   int64_t count = 0;             // finite value pairs the measures are over
   int64_t nonfinite = 0;         // NaN/Inf values in the image (pixels, per channel)
   int64_t nonfinite_ref = 0;     // ... in the reference
@@ -69,8 +82,19 @@ struct ImageStats {
 // Compares `a` against the reference `ref` over `window` (image pixels; nullopt = the
 // whole image). Throws glint::Error when the sizes or channel counts differ or the window
 // leaves the image.
+// ref_variance (optional, the size of ref): v per value, for the corrected measures.
 ImageStats compare_images(const Image& a, const Image& ref,
-                          std::optional<PixelWindow> window = std::nullopt);
+                          std::optional<PixelWindow> window = std::nullopt,
+                          const Image* ref_variance = nullptr);
+
+// A reference from two independent halves: r = (A + B)/2 and v = (A − B)²/4 per value
+// (NaN/Inf in either half make r's value NaN: left out and counted). Throws glint::Error
+// naming the files when their sizes or channels differ.
+struct HalvesReference {
+  Image mean, variance;
+};
+HalvesReference reference_from_halves(const Image& a, const Image& b, const std::string& name_a,
+                                      const std::string& name_b);
 
 // Channel names in write_exr's convention: Y; Y,A; R,G,B; R,G,B,A; else C0, C1, ...
 std::vector<std::string> channel_names(int channels);
@@ -87,6 +111,7 @@ struct CompareInput {
 // one. `film_window` (film pixels, as --crop) restricts the comparison; it must lie inside
 // the images' window of the film. Placement is read leniently (see film_placement).
 ImageStats compare_inputs(const CompareInput& a, const CompareInput& ref,
-                          std::optional<PixelWindow> film_window = std::nullopt);
+                          std::optional<PixelWindow> film_window = std::nullopt,
+                          const Image* ref_variance = nullptr);
 
 }  // namespace glint
