@@ -4,10 +4,12 @@
 #
 #   bench/equal_time.sh [options] SCENE.xml
 #
-# Steps: (a) reference (--glints off, --ref-spp samples, its own seed; reused when
-# <outdir>/reference.exr exists and its sidecar reference.key matches), (b) glints on with
-# --time T, (c) glints off with --time T, (d) glint compare --ref ... --json, (e) PNG crops
-# ref | on | off, (f) a Markdown summary row (<outdir>/summary.md).
+# Steps: (a) reference (--glints off, --ref-spp samples as two independent halves with seeds
+# S and S + 1, merged; reused when <outdir>/reference-{a,b}.exr exist and the sidecar
+# reference.key matches), (b) glints on with --time T, (c) glints off with --time T,
+# (d) glint compare --ref-halves ... --json (errors also corrected for the reference's own
+# noise, image_compare.h), (e) PNG crops ref | on | off, (f) a Markdown summary row
+# (<outdir>/summary.md).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -24,11 +26,16 @@ options:
   -D NAME=VALUE      scene define for all three renders (repeatable)
   --res N            film resolution (adds -D res=N; the scene needs a \$res default)
   --time T           time budget of each test render, seconds (default: \$TIME or 60)
-  --ref-spp N        reference samples per pixel (default: \$REF_SPP or 8192)
-  --ref FILE         use this existing reference EXR instead of rendering one
-  --force-ref        re-render <outdir>/reference.exr even if its key matches
+  --ref-spp N        reference samples per pixel, both halves together (default: \$REF_SPP
+                     or 8192)
+  --ref FILE         use this existing reference EXR instead of rendering one (no
+                     noise correction)
+  --ref-halves A,B   use these two independent renders as the reference (their mean) and
+                     correct the errors for its noise; e.g. glint merge outputs of seeds
+  --force-ref        re-render the reference even if its key matches
   --seed S           seed of the two test renders (default 1)
-  --ref-seed S       seed of the reference, must differ from --seed (default 1000003)
+  --ref-seed S       seed of the reference's first half (the second: S + 1); both must
+                     differ from --seed (default 1000003)
   --out DIR          output directory (default: out/equal-time/<scene-stem>)
   --crop X,Y,W,H     a crop rectangle for the PNG comparisons (up to 3; default: the
                      centre quarter of the frame)
@@ -41,7 +48,8 @@ options:
 environment: GLINT (binary), TIME, REF_SPP, GLINT_MAP_CACHE (default
 $ROOT/normalmaps/cache).
 
-outputs in <outdir>: reference.exr (+ reference.key, reference.log), glints-on.exr,
+outputs in <outdir>: reference.exr (the halves' mean; reference-a/b.exr, reference.key,
+reference-a/b.log), glints-on.exr,
 glints-off.exr (+ .png, .log), compare.json, crop-<i>.png (ref | glints on | glints off),
 overview.png (full frames with the crop rectangles), summary.md, summary.json.
 EOF
@@ -55,6 +63,7 @@ GLINT_BIN=${GLINT:-$ROOT/build/glint}
 T=${TIME:-60}
 REF_SPP_N=${REF_SPP:-8192}
 REF_FILE=""
+REF_HALVES=""
 FORCE_REF=0
 SEED=1
 REF_SEED=1000003
@@ -76,6 +85,7 @@ while [[ $# -gt 0 ]]; do
     --time) need_arg "$@"; T=$2; shift 2 ;;
     --ref-spp) need_arg "$@"; REF_SPP_N=$2; shift 2 ;;
     --ref) need_arg "$@"; REF_FILE=$2; shift 2 ;;
+    --ref-halves) need_arg "$@"; REF_HALVES=$2; shift 2 ;;
     --force-ref) FORCE_REF=1; shift ;;
     --seed) need_arg "$@"; SEED=$2; shift 2 ;;
     --ref-seed) need_arg "$@"; REF_SEED=$2; shift 2 ;;
@@ -100,10 +110,11 @@ command -v python3 >/dev/null || die "python3 not found in PATH (needed to read 
 is_uint() { [[ $1 =~ ^[0-9]+$ ]]; }
 is_num() { [[ $1 =~ ^[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$ ]]; }
 is_num "$T" || die "--time: expected a positive number of seconds, got '$T'"
-is_uint "$REF_SPP_N" && (( REF_SPP_N > 0 )) || die "--ref-spp: expected a positive integer, got '$REF_SPP_N'"
+is_uint "$REF_SPP_N" && (( REF_SPP_N >= 2 )) || die "--ref-spp: expected an integer >= 2 (two halves), got '$REF_SPP_N'"
 is_uint "$SEED" || die "--seed: expected a non-negative integer, got '$SEED'"
 is_uint "$REF_SEED" || die "--ref-seed: expected a non-negative integer, got '$REF_SEED'"
-[[ $SEED != "$REF_SEED" ]] || die "the reference seed must differ from the test seed (both $SEED)"
+[[ $SEED != "$REF_SEED" && $SEED != $((REF_SEED + 1)) ]] ||
+  die "the reference's seeds ($REF_SEED, $((REF_SEED + 1))) must differ from the test seed ($SEED)"
 is_uint "$ZOOM" && (( ZOOM > 0 )) || die "--zoom: expected a positive integer, got '$ZOOM'"
 [[ $EXPOSURE =~ ^-?[0-9]*\.?[0-9]+$ ]] || die "--exposure: expected a number of stops, got '$EXPOSURE'"
 [[ -z $THREADS ]] || { is_uint "$THREADS" && (( THREADS > 0 )); } || die "--threads: expected a positive integer, got '$THREADS'"
@@ -118,9 +129,18 @@ done
 for c in "${CROPS[@]+"${CROPS[@]}"}"; do
   [[ $c =~ ^[0-9]+,[0-9]+,[0-9]+,[0-9]+$ ]] || die "--crop: expected X,Y,W,H (non-negative integers), got '$c'"
 done
+abs_path() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
 if [[ -n $REF_FILE ]]; then
   [[ -f $REF_FILE ]] || die "reference file not found: $REF_FILE"
-  REF_FILE=$(cd "$(dirname "$REF_FILE")" && pwd)/$(basename "$REF_FILE")
+  [[ -z $REF_HALVES ]] || die "give either --ref or --ref-halves, not both"
+  REF_FILE=$(abs_path "$REF_FILE")
+fi
+REF_A="" REF_B=""
+if [[ -n $REF_HALVES ]]; then
+  [[ $REF_HALVES =~ ^([^,]+),([^,]+)$ ]] || die "--ref-halves: expected A.exr,B.exr, got '$REF_HALVES'"
+  REF_A=${BASH_REMATCH[1]} REF_B=${BASH_REMATCH[2]}
+  for f in "$REF_A" "$REF_B"; do [[ -f $f ]] || die "reference half not found: $f"; done
+  REF_A=$(abs_path "$REF_A") REF_B=$(abs_path "$REF_B")
 fi
 
 SCENE_ABS=$(cd "$(dirname "$SCENE")" && pwd)/$(basename "$SCENE")
@@ -175,13 +195,15 @@ exr_attr() {
 }
 
 # ---------------------------------------------------------------- (a) reference
-# ref_metadata_matches FILE: its glint:* header says scene, defines, glints off, spp, seed of this run
-ref_metadata_matches() {
+HALF_SPP=$((REF_SPP_N / 2))
+# half_metadata_matches FILE SEED: its glint:* header says scene, defines, glints off, the
+# half's spp and SEED, uninterrupted, whole film
+half_metadata_matches() {
   local d
   d=$(exr_attr "$1" glint:defines | tr ' ' '\n' | sed '/^$/d' | LC_ALL=C sort -u | paste -sd' ' -)
   [[ $(exr_attr "$1" glint:scene) == "$SCENE_ABS" && $d == "$SORTED_DEFINES" &&
-     $(exr_attr "$1" glint:glints) == off && $(exr_attr "$1" glint:spp) == "$REF_SPP_N" &&
-     $(exr_attr "$1" glint:seed) == "$REF_SEED" && -z $(exr_attr "$1" glint:interrupted) &&
+     $(exr_attr "$1" glint:glints) == off && $(exr_attr "$1" glint:spp) == "$HALF_SPP" &&
+     $(exr_attr "$1" glint:seed) == "$2" && -z $(exr_attr "$1" glint:interrupted) &&
      -z $(exr_attr "$1" glint:crop) ]]
 }
 SCENE_SHA=$(sha256sum "$SCENE_ABS" | cut -d' ' -f1)
@@ -189,14 +211,16 @@ KEY="scene=$SCENE_ABS
 scene_sha256=$SCENE_SHA
 defines=$SORTED_DEFINES
 glints=off
-spp=$REF_SPP_N
-seed=$REF_SEED"
+halves=2
+spp=$HALF_SPP
+seeds=$REF_SEED $((REF_SEED + 1))"
 
 REF_W="" REF_H=""
+REF=$OUTDIR/reference.exr
 if [[ -n $REF_FILE ]]; then
   REF=$REF_FILE
   load_info "$REF"
-  note "(a) reference: using $REF (given with --ref; not re-rendered)"
+  note "(a) reference: using $REF (given with --ref; not re-rendered, no noise correction)"
   g=$(exr_attr "$REF" glint:glints); d=$(exr_attr "$REF" glint:defines); s=$(exr_attr "$REF" glint:seed)
   [[ -z $g || $g == off ]] || note "warning: $REF has glint:glints=$g, not off"
   if [[ -n $d || -n $SORTED_DEFINES ]]; then
@@ -205,24 +229,38 @@ if [[ -n $REF_FILE ]]; then
   fi
   [[ $s != "$SEED" ]] || die "the reference $REF has seed $s, the same as the test renders (use --seed)"
 else
-  REF=$OUTDIR/reference.exr
-  [[ ! -f $REF ]] || load_info "$REF"
-  if [[ $FORCE_REF == 0 && -f $REF && -f $OUTDIR/reference.key ]] && [[ $(cat "$OUTDIR/reference.key") == "$KEY" ]]; then
-    note "(a) reference: reusing $REF (reference.key matches: same scene file, defines, spp, seed)"
-  elif [[ $FORCE_REF == 0 && -f $REF && ! -f $OUTDIR/reference.key ]] && ref_metadata_matches "$REF"; then
-    # no sidecar (e.g. copied from another machine): the EXR's glint:* header decides
-    note "(a) reference: reusing $REF (no reference.key, but its glint:* metadata matches; the scene file's contents are not checked)"
-    printf '%s\n' "$KEY" > "$OUTDIR/reference.key"
+  if [[ -n $REF_A ]]; then
+    note "(a) reference: the mean of $REF_A and $REF_B (given with --ref-halves; not re-rendered)"
+    for f in "$REF_A" "$REF_B"; do
+      [[ $(exr_attr "$f" glint:seed) != "$SEED" ]] || die "the reference half $f has the test renders' seed $SEED (use --seed)"
+    done
   else
-    if [[ -f $REF ]]; then
-      note "(a) reference: $REF exists but does not match this run (or --force-ref): re-rendering"
+    REF_A=$OUTDIR/reference-a.exr REF_B=$OUTDIR/reference-b.exr
+    if [[ $FORCE_REF == 0 && -f $REF_A && -f $REF_B && -f $REF && -f $OUTDIR/reference.key ]] &&
+       [[ $(cat "$OUTDIR/reference.key") == "$KEY" ]]; then
+      note "(a) reference: reusing $REF_A and $REF_B (reference.key matches: same scene file, defines, spp, seeds)"
+    elif [[ $FORCE_REF == 0 && -f $REF_A && -f $REF_B && ! -f $OUTDIR/reference.key ]] &&
+         half_metadata_matches "$REF_A" "$REF_SEED" && half_metadata_matches "$REF_B" $((REF_SEED + 1)); then
+      # no sidecar (e.g. copied from another machine): the EXRs' glint:* headers decide
+      note "(a) reference: reusing $REF_A and $REF_B (no reference.key, but their glint:* metadata match; the scene file's contents are not checked)"
+      printf '%s\n' "$KEY" > "$OUTDIR/reference.key"
+    else
+      [[ ! -f $REF_A && ! -f $REF_B ]] || note "(a) reference: the halves in $OUTDIR do not match this run (or --force-ref): re-rendering"
+      rm -f "$OUTDIR/reference.key"
+      for half in a b; do
+        seed=$REF_SEED f=$REF_A
+        [[ $half == a ]] || { seed=$((REF_SEED + 1)); f=$REF_B; }
+        note "(a) reference, half $half: --glints off at $HALF_SPP spp, seed $seed (the long step)"
+        render "reference half $half" "$f" "${DARGS[@]+"${DARGS[@]}"}" --glints off --spp "$HALF_SPP" --seed "$seed" "${COMMON[@]}"
+        note "(a) reference, half $half: ${R_W}x${R_H}, $R_SPP spp in $R_SECS s"
+      done
+      printf '%s\n' "$KEY" > "$OUTDIR/reference.key"
     fi
-    note "(a) reference: --glints off at $REF_SPP_N spp, seed $REF_SEED (the long step)"
-    rm -f "$OUTDIR/reference.key"
-    render reference "$REF" "${DARGS[@]+"${DARGS[@]}"}" --glints off --spp "$REF_SPP_N" --seed "$REF_SEED" "${COMMON[@]}"
-    printf '%s\n' "$KEY" > "$OUTDIR/reference.key"
-    note "(a) reference: ${R_W}x${R_H}, $R_SPP spp in $R_SECS s"
   fi
+  # the reference image itself (crops, previews): the halves' spp-weighted mean
+  "$GLINT_BIN" merge "$REF_A" "$REF_B" -o "$REF" --no-png >/dev/null ||
+    die "glint merge of the reference halves failed (see above)"
+  unset "INFO_CACHE[$REF]"
 fi
 [[ -n ${INFO_CACHE[$REF]+set} ]] || load_info "$REF"
 f=$(exr_attr "$REF" glint:film)
@@ -260,25 +298,32 @@ for img in "$REF" "$ON" "$OFF"; do
 done
 
 # ---------------------------------------------------------------- (d) errors
-note "(d) $GLINT_BIN compare --ref $REF $ON $OFF --json"
-"$GLINT_BIN" compare --ref "$REF" "$ON" "$OFF" --json > "$OUTDIR/compare.json" ||
+REF_ARGS=(--ref "$REF")
+[[ -z $REF_A ]] || REF_ARGS=(--ref-halves "$REF_A" "$REF_B")
+note "(d) $GLINT_BIN compare ${REF_ARGS[*]} $ON $OFF --json"
+"$GLINT_BIN" compare "${REF_ARGS[@]}" "$ON" "$OFF" --json > "$OUTDIR/compare.json" ||
   die "glint compare failed (see above)"
-read -r RMSE_ON REL_ON RMSE_OFF REL_OFF < <(python3 - "$OUTDIR/compare.json" <<'PY'
+# RMSE relMSE, corrected RMSE relMSE (— without halves) of on, then off; the reference's noise
+read -r RMSE_ON REL_ON CRMSE_ON CREL_ON RMSE_OFF REL_OFF CRMSE_OFF CREL_OFF REF_NOISE < <(python3 - "$OUTDIR/compare.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 imgs = d["images"]
 assert len(imgs) == 2, "expected two images in compare.json"
+fmt = lambda v: "-" if v is None else "%.6g" % v
 vals = []
 for im in imgs:
     o = im["overall"]
-    vals += [o["rmse"], o["rel_mse"]]
-print(" ".join("%.6g" % v for v in vals))
+    vals += [o["rmse"], o["rel_mse"], o.get("rmse_corrected"), o.get("rel_mse_corrected")]
+vals.append(imgs[0]["overall"].get("ref_noise_rms"))
+print(" ".join(fmt(v) for v in vals))
 PY
 ) || true
-[[ -n ${REL_OFF:-} ]] || die "could not read the errors from $OUTDIR/compare.json"
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.3g", a / b; else print "inf" }'; }
+[[ -n ${REF_NOISE:-} ]] || die "could not read the errors from $OUTDIR/compare.json"
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "-" || b == "-") print "-"; else if (b > 0) printf "%.3g", a / b; else print "inf" }'; }
 RMSE_RATIO=$(ratio "$RMSE_OFF" "$RMSE_ON")
 REL_RATIO=$(ratio "$REL_OFF" "$REL_ON")
+CRMSE_RATIO=$(ratio "$CRMSE_OFF" "$CRMSE_ON")
+CREL_RATIO=$(ratio "$CREL_OFF" "$CREL_ON")
 
 # ---------------------------------------------------------------- (e) crops
 if (( ${#CROPS[@]} == 0 )); then
@@ -317,22 +362,25 @@ oiiotool "${oview[@]}" --mosaic:pad=4 3x1 --colorconvert linear sRGB -d uint8 -o
 # ---------------------------------------------------------------- (f) summary
 REF_SPP_SHOWN=$(exr_attr "$REF" glint:spp)
 DEF_SHOWN=${SORTED_DEFINES:-—}
-HEADER="| scene | defines | film | T (s) | spp on | spp off | RMSE on | RMSE off | RMSE off/on | relMSE on | relMSE off | relMSE off/on | reference |
-|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-ROW="| $STEM | \`$DEF_SHOWN\` | ${W}×${H} | $T | $SPP_ON | $SPP_OFF | $RMSE_ON | $RMSE_OFF | $RMSE_RATIO | $REL_ON | $REL_OFF | $REL_RATIO | ${REF_SPP_SHOWN:-?} spp, glints off |"
+HEADER="| scene | defines | film | T (s) | spp on | spp off | RMSE on | RMSE off | RMSE off/on | relMSE on | relMSE off | relMSE off/on | RMSE corr. on | RMSE corr. off | off/on | relMSE corr. on | relMSE corr. off | off/on | reference (its noise) |
+|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+ROW="| $STEM | \`$DEF_SHOWN\` | ${W}×${H} | $T | $SPP_ON | $SPP_OFF | $RMSE_ON | $RMSE_OFF | $RMSE_RATIO | $REL_ON | $REL_OFF | $REL_RATIO | $CRMSE_ON | $CRMSE_OFF | $CRMSE_RATIO | $CREL_ON | $CREL_OFF | $CREL_RATIO | ${REF_SPP_SHOWN:-?} spp, glints off ($REF_NOISE) |"
 {
   echo "$HEADER"
   echo "$ROW"
   echo
   echo "Render times (s): glints on $SECS_ON, glints off $SECS_OFF; peak memory (MiB): on $MEM_ON, off $MEM_OFF."
-  echo "Ratios > 1: glints on has the lower error at equal time. Crops (reference | glints on | glints off, exposure $EXPOSURE):"
+  echo "Ratios > 1: glints on has the lower error at equal time. \"corr.\": the squared errors less the reference's own noise (its two halves' (A-B)^2/4; image_compare.h), - without halves."
+  echo "Crops (reference | glints on | glints off, exposure $EXPOSURE):"
   for p in "${CROP_PNGS[@]}"; do echo "![]($(basename "$p"))"; done
 } > "$OUTDIR/summary.md"
 cat > "$OUTDIR/summary.json" <<EOF
 {"scene": "$STEM", "defines": "$SORTED_DEFINES", "width": $W, "height": $H, "time_budget": $T,
- "on": {"spp": $SPP_ON, "seconds": $SECS_ON, "rmse": $RMSE_ON, "rel_mse": $REL_ON},
- "off": {"spp": $SPP_OFF, "seconds": $SECS_OFF, "rmse": $RMSE_OFF, "rel_mse": $REL_OFF},
- "rmse_ratio_off_on": "$RMSE_RATIO", "rel_mse_ratio_off_on": "$REL_RATIO"}
+ "on": {"spp": $SPP_ON, "seconds": $SECS_ON, "rmse": $RMSE_ON, "rel_mse": $REL_ON, "rmse_corrected": "$CRMSE_ON", "rel_mse_corrected": "$CREL_ON"},
+ "off": {"spp": $SPP_OFF, "seconds": $SECS_OFF, "rmse": $RMSE_OFF, "rel_mse": $REL_OFF, "rmse_corrected": "$CRMSE_OFF", "rel_mse_corrected": "$CREL_OFF"},
+ "reference_noise_rms": "$REF_NOISE",
+ "rmse_ratio_off_on": "$RMSE_RATIO", "rel_mse_ratio_off_on": "$REL_RATIO",
+ "rmse_corrected_ratio_off_on": "$CRMSE_RATIO", "rel_mse_corrected_ratio_off_on": "$CREL_RATIO"}
 EOF
 note "(f) wrote $OUTDIR/summary.md"
 echo "$HEADER"
