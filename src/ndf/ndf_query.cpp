@@ -520,11 +520,15 @@ NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, con
   NdfResult result;
   Geometry geo = make_geometry(tree, kernel, query);
   double sum = 0.0;
-  auto accumulate = [&sum](const TexelTriangle&, const SlopeTriangle&, double c) {
+  glm::dvec2 moment(0.0);  // Σ c_i (centroid_i − centre)
+  const glm::dvec2 centre = kernel.center();
+  auto accumulate = [&sum, &moment, centre](const TexelTriangle& tri, const SlopeTriangle&, double c) {
     sum += c;
+    moment += c * (FootprintKernel::centroid(tri) - centre);
     return true;
   };
   traverse(tree, geo, &result.stats, accumulate);
+  if (sum > 0.0) result.offset = moment / sum;
   const bool residual = geo.test == Test::Clamp && query.mode == NdfMode::Rough;
   // Z only when needed: most smooth queries of a sparse map find nothing (the kernel's rows
   // are built lazily, footprint.h).

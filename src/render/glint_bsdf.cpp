@@ -57,6 +57,12 @@ glm::dvec3 direction_change(glm::dvec3 w, double distance, glm::dvec3 dp) {
 // at equal time the whole frame came out no better, 0.29 vs 0.22 between two seeds.)
 constexpr double kPixelLatticeMinCells = 36.0;
 
+// The pixel footprint's denser lattices (pixel_query_kernel): a query predicted to find at
+// least kDenseMinCells of its lattice's cells gets a lattice with GlintParams::
+// highlight_cells of them predicted, of at most kDenseMaxCells cells in all.
+constexpr double kDenseMinCells = 16.0;
+constexpr double kDenseMaxCells = 16384.0;
+
 }  // namespace
 
 GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame,
@@ -103,6 +109,9 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
                                                      std::clamp(double(pixel->filter_radius / s), 3.0, 5.0));
   m_pixel_kernel.emplace(pf, params.map->map().width(), params.map->map().height(),
                          FootprintLattice{c_lattice, lattice_u});
+  m_pixel_footprint = pf;
+  m_pixel_lattice_c = c_lattice;
+  m_lattice_u = lattice_u;
   // Only where the lattice bounds its cost: unsubsampled, its 2 × (4/3)² the hit
   // footprint's area made the throughput benchmark's queries 2.5× slower, and with short
   // strides (a few texels per pixel, grazing) 1.5×.
@@ -125,11 +134,40 @@ NdfQuery GlintBsdf::linearized_query(const NdfQuery& at_centre) const {
   return q;
 }
 
+const FootprintKernel& GlintBsdf::pixel_query_kernel(const NdfQuery& q,
+                                                      std::optional<FootprintKernel>* dense) const {
+  if (!m_pixel_kernel) return m_kernel;
+  const FootprintKernel& k = *m_pixel_kernel;
+  if (!(m_params->highlight_cells > 0.0)) return k;
+  const NormalMap& map = m_params->map->map();
+  // g(t) = h~ − n~_s over the footprint (make_geometry's A, per texel): its spread, the
+  // standard deviation per axis under the Gaussian kernel, widens the box by 2σ.
+  const glm::dmat2 d = q.dhalf_duv - q.dnormal_duv;
+  const glm::dmat2 a(d[0] / double(map.width()), d[1] / double(map.height()));
+  const glm::dmat2 var = a * k.covariance() * glm::transpose(a);
+  const double r = q.mode == NdfMode::Smooth ? 0.0
+                   : q.mode == NdfMode::Conservative ? kClampRadius999 : kClampRadius95;
+  const glm::dvec2 half = r * q.alpha + 2.0 * glm::sqrt(glm::dvec2(var[0][0], var[1][1]));
+  const double fraction = m_params->map->histogram().mass(q.half_slope - half, q.half_slope + half);
+  // Cells of the lattice inside the truncation ellipse, and how many g is predicted to find.
+  const double stride_cells = double(k.stride().x * k.stride().y);
+  const double cells = kPi * sqr(k.truncation()) * std::sqrt(glm::determinant(k.covariance())) / stride_cells;
+  const double found = cells * fraction;
+  if (!(found >= kDenseMinCells)) return k;
+  const double denser = std::min(m_params->highlight_cells / found, kDenseMaxCells / cells);
+  if (!(denser >= 2.0)) return k;
+  // Strides scale as 1/c per axis: c √denser divides the cells per lattice point by denser.
+  dense->emplace(m_pixel_footprint, map.width(), map.height(),
+                 FootprintLattice{m_pixel_lattice_c * std::sqrt(denser), m_lattice_u});
+  return **dense;
+}
+
 GlintBsdf::LinearizationPoint GlintBsdf::linearization_point(glm::vec3 wo, glm::vec3 wi,
                                                              const DirectionSource& wo_source,
-                                                             const DirectionSource& wi_source) const {
+                                                             const DirectionSource& wi_source,
+                                                             glm::dvec3 shift_l) const {
   LinearizationPoint lp;
-  const glm::dvec3 offset = m_pixel_offset_l;  // 0 without a pixel footprint
+  const glm::dvec3 offset = m_pixel_offset_l + shift_l;  // m_pixel_offset_l: 0 without a pixel footprint
   auto aim = [&](glm::vec3 w, const DirectionSource& src, double* distance) {
     if (src.at_infinity) return m_frame.to_local(w);
     const glm::dvec3 d = glm::dvec3(m_frame.to_local(src.point - m_p)) - offset;
@@ -143,6 +181,27 @@ GlintBsdf::LinearizationPoint GlintBsdf::linearization_point(glm::vec3 wo, glm::
 
 glm::vec3 GlintBsdf::fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const {
   return fresnel_conductor(cos_oh, m_params->eta, m_params->k) * static_cast<float>(masking(wo_l, wi_l));
+}
+
+glm::vec3 GlintBsdf::prefactor_where_found(const NdfResult& r, glm::vec3 wo, glm::vec3 wi,
+                                           const DirectionSource& wo_source,
+                                           const DirectionSource& wi_source,
+                                           const LinearizationPoint& centre, glm::vec3 h_centre) const {
+  const NormalMap& map = m_params->map->map();
+  const glm::dvec2 duv = r.offset / glm::dvec2(map.width(), map.height());
+  const glm::dvec3 dp = m_dpdu_l * duv.x + m_dpdv_l * duv.y;
+  const LinearizationPoint at = linearization_point(wo, wi, wo_source, wi_source, dp);
+  const glm::vec3 sum = at.wo_l + at.wi_l;
+  const glm::vec3 wi_hit = m_frame.to_local(wi);
+  if (!(at.wo_l.z > 0.0f && at.wi_l.z > 0.0f && sum.z > 0.0f && wi_hit.z > 0.0f))
+    return prefactor(centre.wo_l, centre.wi_l, h_centre);
+  float ratio = at.wi_l.z / wi_hit.z;
+  if (!wi_source.at_infinity && at.dist_i > 0.0)
+  {
+    const glm::dvec3 to_light = glm::dvec3(wi_source.point - m_p);
+    ratio *= static_cast<float>(glm::dot(to_light, to_light) / (at.dist_i * at.dist_i));
+  }
+  return prefactor(at.wo_l, at.wi_l, glm::normalize(sum)) * ratio;
 }
 
 glm::vec3 GlintBsdf::prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) const {
@@ -173,8 +232,11 @@ GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const Direction
     return slope_derivative(h, dh);
   };
   q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
-  const NdfResult r = evaluate_ndf(m_params->map->tree(), linearized_kernel(), linearized_query(q));
-  const glm::vec3 pre = prefactor(wo_l, wi_l, glm::vec3(h));
+  const NdfQuery lq = linearized_query(q);
+  std::optional<FootprintKernel> dense;
+  const NdfResult r = evaluate_ndf(m_params->map->tree(), pixel_query_kernel(lq, &dense), lq);
+  if (!(r.value > 0.0)) return {};  // most smooth queries of a sparse map find nothing
+  const glm::vec3 pre = prefactor_where_found(r, wo, wi, wo_source, wi_source, lp, glm::vec3(h));
   return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic)};
 }
 
@@ -297,7 +359,9 @@ GlintEval GlintBsdf::eval_linearized_dielectric(const LinearizationPoint& lp, gl
     return slope_derivative(h, dh);
   };
   q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
-  const NdfResult r = evaluate_ndf(m_params->map->tree(), linearized_kernel(), linearized_query(q));
+  const NdfQuery lq = linearized_query(q);
+  std::optional<FootprintKernel> dense;
+  const NdfResult r = evaluate_ndf(m_params->map->tree(), pixel_query_kernel(lq, &dense), lq);
   const double c2 = h.z * h.z, pre = d->terms.value / (c2 * c2);
   return {glm::vec3(static_cast<float>(pre * r.value)), glm::vec3(static_cast<float>(pre * r.deterministic))};
 }

@@ -11,7 +11,8 @@
 namespace glint {
 
 GlintMap::GlintMap(NormalMap map, std::string name)
-    : m_map(std::move(map)), m_tree(std::make_unique<SlopeTree>(m_map)), m_name(std::move(name)) {
+    : m_map(std::move(map)), m_histogram(m_map), m_tree(std::make_unique<SlopeTree>(m_map)),
+      m_name(std::move(name)) {
   glm::dvec2 sum(0.0);
   const int w = m_map.width(), h = m_map.height();
   for (int y = 0; y < h; ++y) {  // per-row partial sums in float, the rows in double

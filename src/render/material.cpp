@@ -256,6 +256,7 @@ GlintParams glint_param(const BsdfDesc& d, BuildContext& ctx) {
     throw Error(where(d) + ": glint BSDF: alpha_u and alpha_v must both be 0 (smooth) or both > 0");
   g.mode = p.get_string("mode", "rough") == "conservative" ? NdfMode::Conservative : NdfMode::Rough;
   g.lattice_sigma = p.get_float("lattice_sigma", g.lattice_sigma);
+  g.highlight_cells = p.get_float("highlight_cells", g.highlight_cells);
   if (dielectric) {
     const float eta = eta_param(d);  // η_int/η_ext, Mitsuba's defaults (bk7 in air)
     if (!(eta > 0.0f) || !std::isfinite(eta))

@@ -245,14 +245,14 @@ const std::vector<PluginSpec>& plugin_table() {
         {"sample_visible", K::Bool}}},
       {"bsdf", "twosided", {}},
       {"bsdf", "normalmap", {{"normalmap", K::Texture, R::Any, true}}},
-      // Used by the glint material (coming): parsed and validated today.
+      // The glint material (material.cpp, glint_bsdf.h; docs/scene-format.md).
       {"bsdf", "glint",
        {{"normalmap", K::MapSpec, R::Any, true}, {"tiling", K::Float, R::Positive},
         {"alpha", K::Float, R::NonNegative}, {"alpha_u", K::Float, R::NonNegative},
         {"alpha_v", K::Float, R::NonNegative}, {"material", K::Conductor}, {"eta", K::Color},
         {"k", K::Color}, {"int_ior", K::Ior, R::Positive}, {"ext_ior", K::Ior, R::Positive},
         {"mode", K::Choice, R::Any, false, "rough|conservative"}, {"green_down", K::Bool},
-        {"lattice_sigma", K::Float, R::NonNegative}}},
+        {"lattice_sigma", K::Float, R::NonNegative}, {"highlight_cells", K::Float, R::NonNegative}}},
       {"emitter", "point",
        {{"intensity", K::Color}, {"position", K::Point}, {"to_world", K::Transform}}},
       {"emitter", "spot",

@@ -81,6 +81,48 @@ TEST(NdfQuery, FlatMapSmoothIsDelta) {
   EXPECT_EQ(r.stats.triangles_integrated, 1u);
 }
 
+// NdfResult::offset, where P̄ comes from: on a flat map in the smooth mode a single triangle
+// contributes, the one holding t* where h~(t*) = 0 (5 texels left of the centre and 3
+// below here); with roughness, the mean of the positions sample_ndf_position draws (they
+// follow the same contributions, within the triangles instead of at their centroids).
+TEST(NdfQuery, OffsetIsWhereTheContributionsLie) {
+  NormalMap map(128, 128);
+  SlopeTree tree(map);
+  NdfQuery q = make_query({0.5, 0.5}, 4.0, 128, glm::dvec2(0.0), NdfMode::Smooth);
+  q.dhalf_duv = glm::dmat2(0.3 * 128, 0.0, 0.0, 0.2 * 128);  // per texel: 0.3, 0.2
+  q.half_slope = {0.3 * 5.0, -0.2 * 3.0};
+  const NdfResult r = evaluate_ndf(tree, q);
+  ASSERT_EQ(r.stats.triangles_integrated, 1u);
+  EXPECT_LT(glm::length(r.offset - glm::dvec2(-5.0, 3.0)), 1.0) << r.offset.x << " " << r.offset.y;
+  // Nothing found: 0.
+  q.half_slope = {50.0, 0.0};
+  EXPECT_EQ(evaluate_ndf(tree, q).offset, glm::dvec2(0.0));
+
+  GeneratedMap g = make_map(NormalMapKind::Bumps, 128, 5);
+  NdfQuery rough = make_query({0.41, 0.63}, 6.0, 128, glm::dvec2(0.08), NdfMode::Conservative);
+  rough.half_slope = {0.05, -0.02};
+  rough.dhalf_duv = glm::dmat2(0.004 * 128, 0.0, 0.0, 0.003 * 128);
+  const FootprintKernel k(rough.footprint, 128, 128);
+  const NdfResult rr = evaluate_ndf(*g.tree, k, rough);
+  ASSERT_GT(rr.stats.triangles_integrated, 20u);
+  Rng rng(3);
+  glm::dvec2 mean(0.0);
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    NdfPositionSample ps;
+    ASSERT_TRUE(sample_ndf_position(*g.tree, k, rough,
+                                    {rng.next_double(), rng.next_double(), rng.next_double(), rng.next_double()}, &ps));
+    // Unwrapped texel coordinates of the sample, relative to the kernel's centre.
+    glm::dvec2 t(ps.uv.x * 128 - 0.5, ps.uv.y * 128 - 0.5);
+    t += 128.0 * glm::round((k.center() - t) / 128.0);
+    mean += (t - k.center()) / double(n);
+  }
+  EXPECT_LT(glm::length(mean - rr.offset), 0.3) << "sampled " << mean.x << " " << mean.y << ", offset "
+                                                << rr.offset.x << " " << rr.offset.y;
+  EXPECT_GT(glm::length(rr.offset), 1.0) << "the contributions must lie off the centre";
+  std::printf("rough offset %.3f %.3f, sampled mean %.3f %.3f\n", rr.offset.x, rr.offset.y, mean.x, mean.y);
+}
+
 // ∫ P̄ dh~ = 1 with h~ constant over the footprint (DESIGN §6).
 TEST(NdfQuery, IntegratesToOneOverHalfVectorSlopes) {
   GeneratedMap g = make_map(NormalMapKind::Bumps, 128, 5);

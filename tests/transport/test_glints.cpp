@@ -126,6 +126,21 @@ TEST(Glints, RoughGlintsUnderAnEnvironmentConvergeToGlintsOff) {
                "rough glints under an environment, on vs off");
 }
 
+// Per pixel: the mean over `seeds` images (seeds seed0, seed0 + 1, ...) of the red channel
+// and of its square.
+void pixel_moments(const Scene& scene, int seeds, int64_t spp, uint64_t seed0, std::vector<double>* m1,
+                   std::vector<double>* m2) {
+  m1->assign(kRes * kRes, 0.0);
+  m2->assign(kRes * kRes, 0.0);
+  for (int k = 0; k < seeds; ++k) {
+    const Image img = render_image(scene, spp, seed0 + uint64_t(k));
+    for (int i = 0; i < kRes * kRes; ++i) {
+      const double v = img.pixels[3 * size_t(i)];
+      (*m1)[i] += v / seeds, (*m2)[i] += v * v / seeds;
+    }
+  }
+}
+
 // The pixel filter applied once, pixel by pixel (not only in block means): a small light
 // mirrored by a flat rough map is a highlight a few pixels wide. Estimated at fixed h (MIS
 // with BSDF sampling) the footprint did not spread it: its edge pixels came out a third too
@@ -146,46 +161,76 @@ TEST(Glints, SmallHighlightMatchesTheRoughConductorPixelByPixel) {
   const auto rough = load(xml("<bsdf type=\"roughconductor\"><string name=\"material\" value=\"Cu\"/>"
                               "<float name=\"alpha\" value=\"0.0025\"/></bsdf>"), true);
   const int seeds = 16;
-  // Per pixel: the mean over the seeds of the red channel and of its square.
-  auto pixel_moments = [&](const Scene& scene, uint64_t seed0, std::vector<double>* m1, std::vector<double>* m2) {
-    m1->assign(kRes * kRes, 0.0);
-    m2->assign(kRes * kRes, 0.0);
-    for (int k = 0; k < seeds; ++k) {
-      const Image img = render_image(scene, 256, seed0 + uint64_t(k));
-      for (int i = 0; i < kRes * kRes; ++i) {
-        const double v = img.pixels[3 * size_t(i)];
-        (*m1)[i] += v / seeds, (*m2)[i] += v * v / seeds;
-      }
-    }
-  };
   std::vector<double> b1, b2;
-  pixel_moments(*rough, 2200, &b1, &b2);
+  pixel_moments(*rough, seeds, 256, 2200, &b1, &b2);
   const double peak = *std::max_element(b1.begin(), b1.end());
   // Tiling 1: ~4 texels per pixel, the split (jitter + footprint σ/√2, weight w(x));
   // tiling 8: ~33, the pixel footprint (glint_bsdf.h).
   for (double tiling : {1.0, 8.0}) {
     const auto glint = load(xml(glint_bsdf("flat:1024", 0.0025, tiling)), true);
     std::vector<double> a1, a2;
-    pixel_moments(*glint, 2100, &a1, &a2);
+    pixel_moments(*glint, seeds, 256, 2100, &a1, &a2);
     int bright = 0;
+    double worst = 0.0;
     for (int i = 0; i < kRes * kRes; ++i) {
       if (b1[i] < 0.1 * peak) continue;
       ++bright;
       const double se = std::sqrt((std::max(0.0, a2[i] - a1[i] * a1[i]) + std::max(0.0, b2[i] - b1[i] * b1[i])) /
                                   (seeds - 1));
+      worst = std::max(worst, std::abs(a1[i] / b1[i] - 1.0));
       EXPECT_LT(std::abs(a1[i] - b1[i]), 4.5 * se + 0.01 * b1[i])
           << "tiling " << tiling << ", pixel " << i % kRes << "," << i / kRes << ": glint " << a1[i] << " vs "
           << b1[i] << " ± " << se;
     }
     EXPECT_GE(bright, 4) << "the highlight must cover a few pixels";
     EXPECT_LE(bright, 64) << "and stay small";
-    std::printf("small highlight, tiling %g: %d bright pixels, peak %.1f\n", tiling, bright, peak);
+    std::printf("small highlight, tiling %g: %d bright pixels, peak %.1f, worst relative difference %.4f\n",
+                tiling, bright, peak, worst);
   }
 }
 
+// A small light mirrored by the flat metal between scratches, with the pixel footprint
+// (tiling 8: ~33 texels per pixel): the map's slope histogram predicts that the highlight's
+// queries find many lattice cells, so they take a denser lattice (GlintParams::
+// highlight_cells). Both lattices must give the same image (the density is chosen before
+// the lattice's offset is drawn), and the denser one less noise in the highlight.
+TEST(Glints, DenseHighlightLatticeKeepsTheMeanAndCutsTheNoise) {
+  auto xml = [](const std::string& extra) {
+    return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"
+                     "<rotate x=\"1\" angle=\"-90\"/></transform>" +
+                         glint_bsdf("scratches:1024:seed=3", 0.0025, 8.0, extra) + "</shape>\n"
+                     "<shape type=\"sphere\"><point name=\"center\" x=\"0\" y=\"2.2\" z=\"-2.2\"/>"
+                     "<float name=\"radius\" value=\"0.0025\"/><emitter type=\"area\"><rgb name=\"radiance\" "
+                     "value=\"20000\"/></emitter></shape>\n",
+                     "0, 3, 3", "0, 0, 0", kRes, kRes, 7.5, 2, "gaussian");
+  };
+  const auto dense = load(xml(""), true);
+  const auto sparse = load(xml("<float name=\"highlight_cells\" value=\"0\"/>"), true);
+  const int seeds = 12;
+  std::vector<double> d1, d2, s1, s2;
+  pixel_moments(*dense, seeds, 32, 3100, &d1, &d2);
+  pixel_moments(*sparse, seeds, 32, 3200, &s1, &s2);
+  const double peak = *std::max_element(s1.begin(), s1.end());
+  double var_dense = 0.0, var_sparse = 0.0;
+  int bright = 0;
+  for (int i = 0; i < kRes * kRes; ++i) {
+    if (s1[i] < 0.1 * peak) continue;
+    ++bright;
+    const double vd = std::max(0.0, d2[i] - d1[i] * d1[i]), vs = std::max(0.0, s2[i] - s1[i] * s1[i]);
+    var_dense += vd;
+    var_sparse += vs;
+    EXPECT_LT(std::abs(d1[i] - s1[i]), 4.5 * std::sqrt((vd + vs) / (seeds - 1)) + 1e-3 * s1[i])
+        << "pixel " << i % kRes << "," << i / kRes << ": dense " << d1[i] << ", sparse " << s1[i];
+  }
+  EXPECT_GE(bright, 4);
+  EXPECT_LT(var_dense, 0.75 * var_sparse) << "the denser lattice must cut the highlight's noise";
+  std::printf("highlight: %d bright pixels, summed variance per image dense %.4g, sparse %.4g\n", bright,
+              var_dense, var_sparse);
+}
+
 // The pixel footprint (glint_bsdf.h): a first hit's linearized evaluation filters the whole
-// pixel about its centre, so it must not depend on where in the pixel the camera sample
-// landed — on a map with texel-scale content (a flat map cannot tell where a footprint
+// pixel about its centre, so the light's estimate must not depend on where in the pixel the
+// camera sample landed — on a map with texel-scale content (a flat map cannot tell where a footprint
 // sits). Tiling 24 at 32²: ~35 texels per pixel, the pixel footprint is in use.
 TEST(Glints, PixelFootprintDoesNotDependOnTheJitter) {
   const auto scene = load(plate_scene(glint_bsdf("scratches:128:seed=4", 0.03, 24.0)), true);
@@ -208,7 +253,11 @@ TEST(Glints, PixelFootprintDoesNotDependOnTheJitter) {
       const ShadingBsdf bsdf = scene->material_of(si.mesh_id).at(si, glm::vec2(0.3f, 0.7f), &pixel);
       ASSERT_TRUE(bsdf.glint && bsdf.glint->has_pixel_footprint());
       const glm::vec3 wi = glm::normalize(light - si.p);
-      const double f = bsdf.glint->eval_linearized(si.wo, wi, {eye, false}, {light, false}, glm::dvec3(0.5)).f_deterministic.x;
+      // What the point light's estimate holds: f cos θi / d² at the hit (the evaluation
+      // corrects for where the hit is: GlintBsdf::prefactor_where_found).
+      const double d2 = glm::dot(light - si.p, light - si.p);
+      const double f = bsdf.glint->eval_linearized(si.wo, wi, {eye, false}, {light, false}, glm::dvec3(0.5)).f_deterministic.x *
+                       std::abs(glm::dot(wi, si.ns)) / d2;
       if (first < 0.0) {
         first = f;
         nonzero += f > 0.0;

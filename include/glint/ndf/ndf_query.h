@@ -49,6 +49,11 @@ struct NdfResult {
   double value = 0.0;          // P̄ estimate: deterministic + residual (unbiased)
   double deterministic = 0.0;  // clamped part: use it for MIS weights (DESIGN §6)
   double residual = 0.0;       // one-sample estimate of what the clamp left out
+  // Where the deterministic part lies: Σ c_i (centroid_i − centre) / Σ c_i over the
+  // contributing triangles i (c_i their weighted contributions), in texels from the
+  // kernel's centre; 0 when none contributed. (What a caller needs to evaluate the
+  // integrand's slowly varying factors where P̄ comes from, not at the centre.)
+  glm::dvec2 offset{0.0};
   NdfStats stats;
 };
 

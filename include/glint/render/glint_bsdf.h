@@ -53,6 +53,10 @@ struct GlintParams {
   // Large footprints are subsampled on a random lattice with at least this many lattice
   // steps per footprint standard deviation (footprint.h, FootprintLattice); 0 = never.
   double lattice_sigma = 1.0;
+  // A pixel footprint's query that the map's slope histogram predicts to find at least 16
+  // of its lattice's cells takes a denser lattice, predicted to find this many
+  // (GlintBsdf::pixel_query_kernel); 0 = never.
+  double highlight_cells = 512.0;
 };
 
 // Where the directions at a glint point come from, for the linearized half vector: a point
@@ -99,13 +103,21 @@ class GlintBsdf {
   // footprint's density in texels (√2 lattice_sigma steps per σ). It is used only when
   // its lattice keeps at most 1 cell in 36 (a pixel of ≳ 17 texels across: 256² on an 8k
   // map), where the lattice bounds its cost; smaller footprints keep the split, whose query
-  // covers half the area.
+  // covers half the area. Where a linearized query is predicted to find many of its
+  // lattice's cells, it takes a denser lattice (pixel_query_kernel).
+
   GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame,
             glm::dvec2 lattice_u = glm::dvec2(0.5), const PixelSample* pixel = nullptr);
 
   // f with h~ linearized over the footprint (light sampling) — the pixel footprint when
   // there is one, linearized about the pixel centre (linearization_point). wo, wi: unit,
   // world, at the hit. residual_u: the rough mode's residual uniforms.
+  // Conductor base: the factors besides P̄ are taken where the query found P̄ (the mean
+  // position of its contributions, NdfResult::offset) rather than at the centre, and f is
+  // scaled by the light's cos θi / d² there over the same at the hit: the caller's light
+  // estimate, which uses the hit's, then holds the pixel integral's value to first order
+  // in how far the highlight lies from the centre (beside a small highlight: half a pixel
+  // or more). So f depends on the hit for a finite light; f cos θi / d² at the hit does not.
   GlintEval eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
                             const DirectionSource& wi_source, glm::dvec3 residual_u) const;
   // f at fixed h (no linearization): consistent with sample() and pdf().
@@ -185,6 +197,12 @@ class GlintBsdf {
  private:
   glm::vec3 fresnel_masking(glm::vec3 wo_l, glm::vec3 wi_l, float cos_oh) const;  // F G
   glm::vec3 prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) const;  // F G / (4 cos cos cos⁴)
+  struct LinearizationPoint;
+  // eval_linearized's prefactor, and the light's solid angle and cosine, where the query
+  // found P̄ (NdfResult::offset) instead of at the footprint's centre: see eval_linearized.
+  glm::vec3 prefactor_where_found(const NdfResult& r, glm::vec3 wo, glm::vec3 wi,
+                                  const DirectionSource& wo_source, const DirectionSource& wi_source,
+                                  const LinearizationPoint& centre, glm::vec3 h_centre) const;
   // The dielectric base (glint_bsdf.cpp, "Dielectric base").
   // Where eval_linearized linearizes h~: the centre of its footprint — the hit, or with a
   // pixel footprint the pixel centre's point on the tangent plane, wo and wi re-aimed from
@@ -193,8 +211,10 @@ class GlintBsdf {
     glm::vec3 wo_l{0.0f}, wi_l{0.0f};  // local frame
     double dist_o = 0.0, dist_i = 0.0;
   };
+  // shift_l: a further offset (local frame) from the footprint's centre.
   LinearizationPoint linearization_point(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
-                                         const DirectionSource& wi_source) const;
+                                         const DirectionSource& wi_source,
+                                         glm::dvec3 shift_l = glm::dvec3(0.0)) const;
   GlintEval eval_linearized_dielectric(const LinearizationPoint& lp, glm::dvec3 residual_u) const;
   GlintEval eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const;
   std::optional<BsdfSample> sample_dielectric(glm::vec3 wo_l, const double u[5], double u_lobe) const;
@@ -221,14 +241,27 @@ class GlintBsdf {
   // The pixel footprint (see the constructor), its centre minus the hit's (map uv) and the
   // pixel centre's point minus the hit (local frame).
   std::optional<FootprintKernel> m_pixel_kernel;
+  Footprint m_pixel_footprint;      // what m_pixel_kernel was built from, for denser lattices
+  double m_pixel_lattice_c = 0.0;   // its lattice steps per σ
+  glm::dvec2 m_lattice_u{0.5};      // the hit's lattice uniforms
   glm::dvec2 m_pixel_shift{0.0};
   glm::dvec3 m_pixel_offset_l{0.0};
   glm::dvec3 m_camera_l{0.0};  // the pixel-centre ray's origin minus the hit (local frame)
   float m_fixed_h_weight = 1.0f;
-  // The kernel eval_linearized uses, and its query (h~ at that kernel's centre) with the
-  // base normal's slope there subtracted.
-  const FootprintKernel& linearized_kernel() const { return m_pixel_kernel ? *m_pixel_kernel : m_kernel; }
+  // eval_linearized's query (h~ at its kernel's centre) with the base normal's slope there
+  // subtracted.
   NdfQuery linearized_query(const NdfQuery& at_centre) const;
+  // The kernel of a linearized query q (linearized_query's): the hit's footprint, or the
+  // pixel footprint, or, where the map's slope histogram predicts that q finds many of the
+  // pixel footprint's lattice cells (GlintParams::highlight_cells), a denser lattice of the
+  // same footprint built into *dense. A highlight of the
+  // base surface (a small light mirrored by the flat metal between the scratches) spreads
+  // over thousands of the footprint's texels, of which the 1-in-300 lattice keeps a few
+  // dozen: its noise was most of the default scene's error. The prediction uses g at the
+  // centre, its spread over the footprint and the lobe's clamp radius against the whole
+  // map's histogram — never the lattice's offset — so each lattice stays unbiased (the
+  // density is chosen before its offset is drawn).
+  const FootprintKernel& pixel_query_kernel(const NdfQuery& q, std::optional<FootprintKernel>* dense) const;
 };
 
 }  // namespace glint

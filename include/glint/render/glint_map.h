@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glint/ndf/normal_map.h>
+#include <glint/ndf/slope_histogram.h>
 #include <glint/ndf/slope_tree.h>
 
 #include <map>
@@ -28,10 +29,13 @@ class GlintMap {
   glm::dvec2 slope_at(glm::dvec2 t) const;
   // Root-mean-square texel slope per axis over the whole map (the spread of its normals).
   glm::dvec2 rms_slope() const { return m_rms_slope; }
+  // How the texel slopes are spread (the pixel footprint's lattice density, glint_bsdf.h).
+  const SlopeHistogram& histogram() const { return m_histogram; }
 
  private:
   NormalMap m_map;
   glm::dvec2 m_rms_slope{0.0};
+  SlopeHistogram m_histogram;
   std::unique_ptr<SlopeTree> m_tree;
   std::string m_name;
 };
