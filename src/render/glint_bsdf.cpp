@@ -83,7 +83,7 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
   // The pixel footprint is used only with a sparse lattice (see the header): skip the
   // set-up where none could qualify (FootprintKernel::lattice_strides's own first test, on
   // the hit's differentials). Without it eval_linearized keeps the hit's footprint and w(x).
-  const double c_lattice = params.lattice_sigma * std::sqrt(2.0);
+  const double c_lattice = pixel_lattice_sigma();
   if (!(c_lattice > 0.0)) return;
   const glm::dvec2 size(params.map->map().width(), params.map->map().height());
   const glm::dvec2 jx = glm::dvec2(si.diff.duvdx) * params.tiling * size, jy = glm::dvec2(si.diff.duvdy) * params.tiling * size;
@@ -110,7 +110,6 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
   m_pixel_kernel.emplace(pf, params.map->map().width(), params.map->map().height(),
                          FootprintLattice{c_lattice, lattice_u});
   m_pixel_footprint = pf;
-  m_pixel_lattice_c = c_lattice;
   m_lattice_u = lattice_u;
   // Only where the lattice bounds its cost: unsubsampled, its 2 × (4/3)² the hit
   // footprint's area made the throughput benchmark's queries 2.5× slower, and with short
@@ -158,7 +157,7 @@ const FootprintKernel& GlintBsdf::pixel_query_kernel(const NdfQuery& q,
   if (!(denser >= 2.0)) return k;
   // Strides scale as 1/c per axis: c √denser divides the cells per lattice point by denser.
   dense->emplace(m_pixel_footprint, map.width(), map.height(),
-                 FootprintLattice{m_pixel_lattice_c * std::sqrt(denser), m_lattice_u});
+                 FootprintLattice{pixel_lattice_sigma() * std::sqrt(denser), m_lattice_u});
   return **dense;
 }
 
@@ -196,8 +195,7 @@ glm::vec3 GlintBsdf::prefactor_where_found(const NdfResult& r, glm::vec3 wo, glm
   if (!(at.wo_l.z > 0.0f && at.wi_l.z > 0.0f && sum.z > 0.0f && wi_hit.z > 0.0f))
     return prefactor(centre.wo_l, centre.wi_l, h_centre);
   float ratio = at.wi_l.z / wi_hit.z;
-  if (!wi_source.at_infinity && at.dist_i > 0.0)
-  {
+  if (!wi_source.at_infinity && at.dist_i > 0.0) {
     const glm::dvec3 to_light = glm::dvec3(wi_source.point - m_p);
     ratio *= static_cast<float>(glm::dot(to_light, to_light) / (at.dist_i * at.dist_i));
   }

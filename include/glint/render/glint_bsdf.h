@@ -241,9 +241,11 @@ class GlintBsdf {
   // The pixel footprint (see the constructor), its centre minus the hit's (map uv) and the
   // pixel centre's point minus the hit (local frame).
   std::optional<FootprintKernel> m_pixel_kernel;
-  Footprint m_pixel_footprint;      // what m_pixel_kernel was built from, for denser lattices
-  double m_pixel_lattice_c = 0.0;   // its lattice steps per σ
-  glm::dvec2 m_lattice_u{0.5};      // the hit's lattice uniforms
+  Footprint m_pixel_footprint;  // what m_pixel_kernel was built from, for denser lattices
+  glm::dvec2 m_lattice_u{0.5};  // the hit's lattice uniforms
+  // The pixel footprint's lattice steps per σ: the hit footprint's density in texels (its
+  // σ is √2 times the hit footprint's).
+  double pixel_lattice_sigma() const { return m_params->lattice_sigma * std::sqrt(2.0); }
   glm::dvec2 m_pixel_shift{0.0};
   glm::dvec3 m_pixel_offset_l{0.0};
   glm::dvec3 m_camera_l{0.0};  // the pixel-centre ray's origin minus the hit (local frame)
