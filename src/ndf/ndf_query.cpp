@@ -46,15 +46,24 @@ struct Geometry {
   glm::dvec2 g(glm::dvec2 t) const { return g_center + A * (t - center); }
 };
 
+}  // namespace
+
+double clamp_radius(NdfMode mode) { return mode == NdfMode::Conservative ? kClampRadius999 : kClampRadius95; }
+
+glm::dmat2 texel_gradient(const NdfQuery& q, int width, int height) {
+  const glm::dmat2 d = q.dhalf_duv - q.dnormal_duv;
+  return glm::dmat2(d[0] / double(width), d[1] / double(height));
+}
+
+namespace {
+
 Geometry make_geometry(const SlopeTree& tree, const FootprintKernel& kernel, const NdfQuery& q) {
   const NormalMap& map = tree.map();
   Geometry geo{};
   geo.map = &map;
   geo.kernel = &kernel;
   geo.g_center = q.half_slope;
-  // Per-uv derivatives to per-texel: column u divided by width, column v by height.
-  glm::dmat2 d = q.dhalf_duv - q.dnormal_duv;
-  geo.A = glm::dmat2(d[0] / double(map.width()), d[1] / double(map.height()));
+  geo.A = texel_gradient(q, map.width(), map.height());
   geo.center = kernel.center();
   geo.alpha = q.alpha;
   bool smooth = !(q.alpha.x > 0.0 && q.alpha.y > 0.0);
@@ -66,8 +75,7 @@ Geometry make_geometry(const SlopeTree& tree, const FootprintKernel& kernel, con
     geo.test = Test::All;
   } else {
     geo.test = Test::Clamp;
-    double r = q.mode == NdfMode::Conservative ? kClampRadius999 : kClampRadius95;
-    geo.radius2 = r * r;
+    geo.radius2 = sqr(clamp_radius(q.mode));
   }
   return geo;
 }

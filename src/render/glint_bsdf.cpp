@@ -133,20 +133,23 @@ NdfQuery GlintBsdf::linearized_query(const NdfQuery& at_centre) const {
   return q;
 }
 
+NdfResult GlintBsdf::linearized_ndf(const NdfQuery& at_centre) const {
+  const NdfQuery q = linearized_query(at_centre);
+  std::optional<FootprintKernel> dense;
+  return evaluate_ndf(m_params->map->tree(), pixel_query_kernel(q, &dense), q);
+}
+
 const FootprintKernel& GlintBsdf::pixel_query_kernel(const NdfQuery& q,
                                                       std::optional<FootprintKernel>* dense) const {
   if (!m_pixel_kernel) return m_kernel;
   const FootprintKernel& k = *m_pixel_kernel;
   if (!(m_params->highlight_cells > 0.0)) return k;
   const NormalMap& map = m_params->map->map();
-  // g(t) = h~ − n~_s over the footprint (make_geometry's A, per texel): its spread, the
-  // standard deviation per axis under the Gaussian kernel, widens the box by 2σ.
-  const glm::dmat2 d = q.dhalf_duv - q.dnormal_duv;
-  const glm::dmat2 a(d[0] / double(map.width()), d[1] / double(map.height()));
+  // g(t) = h~ − n~_s over the footprint: its spread, the standard deviation per axis under
+  // the Gaussian kernel, widens the lobe's clamp box by 2σ.
+  const glm::dmat2 a = texel_gradient(q, map.width(), map.height());
   const glm::dmat2 var = a * k.covariance() * glm::transpose(a);
-  const double r = q.mode == NdfMode::Smooth ? 0.0
-                   : q.mode == NdfMode::Conservative ? kClampRadius999 : kClampRadius95;
-  const glm::dvec2 half = r * q.alpha + 2.0 * glm::sqrt(glm::dvec2(var[0][0], var[1][1]));
+  const glm::dvec2 half = clamp_radius(q.mode) * q.alpha + 2.0 * glm::sqrt(glm::dvec2(var[0][0], var[1][1]));
   const double fraction = m_params->map->histogram().mass(q.half_slope - half, q.half_slope + half);
   // Cells of the lattice inside the truncation ellipse, and how many g is predicted to find.
   const double stride_cells = double(k.stride().x * k.stride().y);
@@ -230,9 +233,7 @@ GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const Direction
     return slope_derivative(h, dh);
   };
   q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
-  const NdfQuery lq = linearized_query(q);
-  std::optional<FootprintKernel> dense;
-  const NdfResult r = evaluate_ndf(m_params->map->tree(), pixel_query_kernel(lq, &dense), lq);
+  const NdfResult r = linearized_ndf(q);
   if (!(r.value > 0.0)) return {};  // most smooth queries of a sparse map find nothing
   const glm::vec3 pre = prefactor_where_found(r, wo, wi, wo_source, wi_source, lp, glm::vec3(h));
   return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic)};
@@ -357,9 +358,7 @@ GlintEval GlintBsdf::eval_linearized_dielectric(const LinearizationPoint& lp, gl
     return slope_derivative(h, dh);
   };
   q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
-  const NdfQuery lq = linearized_query(q);
-  std::optional<FootprintKernel> dense;
-  const NdfResult r = evaluate_ndf(m_params->map->tree(), pixel_query_kernel(lq, &dense), lq);
+  const NdfResult r = linearized_ndf(q);
   const double c2 = h.z * h.z, pre = d->terms.value / (c2 * c2);
   return {glm::vec3(static_cast<float>(pre * r.value)), glm::vec3(static_cast<float>(pre * r.deterministic))};
 }

@@ -57,6 +57,13 @@ struct NdfResult {
   NdfStats stats;
 };
 
+// The radius of the clamp test in unit-roughness slope space (slope.h), for queries with
+// α > 0: √999 for Conservative, √19 otherwise (Rough; BruteForce never clamps).
+double clamp_radius(NdfMode mode);
+// ∂(h~ − n~_s)/∂t per texel of a width × height map: the query's per-uv derivatives, column
+// u divided by the width and v by the height (Eq. 23–24).
+glm::dmat2 texel_gradient(const NdfQuery& q, int width, int height);
+
 // P̄ at the query's half vector. The kernel overload reuses a precomputed footprint
 // (it must have been made from query.footprint and the tree's map size).
 NdfResult evaluate_ndf(const SlopeTree& tree, const NdfQuery& query);

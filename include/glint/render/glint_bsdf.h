@@ -105,7 +105,6 @@ class GlintBsdf {
   // map), where the lattice bounds its cost; smaller footprints keep the split, whose query
   // covers half the area. Where a linearized query is predicted to find many of its
   // lattice's cells, it takes a denser lattice (pixel_query_kernel).
-
   GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame,
             glm::dvec2 lattice_u = glm::dvec2(0.5), const PixelSample* pixel = nullptr);
 
@@ -253,12 +252,15 @@ class GlintBsdf {
   // eval_linearized's query (h~ at its kernel's centre) with the base normal's slope there
   // subtracted.
   NdfQuery linearized_query(const NdfQuery& at_centre) const;
+  // P̄ of the linearized query made from at_centre (h~ and its derivatives at the hit's or
+  // the pixel footprint's centre), with the kernel pixel_query_kernel chooses.
+  NdfResult linearized_ndf(const NdfQuery& at_centre) const;
   // The kernel of a linearized query q (linearized_query's): the hit's footprint, or the
   // pixel footprint, or, where the map's slope histogram predicts that q finds many of the
   // pixel footprint's lattice cells (GlintParams::highlight_cells), a denser lattice of the
   // same footprint built into *dense. A highlight of the
   // base surface (a small light mirrored by the flat metal between the scratches) spreads
-  // over thousands of the footprint's texels, of which the 1-in-300 lattice keeps a few
+  // over thousands of the footprint's texels, of which the lattice (1 cell in ~350) keeps a few
   // dozen: its noise was most of the default scene's error. The prediction uses g at the
   // centre, its spread over the footprint and the lobe's clamp radius against the whole
   // map's histogram — never the lattice's offset — so each lattice stays unbiased (the
