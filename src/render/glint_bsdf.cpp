@@ -297,6 +297,7 @@ std::optional<BsdfSample> GlintBsdf::reflect_sample(glm::vec3 wo_l, glm::dvec2 m
   s.wi = m_frame.to_world(wi_l);
   // f cos θi / pdf = F G |wo·m| / (cos θo cos θm): P̄ cancels between f and the marginal pdf.
   s.pdf = 1.0f;
+  s.has_density = false;
   s.f = fresnel_masking(wo_l, wi_l, wo_m) * (wo_m / (wo_l.z * m.z * wi_l.z));
   return s;
 }
@@ -407,6 +408,7 @@ std::optional<BsdfSample> GlintBsdf::sample_dielectric(glm::vec3 wo_l, const dou
   // f |cos θi| / pdf = G |wo·m| / (|cos θo| cos θm) / etap²: P̄ and the lobe choice (F or 1 − F)
   // cancel between f and the marginal density (Walter et al. 2007 Eq. 41 with D-sampling).
   s.pdf = 1.0f;
+  s.has_density = false;
   s.f = glm::vec3(static_cast<float>(masking(wo_l, wi_l) * std::abs(wo_m) /
                                      (std::abs(o.z) * m.z * std::abs(double(wi_l.z)) * etap * etap)));
   return s;

@@ -54,12 +54,19 @@ float ShadingBsdf::pdf(glm::vec3 wo, glm::vec3 wi) const {
   return bsdf_pdf(bsdf, lo, li);
 }
 
+float ShadingBsdf::pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const {
+  if (glint && !black) return glint->pdf_mis_infinite(wo, wi);
+  return pdf(wo, wi);
+}
+
 std::optional<BsdfSample> ShadingBsdf::sample(glm::vec3 wo, float u_lobe, glm::vec2 u2,
-                                              glm::vec2 u2b, float u_glint_lobe) const {
+                                              glm::vec2 u2b, float u_lobe2) const {
   if (black) return std::nullopt;
   if (glint) {
     const double u[5] = {u_lobe, u2.x, u2.y, u2b.x, u2b.y};
-    return glint->sample(wo, u, u_glint_lobe);
+    std::optional<BsdfSample> s = glint->sample(wo, u, u_lobe2);
+    if (s) s->filter_weight = glint->sample_weight();
+    return s;
   }
   const glm::vec3 lo = frame.to_local(wo);
   if (!same_side(unperturbed_n, wo, lo.z)) return std::nullopt;
@@ -340,6 +347,18 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
 }
 
 }  // namespace
+
+namespace {
+
+bool has_glint_node(const Node* node) {
+  if (!node) return false;
+  if (node->kind == Node::Kind::Glint) return node->glints;
+  return has_glint_node(node->front.get()) || has_glint_node(node->back.get());
+}
+
+}  // namespace
+
+bool Material::has_glints() const { return has_glint_node(m_root.get()); }
 
 ShadingBsdf Material::at(const SurfaceInteraction& si, glm::vec2 u_glint, const PixelSample* pixel) const {
   const Frame frame = Frame::from_normal_tangent(si.ns, si.dpdu);

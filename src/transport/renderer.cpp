@@ -2,6 +2,7 @@
 #include <glint/transport/renderer.h>
 
 #include <glint/core/error.h>
+#include <glint/transport/glint_nee.h>
 #include <glint/transport/standard_nee.h>
 
 #include <tbb/blocked_range.h>
@@ -41,7 +42,7 @@ uint64_t render_tile(const Scene& scene, const Strategy& strategy, const PathSet
       const int fx = film.x0() + x, fy = film.y0() + y;  // film pixel
       const uint64_t pixel_index = uint64_t(fy) * uint64_t(film_width) + uint64_t(fx);
       glm::dvec3 sum(0.0);
-      // The pixel centre's ray, for glint materials' pixel footprints (glint_bsdf.h).
+      // The pixel centre's ray, for materials that filter the whole pixel (PixelSample).
       PixelSample pixel;
       pixel.filter_sigma = filter.gaussian_sigma();
       pixel.filter_radius = filter.radius;
@@ -68,11 +69,17 @@ struct Tile {
   int x0, y0, x1, y1;
 };
 
-}  // namespace
+// The film's pixels in tiles of tile_size², row by row.
+std::vector<Tile> make_tiles(int width, int height, int tile_size) {
+  std::vector<Tile> tiles;
+  for (int y = 0; y < height; y += tile_size)
+    for (int x = 0; x < width; x += tile_size)
+      tiles.push_back({x, y, std::min(x + tile_size, width), std::min(y + tile_size, height)});
+  return tiles;
+}
 
-RenderResult render(const Scene& scene, const RenderOptions& opt) {
-  const SensorDesc& sensor = scene.desc().sensor;
-  CropWindow crop = opt.crop;
+CropWindow checked_crop(const CropWindow& requested, const SensorDesc& sensor) {
+  CropWindow crop = requested;
   if (crop.width == 0 && crop.height == 0) crop = {0, 0, sensor.width, sensor.height};
   if (crop.x < 0 || crop.y < 0 || crop.width <= 0 || crop.height <= 0 ||
       crop.x + crop.width > sensor.width || crop.y + crop.height > sensor.height)
@@ -80,6 +87,78 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
                 std::to_string(crop.width) + " " + std::to_string(crop.height) +
                 " is not inside the " + std::to_string(sensor.width) + "x" +
                 std::to_string(sensor.height) + " film");
+  return crop;
+}
+
+// How many samples per pixel the next pass takes, `done` of `target` taken so far: about
+// 16 passes for a fixed spp (even progress, graceful Ctrl-C); with a time budget, passes
+// grow geometrically, never beyond what the time left affords at the measured rate
+// (0: the budget is spent).
+int64_t next_pass(const RenderOptions& opt, int64_t target, int64_t done, double elapsed) {
+  const int64_t fixed_pass = opt.pass_spp > 0 ? opt.pass_spp : std::max<int64_t>(1, target / 16);
+  if (opt.time_limit <= 0.0) return std::min(fixed_pass, target - done);
+  if (done == 0) return 1;
+  const double seconds_per_spp = elapsed / double(done);
+  const auto affordable = static_cast<int64_t>((opt.time_limit - elapsed) / (seconds_per_spp * 1.02));
+  if (affordable <= 0) return 0;
+  return std::min({target - done, affordable, std::max<int64_t>(1, done)});
+}
+
+// Renders passes of samples over all tiles until `target` spp, the time budget or a cancel.
+template <class Strategy>
+void render_passes(const Scene& scene, const Strategy& strategy, const RenderOptions& opt,
+                   int64_t target, RenderResult* result) {
+  const SensorDesc& sensor = scene.desc().sensor;
+  PathSettings path = PathSettings::from_desc(scene.desc().integrator);
+  if (opt.max_depth) path.max_depth = *opt.max_depth;
+  const PixelFilter filter = PixelFilter::from_desc(sensor);
+  Film& film = result->film;
+  const std::vector<Tile> tiles = make_tiles(film.width(), film.height(), opt.tile_size);
+
+  const int threads = opt.threads > 0 ? opt.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  const auto t0 = Clock::now();
+  const double pixels = double(film.width()) * double(film.height());
+  std::atomic<uint64_t> rays{0}, pixel_samples_done{0};
+  std::atomic<bool> cancelled{false};
+  int64_t done = 0;
+  while (done < target && !cancelled.load()) {
+    const int64_t pass = next_pass(opt, target, done, seconds_since(t0));
+    if (pass <= 0) break;
+    const int64_t s0 = done, s1 = done + pass;
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1),
+                        [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+          const Tile& t = tiles[i];
+          bool tile_cancelled = false;
+          const uint64_t n = render_tile(scene, strategy, path, filter, opt, film,
+                                         t.x0, t.y0, t.x1, t.y1, s0, s1, &tile_cancelled);
+          rays.fetch_add(n, std::memory_order_relaxed);
+          if (tile_cancelled) cancelled.store(true);
+          const uint64_t tile_samples =
+              uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0) * uint64_t(s1 - s0);
+          const uint64_t ps = pixel_samples_done.fetch_add(tile_samples) + tile_samples;
+          if (opt.progress) {
+            double frac = double(ps) / (pixels * double(target));
+            if (opt.time_limit > 0.0) frac = std::max(frac, seconds_since(t0) / opt.time_limit);
+            opt.progress(std::min(frac, 1.0));
+          }
+        }
+      }, tbb::simple_partitioner());
+    });
+    if (!cancelled.load()) done = s1;
+  }
+  result->stats.seconds = seconds_since(t0);
+  result->stats.rays = rays.load();
+  result->stats.interrupted = cancelled.load();
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const RenderOptions& opt) {
+  const SensorDesc& sensor = scene.desc().sensor;
+  const CropWindow crop = checked_crop(opt.crop, sensor);
   const bool timed = opt.time_limit > 0.0;
   // With a time budget and no explicit spp, samples are added until the time is up.
   const int64_t spp_target = opt.spp > 0 ? opt.spp : timed ? (int64_t(1) << 40) : sensor.sample_count;
@@ -90,73 +169,15 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
 
   RenderResult result;
   result.film = Film(crop.x, crop.y, crop.width, crop.height);
-  PathSettings path = PathSettings::from_desc(scene.desc().integrator);
-  if (opt.max_depth) path.max_depth = *opt.max_depth;
-  const PixelFilter filter = PixelFilter::from_desc(sensor);
-  const StandardNee strategy(opt.direct_mode, opt.heuristic);
+  // The strategies the scene needs: glint light sampling only where a material renders
+  // glints (it defers every other vertex to the standard strategy).
+  const StandardNee standard(opt.direct_mode, opt.heuristic);
+  if (scene.has_glint_materials())
+    render_passes(scene, GlintNee(standard), opt, spp_target, &result);
+  else
+    render_passes(scene, standard, opt, spp_target, &result);
 
-  std::vector<Tile> tiles;
-  for (int y = 0; y < crop.height; y += opt.tile_size)
-    for (int x = 0; x < crop.width; x += opt.tile_size)
-      tiles.push_back({x, y, std::min(x + opt.tile_size, crop.width),
-                       std::min(y + opt.tile_size, crop.height)});
-
-  const int threads = opt.threads > 0 ? opt.threads : tbb::this_task_arena::max_concurrency();
-  tbb::task_arena arena(threads);
-  const auto t0 = Clock::now();
-  const double pixels = double(crop.width) * double(crop.height);
-  std::atomic<uint64_t> rays{0}, pixel_samples_done{0};
-  std::atomic<bool> cancelled{false};
-  int64_t done = 0;
-
-  // Pass sizes: about 16 passes for a fixed spp (even progress, graceful Ctrl-C); with a
-  // time budget, each pass is sized from the measured time per sample.
-  const int64_t fixed_pass = opt.pass_spp > 0 ? opt.pass_spp : std::max<int64_t>(1, spp_target / 16);
-  double seconds_per_spp = 0.0;
-  while (done < spp_target && !cancelled.load()) {
-    int64_t pass = std::min(fixed_pass, spp_target - done);
-    if (timed) {
-      const double elapsed = seconds_since(t0);
-      const double left = opt.time_limit - elapsed;
-      if (done > 0) {
-        seconds_per_spp = elapsed / double(done);
-        const auto affordable = static_cast<int64_t>(left / (seconds_per_spp * 1.02));
-        if (affordable <= 0) break;
-        // Grow passes geometrically but never beyond what the budget affords.
-        pass = std::min({spp_target - done, affordable, std::max<int64_t>(1, done)});
-      } else {
-        pass = 1;
-      }
-    }
-    const int64_t s0 = done, s1 = done + pass;
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, tiles.size(), 1),
-                        [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t i = r.begin(); i != r.end(); ++i) {
-          const Tile& t = tiles[i];
-          bool tile_cancelled = false;
-          const uint64_t n = render_tile(scene, strategy, path, filter, opt, result.film,
-                                         t.x0, t.y0, t.x1, t.y1, s0, s1, &tile_cancelled);
-          rays.fetch_add(n, std::memory_order_relaxed);
-          if (tile_cancelled) cancelled.store(true);
-          const uint64_t tile_samples =
-              uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0) * uint64_t(s1 - s0);
-          const uint64_t ps = pixel_samples_done.fetch_add(tile_samples) + tile_samples;
-          if (opt.progress) {
-            double frac = double(ps) / (pixels * double(spp_target));
-            if (timed) frac = std::max(frac, seconds_since(t0) / opt.time_limit);
-            opt.progress(std::min(frac, 1.0));
-          }
-        }
-      }, tbb::simple_partitioner());
-    });
-    if (!cancelled.load()) done = s1;
-  }
-
-  result.stats.seconds = seconds_since(t0);
-  result.stats.rays = rays.load();
   result.stats.spp = result.film.min_count();
-  result.stats.interrupted = cancelled.load();
   uint64_t samples = 0;
   for (int y = 0; y < crop.height; ++y)
     for (int x = 0; x < crop.width; ++x) samples += result.film.count(x, y);

@@ -12,13 +12,15 @@ struct BsdfSample {
   bool is_delta = false;  // sampled a specular (Dirac) lobe
   bool is_transmission = false;
   float eta = 1.0f;       // relative IOR η_i / η_o crossed by the sample (1 for reflection)
-  // The density MIS weights should use for this direction, when it is not `pdf` (glint
-  // BSDFs: the deterministic part of the filtered density); < 0: use pdf.
-  float mis_pdf = -1.0f;
   // Where the sampled ray leaves from, relative to the shading point (world): a glint
   // BSDF's point of its pixel footprint (GlintBsdf::sample); 0 elsewhere.
   glm::vec3 origin_offset{0.0f};
-  float pdf_for_mis() const { return mis_pdf >= 0.0f ? mis_pdf : pdf; }
+  // The pixel-filter weight of the sample (docs/method.md, "Filter the glint term once"):
+  // w(x) for what a glint first hit filters with its own footprint, 1 elsewhere.
+  float filter_weight = 1.0f;
+  // false: `pdf` is 1 and `f` the sample's weight (f·|cos θi|/pdf stays right); the density
+  // MIS weights need costs a query and is asked of ShadingBsdf::pdf when it is needed.
+  bool has_density = true;
 };
 
 }  // namespace glint

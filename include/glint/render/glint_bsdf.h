@@ -32,6 +32,7 @@
 #include <glint/render/bsdfs.h>
 #include <glint/render/glint_map.h>
 #include <glint/render/interaction.h>
+#include <glint/render/pixel_sample.h>
 
 #include <memory>
 #include <optional>
@@ -64,16 +65,6 @@ struct GlintParams {
 struct DirectionSource {
   glm::vec3 point{0.0f};
   bool at_infinity = true;
-};
-
-// The camera sample behind a first hit, for DESIGN §6's filter split: its offset x from the
-// pixel centre, the Gaussian pixel filter's σ (0 for box and tent filters: no split), and
-// the camera ray through the pixel centre (with its one-pixel differentials).
-struct PixelSample {
-  glm::vec2 offset{0.0f};  // pixels
-  float filter_sigma = 0.0f;
-  float filter_radius = 0.0f;  // where the filter is cut, pixels (Mitsuba's gaussian: 4σ)
-  RayDifferential centre;
 };
 
 struct GlintEval {
@@ -135,8 +126,9 @@ class GlintBsdf {
   float pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const;
   // t ~ W (the pixel footprint where samples_pixel()), then the GGX lobe translated to the
   // map's slope at t (and the curvature), then mirror reflection. The returned f·|cos θi|/pdf
-  // is the exact weight F G |wo·m| / (cos θo cos θm) (P̄ cancels); pdf is set to 1. mis_pdf is left unset (< 0): it costs a
-  // query, so the path tracer asks pdf_mis(wo, wi) only when the ray finds an emitter.
+  // is the exact weight F G |wo·m| / (cos θo cos θm) (P̄ cancels): pdf is 1 and has_density
+  // false, since the MIS density costs a query (pdf_mis, asked only when the ray finds an
+  // emitter).
   // u: 5 uniforms. wi in world space.
   // Dielectric base: wo on either side; the reflect/refract choice takes u_lobe
   // (probability F(wo·m)), the weight is G |wo·m| / (|cos θo| cos θm), × 1/etap² for

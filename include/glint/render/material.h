@@ -34,15 +34,23 @@ struct ShadingBsdf {
   glm::vec3 unperturbed_n{0.0f};
   // A glint material (glint_bsdf.h): when set it replaces `bsdf`. eval is then the filtered
   // BRDF at fixed h (residual uniforms 0.5), pdf the MIS density, sample the footprint
-  // sampler; light sampling calls glint->eval_linearized directly (standard_nee.cpp).
+  // sampler; glint light sampling (transport/glint_nee.h) calls it directly.
   std::optional<GlintBsdf> glint;
 
   glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
+  // Solid-angle density of sample() at wi; for a sample without a density
+  // (BsdfSample::has_density false) the density MIS weights use in its place.
   float pdf(glm::vec3 wo, glm::vec3 wi) const;
+  // The density MIS weights use against infinite emitters: pdf, or where computing it costs
+  // a query, a query-free stand-in shared by both techniques (GlintBsdf::pdf_mis_infinite).
+  float pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const;
   // u_lobe, u2: the closed-form BSDFs' numbers; u2b: two more (glint materials use 5);
-  // u_glint_lobe: a glint dielectric's reflect/refract choice (GlintBsdf::sample).
+  // u_lobe2: a second lobe choice, for BSDFs with sample_uniform_count() == 6.
   std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2,
-                                   glm::vec2 u2b = glm::vec2(0.5f), float u_glint_lobe = 0.5f) const;
+                                   glm::vec2 u2b = glm::vec2(0.5f), float u_lobe2 = 0.5f) const;
+  // How many uniforms sample() reads: 5 (u_lobe, u2, u2b), or 6 with u_lobe2 (a glint
+  // dielectric's reflect/refract choice).
+  int sample_uniform_count() const { return glint && glint->is_dielectric() ? 6 : 5; }
   bool is_delta() const { return !glint && bsdf_is_delta(bsdf); }
 };
 
@@ -55,6 +63,8 @@ class Material {
   // sample of a first hit, for a glint material's pixel footprint (glint_bsdf.h).
   ShadingBsdf at(const SurfaceInteraction& si, glm::vec2 u_glint = glm::vec2(0.5f),
                  const PixelSample* pixel = nullptr) const;
+  // Whether at() can return a glint BSDF (a `glint` node rendered with glints on).
+  bool has_glints() const;
 
   // Building (scene load): see build_material.
   struct Node;  // private representation of the BSDF tree (defined in material.cpp)

@@ -43,6 +43,10 @@ class Scene {
   const PerspectiveCamera& camera() const { return m_camera; }
   const std::vector<TriangleMesh>& meshes() const { return m_meshes; }
   const Material& material_of(uint32_t mesh_id) const { return m_materials[m_mesh_material[mesh_id]]; }
+  // Whether some material renders glints (Material::has_glints).
+  bool has_glint_materials() const {
+    return std::any_of(m_materials.begin(), m_materials.end(), [](const Material& m) { return m.has_glints(); });
+  }
   // Index into lights() of the area light on a mesh, or −1.
   int light_of(uint32_t mesh_id) const { return m_mesh_light[mesh_id]; }
   const std::vector<Light>& lights() const { return m_lights; }

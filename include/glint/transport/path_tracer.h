@@ -1,6 +1,6 @@
-// glint/transport/path_tracer.h — unidirectional path tracing: the core loop, templated
-// over the light-transport strategy (strategy.h) so that glint NEE and SNEE plug in
-// without touching it.
+// glint/transport/path_tracer.h — unidirectional path tracing: the core loop, a template
+// over the light-transport strategy (strategy.h). It knows no BSDF or light kind beyond
+// ShadingBsdf's interface: strategies add techniques without touching it.
 //
 // Path length follows Mitsuba's max_depth: a path of k segments from the camera has depth
 // k; emitters seen directly have depth 1, direct lighting depth 2. max_depth = −1 is
@@ -43,13 +43,9 @@ RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteract
 
 // Radiance along the camera ray `rd` (world units: W/(m² sr)). *rays is incremented by the
 // number of rays traced (camera + continuation + shadow).
-// pixel: where in its pixel the camera sample lies, for a glint material at the first hit
-// (DESIGN §6, "Filter the glint term once"; glint_bsdf.h, PixelSample): what that hit
-// filters with its own footprint is weighted by GlintBsdf::fixed_h_weight() = w(x) (the
-// strategy does so for light sampling at fixed h, this loop for the sampled continuation:
-// sample_weight()); with a pixel footprint, linearized light sampling and a conductor's
-// BSDF sampling filter the whole pixel, weight 1.
-template <class Strategy>
+// pixel: the camera sample behind the first hit, handed to its material (Material::at; a
+// glint material's pixel footprint and filter weight, BsdfSample::filter_weight).
+template <LightTransportStrategy Strategy>
 glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSettings& settings,
                      RayDifferential rd, PathSampler& sampler, uint64_t* rays,
                      const PixelSample& pixel = {}) {
@@ -88,9 +84,10 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     if (settings.max_depth >= 0 && depth >= settings.max_depth) break;
 
     ShadingBsdf& bsdf = slots[depth & 1];
-    // A first hit's lattice placement follows the pixel's samples (PathSampler::lattice2d).
-    const glm::vec2 u_lattice = depth == 1 ? sampler.lattice2d() : sampler.next2d();
-    bsdf = scene.material_of(si.mesh_id).at(si, u_lattice, depth == 1 ? &pixel : nullptr);
+    // The material's per-hit uniforms: at a first hit from the pixel's low-discrepancy
+    // points (PathSampler::lattice2d).
+    const glm::vec2 u_hit = depth == 1 ? sampler.lattice2d() : sampler.next2d();
+    bsdf = scene.material_of(si.mesh_id).at(si, u_hit, depth == 1 ? &pixel : nullptr);
     if (bsdf.black) break;
     if (!bsdf.is_delta()) L += beta * strategy.direct(scene, si, bsdf, prev, sampler, rays);
     // The next ray could only find emission (its vertex is past max_depth): pointless when
@@ -100,12 +97,11 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     const float u_lobe = sampler.next1d();
     const glm::vec2 u2 = sampler.next2d();
     const glm::vec2 u2b = sampler.next2d();
-    // A glint dielectric also chooses reflection or refraction (the other BSDFs' streams stay).
-    const float u_glint_lobe = bsdf.glint && bsdf.glint->is_dielectric() ? sampler.next1d() : 0.5f;
-    const std::optional<BsdfSample> bs = bsdf.sample(si.wo, u_lobe, u2, u2b, u_glint_lobe);
+    const float u_lobe2 = bsdf.sample_uniform_count() > 5 ? sampler.next1d() : 0.5f;
+    const std::optional<BsdfSample> bs = bsdf.sample(si.wo, u_lobe, u2, u2b, u_lobe2);
     if (!bs || !(bs->pdf > 0.0f)) break;
     beta *= bs->f * (std::abs(glm::dot(bs->wi, bsdf.frame.n)) / bs->pdf);
-    if (bsdf.glint) beta *= bsdf.glint->sample_weight();
+    beta *= bs->filter_weight;
     if (bs->is_transmission) eta_scale *= sqr(bs->eta);
     if (!(beta.x > 0.0f || beta.y > 0.0f || beta.z > 0.0f)) break;
     if (!std::isfinite(beta.x + beta.y + beta.z)) break;  // guard: a NaN never reaches the film
@@ -115,9 +111,9 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
       if (sampler.next1d() >= q) break;
       beta /= q;
     }
-    prev = PrevVertex{si.p, bs->pdf_for_mis(), bs->is_delta, nullptr, si.wo};
-    if (bsdf.glint) prev.glint = &*bsdf.glint;
-    // A glint pixel-footprint sample leaves from its own point (GlintBsdf::samples_pixel).
+    prev = PrevVertex{si.p, si.wo, bs->pdf, bs->is_delta, false, bs->has_density, depth,
+                      si.mesh_id, si.prim_id, &bsdf};
+    // A sample may leave from another point than si.p (BsdfSample::origin_offset).
     rd = spawn_ray(rd, si, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
                    settings.rough_spread, bs->origin_offset);
   }

@@ -6,7 +6,7 @@
 #include <glint/render/film.h>
 #include <glint/render/scene.h>
 #include <glint/transport/path_tracer.h>
-#include <glint/transport/strategy.h>
+#include <glint/transport/standard_nee.h>
 
 #include <atomic>
 #include <cstdint>

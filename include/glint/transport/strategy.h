@@ -1,58 +1,65 @@
 // glint/transport/strategy.h — how light reaches a path vertex: the light-transport
-// strategy interface of the path tracer (DESIGN §7).
+// strategy concept of the path tracer (trace_path, path_tracer.h).
 //
-// The core loop (path_tracer.h) is a template over a Strategy, so strategies are chosen
-// once per render and inlined — no virtual call per vertex. A Strategy provides:
+// trace_path is a template over a strategy, chosen once per render (renderer.cpp) and
+// inlined: no virtual call per vertex. It makes the BSDF-sampling technique itself (the
+// continuation ray, and the emission that ray finds) and asks the strategy for everything
+// else: the light its own techniques bring to a vertex (next event estimation, glint NEE,
+// caustic NEE…), and the MIS weight that BSDF sampling keeps for emission it found.
 //
-//   // Light arriving at vertex v by the strategy's own techniques (next event estimation,
-//   // glint NEE, SNEE …), already MIS-weighted against BSDF sampling, WITHOUT the path
-//   // throughput: L += β · direct(...). *rays counts the rays it traced.
-//   glm::vec3 direct(const Scene&, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
-//                    const PrevVertex& prev, PathSampler& sampler, uint64_t* rays) const;
-//   (prev: the vertex the ray to si came from — the camera at the first hit —, which glint
-//   materials need for the half vector's change over the footprint)
-//
-//   // The MIS weight the BSDF-sampling technique keeps for emission it found: the ray
-//   // left `prev` (sampled with solid-angle density prev.bsdf_pdf, not a delta lobe) and
-//   // hit light `light_index` at p_light with unit geometric normal n_light (infinite
-//   // lights: p_light/n_light unused) travelling along the unit direction dir.
-//   float emission_weight(const Scene&, const PrevVertex& prev, int light_index,
-//                         glm::vec3 dir, glm::vec3 p_light, glm::vec3 n_light) const;
-//
-// For every path the weights of all techniques that can produce it must sum to 1: that is
-// each strategy's contract, checked by the MIS agreement tests (tests/transport).
+// The rule every strategy keeps: for each path, the weights of all techniques that can
+// produce it — the strategy's own and BSDF sampling's emission_weight — sum to 1. A strategy
+// that takes some paths from BSDF sampling altogether (a technique that alone covers them)
+// gives those paths emission_weight 0. The MIS agreement tests (tests/transport) check it
+// by rendering the same scene with each technique alone and combined.
 #pragma once
 
 #include <glint/core/math.h>
-#include <glint/render/glint_bsdf.h>
+#include <glint/render/interaction.h>
+#include <glint/render/material.h>
+#include <glint/render/scene.h>
+#include <glint/transport/sampler.h>
+
+#include <concepts>
+#include <cstdint>
 
 namespace glint {
 
-// The vertex a BSDF-sampled ray left from.
+// The vertex a BSDF-sampled ray left from (the camera for camera rays).
 struct PrevVertex {
-  glm::vec3 p{0.0f};        // shading point (the camera position for camera rays)
-  float bsdf_pdf = 0.0f;    // solid-angle density of the sampled direction
-  bool is_delta = true;     // sampled a Dirac lobe (or the camera): emission weight 1
-  // A glint vertex: its MIS density costs an NDF query, computed only when asked
-  // (pdf_towards) from the vertex's BSDF, which the path tracer keeps alive meanwhile.
-  const GlintBsdf* glint = nullptr;
-  glm::vec3 wo{0.0f};
-  bool is_camera = false;   // the camera: the ray is a camera ray, its hit the first
+  glm::vec3 p{0.0f};         // shading point (the camera position for camera rays)
+  glm::vec3 wo{0.0f};        // unit, from p towards the vertex before it
+  float pdf = 0.0f;          // solid-angle density of the sampled direction (has_density)
+  bool is_delta = true;      // sampled a Dirac lobe (or the camera): emission weight 1
+  bool is_camera = false;    // the camera: the ray is a camera ray, its hit the first
+  bool has_density = true;   // false: pdf is not a density; ask bsdf->pdf (BsdfSample)
+  int depth = 0;             // the vertex's path depth (the camera: 0; its first hit: 1)
+  uint32_t mesh_id = 0, prim_id = 0;  // the surface p lies on (not the camera)
+  // The vertex's BSDF (null for the camera): trace_path keeps it alive while the ray it
+  // sampled is traced and its emission weighted.
+  const ShadingBsdf* bsdf = nullptr;
 
-  // The density MIS weights use for the direction `dir` (unit) sampled at this vertex.
-  float pdf_towards(glm::vec3 dir) const { return glint ? glint->pdf_mis(wo, dir) : bsdf_pdf; }
-  // The same towards an infinite emitter (a glint vertex: its query-free stand-in,
-  // GlintBsdf::pdf_mis_infinite).
-  float pdf_towards_infinite(glm::vec3 dir) const {
-    return glint ? glint->pdf_mis_infinite(wo, dir) : bsdf_pdf;
-  }
+  // The density MIS weights use for the unit direction dir sampled at this vertex, towards
+  // a finite emitter or an infinite one (ShadingBsdf::pdf_mis_infinite).
+  float pdf_mis(glm::vec3 dir) const { return has_density ? pdf : bsdf->pdf(wo, dir); }
+  float pdf_mis_infinite(glm::vec3 dir) const { return has_density ? pdf : bsdf->pdf_mis_infinite(wo, dir); }
 };
 
-enum class MisHeuristic { Balance, Power };
-
-// Which techniques the standard strategy combines: both with MIS (the default), or one
-// alone — light sampling only (BSDF-sampled rays count no emission from lights NEE can
-// sample) or BSDF sampling only (NEE only for delta lights, which BSDF rays never hit).
-enum class DirectMode { Mis, LightOnly, BsdfOnly };
+// What trace_path asks of a strategy. Both calls are const and thread-safe.
+//   direct(scene, si, bsdf, prev, sampler, rays): light arriving at the non-delta vertex si
+//     (its BSDF bsdf, reached from prev) by the strategy's techniques, already MIS-weighted
+//     against BSDF sampling, WITHOUT the path throughput: L += β · direct(...). *rays
+//     counts the rays it traced; its random numbers come from sampler.
+//   emission_weight(scene, prev, light_index, dir, p_light, n_light): the weight BSDF
+//     sampling keeps for emission of light `light_index` found by the ray that left prev
+//     along the unit direction dir, hitting it at p_light with unit geometric normal
+//     n_light (infinite lights: p_light, n_light unused).
+template <class S>
+concept LightTransportStrategy =
+    requires(const S& s, const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
+             const PrevVertex& prev, PathSampler& sampler, uint64_t* rays, int light_index, glm::vec3 v) {
+      { s.direct(scene, si, bsdf, prev, sampler, rays) } -> std::same_as<glm::vec3>;
+      { s.emission_weight(scene, prev, light_index, v, v, v) } -> std::same_as<float>;
+    };
 
 }  // namespace glint
