@@ -41,39 +41,55 @@ if(GLINT_MARCH)
   target_compile_options(glint_options INTERFACE $<BUILD_INTERFACE:-march=${GLINT_MARCH}>)
 endif()
 
-# ---- the library -------------------------------------------------------------
-# Layers (dependencies point down): core -> io -> ndf -> render -> transport. One source per concept.
-file(GLOB_RECURSE GLINT_SOURCES CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/src/core/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/io/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/ndf/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/render/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/transport/*.cpp)
-add_library(glint STATIC ${GLINT_SOURCES})
-add_library(glint::glint ALIAS glint)
-target_include_directories(glint PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(glint
+# ---- the libraries -----------------------------------------------------------
+# Modules (dependencies point down; docs/architecture.md):
+#   glint::ndf     core -> io -> ndf                              GLM, oneTBB, OpenImageIO
+#   glint::render  image, scene_io -> render -> transport         + OpenEXR, Embree, pugixml, Assimp
+#   glint (CLI)    app
+# Public headers: include/glint/<module>/; internal ones sit beside their sources in src/.
+function(glint_library target export_name)
+  add_library(${target} STATIC ${ARGN})
+  add_library(glint::${export_name} ALIAS ${target})
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name} OUTPUT_NAME ${target})
+endfunction()
+
+file(GLOB_RECURSE GLINT_NDF_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/src/core/*.cpp ${PROJECT_SOURCE_DIR}/src/io/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/ndf/*.cpp)
+glint_library(glint_ndf ndf ${GLINT_NDF_SOURCES})
+# GLM is configured once, here, for the library and everything that links it.
+target_compile_definitions(glint_ndf PUBLIC GLM_FORCE_XYZW_ONLY GLM_FORCE_SIZE_T_LENGTH)
+target_link_libraries(glint_ndf
   PUBLIC glm::glm
-  PRIVATE TBB::tbb OpenImageIO::OpenImageIO OpenEXR::OpenEXR embree pugixml::pugixml assimp::assimp
+  PRIVATE TBB::tbb OpenImageIO::OpenImageIO $<BUILD_INTERFACE:glint_options>)
+
+file(GLOB_RECURSE GLINT_RENDER_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/src/image/*.cpp ${PROJECT_SOURCE_DIR}/src/scene_io/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/render/*.cpp ${PROJECT_SOURCE_DIR}/src/transport/*.cpp)
+glint_library(glint_render render ${GLINT_RENDER_SOURCES})
+target_link_libraries(glint_render
+  PUBLIC glint_ndf
+  PRIVATE TBB::tbb OpenEXR::OpenEXR embree pugixml::pugixml assimp::assimp
           $<BUILD_INTERFACE:glint_options>)
-target_compile_features(glint PUBLIC cxx_std_20)
-set_target_properties(glint PROPERTIES EXPORT_NAME glint)
 
 # ---- the command-line program -----------------------------------------------
 file(GLOB GLINT_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
 add_executable(glint_cli ${GLINT_APP_SOURCES})
 set_target_properties(glint_cli PROPERTIES OUTPUT_NAME glint)
-target_link_libraries(glint_cli PRIVATE glint CLI11::CLI11 TBB::tbb glint_options)
+target_include_directories(glint_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(glint_cli PRIVATE glint_render CLI11::CLI11 TBB::tbb glint_options)
 
-# ---- install + exported package (find_package(glint)) -----------------------
-install(TARGETS glint glint_cli EXPORT glintTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# ---- install + exported package: find_package(glint [COMPONENTS ndf render]) ---------
+install(TARGETS glint_ndf EXPORT glintNdfTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glint_render EXPORT glintRenderTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glint_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT glintTargets NAMESPACE glint:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glint)
+install(EXPORT glintNdfTargets NAMESPACE glint:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glint)
+install(EXPORT glintRenderTargets NAMESPACE glint:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glint)
 configure_package_config_file(cmake/glintConfig.cmake.in
   ${PROJECT_BINARY_DIR}/glintConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glint)

@@ -2,6 +2,7 @@ file(GLOB GLINT_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 foreach(src ${GLINT_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE glint benchmark::benchmark TBB::tbb glint_options)
+  target_link_libraries(${name} PRIVATE glint_render benchmark::benchmark TBB::tbb glint_options)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -14,7 +14,7 @@
 // The wrapper is the only file that includes Embree, so there is no unwrapped baseline here;
 // the wrapper adds a validity check and a struct copy per ray.
 #include <glint/core/rng.h>
-#include <glint/render/accel.h>
+#include "render/accel.h"
 
 #include <benchmark/benchmark.h>
 

@@ -3,7 +3,7 @@
 
 #include <glint/core/error.h>
 #include <glint/io/image.h>
-#include <glint/io/image_compare.h>
+#include "image/compare.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,9 @@
 #include "paths.h"
 
 #include <glint/core/error.h>
+#include <glint/image/exr.h>
 #include <glint/io/image.h>
-#include <glint/io/image_merge.h>
+#include "image/merge.h"
 
 #include <cstdio>
 #include <memory>

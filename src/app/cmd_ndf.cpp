@@ -6,6 +6,7 @@
 
 #include <glint/core/error.h>
 #include <glint/core/rng.h>
+#include <glint/image/exr.h>
 #include <glint/io/image.h>
 #include <glint/ndf/generators.h>
 #include <glint/ndf/ndf_query.h>

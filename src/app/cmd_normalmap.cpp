@@ -3,6 +3,7 @@
 #include "commands.h"
 
 #include <glint/core/error.h>
+#include <glint/image/exr.h>
 #include <glint/io/image.h>
 #include <glint/ndf/generators.h>
 #include <glint/ndf/slope.h>
@@ -122,7 +123,7 @@ void run(const NormalmapOptions& o, const CLI::App& cmd) {
   const auto t0 = Clock::now();
   const NormalMap map = generate_normal_map(spec);
   const auto t1 = Clock::now();
-  map.save_exr(o.output);
+  write_normal_map_exr(o.output, map);
   if (!o.png.empty()) {
     try {
       write_png_raw(o.png, normal_colours(map));

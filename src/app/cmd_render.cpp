@@ -5,8 +5,9 @@
 #include "progress.h"
 
 #include <glint/core/error.h>
+#include <glint/image/exr.h>
 #include <glint/io/image.h>
-#include <glint/ndf/ndf_counters.h>
+#include "ndf/ndf_counters.h"
 #include <glint/render/scene.h>
 #include <glint/transport/renderer.h>
 

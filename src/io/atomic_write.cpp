@@ -1,6 +1,6 @@
 // Atomic file writes: temporary file, then rename (atomic_write.h).
 #include <glint/core/error.h>
-#include <glint/io/atomic_write.h>
+#include "io/atomic_write.h"
 
 #include <unistd.h>
 

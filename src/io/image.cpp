@@ -1,18 +1,10 @@
-// Image reading (OpenImageIO, any format) and writing (OpenEXR for EXR with metadata,
-// OpenImageIO for PNG). Writers go through a temporary file in the target directory and
-// rename it over the target, so readers never see a partial file.
+// src/io/image.cpp — image reading (OpenImageIO, any format) and PNG writing (OpenImageIO).
+// Writers go through a temporary file in the target directory and rename it over the
+// target, so readers never see a partial file.
 #include <glint/core/error.h>
-#include <glint/io/atomic_write.h>
+#include "io/atomic_write.h"
 #include <glint/io/image.h>
 
-#include <OpenEXR/ImfChannelList.h>
-#include <OpenEXR/ImfCompression.h>
-#include <OpenEXR/ImfFrameBuffer.h>
-#include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfOutputFile.h>
-#include <OpenEXR/ImfStringAttribute.h>
-#include <OpenEXR/ImfThreading.h>
-#include <Imath/half.h>
 #include <OpenImageIO/imageio.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -40,7 +32,9 @@ namespace fs = std::filesystem;
 
 std::string quoted(const std::string& path) { return "'" + path + "'"; }
 
-void check_image(const std::string& path, const Image& image, int max_channels) {
+}  // namespace
+
+void check_writable(const std::string& path, const Image& image, int max_channels) {
   if (image.width <= 0 || image.height <= 0)
     throw Error("cannot write " + quoted(path) + ": empty image (" +
                 std::to_string(image.width) + "x" + std::to_string(image.height) + ")");
@@ -54,19 +48,8 @@ void check_image(const std::string& path, const Image& image, int max_channels) 
                 std::to_string(expected));
 }
 
-// A failure inside a writer callback; write_atomically prefixes the path.
-struct WriteFailure : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+namespace {
 
-// OpenEXR compresses blocks on its global pool, which is empty by default.
-void ensure_exr_threads() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    if (Imf::globalThreadCount() == 0)
-      Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
-  });
-}
 
 // Linear -> 8-bit sRGB code by binary search over the 255 code boundaries (exact rounding
 // of the sRGB curve without a pow per value).
@@ -127,41 +110,6 @@ std::vector<uint8_t> convert_to_bytes(const Image& image, int out_channels, F f)
   return bytes;
 }
 
-const char* const* exr_channel_names(int channels) {
-  static const char* const kNames[4][4] = {
-      {"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
-  return kNames[channels - 1];
-}
-
-Imf::Header exr_header(int width, int height, int channels, bool half,
-                       const std::map<std::string, std::string>& metadata) {
-  Imf::Header header(width, height);
-  header.compression() = Imf::ZIP_COMPRESSION;
-  const char* const* names = exr_channel_names(channels);
-  for (int c = 0; c < channels; ++c)
-    header.channels().insert(names[c], Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
-  for (const auto& [key, value] : metadata) {
-    try {
-      header.insert(key, Imf::StringAttribute(value));
-    } catch (const std::exception& e) {
-      throw WriteFailure("metadata '" + key + "': " + e.what());
-    }
-  }
-  return header;
-}
-
-// Interleaved pixels whose row y0 starts at `data`. OpenEXR addresses a slice from the
-// position of pixel (0, 0), so the base is moved back by y0 rows (never dereferenced).
-Imf::FrameBuffer exr_frame_buffer(const char* const* names, int channels, const void* data,
-                                  int width, int y0, Imf::PixelType type, size_t elem) {
-  const size_t xs = size_t(channels) * elem, ys = xs * size_t(width);
-  const auto base = reinterpret_cast<uintptr_t>(data) - uintptr_t(y0) * ys;
-  Imf::FrameBuffer fb;
-  for (int c = 0; c < channels; ++c)
-    fb.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(base + size_t(c) * elem), xs, ys));
-  return fb;
-}
-
 }  // namespace
 
 Image read_image(const std::string& path, ImageFileInfo* info) {
@@ -212,64 +160,8 @@ Image read_image(const std::string& path, ImageFileInfo* info) {
   return image;
 }
 
-void write_exr_rows(const std::string& path, int width, int height, int channels,
-                    const std::function<void(int y0, int y1, float* rows)>& fill,
-                    const std::map<std::string, std::string>& metadata, int strip_rows) {
-  if (width <= 0 || height <= 0)
-    throw Error("cannot write " + quoted(path) + ": empty image (" + std::to_string(width) +
-                "x" + std::to_string(height) + ")");
-  if (channels < 1 || channels > 4)
-    throw Error("cannot write " + quoted(path) + ": " + std::to_string(channels) +
-                " channels (1 to 4 supported)");
-  const char* const* names = exr_channel_names(channels);
-  ensure_exr_threads();
-  write_atomically(path, [&](const std::string& tmp) {
-    Imf::OutputFile file(tmp.c_str(), exr_header(width, height, channels, false, metadata));
-    // Strips of whole ZIP blocks (16 scanlines), ~32 MB: enough blocks per writePixels
-    // call for OpenEXR to compress them in parallel.
-    const size_t row_floats = size_t(width) * size_t(channels);
-    const int strip = strip_rows > 0
-                          ? strip_rows
-                          : std::max(16, int(((size_t(32) << 20) / (row_floats * 4)) / 16 * 16));
-    std::vector<float> rows(row_floats * size_t(std::min(strip, height)));
-    for (int y0 = 0; y0 < height; y0 += strip) {
-      const int y1 = std::min(height, y0 + strip);
-      fill(y0, y1, rows.data());
-      file.setFrameBuffer(exr_frame_buffer(names, channels, rows.data(), width, y0, Imf::FLOAT,
-                                           sizeof(float)));
-      file.writePixels(y1 - y0);
-    }
-  });
-}
-
-void write_exr(const std::string& path, const Image& image,
-               const std::map<std::string, std::string>& metadata, bool half) {
-  check_image(path, image, 4);
-  const char* const* names = exr_channel_names(image.channels);
-  ensure_exr_threads();
-
-  write_atomically(path, [&](const std::string& tmp) {
-    const Imf::Header header = exr_header(image.width, image.height, image.channels, half, metadata);
-    std::vector<Imath::half> halves;
-    const char* base = reinterpret_cast<const char*>(image.pixels.data());
-    size_t elem = sizeof(float);
-    if (half) {
-      halves.resize(image.pixels.size());
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, halves.size()), [&](const auto& r) {
-        for (size_t i = r.begin(); i < r.end(); ++i) halves[i] = Imath::half(image.pixels[i]);
-      });
-      base = reinterpret_cast<const char*>(halves.data());
-      elem = sizeof(Imath::half);
-    }
-    Imf::OutputFile file(tmp.c_str(), header);  // closed (offsets written) at scope end
-    file.setFrameBuffer(exr_frame_buffer(names, image.channels, base, image.width, 0,
-                                         half ? Imf::HALF : Imf::FLOAT, elem));
-    file.writePixels(image.height);
-  });
-}
-
 void write_png_preview(const std::string& path, const Image& image, float exposure) {
-  check_image(path, image, 4);
+  check_writable(path, image, 4);
   const int out_channels = image.channels == 1 || image.channels == 3 ? image.channels
                                                                       : image.channels - 1;
   const float scale = std::exp2(exposure);
@@ -280,7 +172,7 @@ void write_png_preview(const std::string& path, const Image& image, float exposu
 }
 
 void write_png_raw(const std::string& path, const Image& image) {
-  check_image(path, image, 4);
+  check_writable(path, image, 4);
   auto bytes = convert_to_bytes(image, image.channels, to_byte);
   write_png_bytes(path, image.width, image.height, image.channels, bytes);
 }

@@ -1,7 +1,7 @@
 // Procedural normal maps: spec parsing and canonical form, defaults, dispatch to the
 // per-kind generators (src/ndf/generators/), and the on-disk cache.
 #include <glint/core/error.h>
-#include <glint/io/atomic_write.h>
+#include "io/atomic_write.h"
 #include <glint/ndf/generators.h>
 #include <glint/ndf/slope.h>
 

@@ -1,5 +1,5 @@
 // Per-thread NDF query counters (ndf_counters.h).
-#include <glint/ndf/ndf_counters.h>
+#include "ndf/ndf_counters.h"
 #include <glint/ndf/ndf_query.h>
 
 #include <atomic>

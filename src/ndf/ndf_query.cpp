@@ -2,7 +2,7 @@
 // sampling (DESIGN §6; paper §5.2–5.5).
 #include <glint/ndf/ndf_query.h>
 
-#include <glint/ndf/ndf_counters.h>
+#include "ndf/ndf_counters.h"
 #include <glint/ndf/slope.h>
 #include <glint/ndf/smooth_solve.h>
 #include <glint/ndf/triangle_integral.h>

@@ -178,26 +178,6 @@ NormalMap NormalMap::load(const std::string& path, const NormalMapLoadOptions& o
       zero_length, options, report);
 }
 
-void NormalMap::save_exr(const std::string& path) const {
-  // Streamed in strips: a full float RGB copy of a 16k map would need 3 GB.
-  const int w = m_width;
-  write_exr_rows(
-      path, m_width, m_height, 3,
-      [&](int y0, int y1, float* rows) {
-        tbb::parallel_for(tbb::blocked_range<int>(y0, y1), [&](const tbb::blocked_range<int>& r) {
-          for (int y = r.begin(); y < r.end(); ++y)
-            for (int x = 0; x < w; ++x) {
-              const glm::vec3 n = slope_to_normal(slope_at(x, y));
-              float* p = rows + (size_t(y - y0) * size_t(w) + size_t(x)) * 3;
-              p[0] = n.x;
-              p[1] = n.y;
-              p[2] = n.z;
-            }
-        });
-      },
-      {{"glint:content", "tangent-space unit normals, RGB = n"}});
-}
-
 glm::vec3 NormalMap::normal(int x, int y) const { return slope_to_normal(slope(x, y)); }
 
 }  // namespace glint

@@ -4,7 +4,7 @@
 // geometry per mesh (vertex + index buffer, committed, attached), a scene commit, then
 // rtcIntersect1/rtcOccluded1 with a stack RTCIntersectContext per query.
 #include <glint/core/error.h>
-#include <glint/render/accel.h>
+#include "render/accel.h"
 
 #include <embree3/rtcore.h>
 

@@ -1,9 +1,11 @@
 // src/render/scene.cpp — SceneDesc → meshes, materials, lights, BVH; hit → interaction.
 #include <glint/render/scene.h>
 
+#include "render/accel.h"
+
 #include <glint/core/error.h>
 #include <glint/io/image.h>
-#include <glint/render/mesh_io.h>
+#include <glint/scene_io/mesh_io.h>
 #include <glint/render/shapes.h>
 
 #include <cstring>
@@ -159,8 +161,8 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
       sc.m_infinite_lights.push_back(static_cast<uint32_t>(sc.m_lights.size() - 1));
   }
 
-  sc.m_accel = Accel(sc.m_meshes);
-  const Accel::Bounds b = sc.m_accel.bounds();
+  sc.m_accel = std::make_unique<const Accel>(sc.m_meshes);
+  const Accel::Bounds b = sc.m_accel->bounds();
   if (!b.empty()) {
     sc.m_sphere.center = 0.5f * (b.lower + b.upper);
     sc.m_sphere.radius = std::max(0.5f * glm::length(b.upper - b.lower), 1e-3f);
@@ -210,9 +212,14 @@ SurfaceInteraction Scene::interaction(const RayDifferential& rd, const Hit& hit)
 
 bool Scene::intersect(const RayDifferential& rd, SurfaceInteraction* si) const {
   Hit hit;
-  if (!m_accel.intersect(rd.ray, &hit)) return false;
+  if (!m_accel->intersect(rd.ray, &hit)) return false;
   *si = interaction(rd, hit);
   return true;
 }
+
+Scene::~Scene() = default;
+bool Scene::intersect(const Ray& ray, Hit* hit) const { return m_accel->intersect(ray, hit); }
+bool Scene::occluded(const Ray& ray) const { return m_accel->occluded(ray); }
+size_t Scene::triangle_count() const { return m_accel->triangle_count(); }
 
 }  // namespace glint

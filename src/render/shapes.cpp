@@ -2,7 +2,7 @@
 #include <glint/render/shapes.h>
 
 #include <glint/core/error.h>
-#include <glint/render/mesh_io.h>
+#include <glint/scene_io/mesh_io.h>
 
 #include <string>
 #include <utility>

@@ -3,6 +3,7 @@
 #include "support/cli.h"
 #include "support/scratch.h"
 
+#include <glint/image/exr.h>
 #include <glint/io/image.h>
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 #include "support/scratch.h"
 
 #include <glint/io/image.h>
-#include <glint/io/image_compare.h>
+#include "image/compare.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // Image I/O: EXR and PNG round trips, metadata, atomic writes, reader errors.
 #include <glint/core/error.h>
+#include <glint/image/exr.h>
 #include <glint/io/image.h>
 
 #include "support/scratch.h"

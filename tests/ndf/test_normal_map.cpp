@@ -1,6 +1,7 @@
 // Normal maps: decoding conventions, slopes, the real third-party maps, and every kind of
 // bad input (with the file and texel named in the message).
 #include <glint/core/error.h>
+#include <glint/image/exr.h>
 #include <glint/io/image.h>
 #include <glint/ndf/normal_map.h>
 #include <glint/ndf/slope.h>
@@ -66,7 +67,7 @@ TEST(NormalMap, ExrSaveLoadRoundTrip) {
   NormalMap map(17, 9);
   for (int y = 0; y < 9; ++y)
     for (int x = 0; x < 17; ++x) map.set_slope(x, y, {0.1f * float(x - 8), 0.37f * float(y - 4)});
-  map.save_exr(dir + "/m.exr");
+  write_normal_map_exr(dir + "/m.exr", map);
   NormalMapLoadReport report;
   NormalMap back = NormalMap::load(dir + "/m.exr", {}, &report);
   EXPECT_TRUE(report.was_float);

@@ -2,7 +2,7 @@
 // agreement with a brute-force double-precision intersector, ids, threads, bad rays.
 #include <glint/core/error.h>
 #include <glint/core/rng.h>
-#include <glint/render/accel.h>
+#include "render/accel.h"
 
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>

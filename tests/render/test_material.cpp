@@ -2,10 +2,11 @@
 // lookups, twosided sides, normal-map frames, scales, errors, white furnace and reciprocity
 // through ShadingBsdf.
 #include <glint/core/rng.h>
+#include <glint/image/exr.h>
 #include <glint/io/image.h>
 #include <glint/render/fresnel.h>
 #include <glint/render/material.h>
-#include <glint/render/scene_desc.h>
+#include <glint/scene_io/scene_desc.h>
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // tests/render/test_texture.cpp — BitmapTexture: texel centres, bilinear weights, wrap
 // modes, sRGB decoding, grey expansion, errors; TextureCache sharing.
+#include <glint/image/exr.h>
 #include <glint/io/image.h>
 #include <glint/render/material.h>
 #include <glint/render/texture.h>

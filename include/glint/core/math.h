@@ -1,8 +1,11 @@
-// glint/core/math.h — the one place GLM is configured; every glint header includes this.
+// glint/core/math.h — GLM and the small math helpers every glint header uses. GLM's
+// configuration (GLM_FORCE_XYZW_ONLY, GLM_FORCE_SIZE_T_LENGTH) is a compile definition of
+// the glint::ndf target, so consumers compile GLM exactly as the library does.
 #pragma once
 
-#define GLM_FORCE_XYZW_ONLY
-#define GLM_FORCE_SIZE_T_LENGTH
+#if !defined(GLM_FORCE_XYZW_ONLY) || !defined(GLM_FORCE_SIZE_T_LENGTH)
+#error "glint needs GLM_FORCE_XYZW_ONLY and GLM_FORCE_SIZE_T_LENGTH: link the glint::ndf target"
+#endif
 #include <glm/glm.hpp>
 #include <glm/gtc/constants.hpp>
 

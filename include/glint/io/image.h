@@ -1,9 +1,8 @@
-// glint/io/image.h — reading and writing images. The only module that includes
-// OpenImageIO and OpenEXR. Writers never leave a half-written file: they write to a
-// temporary name in the same directory and rename it over the target.
+// glint/io/image.h — reading images (OpenImageIO: PNG, TIFF, JPEG, EXR …) and writing PNG
+// previews; EXR writing is glint/image/exr.h. Writers never leave a half-written file: they
+// write to a temporary name in the same directory and rename it over the target.
 #pragma once
 
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -34,21 +33,9 @@ struct ImageFileInfo {
 // naming the file when it is missing, unreadable or corrupt.
 Image read_image(const std::string& path, ImageFileInfo* info = nullptr);
 
-// Float EXR (half = false: 32-bit float channels; channel names R,G,B[,A] or Y; two
-// channels are Y,A), ZIP compressed, with string metadata written as EXR header
-// attributes. Atomic (temp + rename); creates missing parent directories. Throws
-// glint::Error naming the path and the reason.
-void write_exr(const std::string& path, const Image& image,
-               const std::map<std::string, std::string>& metadata = {}, bool half = false);
-
-// The same file as write_exr of a float image, without holding the whole image: rows are
-// produced in strips by fill(y0, y1, rows), which writes rows [y0, y1) interleaved
-// (width × channels floats per row) into `rows`. For maps too large to copy. strip_rows:
-// rows per strip, 0 = about 32 MB worth (rounded to the 16-line ZIP blocks).
-void write_exr_rows(const std::string& path, int width, int height, int channels,
-                    const std::function<void(int y0, int y1, float* rows)>& fill,
-                    const std::map<std::string, std::string>& metadata = {},
-                    int strip_rows = 0);
+// Throws glint::Error "cannot write '<path>': ..." for an image no writer takes: empty,
+// channels outside 1..max_channels, or a pixel buffer of the wrong size.
+void check_writable(const std::string& path, const Image& image, int max_channels);
 
 // 8-bit PNG preview: linear values times 2^exposure, sRGB-encoded, clamped. 1 channel is
 // written as grey; 2 and 4 channels drop the last (alpha) so a preview never shows

@@ -62,8 +62,7 @@ class NormalMap {
   static NormalMap load(const std::string& path, const NormalMapLoadOptions& options = {},
                         NormalMapLoadReport* report = nullptr);
 
-  // Saves as float EXR (RGB = unit normal, 32-bit, ZIP). Atomic.
-  void save_exr(const std::string& path) const;
+  // (Saving as EXR: write_normal_map_exr, glint/image/exr.h.)
 
   int width() const { return m_width; }
   int height() const { return m_height; }

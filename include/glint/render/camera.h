@@ -4,7 +4,7 @@
 
 #include <glint/core/math.h>
 #include <glint/render/ray_differentials.h>
-#include <glint/render/scene_desc.h>
+#include <glint/scene_io/scene_desc.h>
 
 namespace glint {
 

@@ -11,7 +11,7 @@
 
 #include <glint/core/math.h>
 #include <glint/io/image.h>
-#include <glint/render/scene_desc.h>
+#include <glint/scene_io/scene_desc.h>
 
 #include <cstdint>
 #include <vector>

@@ -30,7 +30,7 @@
 #include <glint/core/math.h>
 #include <glint/core/sampling.h>
 #include <glint/io/image.h>
-#include <glint/render/mesh.h>
+#include <glint/scene_io/mesh.h>
 #include <glint/render/ray.h>
 
 #include <cstdint>

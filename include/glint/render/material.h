@@ -8,7 +8,7 @@
 #include <glint/render/glint_bsdf.h>
 #include <glint/render/glint_map.h>
 #include <glint/render/interaction.h>
-#include <glint/render/scene_desc.h>
+#include <glint/scene_io/scene_desc.h>
 #include <glint/render/texture.h>
 
 #include <map>

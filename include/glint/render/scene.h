@@ -3,19 +3,21 @@
 // immutable and shared by all render threads.
 #pragma once
 
-#include <glint/render/accel.h>
 #include <glint/render/camera.h>
 #include <glint/render/interaction.h>
 #include <glint/render/lights.h>
 #include <glint/render/material.h>
-#include <glint/render/mesh.h>
-#include <glint/render/scene_desc.h>
+#include <glint/render/ray.h>
+#include <glint/scene_io/mesh.h>
+#include <glint/scene_io/scene_desc.h>
 
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace glint {
+
+class Accel;
 
 struct SceneLoadOptions {
   bool glints = true;            // false: glint BSDFs as plain normal-mapped microfacets
@@ -34,8 +36,8 @@ class Scene {
   // Closest hit along rd.ray, with its differential geometry (computed from the ray
   // differentials when rd has them). False on a miss.
   bool intersect(const RayDifferential& rd, SurfaceInteraction* si) const;
-  bool intersect(const Ray& ray, Hit* hit) const { return m_accel.intersect(ray, hit); }
-  bool occluded(const Ray& ray) const { return m_accel.occluded(ray); }
+  bool intersect(const Ray& ray, Hit* hit) const;
+  bool occluded(const Ray& ray) const;
   // The SurfaceInteraction of a hit (rd supplies the direction and differentials).
   SurfaceInteraction interaction(const RayDifferential& rd, const Hit& hit) const;
 
@@ -56,7 +58,8 @@ class Scene {
   bool has_hittable_emitters() const { return m_has_area_lights || !m_infinite_lights.empty(); }
   const LightSampler& light_sampler() const { return m_light_sampler; }
   SceneSphere bounding_sphere() const { return m_sphere; }
-  size_t triangle_count() const { return m_accel.triangle_count(); }
+  size_t triangle_count() const;
+  ~Scene();
 
  private:
   Scene() = default;
@@ -71,7 +74,9 @@ class Scene {
   bool m_has_area_lights = false;
   LightSampler m_light_sampler;
   SceneSphere m_sphere;
-  Accel m_accel;                        // declared last: destroyed before the meshes
+  // Embree's BVH over m_meshes (src/render/accel.h). Declared last: destroyed before the
+  // meshes, whose index arrays it shares.
+  std::unique_ptr<const Accel> m_accel;
 };
 
 // Ray origin offset off the surface at p with unit geometric normal ng, to the side of

@@ -8,7 +8,7 @@
 #pragma once
 
 #include <glint/core/math.h>
-#include <glint/render/mesh.h>
+#include <glint/scene_io/mesh.h>
 
 namespace glint {
 

@@ -3,7 +3,7 @@
 #pragma once
 
 #include <glint/core/math.h>
-#include <glint/render/scene_desc.h>
+#include <glint/scene_io/scene_desc.h>
 
 #include <memory>
 #include <vector>

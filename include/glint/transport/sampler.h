@@ -5,7 +5,7 @@
 
 #include <glint/core/math.h>
 #include <glint/core/rng.h>
-#include <glint/render/scene_desc.h>
+#include <glint/scene_io/scene_desc.h>
 
 #include <cmath>
 #include <cstdint>

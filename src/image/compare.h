@@ -1,4 +1,4 @@
-// glint/io/image_compare.h — error measures between a rendered image and a reference, and
+// src/image/compare.h — error measures between a rendered image and a reference, and
 // the film-window metadata ("glint:film", "glint:crop") that compare and merge share.
 //
 // Measures, per channel c over the pixels p of the compared window where both values are

@@ -2,7 +2,7 @@
 // Every plugin's parameters are checked against one table (kPlugins) when read, so an
 // unknown element, attribute, plugin type or parameter is an error naming file:line.
 #include <glint/core/error.h>
-#include <glint/render/scene_desc.h>
+#include <glint/scene_io/scene_desc.h>
 
 #include "scene_parser_internal.h"
 

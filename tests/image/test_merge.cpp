@@ -2,7 +2,7 @@
 // estimates, and the seed / film / hole / spp checks.
 #include <glint/core/error.h>
 #include <glint/core/rng.h>
-#include <glint/io/image_merge.h>
+#include "image/merge.h"
 
 #include "support/scratch.h"
 

@@ -1,7 +1,7 @@
 // Image comparison: the measures on tiny images against hand-computed values, NaN/Inf
 // handling, windows, and the size / crop checks.
 #include <glint/core/error.h>
-#include <glint/io/image_compare.h>
+#include "image/compare.h"
 
 #include "support/scratch.h"
 

@@ -1,4 +1,4 @@
-// glint/io/image_merge.h — combining renders of one film (different seeds and/or crop
+// src/image/merge.h — combining renders of one film (different seeds and/or crop
 // windows, e.g. from several machines) into one image.
 //
 // Each input sits at its glint:crop window of the glint:film (image_compare.h). Every output
@@ -10,7 +10,7 @@
 #pragma once
 
 #include <glint/io/image.h>
-#include <glint/io/image_compare.h>
+#include "image/compare.h"
 
 #include <cstdint>
 #include <map>

@@ -1,6 +1,6 @@
 // Merging renders of one film: placement, seed checks, spp-weighted means.
 #include <glint/core/error.h>
-#include <glint/io/image_merge.h>
+#include "image/merge.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,7 +1,8 @@
-// A program outside the glint tree, built against the installed package: the filtered NDF
-// of a flat map, brute force, must equal the GGX slope density at the half-vector slope;
-// and a white furnace rendered from a scene string must come out white.
-#include <glint/glint.h>
+// A program outside the glint tree, built against the installed renderer library (which
+// brings the NDF library with it): the filtered NDF of a flat map, brute force, must equal
+// the GGX slope density at the half-vector slope; and a white furnace rendered from a scene
+// string must come out white.
+#include <glint/render.h>
 
 #include <cmath>
 #include <cstdio>

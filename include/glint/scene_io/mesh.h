@@ -1,4 +1,4 @@
-// glint/render/mesh.h — triangle meshes as the renderer stores them (structure of arrays).
+// glint/scene_io/mesh.h — triangle meshes as the renderer stores them (structure of arrays).
 #pragma once
 
 #include <glint/core/math.h>

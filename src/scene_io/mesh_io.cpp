@@ -1,5 +1,5 @@
 // OBJ/PLY loading through Assimp: the only source that includes Assimp.
-#include <glint/render/mesh_io.h>
+#include <glint/scene_io/mesh_io.h>
 
 #include <glint/core/error.h>
 

@@ -1,4 +1,4 @@
-// glint/render/scene_desc.h — a scene file (Mitsuba 3 XML subset, docs/scene-format.md)
+// glint/scene_io/scene_desc.h — a scene file (Mitsuba 3 XML subset, docs/scene-format.md)
 // parsed into plain descriptions. No loading happens here: meshes, textures and materials
 // are built from these structs by the renderer.
 #pragma once

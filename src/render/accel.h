@@ -1,10 +1,10 @@
-// glint/render/accel.h — ray/triangle intersection over Embree 3, behind our own interface.
+// src/render/accel.h — ray/triangle intersection over Embree 3, behind our own interface.
 //
 // Embree stays out of this header (Mitsuba 3's accel_embree.h does the same): only
 // src/render/accel_embree.cpp includes <embree3/rtcore.h>; here its handles are opaque.
 #pragma once
 
-#include <glint/render/mesh.h>
+#include <glint/scene_io/mesh.h>
 #include <glint/render/ray.h>
 
 #include <cstddef>

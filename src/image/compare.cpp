@@ -1,6 +1,6 @@
 // Error measures between images, and parsing of the film-window metadata.
 #include <glint/core/error.h>
-#include <glint/io/image_compare.h>
+#include "image/compare.h"
 
 #include <algorithm>
 #include <cmath>

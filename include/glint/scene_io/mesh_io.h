@@ -1,8 +1,8 @@
-// glint/render/mesh_io.h — loading triangle meshes from OBJ and PLY files (via Assimp).
+// glint/scene_io/mesh_io.h — loading triangle meshes from OBJ and PLY files (via Assimp).
 #pragma once
 
 #include <glint/core/math.h>
-#include <glint/render/mesh.h>
+#include <glint/scene_io/mesh.h>
 
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
 // Scene parser: a Cornell-box-like file, transforms against hand-computed matrices,
 // defaults and -D overrides, include, ref, and every error case with its file:line.
 #include <glint/core/error.h>
-#include <glint/render/scene_desc.h>
+#include <glint/scene_io/scene_desc.h>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Mesh loading: OBJ and PLY (ASCII, binary), normals/uvs kept or absent, sub-mesh merging,
 // to_world and flip_normals, and every kind of bad file (named in the message, no crash).
 #include <glint/core/error.h>
-#include <glint/render/mesh_io.h>
+#include <glint/scene_io/mesh_io.h>
 
 #include "support/scratch.h"
 

@@ -1,4 +1,4 @@
-// glint/ndf/ndf_counters.h — running totals of the NDF queries made by every thread, for
+// src/ndf/ndf_counters.h — running totals of the NDF queries made by every thread, for
 // reports (`glint render` prints queries/s and nodes per query). Counting costs two plain
 // stores per query: each thread owns its counters; readers sum them (relaxed atomics).
 #pragma once
