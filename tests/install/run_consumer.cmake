@@ -11,6 +11,7 @@ foreach(var GLINT_BINARY_DIR CONSUMER_SOURCE_DIR WORK_DIR)
   endif()
 endforeach()
 
+get_filename_component(consumer "${CONSUMER_SOURCE_DIR}" NAME)
 set(prefix "${WORK_DIR}/prefix")
 set(build "${WORK_DIR}/build")
 file(REMOVE_RECURSE "${WORK_DIR}")
@@ -28,7 +29,7 @@ function(run_step step)
   execute_process(COMMAND ${ARGN}
                   RESULT_VARIABLE rv OUTPUT_VARIABLE out ERROR_VARIABLE out)
   if(NOT rv EQUAL 0)
-    message(FATAL_ERROR "install.consumer_project: step '${step}' failed (${rv}):\n"
+    message(FATAL_ERROR "install.${consumer}: step '${step}' failed (${rv}):\n"
                         "  ${shown}\n${out}")
   endif()
   set(step_output "${out}" PARENT_SCOPE)
@@ -39,7 +40,7 @@ run_step(install ${CMAKE_COMMAND} --install "${GLINT_BINARY_DIR}" --prefix "${pr
          ${config_args})
 file(GLOB_RECURSE glint_config "${prefix}/*/glintConfig.cmake")
 if(NOT glint_config)
-  message(FATAL_ERROR "install.consumer_project: no glintConfig.cmake under ${prefix}")
+  message(FATAL_ERROR "install.${consumer}: no glintConfig.cmake under ${prefix}")
 endif()
 message(STATUS "installed package config: ${glint_config}")
 
@@ -69,7 +70,7 @@ file(REAL_PATH "${prefix}" prefix_real)
 file(REAL_PATH "${glint_dir}" glint_dir_real)
 string(FIND "${glint_dir_real}/" "${prefix_real}/" at)
 if(NOT at EQUAL 0)
-  message(FATAL_ERROR "install.consumer_project: find_package(glint) used '${glint_dir}', "
+  message(FATAL_ERROR "install.${consumer}: find_package(glint) used '${glint_dir}', "
                       "not the package installed under ${prefix}")
 endif()
 
@@ -81,8 +82,8 @@ if(NOT EXISTS "${app}" AND EXISTS "${app}.exe")
   set(app "${app}.exe")
 endif()
 if(NOT EXISTS "${app}")
-  message(FATAL_ERROR "install.consumer_project: the consumer built no ${app}")
+  message(FATAL_ERROR "install.${consumer}: the consumer built no ${app}")
 endif()
 run_step(run "${app}")
 message(STATUS "consumer output:\n${step_output}")
-message(STATUS "install.consumer_project: OK")
+message(STATUS "install.${consumer}: OK")
