@@ -98,7 +98,7 @@ std::vector<Ray> bounce_rays(const Scene& scene) {
     const SurfaceInteraction si = scene.interaction(rd, hit);
     const glm::vec3 n = glm::dot(si.ng, si.wo) < 0.0f ? -si.ng : si.ng;
     const glm::vec3 d = Frame::from_normal(n).to_world(
-        square_to_cosine_hemisphere({rng.next_float(), rng.next_float()}));
+        sample_cosine_hemisphere({rng.next_float(), rng.next_float()}));
     Ray b;
     b.o = offset_ray_origin(si.p, si.ng, d);
     b.d = d;

@@ -22,7 +22,7 @@ float safe_sqrt(float x) { return std::sqrt(std::max(0.0f, x)); }
 
 // z uniform in [−1, 1] (Archimedes), φ uniform: pdf 1/(4π). sin θ from (1 − z)(1 + z),
 // which keeps precision near the poles.
-glm::vec3 square_to_uniform_sphere(glm::vec2 u) {
+glm::vec3 sample_uniform_sphere(glm::vec2 u) {
   const float z = 1.0f - 2.0f * u.x;
   const float r = safe_sqrt((1.0f - z) * (1.0f + z));
   const float phi = kTwoPiF * u.y;
@@ -31,7 +31,7 @@ glm::vec3 square_to_uniform_sphere(glm::vec2 u) {
 
 // 1 − cos θ uniform in [0, 1 − cos_max] (Mitsuba 3's warp::square_to_uniform_cone, written
 // in terms of 1 − cos θ so tiny cones keep their precision): sin²θ = (1 − cos θ)(1 + cos θ).
-glm::vec3 square_to_uniform_cone(glm::vec2 u, float cos_max) {
+glm::vec3 sample_uniform_cone(glm::vec2 u, float cos_max) {
   const float one_minus_cos = u.x * (1.0f - cos_max);
   const float cos_theta = 1.0f - one_minus_cos;
   const float sin_theta = safe_sqrt(one_minus_cos * (2.0f - one_minus_cos));
@@ -39,14 +39,14 @@ glm::vec3 square_to_uniform_cone(glm::vec2 u, float cos_max) {
   return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
 }
 
-float square_to_uniform_cone_pdf(glm::vec3 w, float cos_max) {
+float pdf_uniform_cone(glm::vec3 w, float cos_max) {
   if (w.z < cos_max) return 0.0f;
   return 1.0f / (kTwoPiF * (1.0f - cos_max));
 }
 
 // Shirley & Chiu 1997, as pbrt-v4's SampleUniformDiskConcentric: the square [−1,1]² is
 // mapped wedge by wedge to the disk, area preserving up to the constant π/4.
-glm::vec2 square_to_uniform_disk_concentric(glm::vec2 u) {
+glm::vec2 sample_uniform_disk_concentric(glm::vec2 u) {
   const glm::vec2 d = 2.0f * u - 1.0f;
   if (d.x == 0.0f && d.y == 0.0f) return {0.0f, 0.0f};
   float r, theta;
@@ -61,14 +61,14 @@ glm::vec2 square_to_uniform_disk_concentric(glm::vec2 u) {
 }
 
 // Malley's method: a uniform disk point lifted to the hemisphere has pdf cos θ/π.
-glm::vec3 square_to_cosine_hemisphere(glm::vec2 u) {
-  const glm::vec2 p = square_to_uniform_disk_concentric(u);
+glm::vec3 sample_cosine_hemisphere(glm::vec2 u) {
+  const glm::vec2 p = sample_uniform_disk_concentric(u);
   return {p.x, p.y, safe_sqrt(1.0f - p.x * p.x - p.y * p.y)};
 }
 
 // Heitz 2019, "A low-distortion map between triangle and square" (pbrt-v4's
 // SampleUniformTriangle): measure preserving, so the pdf is 1/area.
-glm::vec2 square_to_uniform_triangle(glm::vec2 u) {
+glm::vec2 sample_uniform_triangle(glm::vec2 u) {
   float b1, b2;
   if (u.x < u.y) {
     b1 = 0.5f * u.x;

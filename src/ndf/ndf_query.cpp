@@ -552,7 +552,7 @@ NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, con
     glm::dvec2 u[3] = {st.s[0] * geo.inv_alpha, st.s[1] * geo.inv_alpha, st.s[2] * geo.inv_alpha};
     if (!triangle_meets_disk(u, geo.radius2)) {
       glm::dvec2 s = interpolate(st.s, texel_barycentric(fs.triangle, fs.t));
-      result.residual = ggx_slope_pdf(s, geo.alpha);
+      result.residual = pdf_ggx_slope(s, geo.alpha);
     }
   }
   result.value = result.deterministic + result.residual;

@@ -5,7 +5,7 @@
 // of the directions ω_j = normalize(-u_j, 1). We draw ω uniformly in the spherical triangle
 // (Arvo 1995) after warping the square by a bilinear approximation of cosθ at the vertices
 // (as pbrt-v4 does for triangle lights), so
-//   p(ω) = bilinear_pdf(ξ) / Ω,   p(u) = p(ω) cos³θ,   p(s) = p(u) / (αx αy).
+//   p(ω) = pdf_bilinear(ξ) / Ω,   p(u) = p(ω) cos³θ,   p(s) = p(u) / (αx αy).
 // Arvo's construction is evaluated in a half-angle form written in slope-space quantities
 // (no 1 - cos cancellations), and the sample is built as barycentric coordinates of T, so
 // it lies in T by construction. Triangles that are tiny against the lobe (the §3 diameter
@@ -130,9 +130,9 @@ bool setup(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::dvec2 alpha, Setup*
   return true;
 }
 
-// Bilinear density on the square with corners (0,0), (1,0) -> w_b, (0,1) -> w_a,
-// (1,1) -> w_c (pbrt-v4's weights for a spherical triangle).
-inline double bilinear_pdf(glm::dvec2 x, const double w[3]) {
+// Bilinear density (per unit area) on the square with corners (0,0), (1,0) -> w_b,
+// (0,1) -> w_a, (1,1) -> w_c (pbrt-v4's weights for a spherical triangle).
+inline double pdf_bilinear(glm::dvec2 x, const double w[3]) {
   double v = (1.0 - x.y) * w[0] + x.y * ((1.0 - x.x) * w[1] + x.x * w[2]);
   return 4.0 * v / (2.0 * w[0] + w[1] + w[2]);
 }
@@ -145,7 +145,7 @@ inline glm::dvec2 sample_bilinear(glm::dvec2 xi, const double w[3]) {
 }
 
 // Arvo's map of the square onto the spherical triangle; returns barycentrics (λa, λb, λc).
-glm::dvec3 spherical_sample(const Spherical& sp, glm::dvec2 x) {
+glm::dvec3 sample_spherical(const Spherical& sp, glm::dvec2 x) {
   // Sub-triangle (a, b, c') of area x0·Ω with c' on arc a–c at angle t from a; by
   // Van Oosterom–Strackee on (a, b, c'(t)) with the half-angle substitution:
   //   tan(t/2) = sin(A'/2)(1 + a·b) sin(ac) / (cos(A'/2)|det| - sin(A'/2)(a×b)·(a×c)).
@@ -166,7 +166,7 @@ glm::dvec3 spherical_sample(const Spherical& sp, glm::dvec2 x) {
   return glm::dvec3(mu2 * (1.0 - mu), 1.0 - mu2, mu2 * mu);
 }
 
-// Inverse of spherical_sample: the square point of barycentrics (λa, λb, λc).
+// Inverse of sample_spherical: the square point of barycentrics (λa, λb, λc).
 glm::dvec2 spherical_invert(const Spherical& sp, glm::dvec3 lam) {
   const double lac = lam.x + lam.z;
   if (!(lac > 0.0)) return glm::dvec2(0.0);  // at b: x1 = 0, x0 irrelevant
@@ -186,11 +186,12 @@ glm::dvec2 spherical_invert(const Spherical& sp, glm::dvec3 lam) {
   return glm::dvec2(std::clamp(sub / sp.omega, 0.0, 1.0), std::clamp(x1, 0.0, 1.0));
 }
 
-// p(s) of the spherical branch at square point x and unit-roughness point u.
-inline double spherical_pdf(const Spherical& sp, glm::dvec2 x, glm::dvec2 u, glm::dvec2 alpha) {
+// p(s) of the spherical branch at square point x and unit-roughness point u (slope-space
+// area measure).
+inline double pdf_spherical(const Spherical& sp, glm::dvec2 x, glm::dvec2 u, glm::dvec2 alpha) {
   double q = 1.0 + glm::dot(u, u);
   double cos3 = 1.0 / (q * std::sqrt(q));
-  return bilinear_pdf(x, sp.w) / sp.omega * cos3 / (alpha.x * alpha.y);
+  return pdf_bilinear(x, sp.w) / sp.omega * cos3 / (alpha.x * alpha.y);
 }
 
 }  // namespace
@@ -210,12 +211,12 @@ bool sample_ggx_triangle(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::dvec2
   } else {
     const Spherical& sp = st.sph;
     glm::dvec2 x = sample_bilinear(u, sp.w);
-    glm::dvec3 lam = spherical_sample(sp, x);
+    glm::dvec3 lam = sample_spherical(sp, x);
     b[sp.ia] = lam.x;
     b[sp.ib] = lam.y;
     b[sp.ic] = lam.z;
     glm::dvec2 uu = lam.x * sp.ua + lam.y * sp.ub + lam.z * sp.uc;
-    out->pdf = spherical_pdf(sp, x, uu, alpha);
+    out->pdf = pdf_spherical(sp, x, uu, alpha);
   }
   out->barycentric = glm::dvec2(b[1], b[2]);
   out->s = st.s0 + b[1] * st.e1 + b[2] * st.e2;
@@ -249,7 +250,7 @@ double pdf_ggx_triangle(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::dvec2 
   const Spherical& sp = st.sph;
   glm::dvec3 lam(b[sp.ia], b[sp.ib], b[sp.ic]);
   glm::dvec2 x = spherical_invert(sp, lam);
-  return spherical_pdf(sp, x, s / alpha, alpha);
+  return pdf_spherical(sp, x, s / alpha, alpha);
 }
 
 }  // namespace glint

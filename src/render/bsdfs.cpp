@@ -33,7 +33,7 @@ float Lambert::pdf(glm::vec3 wo, glm::vec3 wi) const {
 std::optional<BsdfSample> Lambert::sample(glm::vec3 wo, float, glm::vec2 u2) const {
   if (wo.z <= 0.0f) return std::nullopt;
   BsdfSample s;
-  s.wi = square_to_cosine_hemisphere(u2);
+  s.wi = sample_cosine_hemisphere(u2);
   if (s.wi.z <= 0.0f) return std::nullopt;
   s.f = albedo * static_cast<float>(kInvPi);
   s.pdf = s.wi.z * static_cast<float>(kInvPi);

@@ -271,12 +271,12 @@ float GlintBsdf::pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const {
     const auto d = dielectric_at(wo_l, wi_l);
     if (!d) return 0.0f;
     const glm::dvec3 h = d->half.h;
-    return static_cast<float>(ggx_slope_pdf(normal_to_slope(h), m_alpha_mis) / (h.z * h.z * h.z) * d->terms.jacobian);
+    return static_cast<float>(pdf_ggx_slope(normal_to_slope(h), m_alpha_mis) / (h.z * h.z * h.z) * d->terms.jacobian);
   }
   if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return 0.0f;
   const glm::vec3 h = glm::normalize(wo_l + wi_l);
   if (!(h.z > 0.0f)) return 0.0f;
-  return reflection_density(ggx_slope_pdf(normal_to_slope(glm::dvec3(h)), m_alpha_mis), wo_l, h);
+  return reflection_density(pdf_ggx_slope(normal_to_slope(glm::dvec3(h)), m_alpha_mis), wo_l, h);
 }
 
 std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5], double u_lobe) const {

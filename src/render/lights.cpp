@@ -54,8 +54,8 @@ TrianglePoints triangle(const TriangleMesh& mesh, size_t t) {
 
 // Area → solid angle (pbrt-v4 Shape::PDF(ctx, wi)): pdf_A · d² / |cos θ_l| with
 // pdf_A = 1 / total_area; 0 for a back-facing point (those are never sampled).
-float area_pdf_solid(const AreaLight& l, glm::vec3 p, glm::vec3 wi, glm::vec3 p_light,
-                     glm::vec3 n_light) {
+float pdf_area(const AreaLight& l, glm::vec3 p, glm::vec3 wi, glm::vec3 p_light,
+               glm::vec3 n_light) {
   const float cos_l = -glm::dot(wi, n_light);
   if (!(cos_l > 0.0f) || !(l.total_area > 0.0f)) return 0.0f;
   const glm::vec3 d = p_light - p;
@@ -68,7 +68,7 @@ std::optional<LightSample> sample_area(const AreaLight& l, glm::vec3 p, glm::vec
   const size_t t = l.triangle_areas.sample_discrete(u.x, &pmf, &u_tri);
   if (!(pmf > 0.0f)) return std::nullopt;
   const auto [p0, p1, p2] = triangle(*l.mesh, t);
-  const glm::vec2 b = square_to_uniform_triangle({u_tri, u.y});
+  const glm::vec2 b = sample_uniform_triangle({u_tri, u.y});
   const glm::vec3 p_light = (1.0f - b.x - b.y) * p0 + b.x * p1 + b.y * p2;
   const glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
   const float ng_len = glm::length(ng);
@@ -112,13 +112,14 @@ std::optional<SphereCone> sphere_cone(const AreaLight& l, glm::vec3 p) {
   if (!(c.one_minus_cos_max > 0.0f)) return std::nullopt;  // sphere too far: below float
   return c;
 }
-float cone_pdf(const SphereCone& c) { return 1.0f / (kTwoPiF * c.one_minus_cos_max); }
+// Solid-angle density of sample_sphere_cone (uniform in the cone).
+float pdf_sphere_cone(const SphereCone& c) { return 1.0f / (kTwoPiF * c.one_minus_cos_max); }
 
 std::optional<LightSample> sample_sphere_cone(const AreaLight& l, const SphereCone& c,
                                               glm::vec2 u) {
   if (!l.sphere_outward) return std::nullopt;  // the outer side does not emit
   // Uniform in the cone: 1 − cos θ uniform in [0, 1 − cos θ_max]; sin θ from
-  // (1 − cos θ)(1 + cos θ) (the same as square_to_uniform_cone, with 1 − cos θ_max exact).
+  // (1 − cos θ)(1 + cos θ) (the same as sample_uniform_cone, with 1 − cos θ_max exact).
   const float one_minus_cos = u.x * c.one_minus_cos_max;
   const float cos_theta = 1.0f - one_minus_cos;
   const float sin2_theta = one_minus_cos * (2.0f - one_minus_cos);
@@ -131,7 +132,7 @@ std::optional<LightSample> sample_sphere_cone(const AreaLight& l, const SphereCo
   // Nearest intersection with the analytic sphere: t = dc cos θ − sqrt(r² − dc² sin²θ),
   // with r² − dc² sin²θ = dc² (sin²θ_max − sin²θ).
   s.dist = c.dist_center * (cos_theta - safe_sqrt(c.sin2_max - sin2_theta));
-  s.pdf = cone_pdf(c);
+  s.pdf = pdf_sphere_cone(c);
   s.Li = l.radiance;
   s.first_hit_mesh = l.mesh_id;
   return s;
@@ -187,9 +188,10 @@ glm::vec3 envmap_lookup(const Image& img, glm::vec2 uv) {
          ty * ((1.0f - tx) * px(x0, y1) + tx * px(x1, y1));
 }
 
+// Solid-angle density of sample_envmap at wi_world:
 // pdf_uv / (2π² sin θ): the lat-long Jacobian dω = 2π² sin θ du dv (pbrt-v3's
 // InfiniteAreaLight::Pdf_Li).
-float envmap_pdf(const EnvmapLight& l, glm::vec3 wi_world) {
+float pdf_envmap(const EnvmapLight& l, glm::vec3 wi_world) {
   if (l.image.width <= 0) return 0.0f;
   float sin_theta = 0.0f;
   const glm::vec2 uv = envmap_uv(glm::transpose(l.to_world) * wi_world, &sin_theta);
@@ -212,7 +214,7 @@ std::optional<LightSample> sample_envmap(const EnvmapLight& l, glm::vec2 u) {
   s.wi = glm::normalize(l.to_world * envmap_direction(uv));
   // Li and pdf from the direction itself, so that they equal light_Le / light_pdf_li
   // exactly (MIS weights of both strategies then agree bit for bit).
-  s.pdf = envmap_pdf(l, s.wi);
+  s.pdf = pdf_envmap(l, s.wi);
   if (!(s.pdf > 0.0f) || !std::isfinite(s.pdf)) return std::nullopt;
   s.Li = envmap_Le(l, s.wi);
   return s;
@@ -384,9 +386,9 @@ std::optional<LightSample> light_sample_li(const Light& light, const LightSample
           },
           [&](const ConstantLight& l) -> std::optional<LightSample> {
             LightSample s;
-            s.wi = square_to_uniform_sphere(u);
+            s.wi = sample_uniform_sphere(u);
             s.Li = l.radiance;
-            s.pdf = square_to_uniform_sphere_pdf();
+            s.pdf = pdf_uniform_sphere();
             return s;
           },
           [&](const EnvmapLight& l) -> std::optional<LightSample> { return sample_envmap(l, u); },
@@ -401,12 +403,12 @@ float light_pdf_li(const Light& light, const LightSampleContext& ctx, glm::vec3 
           [&](const AreaLight& l) -> float {
             if (l.sphere) {
               if (const auto c = sphere_cone(l, ctx.p))
-                return l.sphere_outward && in_cone(*c, wi) ? cone_pdf(*c) : 0.0f;
+                return l.sphere_outward && in_cone(*c, wi) ? pdf_sphere_cone(*c) : 0.0f;
             }
-            return area_pdf_solid(l, ctx.p, wi, p_light, n_light);
+            return pdf_area(l, ctx.p, wi, p_light, n_light);
           },
-          [&](const ConstantLight&) -> float { return square_to_uniform_sphere_pdf(); },
-          [&](const EnvmapLight& l) -> float { return envmap_pdf(l, wi); },
+          [&](const ConstantLight&) -> float { return pdf_uniform_sphere(); },
+          [&](const EnvmapLight& l) -> float { return pdf_envmap(l, wi); },
           [&](const auto&) -> float { return 0.0f; },  // delta lights
       },
       light);

@@ -22,7 +22,7 @@ double SlopeTranslatedConductor::D(glm::dvec3 m) const {
   // Slope of m (scale invariant), translated by −n~; cos²θm = m.z² / |m|².
   const glm::dvec2 mt = glm::dvec2(-m.x / m.z, -m.y / m.z) - glm::dvec2(slope);
   const double c2 = m.z * m.z / len2;
-  return ggx_slope_pdf(mt, clamped_alpha(alpha_u, alpha_v)) / (c2 * c2);
+  return pdf_ggx_slope(mt, clamped_alpha(alpha_u, alpha_v)) / (c2 * c2);
 }
 
 glm::vec3 SlopeTranslatedConductor::eval(glm::vec3 wo, glm::vec3 wi) const {

@@ -33,10 +33,10 @@ TEST(SamplingWarps, UniformSphereChi2) {
   test::Chi2Domain dom{{-1.0, 0.0}, {1.0, 2.0 * kPi}, 30, 30};
   auto r = test::chi2_test(
       [&](size_t) {
-        const glm::vec3 w = square_to_uniform_sphere(next2(rng));
+        const glm::vec3 w = sample_uniform_sphere(next2(rng));
         return glm::dvec2(w.z, phi_of(w));
       },
-      kWarpSamples, [&](glm::dvec2) { return double(square_to_uniform_sphere_pdf()); }, dom);
+      kWarpSamples, [&](glm::dvec2) { return double(pdf_uniform_sphere()); }, dom);
   EXPECT_TRUE(r.passed) << r.report;
 }
 
@@ -49,11 +49,11 @@ TEST(SamplingWarps, UniformConeChi2) {
     opt.integrator = test::Chi2Integrator::AdaptiveSimpson;
     auto r = test::chi2_test(
         [&](size_t) {
-          const glm::vec3 w = square_to_uniform_cone(next2(rng), cos_max);
+          const glm::vec3 w = sample_uniform_cone(next2(rng), cos_max);
           return glm::dvec2(w.z, phi_of(w));
         },
         kWarpSamples,
-        [&](glm::dvec2 p) { return double(square_to_uniform_cone_pdf(dir_from(p.x, p.y), cos_max)); },
+        [&](glm::dvec2 p) { return double(pdf_uniform_cone(dir_from(p.x, p.y), cos_max)); },
         dom, opt);
     EXPECT_TRUE(r.passed) << "cos_max=" << cos_max << "\n" << r.report;
   }
@@ -70,7 +70,7 @@ TEST(SamplingWarps, TinyConeChi2AndAccuracy) {
   test::Chi2Domain dom{{0.0, 0.0}, {s2_max, 2.0 * kPi}, 20, 20};
   auto r = test::chi2_test(
       [&](size_t) {
-        const glm::vec3 w = square_to_uniform_cone(next2(rng), cos_max);
+        const glm::vec3 w = sample_uniform_cone(next2(rng), cos_max);
         const glm::dvec3 wd(w);
         max_norm_err = std::max(max_norm_err, std::abs(glm::length(wd) - 1.0));
         return glm::dvec2(wd.x * wd.x + wd.y * wd.y, phi_of(w));
@@ -85,10 +85,10 @@ TEST(SamplingWarps, TinyConeChi2AndAccuracy) {
   EXPECT_LT(max_norm_err, 2e-7);
   // Every sample inside the cone per the pdf.
   for (int i = 0; i < 1000; ++i) {
-    const glm::vec3 w = square_to_uniform_cone(next2(rng), cos_max);
-    EXPECT_GT(square_to_uniform_cone_pdf(w, cos_max), 0.0f);
+    const glm::vec3 w = sample_uniform_cone(next2(rng), cos_max);
+    EXPECT_GT(pdf_uniform_cone(w, cos_max), 0.0f);
   }
-  EXPECT_NEAR(square_to_uniform_cone_pdf({0, 0, 1}, cos_max), 1.0 / (2.0 * kPi * one_minus),
+  EXPECT_NEAR(pdf_uniform_cone({0, 0, 1}, cos_max), 1.0 / (2.0 * kPi * one_minus),
               1e-6 / (2.0 * kPi * one_minus));
 }
 
@@ -97,11 +97,11 @@ TEST(SamplingWarps, CosineHemisphereChi2) {
   test::Chi2Domain dom{{0.0, 0.0}, {1.0, 2.0 * kPi}, 30, 30};
   auto r = test::chi2_test(
       [&](size_t) {
-        const glm::vec3 w = square_to_cosine_hemisphere(next2(rng));
+        const glm::vec3 w = sample_cosine_hemisphere(next2(rng));
         return glm::dvec2(w.z, phi_of(w));
       },
       kWarpSamples,
-      [&](glm::dvec2 p) { return double(square_to_cosine_hemisphere_pdf(dir_from(p.x, p.y))); },
+      [&](glm::dvec2 p) { return double(pdf_cosine_hemisphere(dir_from(p.x, p.y))); },
       dom);
   EXPECT_TRUE(r.passed) << r.report;
 }
@@ -113,7 +113,7 @@ TEST(SamplingWarps, DiskConcentricChi2) {
   opt.integrator = test::Chi2Integrator::AdaptiveSimpson;
   opt.simpson_tolerance = 1e-6;
   auto r = test::chi2_test(
-      [&](size_t) { return glm::dvec2(square_to_uniform_disk_concentric(next2(rng))); },
+      [&](size_t) { return glm::dvec2(sample_uniform_disk_concentric(next2(rng))); },
       kWarpSamples, [](glm::dvec2 p) { return glm::dot(p, p) <= 1.0 ? kInvPi : 0.0; }, dom, opt);
   EXPECT_TRUE(r.passed) << r.report;
 }
@@ -126,7 +126,7 @@ TEST(SamplingWarps, TriangleChi2) {
   opt.simpson_tolerance = 1e-6;
   auto r = test::chi2_test(
       [&](size_t) {
-        const glm::vec2 b = square_to_uniform_triangle(next2(rng));
+        const glm::vec2 b = sample_uniform_triangle(next2(rng));
         EXPECT_GE(b.x, 0.0f);
         EXPECT_GE(b.y, 0.0f);
         EXPECT_LE(b.x + b.y, 1.0f);
@@ -148,14 +148,14 @@ double sphere_integral(const std::function<double(glm::vec3)>& pdf) {
 }
 
 TEST(SamplingWarps, PdfsIntegrateToOne) {
-  EXPECT_NEAR(sphere_integral([](glm::vec3) { return double(square_to_uniform_sphere_pdf()); }),
+  EXPECT_NEAR(sphere_integral([](glm::vec3) { return double(pdf_uniform_sphere()); }),
               1.0, 1e-6);
   EXPECT_NEAR(
-      sphere_integral([](glm::vec3 w) { return double(square_to_cosine_hemisphere_pdf(w)); }),
+      sphere_integral([](glm::vec3 w) { return double(pdf_cosine_hemisphere(w)); }),
       1.0, 1e-6);
   for (float cos_max : {0.95f, 0.3f, -0.5f}) {
     EXPECT_NEAR(sphere_integral([&](glm::vec3 w) {
-                  return double(square_to_uniform_cone_pdf(w, cos_max));
+                  return double(pdf_uniform_cone(w, cos_max));
                 }),
                 1.0, 1e-5)
         << cos_max;
@@ -163,7 +163,7 @@ TEST(SamplingWarps, PdfsIntegrateToOne) {
   // The cosine pdf also in full 2D over (cos θ, φ), as the χ² test sees it.
   const double cos2d =
       test::integrate_rectangle(
-          [](glm::dvec2 p) { return double(square_to_cosine_hemisphere_pdf(dir_from(p.x, p.y))); },
+          [](glm::dvec2 p) { return double(pdf_cosine_hemisphere(dir_from(p.x, p.y))); },
           {-1.0, 0.0}, {1.0, 2.0 * kPi}, {.rel_tol = 1e-8})
           .value;
   EXPECT_NEAR(cos2d, 1.0, 1e-5);
@@ -177,13 +177,13 @@ TEST(SamplingWarps, PdfsIntegrateToOne) {
 }
 
 TEST(SamplingWarps, BoundaryInputs) {
-  EXPECT_EQ(square_to_uniform_disk_concentric({0.5f, 0.5f}), glm::vec2(0.0f));
+  EXPECT_EQ(sample_uniform_disk_concentric({0.5f, 0.5f}), glm::vec2(0.0f));
   for (glm::vec2 u : {glm::vec2(0, 0), glm::vec2(0.99999994f, 0.99999994f), glm::vec2(0, 0.99999994f)}) {
-    EXPECT_NEAR(glm::length(square_to_uniform_sphere(u)), 1.0f, 1e-6f);
-    EXPECT_NEAR(glm::length(square_to_cosine_hemisphere(u)), 1.0f, 1e-6f);
-    EXPECT_NEAR(glm::length(square_to_uniform_cone(u, 0.5f)), 1.0f, 1e-6f);
-    EXPECT_LE(glm::length(square_to_uniform_disk_concentric(u)), 1.0f + 1e-6f);
-    const glm::vec2 b = square_to_uniform_triangle(u);
+    EXPECT_NEAR(glm::length(sample_uniform_sphere(u)), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(sample_cosine_hemisphere(u)), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(sample_uniform_cone(u, 0.5f)), 1.0f, 1e-6f);
+    EXPECT_LE(glm::length(sample_uniform_disk_concentric(u)), 1.0f + 1e-6f);
+    const glm::vec2 b = sample_uniform_triangle(u);
     EXPECT_TRUE(b.x >= 0 && b.y >= 0 && b.x + b.y <= 1.0f);
   }
 }

@@ -56,7 +56,7 @@ TEST(NdfQuery, FlatMapIsAnalyticGgx) {
         NdfQuery q = make_query({0.3, 0.7}, 3.0, 64, alpha, mode);
         q.half_slope = h;
         NdfResult r = evaluate_ndf(tree, q);
-        double expect = ggx_slope_pdf(h, alpha);
+        double expect = pdf_ggx_slope(h, alpha);
         // The conservative clamp drops a lobe beyond 31.6 α; Rough recovers it through the
         // residual, which on a flat map is exactly P(h~) whatever the draw.
         if (mode == NdfMode::Conservative && glm::length(h / alpha) > kClampRadius999) expect = 0.0;

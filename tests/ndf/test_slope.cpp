@@ -47,7 +47,7 @@ TEST(Slope, NormalSlopeRoundTrip) {
 TEST(Slope, DensityIntegratesToOneAnisotropic) {
   for (glm::dvec2 alpha : {glm::dvec2(0.3, 0.05), glm::dvec2(1.0, 1.0), glm::dvec2(0.01, 0.8)}) {
     // In s space: s = α ⊙ u, ds = αx αy du.
-    auto f = [&](glm::dvec2 u) { return ggx_slope_pdf(alpha * u, alpha) * alpha.x * alpha.y; };
+    auto f = [&](glm::dvec2 u) { return pdf_ggx_slope(alpha * u, alpha) * alpha.x * alpha.y; };
     EXPECT_NEAR(integrate_plane_polar(f), 1.0, 1e-8) << alpha.x << " " << alpha.y;
   }
 }
@@ -70,14 +70,14 @@ TEST(Slope, NdfProjectedNormalization) {
 }
 
 TEST(Slope, ClampRadiiMasses) {
-  auto pstd = [](glm::dvec2 u) { return ggx_slope_pdf(u, glm::dvec2(1.0)); };
+  auto pstd = [](glm::dvec2 u) { return pdf_ggx_slope(u, glm::dvec2(1.0)); };
   EXPECT_NEAR(integrate_plane_polar(pstd, kClampRadius95), 0.95, 1e-9);
   EXPECT_NEAR(integrate_plane_polar(pstd, kClampRadius999), 0.999, 1e-9);
   EXPECT_NEAR(clamp_radius_for_mass(0.95), kClampRadius95, 1e-12);
   EXPECT_NEAR(clamp_radius_for_mass(0.999), kClampRadius999, 1e-12);
   // Anisotropic: the ellipse |u| < r in slope space holds the same mass.
   glm::dvec2 alpha(0.4, 0.07);
-  auto f = [&](glm::dvec2 u) { return ggx_slope_pdf(alpha * u, alpha) * alpha.x * alpha.y; };
+  auto f = [&](glm::dvec2 u) { return pdf_ggx_slope(alpha * u, alpha) * alpha.x * alpha.y; };
   EXPECT_NEAR(integrate_plane_polar(f, kClampRadius95), 0.95, 1e-9);
 }
 
@@ -98,7 +98,7 @@ TEST(Slope, SampleChi2) {
     auto sampler = [&](size_t) {
       return sample_ggx_slope(glm::dvec2(rng.next_double(), rng.next_double()), alpha);
     };
-    auto pdf = [&](glm::dvec2 s) { return ggx_slope_pdf(s, alpha); };
+    auto pdf = [&](glm::dvec2 s) { return pdf_ggx_slope(s, alpha); };
     test::Chi2Options opt;
     opt.test_count = 2;
     test::Chi2Result r = test::chi2_test(sampler, 400000, pdf, dom, opt);

@@ -17,7 +17,7 @@ struct Tri {
 };
 
 double reference_integral(const Tri& t, double rel_tol = 1e-9) {
-  auto f = [&](glm::dvec2 s) { return ggx_slope_pdf(s, t.alpha); };
+  auto f = [&](glm::dvec2 s) { return pdf_ggx_slope(s, t.alpha); };
   test::IntegrationOptions opt;
   opt.rel_tol = rel_tol;
   opt.max_regions = 400000;
@@ -31,7 +31,7 @@ double reference_integral(const Tri& t, double rel_tol = 1e-9) {
 double reference_mean(const Tri& t, double rel_tol = 1e-10) {
   auto f = [&](glm::dvec2 b) {
     glm::dvec2 s = t.s[0] + b.x * (t.s[1] - t.s[0]) + b.y * (t.s[2] - t.s[0]);
-    return 2.0 * ggx_slope_pdf(s, t.alpha);
+    return 2.0 * pdf_ggx_slope(s, t.alpha);
   };
   test::IntegrationOptions opt;
   opt.rel_tol = rel_tol;
@@ -192,7 +192,7 @@ TEST(TriangleIntegral, DegenerateIsZeroNeverNan) {
     EXPECT_EQ(fi, 0.0f);
     // The mean of a coincident triangle is P at the point.
     if (t.s[0] == t.s[1] && t.s[1] == t.s[2]) {
-      EXPECT_NEAR(m, ggx_slope_pdf(t.s[0], alpha), 1e-12 * m);
+      EXPECT_NEAR(m, pdf_ggx_slope(t.s[0], alpha), 1e-12 * m);
     }
   }
 }
@@ -228,7 +228,7 @@ TEST(TriangleIntegral, MeanDensityOfCollinearTriangles) {
       Tri tri{{p + t[0] * v, p + t[1] * v, p + t[2] * v}, alpha};
       ASSERT_EQ(cross2(tri.s[1] - tri.s[0], tri.s[2] - tri.s[0]), 0.0);
       double m = ggx_triangle_mean_density(tri.s[0], tri.s[1], tri.s[2], alpha);
-      auto f = [&](double x) { return ggx_slope_pdf(p + x * v, alpha); };
+      auto f = [&](double x) { return pdf_ggx_slope(p + x * v, alpha); };
       double ref1d = tent_reference(t[0], t[1], t[2], f);
       if (i % 8 == 0) {  // cross-check the 1D reference against the 2D barycentric one
         double ref2d = reference_mean(tri, 1e-8);
@@ -265,7 +265,7 @@ TEST(TriangleIntegral, CollinearClosedFormAcrossScales) {
     double t[3] = {0.0, len, len * (i % 7 == 0 ? 1.0 : rng.next_double())};
     Tri tri{{p + t[0] * v, p + t[1] * v, p + t[2] * v}, alpha};
     double m = ggx_triangle_mean_density(tri.s[0], tri.s[1], tri.s[2], alpha);
-    auto f = [&](double x) { return ggx_slope_pdf(p + x * v, alpha); };
+    auto f = [&](double x) { return pdf_ggx_slope(p + x * v, alpha); };
     err.add(rel_err(m, tent_reference(t[0], t[1], t[2], f)), tri);
   }
   std::printf("[ accuracy ] collinear closed form across scales: worst relative error %.3g\n", err.worst);

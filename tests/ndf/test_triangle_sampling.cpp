@@ -143,7 +143,7 @@ TEST(TriangleSampling, ImportanceQuality) {
     double lo = 1e300, hi = 0.0;
     for (int i = 0; i < 20000; ++i) {
       glm::dvec2 s = square_to_slope(c, glm::dvec2(rng.next_double(), rng.next_double()));
-      double ratio = pdf_ggx_triangle(c.s[0], c.s[1], c.s[2], c.alpha, s) / (ggx_slope_pdf(s, c.alpha) / integral);
+      double ratio = pdf_ggx_triangle(c.s[0], c.s[1], c.s[2], c.alpha, s) / (pdf_ggx_slope(s, c.alpha) / integral);
       lo = std::min(lo, ratio);
       hi = std::max(hi, ratio);
     }

@@ -13,7 +13,7 @@ namespace glint {
 namespace {
 
 // The filter's density per unit area of film offset (normalized over its support).
-double filter_pdf(const PixelFilter& f, glm::dvec2 x) {
+double pdf_filter(const PixelFilter& f, glm::dvec2 x) {
   switch (f.type) {
     case FilterType::Box:
       return std::abs(x.x) <= 0.5 && std::abs(x.y) <= 0.5 ? 1.0 : 0.0;
@@ -50,7 +50,7 @@ TEST(PixelFilter, SamplesFollowTheFilterChi2) {
           const glm::vec2 u{rng.next_float(), rng.next_float()};
           return glm::dvec2(f.sample(u, [&] { return glm::vec2(rng.next_float(), rng.next_float()); }));
         },
-        200000, [&](glm::dvec2 x) { return filter_pdf(f, x); }, dom, opt);
+        200000, [&](glm::dvec2 x) { return pdf_filter(f, x); }, dom, opt);
     EXPECT_TRUE(res.passed) << "filter " << int(f.type) << " radius " << f.radius << "\n" << res.report;
     EXPECT_NEAR(res.pdf_integral, 1.0, 1e-4);
   }

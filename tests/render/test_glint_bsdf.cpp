@@ -705,13 +705,13 @@ TEST(GlintBsdfDielectric, LinearizedMatchesFootprintAverage) {
                                       glm::dvec3(frame.to_local(glm::normalize(src_i - p))), kGlassEta);
       return hv ? normal_to_slope(hv->h) : glm::dvec2(1e9);
     };
-    const double p_center = ggx_slope_pdf(slope_at(kernel.center()), alpha);
+    const double p_center = pdf_ggx_slope(slope_at(kernel.center()), alpha);
     Rng rng(83, 1);
     double sum = 0.0;
     const int n = 400000;
     for (int k = 0; k < n; ++k) {
       const FootprintSample fs = kernel.sample(glm::dvec3(rng.next_double(), rng.next_double(), rng.next_double()));
-      sum += ggx_slope_pdf(slope_at(fs.t), alpha);
+      sum += pdf_ggx_slope(slope_at(fs.t), alpha);
     }
     const double expected = double(fixed.f.x) * (sum / n) / p_center;
     const bool transmission = glm::dot(wi, frame.n) < 0.0f;

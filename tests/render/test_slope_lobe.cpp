@@ -116,7 +116,7 @@ TEST(SlopeLobe, JacobiansMatchFiniteDifferences) {
         if (cos_om < 1e-3 || m.z < 0.05) continue;
         EXPECT_LE(rel_err(ji / jm, 4.0 * cos_om), 1e-4) << "reflection, wo·m=" << cos_om;
         // The slope density maps onto D_t: D_t(m) cos⁴θm = P(m~ − n~).
-        const double P = ggx_slope_pdf(s, glm::dvec2(a.u, a.v));
+        const double P = pdf_ggx_slope(s, glm::dvec2(a.u, a.v));
         EXPECT_LE(rel_err(st.D(m) * sqr(m.z * m.z), P), 1e-9);
         const glm::dvec3 wi = to_wi(mt);
         if (wi.z < 1e-3) continue;

@@ -11,27 +11,28 @@
 namespace glint {
 
 // Uniform direction on the unit sphere; pdf 1/(4π) per steradian.
-glm::vec3 square_to_uniform_sphere(glm::vec2 u);
-inline float square_to_uniform_sphere_pdf() { return 0.25f * static_cast<float>(kInvPi); }
+glm::vec3 sample_uniform_sphere(glm::vec2 u);
+inline float pdf_uniform_sphere() { return 0.25f * static_cast<float>(kInvPi); }
 
 // Uniform direction in the cone around +z with cos θ ≥ cos_max (0 < ... ≤ 1 is handled
 // stably for tiny cones); pdf 1/(2π(1 − cos_max)) per steradian inside, 0 outside.
-glm::vec3 square_to_uniform_cone(glm::vec2 u, float cos_max);
-float square_to_uniform_cone_pdf(glm::vec3 w, float cos_max);
+glm::vec3 sample_uniform_cone(glm::vec2 u, float cos_max);
+float pdf_uniform_cone(glm::vec3 w, float cos_max);
 
-// Cosine-weighted hemisphere around +z (concentric disk lifted, Malley); pdf cos θ/π.
-glm::vec3 square_to_cosine_hemisphere(glm::vec2 u);
-inline float square_to_cosine_hemisphere_pdf(glm::vec3 w) {
+// Cosine-weighted hemisphere around +z (concentric disk lifted, Malley); pdf cos θ/π per
+// steradian.
+glm::vec3 sample_cosine_hemisphere(glm::vec2 u);
+inline float pdf_cosine_hemisphere(glm::vec3 w) {
   return w.z > 0.0f ? w.z * static_cast<float>(kInvPi) : 0.0f;
 }
 
 // Concentric map to the unit disk (Shirley & Chiu 1997); pdf 1/π per unit area.
-glm::vec2 square_to_uniform_disk_concentric(glm::vec2 u);
+glm::vec2 sample_uniform_disk_concentric(glm::vec2 u);
 
 // Uniform point in a triangle as barycentrics (b1, b2) of vertices 1 and 2 (the point is
 // (1−b1−b2) p0 + b1 p1 + b2 p2); pdf 1/area per unit area. Heitz 2019's low-distortion map
 // or the square-root map, either is fine as long as it is measure preserving.
-glm::vec2 square_to_uniform_triangle(glm::vec2 u);
+glm::vec2 sample_uniform_triangle(glm::vec2 u);
 
 // A piecewise-constant 1D distribution over n bins of [0, 1) (pbrt's PiecewiseConstant1D,
 // Mitsuba's DiscreteDistribution). Values must be ≥ 0 and finite; all-zero input becomes
@@ -69,6 +70,7 @@ class Distribution2D {
 
   // A point in [0,1)² with density pdf (per unit area of the square).
   glm::vec2 sample(glm::vec2 u, float* pdf_out) const;
+  // Density of sample() at p in [0,1)², per unit area of the square.
   float pdf(glm::vec2 p) const;
   float integral() const { return m_marginal.integral(); }
 

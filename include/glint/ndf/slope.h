@@ -30,7 +30,7 @@ glm::vec<3, T> slope_to_normal(glm::vec<2, T> s) {
 //   P(s) = 1 / (π αx αy (1 + sx²/αx² + sy²/αy²)²)
 // Measure: slope-space area. alpha must be > 0 in both axes.
 template <class T>
-T ggx_slope_pdf(glm::vec<2, T> s, glm::vec<2, T> alpha) {
+T pdf_ggx_slope(glm::vec<2, T> s, glm::vec<2, T> alpha) {
   T ux = s.x / alpha.x, uy = s.y / alpha.y;
   T q = T(1) + ux * ux + uy * uy;
   return T(1) / (T(kPi) * alpha.x * alpha.y * q * q);
@@ -42,11 +42,11 @@ template <class T>
 T ggx_ndf(glm::vec<3, T> m, glm::vec<2, T> alpha) {
   if (m.z <= T(0)) return T(0);
   T c2 = m.z * m.z;
-  return ggx_slope_pdf(normal_to_slope(m), alpha) / (c2 * c2);
+  return pdf_ggx_slope(normal_to_slope(m), alpha) / (c2 * c2);
 }
 
 // Sample s ~ P (the whole centred lobe) from two uniforms in [0,1). Inverse CDF in polar
-// form: the radial mass is r²/(1+r²) in unit-roughness units. Pdf: ggx_slope_pdf.
+// form: the radial mass is r²/(1+r²) in unit-roughness units. Pdf: pdf_ggx_slope.
 template <class T>
 glm::vec<2, T> sample_ggx_slope(glm::vec<2, T> u, glm::vec<2, T> alpha) {
   T r = std::sqrt(u.x / std::max(T(1) - u.x, T(1e-30)));

@@ -26,9 +26,9 @@ struct PixelFilter {
   float radius = 2.0f;
 
   static PixelFilter from_desc(const SensorDesc& s);
-  // An offset from the pixel centre (pixels) with density K(x)/∫K, from u ∈ [0,1)². The
-  // gaussian draws Box–Muller pairs, redrawing (from `redraw`, called for fresh uniforms)
-  // the rare pair outside the truncation box.
+  // An offset from the pixel centre (pixels) with density K(x)/∫K per unit area (pixel²),
+  // from u ∈ [0,1)². The gaussian draws Box–Muller pairs, redrawing (from `redraw`, called
+  // for fresh uniforms) the rare pair outside the truncation box.
   template <class Redraw>
   glm::vec2 sample(glm::vec2 u, Redraw&& redraw) const {
     if (type == FilterType::Box) return u - 0.5f;

@@ -10,7 +10,7 @@
 // Model. `slope` = n~ is the normal map's microsurface tilt at the point, as a slope in
 // the base frame (n~ = normal_to_slope(n_map), ndf/slope.h). The microfacet slope density
 // is the GGX slope density translated by n~:
-//     P_t(m~) = P(m~ − n~; αu, αv)                        (P = ggx_slope_pdf)
+//     P_t(m~) = P(m~ − n~; αu, αv)                        (P = pdf_ggx_slope)
 // The gnomonic map m~ ↦ m = normalize(−m~x, −m~y, 1) has dω_m = cos³θm dA(m~), so the
 // solid-angle density of m is P_t / cos³θm and the normal distribution (projected-area
 // normalised, ∫ D_t(m) cos θm dω_m = ∫ P_t dA = 1 over the upper hemisphere, for every n~)

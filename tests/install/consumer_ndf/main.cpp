@@ -14,7 +14,7 @@ int main() {
   q.footprint = glint::Footprint::isotropic_texels({0.5, 0.5}, 2.0, 64, 64);
   q.alpha = {0.1, 0.1};
   q.half_slope = {0.05, 0.0};
-  const double expected = glint::ggx_slope_pdf(glm::dvec2(0.05, 0.0), glm::dvec2(0.1));
+  const double expected = glint::pdf_ggx_slope(glm::dvec2(0.05, 0.0), glm::dvec2(0.1));
 
   bool ok = true;
   for (glint::NdfMode mode : {glint::NdfMode::BruteForce, glint::NdfMode::Conservative}) {
@@ -22,7 +22,7 @@ int main() {
     const double got = glint::evaluate_ndf(tree, q).value;
     const double rel = std::abs(got - expected) / std::abs(expected);
     const bool good = std::isfinite(got) && rel <= 1e-6;
-    std::printf("evaluate_ndf (flat 64x64, mode %d) = %.12g, ggx_slope_pdf = %.12g, "
+    std::printf("evaluate_ndf (flat 64x64, mode %d) = %.12g, pdf_ggx_slope = %.12g, "
                 "relative difference %.3g (tolerance 1e-6): %s\n",
                 int(mode), got, expected, rel, good ? "OK" : "MISMATCH");
     ok = ok && good;

@@ -18,12 +18,12 @@ int main() {
   q.half_slope = {0.05, 0.0};
 
   const double got = glint::evaluate_ndf(tree, q).value;
-  const double expected = glint::ggx_slope_pdf(glm::dvec2(0.05, 0.0), glm::dvec2(0.1));
+  const double expected = glint::pdf_ggx_slope(glm::dvec2(0.05, 0.0), glm::dvec2(0.1));
   const double rel = std::abs(got - expected) / std::abs(expected);
   const bool ok = std::isfinite(got) && rel <= 1e-6;
 
   std::printf("evaluate_ndf (flat 64x64, brute force) = %.12g\n", got);
-  std::printf("ggx_slope_pdf((0.05, 0), 0.1)          = %.12g\n", expected);
+  std::printf("pdf_ggx_slope((0.05, 0), 0.1)          = %.12g\n", expected);
   std::printf("relative difference = %.3g (tolerance 1e-6): %s\n", rel, ok ? "OK" : "MISMATCH");
 
   // A glass sphere under constant radiance 1 is lossless: the image is 1 everywhere.
