@@ -183,8 +183,8 @@ void run_ndf(const NdfOptions& o) {
               source.c_str(), map.width(), map.height(),
               std::chrono::duration<double>(t1 - t0).count(), tree.build_seconds(),
               double(tree.bytes()) / (1 << 20), 100.0 * double(tree.bytes()) / double(map.bytes()));
-  std::printf("footprint uv (%.4f, %.4f), sigma %.2f texels (%.0f texels in it%s), alpha (%g, %g), mode %s\n",
-              o.uv[0], o.uv[1], o.sigma, kernel.texel_count(), kernel.was_clamped() ? ", clamped to 1 texel" : "",
+  std::printf("footprint uv (%.4f, %.4f), sigma %.2f texels (%.0f cells in it%s), alpha (%g, %g), mode %s\n",
+              o.uv[0], o.uv[1], o.sigma, kernel.cell_count(), kernel.was_clamped() ? ", clamped to 1 texel" : "",
               alpha.x, alpha.y, to_string(mode));
   std::printf("window: slopes (%.4f, %.4f) +- %.4f, %dx%d queries\n", centre.x, centre.y, half, o.size, o.size);
   std::printf("integral of P-bar over the window: %.6f\n", integral);

@@ -212,7 +212,7 @@ void FootprintKernel::build_rows() const {
     row.cumulative = sum;
     if (r < kMaxCachedRows) m_rows[r] = row;
   }
-  m_texel_count = count;  // cells: two triangles of area 1/2 each
+  m_cell_count = count;  // cells: two triangles of area 1/2 each
   m_z = sum;
   m_rows_ready = true;
 }

@@ -47,7 +47,7 @@ TEST(FootprintKernel, NormalizationMatchesDirectSum) {
     size_t count = 0;
     double z = direct_normalization(k, &count);
     ASSERT_NEAR(k.normalization(), z, 1e-11 * z) << "footprint " << it;
-    EXPECT_DOUBLE_EQ(k.texel_count(), 0.5 * double(count));
+    EXPECT_DOUBLE_EQ(k.cell_count(), 0.5 * double(count));
   }
 }
 

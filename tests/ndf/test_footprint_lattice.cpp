@@ -76,7 +76,7 @@ TEST(FootprintLattice, StridesKeepTheDualLatticeClearAndWeightsLieOnTheLattice) 
           }
         }
     ASSERT_NEAR(k.normalization(), z, 1e-11 * z) << "footprint " << it;
-    EXPECT_DOUBLE_EQ(k.texel_count(), 0.5 * double(count));
+    EXPECT_DOUBLE_EQ(k.cell_count(), 0.5 * double(count));
   }
   EXPECT_GT(subsampled, 40);
   // Isotropic footprints: ⌊σ/c⌋ on both axes.
@@ -94,7 +94,7 @@ TEST(FootprintLattice, GrazingFootprintsGetLongStrides) {
   EXPECT_GE(k.stride().x * k.stride().y, 100) << k.stride().x << " " << k.stride().y;
   EXPECT_TRUE(dual_lattice_clear(k, 1.0));
   const FootprintKernel full(f, 4096, 4096);
-  EXPECT_LT(k.texel_count(), 0.05 * full.texel_count());
+  EXPECT_LT(k.cell_count(), 0.05 * full.cell_count());
 }
 
 TEST(FootprintLattice, NoSubsamplingIsTheFullKernel) {
@@ -270,7 +270,7 @@ TEST(FootprintLattice, WholeMapFootprintIsBounded) {
   NdfResult r = evaluate_ndf(*g.tree, k, q);
   EXPECT_GT(r.value, 0.0);
   EXPECT_LT(r.stats.triangles_tested, 400u);
-  EXPECT_LT(k.texel_count(), 200.0);
+  EXPECT_LT(k.cell_count(), 200.0);
 }
 
 }  // namespace

@@ -114,9 +114,9 @@ class FootprintKernel {
   bool was_clamped() const { return m_clamped; }
   int width() const { return m_width; }
   int height() const { return m_height; }
-  double texel_count() const {  // cells inside the truncation
+  double cell_count() const {  // cells inside the truncation
     ensure_rows();
-    return m_texel_count;
+    return m_cell_count;
   }
   // The sub-lattice (strides (1, 1), offset 0 without subsampling).
   glm::i64vec2 stride() const { return m_stride; }
@@ -143,7 +143,7 @@ class FootprintKernel {
 
  private:
   // The rows' ranges and running sums (and Z) are built on first use (normalization(),
-  // sample(), pdf(), texel_count()): a query that finds no contributing triangle never
+  // sample(), pdf(), cell_count()): a query that finds no contributing triangle never
   // needs them. Before, contains() takes each row's range from its roots; after, from the
   // cache — the same integers. A kernel is used by one thread (a shading point's).
   void ensure_rows() const {
@@ -200,7 +200,7 @@ class FootprintKernel {
   glm::i64vec2 m_lattice_offset{0};
   double m_walk_step = 1.0;  // exp(−P₀₀ s.x²): RowWalk's constant second-order factor
   double m_inv_p00 = 1.0;    // 1 / P₀₀ (row_range)
-  mutable double m_texel_count = 0.0;
+  mutable double m_cell_count = 0.0;
 
   int m_width, m_height;
   glm::dvec2 m_center;
