@@ -41,7 +41,7 @@ struct Geometry {
   glm::dvec2 alpha, inv_alpha;
   Test test;
   double radius2 = 0.0;  // clamp radius² in unit-roughness (u) space
-  bool flat = false;
+  bool no_tree = false;
 
   glm::dvec2 g(glm::dvec2 t) const { return g_center + A * (t - center); }
 };
@@ -68,7 +68,7 @@ Geometry make_geometry(const SlopeTree& tree, const FootprintKernel& kernel, con
   geo.alpha = q.alpha;
   bool smooth = !(q.alpha.x > 0.0 && q.alpha.y > 0.0);
   geo.inv_alpha = smooth ? glm::dvec2(0.0) : 1.0 / q.alpha;
-  geo.flat = q.flat || q.mode == NdfMode::BruteForce;  // the reference never prunes
+  geo.no_tree = q.no_tree || q.mode == NdfMode::BruteForce;  // the reference never prunes
   if (smooth) {
     geo.test = Test::Solve;
   } else if (q.mode == NdfMode::BruteForce) {
@@ -231,7 +231,7 @@ class Traversal {
         // leaf: the tree would cost more node visits than it prunes. (From half a leaf the
         // scan was 25% faster on the scratch map's strides of 5 × 7 to 10 × 15, but 15–25%
         // slower on the hammered glass, whose smooth map the tree prunes well.)
-        if (m_geo.flat || std::min(m_stride.x, m_stride.y) >= (int64_t(1) << SlopeTree::kLeafLevel)) {
+        if (m_geo.no_tree || std::min(m_stride.x, m_stride.y) >= (int64_t(1) << SlopeTree::kLeafLevel)) {
           if (!scan_cells(m_lo, m_hi, false)) return;
           continue;
         }

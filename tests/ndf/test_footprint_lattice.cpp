@@ -212,8 +212,8 @@ NdfQuery lattice_query(Rng& rng, const NormalMap& map, bool smooth) {
   return q;
 }
 
-// The traversal visits exactly the lattice's triangles: tree == flat loop.
-TEST(FootprintLattice, TreeMatchesFlatOnALattice) {
+// The traversal visits exactly the lattice's triangles: tree == no-tree loop.
+TEST(FootprintLattice, TreeMatchesNoTreeOnALattice) {
   GeneratedMap g = make_map(NormalMapKind::Scratches, 256, 5);
   Rng rng(3);
   int nonzero = 0;
@@ -222,11 +222,11 @@ TEST(FootprintLattice, TreeMatchesFlatOnALattice) {
     FootprintKernel k(q.footprint, 256, 256,
                       FootprintLattice{it % 3 == 0 ? 0.5 : 1.0, {rng.next_double(), rng.next_double()}});
     NdfResult tree = evaluate_ndf(*g.tree, k, q);
-    q.flat = true;
-    NdfResult flat = evaluate_ndf(*g.tree, k, q);
-    ASSERT_NEAR(tree.value, flat.value, 1e-5 * flat.value + 1e-300) << "query " << it;
-    EXPECT_EQ(tree.stats.triangles_integrated, flat.stats.triangles_integrated) << "query " << it;
-    nonzero += flat.value > 0.0;
+    q.no_tree = true;
+    NdfResult no_tree = evaluate_ndf(*g.tree, k, q);
+    ASSERT_NEAR(tree.value, no_tree.value, 1e-5 * no_tree.value + 1e-300) << "query " << it;
+    EXPECT_EQ(tree.stats.triangles_integrated, no_tree.stats.triangles_integrated) << "query " << it;
+    nonzero += no_tree.value > 0.0;
   }
   EXPECT_GT(nonzero, 50);
 }

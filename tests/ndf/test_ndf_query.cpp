@@ -1,5 +1,5 @@
 // NDF queries against their references (DESIGN §6): flat map = analytic GGX, ∫ P̄ dh~ = 1,
-// tree = flat traversal, the residual estimator is unbiased.
+// tree = no-tree traversal, the residual estimator is unbiased.
 #include "../support/generated_map.h"
 #include <glint/core/rng.h>
 #include <glint/ndf/generators.h>
@@ -127,8 +127,8 @@ TEST(NdfQuery, OffsetIsWhereTheContributionsLie) {
 TEST(NdfQuery, IntegratesToOneOverHalfVectorSlopes) {
   GeneratedMap g = make_map(NormalMapKind::Bumps, 128, 5);
   for (double alpha : {0.05, 0.0}) {
-    // Rough: the unclamped reference; smooth: the tree query (equal to the flat loop,
-    // TreeMatchesFlat).
+    // Rough: the unclamped reference; smooth: the tree query (equal to the no-tree loop,
+    // TreeMatchesNoTree).
     NdfQuery q = make_query({0.41, 0.63}, 1.5, 128, glm::dvec2(alpha),
                             alpha > 0 ? NdfMode::BruteForce : NdfMode::Smooth);
     FootprintKernel k(q.footprint, 128, 128);
@@ -151,9 +151,9 @@ TEST(NdfQuery, IntegratesToOneOverHalfVectorSlopes) {
   }
 }
 
-class TreeMatchesFlat : public ::testing::TestWithParam<NormalMapKind> {};
+class TreeMatchesNoTree : public ::testing::TestWithParam<NormalMapKind> {};
 
-TEST_P(TreeMatchesFlat, ConservativeAndSmooth) {
+TEST_P(TreeMatchesNoTree, ConservativeAndSmooth) {
   GeneratedMap g = make_map(GetParam(), 256, 11);
   Rng rng(1234, uint64_t(GetParam()));
   int nonzero = 0;
@@ -162,31 +162,31 @@ TEST_P(TreeMatchesFlat, ConservativeAndSmooth) {
     glm::dvec2 alpha = smooth ? glm::dvec2(0.0) : glm::dvec2(0.01 + 0.1 * rng.next_double(), 0.02);
     NdfQuery q = random_query(rng, *g.map, alpha, smooth ? NdfMode::Smooth : NdfMode::Conservative);
     NdfResult tree = evaluate_ndf(*g.tree, q);
-    q.flat = true;
-    NdfResult flat = evaluate_ndf(*g.tree, q);
-    ASSERT_NEAR(tree.value, flat.value, 1e-5 * flat.value + 1e-300) << "query " << it;
-    EXPECT_EQ(tree.stats.triangles_integrated, flat.stats.triangles_integrated) << "query " << it;
-    EXPECT_LE(tree.stats.triangles_tested, flat.stats.triangles_tested);
-    nonzero += flat.value > 0.0;
+    q.no_tree = true;
+    NdfResult no_tree = evaluate_ndf(*g.tree, q);
+    ASSERT_NEAR(tree.value, no_tree.value, 1e-5 * no_tree.value + 1e-300) << "query " << it;
+    EXPECT_EQ(tree.stats.triangles_integrated, no_tree.stats.triangles_integrated) << "query " << it;
+    EXPECT_LE(tree.stats.triangles_tested, no_tree.stats.triangles_tested);
+    nonzero += no_tree.value > 0.0;
   }
   EXPECT_GT(nonzero, 60);  // the comparison is not vacuous
 }
 
-TEST_P(TreeMatchesFlat, RoughSameRandomNumbersSameResult) {
+TEST_P(TreeMatchesNoTree, RoughSameRandomNumbersSameResult) {
   GeneratedMap g = make_map(GetParam(), 256, 12);
   Rng rng(99, uint64_t(GetParam()));
   for (int it = 0; it < 100; ++it) {
     NdfQuery q = random_query(rng, *g.map, glm::dvec2(0.02, 0.05), NdfMode::Rough);
     q.residual_u = {rng.next_double(), rng.next_double(), rng.next_double()};
     NdfResult tree = evaluate_ndf(*g.tree, q);
-    q.flat = true;
-    NdfResult flat = evaluate_ndf(*g.tree, q);
-    ASSERT_NEAR(tree.deterministic, flat.deterministic, 1e-9 * flat.deterministic + 1e-300);
-    ASSERT_EQ(tree.residual, flat.residual);
+    q.no_tree = true;
+    NdfResult no_tree = evaluate_ndf(*g.tree, q);
+    ASSERT_NEAR(tree.deterministic, no_tree.deterministic, 1e-9 * no_tree.deterministic + 1e-300);
+    ASSERT_EQ(tree.residual, no_tree.residual);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Maps, TreeMatchesFlat,
+INSTANTIATE_TEST_SUITE_P(Maps, TreeMatchesNoTree,
                          ::testing::Values(NormalMapKind::Scratches, NormalMapKind::Flakes,
                                            NormalMapKind::Bumps, NormalMapKind::Brushed,
                                            NormalMapKind::Waves),
@@ -276,7 +276,7 @@ namespace glint {
 namespace {
 
 // Non-square, non-power-of-two maps (partial leaf blocks at the edges, tiling across them).
-TEST(NdfQuery, TreeMatchesFlatOnNonSquareMap) {
+TEST(NdfQuery, TreeMatchesNoTreeOnNonSquareMap) {
   GeneratorSpec spec;
   spec.kind = NormalMapKind::Flakes;
   spec.size = 256;
@@ -299,7 +299,7 @@ TEST(NdfQuery, TreeMatchesFlatOnNonSquareMap) {
     q.alpha = smooth ? glm::dvec2(0.0) : glm::dvec2(0.05);
     q.mode = smooth ? NdfMode::Smooth : NdfMode::Conservative;
     NdfResult a = evaluate_ndf(tree, q);
-    q.flat = true;
+    q.no_tree = true;
     NdfResult b = evaluate_ndf(tree, q);
     ASSERT_NEAR(a.value, b.value, 1e-5 * b.value + 1e-300) << "query " << it;
     nonzero += b.value > 0.0;

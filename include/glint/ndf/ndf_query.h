@@ -21,7 +21,7 @@ enum class NdfMode {
   Rough,         // α > 0: 95% clamp (√19 α) + unbiased one-sample residual (paper §5.3)
   Conservative,  // α > 0: 99.9% clamp (√999 α), no residual: the paper's baseline
   Smooth,        // α = 0: Jacobian area(Δ)/area(Δ~) where the 2×2 solve lands (§5.4)
-  BruteForce,    // every triangle of the footprint (flat loop, no tree), no clamp: the
+  BruteForce,    // every triangle of the footprint (no tree), no clamp: the
                  // reference; α = 0 solves every triangle
 };
 const char* to_string(NdfMode mode);
@@ -35,7 +35,7 @@ struct NdfQuery {
   NdfMode mode = NdfMode::Rough;
   // Visit every triangle of the footprint without the tree, applying the same
   // per-triangle tests as `mode` (the reference the tree is tested against).
-  bool flat = false;
+  bool no_tree = false;
   glm::dvec3 residual_u{0.5};  // uniforms for the residual estimator (Rough mode only)
 };
 
