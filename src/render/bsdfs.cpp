@@ -57,7 +57,7 @@ glm::vec3 RoughConductor::eval(glm::vec3 wo, glm::vec3 wi) const {
   glm::vec3 wm = wo + wi;
   if (glm::dot(wm, wm) == 0.0f) return glm::vec3(0.0f);
   wm = glm::normalize(wm);
-  const GgxDistribution mf(alpha_u, alpha_v);
+  const GgxDistribution mf(alpha_x, alpha_y);
   const glm::vec3 F = fresnel_conductor(std::abs(glm::dot(wo, wm)), eta, k);
   return mf.D(wm) * mf.G(wo, wi) * F / (4.0f * wo.z * wi.z);
 }
@@ -66,13 +66,13 @@ float RoughConductor::pdf(glm::vec3 wo, glm::vec3 wi) const {
   glm::vec3 wm = wo + wi;
   if (glm::dot(wm, wm) == 0.0f) return 0.0f;
   wm = glm::normalize(wm);
-  const GgxDistribution mf(alpha_u, alpha_v);
+  const GgxDistribution mf(alpha_x, alpha_y);
   // Jacobian of the reflection map: dωm / dωi = 1 / (4 |wo·wm|) (Walter et al. 2007 Eq. 14).
   return mf.pdf_visible_normal(wo, wm) / (4.0f * std::abs(glm::dot(wo, wm)));
 }
 std::optional<BsdfSample> RoughConductor::sample(glm::vec3 wo, float, glm::vec2 u2) const {
   if (wo.z <= 0.0f) return std::nullopt;
-  const GgxDistribution mf(alpha_u, alpha_v);
+  const GgxDistribution mf(alpha_x, alpha_y);
   const glm::vec3 wm = mf.sample_visible_normal(wo, u2);
   BsdfSample s;
   s.wi = reflect_dir(wo, wm);
@@ -135,7 +135,7 @@ glm::vec3 RoughDielectric::eval(glm::vec3 wo, glm::vec3 wi) const {
   float etap;
   bool refl;
   if (!dielectric_half_vector(wo, wi, eta, &wm, &etap, &refl)) return glm::vec3(0.0f);
-  const GgxDistribution mf(alpha_u, alpha_v);
+  const GgxDistribution mf(alpha_x, alpha_y);
   const float F = fresnel_dielectric(glm::dot(wo, wm), eta);
   const float cos_o = wo.z, cos_i = wi.z;
   if (refl) return glm::vec3(mf.D(wm) * mf.G(wo, wi) * F / std::abs(4.0f * cos_i * cos_o));
@@ -151,7 +151,7 @@ float RoughDielectric::pdf(glm::vec3 wo, glm::vec3 wi) const {
   float etap;
   bool refl;
   if (!dielectric_half_vector(wo, wi, eta, &wm, &etap, &refl)) return 0.0f;
-  const GgxDistribution mf(alpha_u, alpha_v);
+  const GgxDistribution mf(alpha_x, alpha_y);
   const float R = fresnel_dielectric(glm::dot(wo, wm), eta);
   const float pm = mf.pdf_visible_normal(upper(wo), wm);
   if (refl) return pm / (4.0f * std::abs(glm::dot(wo, wm))) * R;
@@ -163,7 +163,7 @@ float RoughDielectric::pdf(glm::vec3 wo, glm::vec3 wi) const {
 std::optional<BsdfSample> RoughDielectric::sample(glm::vec3 wo, float u_lobe,
                                                   glm::vec2 u2) const {
   if (wo.z == 0.0f) return std::nullopt;
-  const GgxDistribution mf(alpha_u, alpha_v);
+  const GgxDistribution mf(alpha_x, alpha_y);
   const glm::vec3 wm = mf.sample_visible_normal(wo, u2);  // visible from upper(wo)
   const float pm = mf.pdf_visible_normal(upper(wo), wm);
   const float R = fresnel_dielectric(glm::dot(wo, wm), eta);

@@ -22,7 +22,7 @@ double SlopeTranslatedConductor::D(glm::dvec3 m) const {
   // Slope of m (scale invariant), translated by −n~; cos²θm = m.z² / |m|².
   const glm::dvec2 mt = glm::dvec2(-m.x / m.z, -m.y / m.z) - glm::dvec2(slope);
   const double c2 = m.z * m.z / len2;
-  return pdf_ggx_slope(mt, clamped_alpha(alpha_u, alpha_v)) / (c2 * c2);
+  return pdf_ggx_slope(mt, clamped_alpha(alpha_x, alpha_y)) / (c2 * c2);
 }
 
 glm::vec3 SlopeTranslatedConductor::eval(glm::vec3 wo, glm::vec3 wi) const {
@@ -32,7 +32,7 @@ glm::vec3 SlopeTranslatedConductor::eval(glm::vec3 wo, glm::vec3 wi) const {
   const double hl = glm::length(h);
   if (hl == 0.0) return glm::vec3(0.0f);
   h /= hl;
-  const GgxDistribution mf(alpha_u, alpha_v);  // base-frame Smith G2 (approximation)
+  const GgxDistribution mf(alpha_x, alpha_y);  // base-frame Smith G2 (approximation)
   const glm::vec3 F = fresnel_conductor(float(std::abs(glm::dot(o, h))), eta, k);
   const double v = D(h) * double(mf.G(wo, wi)) / (4.0 * o.z * i.z);
   return F * float(v);
@@ -73,7 +73,7 @@ std::optional<BsdfSample> SlopeTranslatedConductor::sample(glm::vec3 wo, float,
     r.f = fresnel_conductor(float(cos_om), eta, k) * float(cos_om / (o.z * m.z * double(r.wi.z)));
     return r;
   }
-  const glm::dvec2 s = sample_ggx_slope(glm::dvec2(u2), clamped_alpha(alpha_u, alpha_v));
+  const glm::dvec2 s = sample_ggx_slope(glm::dvec2(u2), clamped_alpha(alpha_x, alpha_y));
   const glm::dvec3 m = slope_to_normal(glm::dvec2(slope) + s);
   const glm::dvec3 o(wo);
   const double cos_om = glm::dot(o, m);
@@ -85,7 +85,7 @@ std::optional<BsdfSample> SlopeTranslatedConductor::sample(glm::vec3 wo, float,
   if (r.wi.z <= 0.0f) return std::nullopt;
   const double d = D(m);
   r.pdf = float(d * m.z / (4.0 * cos_om));
-  const GgxDistribution mf(alpha_u, alpha_v);
+  const GgxDistribution mf(alpha_x, alpha_y);
   r.f = fresnel_conductor(float(cos_om), eta, k) *
         float(d * double(mf.G(wo, r.wi)) / (4.0 * o.z * double(r.wi.z)));
   if (!(r.pdf > 0.0f)) return std::nullopt;

@@ -53,14 +53,14 @@ glm::dvec2 clamped_alpha(float au, float av) {  // as slope_lobe.cpp (GgxDistrib
 }  // namespace
 
 double SlopeTranslatedDielectric::D(glm::dvec3 m) const {
-  return SlopeTranslatedConductor{slope, alpha_u, alpha_v}.D(m);
+  return SlopeTranslatedConductor{slope, alpha_x, alpha_y}.D(m);
 }
 
 glm::vec3 SlopeTranslatedDielectric::eval(glm::vec3 wo, glm::vec3 wi) const {
   if (is_smooth()) return glm::vec3(0.0f);
   const auto hv = dielectric_half(glm::dvec3(wo), glm::dvec3(wi), eta);
   if (!hv) return glm::vec3(0.0f);
-  const GgxDistribution mf(alpha_u, alpha_v);  // base-frame Smith G2 (approximation)
+  const GgxDistribution mf(alpha_x, alpha_y);  // base-frame Smith G2 (approximation)
   const DielectricTerms t = dielectric_terms(*hv, glm::dvec3(wo), glm::dvec3(wi), eta, mf.G(wo, wi));
   return glm::vec3(float(D(hv->h) * t.value));
 }
@@ -77,7 +77,7 @@ float SlopeTranslatedDielectric::pdf(glm::vec3 wo, glm::vec3 wi) const {
 std::optional<BsdfSample> SlopeTranslatedDielectric::sample(glm::vec3 wo, float u_lobe,
                                                             glm::vec2 u2) const {
   if (wo.z == 0.0f) return std::nullopt;
-  const glm::dvec2 s = is_smooth() ? glm::dvec2(0.0) : sample_ggx_slope(glm::dvec2(u2), clamped_alpha(alpha_u, alpha_v));
+  const glm::dvec2 s = is_smooth() ? glm::dvec2(0.0) : sample_ggx_slope(glm::dvec2(u2), clamped_alpha(alpha_x, alpha_y));
   const glm::dvec3 m = slope_to_normal(glm::dvec2(slope) + s);
   const glm::dvec3 o(wo);
   const double cos_om = glm::dot(o, m);

@@ -132,16 +132,16 @@ TEST(Material, RoughParameters) {
       "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.3\"/><string name=\"material\" value=\"Al\"/></bsdf>\n")
                             .at(hit(kUp));
   const auto& rc = std::get<RoughConductor>(a.bsdf);
-  EXPECT_FLOAT_EQ(rc.alpha_u, 0.3f);
-  EXPECT_FLOAT_EQ(rc.alpha_v, 0.3f);
+  EXPECT_FLOAT_EQ(rc.alpha_x, 0.3f);
+  EXPECT_FLOAT_EQ(rc.alpha_y, 0.3f);
   expect_vec(rc.k, conductor_ior("Al")->k);
   const RoughConductor uv = std::get<RoughConductor>(
       build_last("<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.1\"/><float name=\"alpha_v\" value=\"0.4\"/></bsdf>\n")
           .at(hit(kUp))
           .bsdf);
-  EXPECT_FLOAT_EQ(uv.alpha_u, 0.1f);
-  EXPECT_FLOAT_EQ(uv.alpha_v, 0.4f);
-  EXPECT_FLOAT_EQ(std::get<RoughConductor>(build_last("<bsdf type=\"roughconductor\"/>\n").at(hit(kUp)).bsdf).alpha_u, 0.1f);
+  EXPECT_FLOAT_EQ(uv.alpha_x, 0.1f);
+  EXPECT_FLOAT_EQ(uv.alpha_y, 0.4f);
+  EXPECT_FLOAT_EQ(std::get<RoughConductor>(build_last("<bsdf type=\"roughconductor\"/>\n").at(hit(kUp)).bsdf).alpha_x, 0.1f);
   // alpha 0 is smooth: the delta Conductor.
   EXPECT_TRUE(std::holds_alternative<Conductor>(
       build_last("<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0\"/></bsdf>\n").at(hit(kUp)).bsdf));
@@ -159,7 +159,7 @@ TEST(Material, RoughParameters) {
                  "<float name=\"ext_ior\" value=\"1.25\"/></bsdf>\n")
           .at(hit(kUp))
           .bsdf);
-  EXPECT_FLOAT_EQ(rd.alpha_u, 0.2f);
+  EXPECT_FLOAT_EQ(rd.alpha_x, 0.2f);
   EXPECT_FLOAT_EQ(rd.eta, 1.2f);
   // A dielectric seen from inside (wo below the normal) still scatters.
   EXPECT_FALSE(build_last("<bsdf type=\"dielectric\"/>\n").at(hit(-kUp)).black);

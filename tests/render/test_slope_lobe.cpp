@@ -45,7 +45,7 @@ SlopeTranslatedConductor lobe(glm::vec2 s, Alpha a, const ConductorIor& ior = kM
 std::string name(const SlopeTranslatedConductor& b) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "n~=(%.2f,%.2f) a=(%.2f,%.2f)", b.slope.x, b.slope.y,
-                b.alpha_u, b.alpha_v);
+                b.alpha_x, b.alpha_y);
   return buf;
 }
 double rel_err(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-30); }
@@ -284,7 +284,7 @@ double projected_area_ratio(const SlopeTranslatedConductor& b, glm::vec3 wo, int
   double s1 = 0;
   for (int i = 0; i < n; ++i) {
     const glm::dvec2 s = sample_ggx_slope(glm::dvec2(rng.next_double(), rng.next_double()),
-                                          glm::dvec2(b.alpha_u, b.alpha_v));
+                                          glm::dvec2(b.alpha_x, b.alpha_y));
     const glm::dvec3 m = slope_to_normal(glm::dvec2(b.slope) + s);
     s1 += std::max(0.0, glm::dot(glm::dvec3(wo), m)) / m.z;
   }

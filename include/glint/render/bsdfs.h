@@ -44,7 +44,7 @@ struct Conductor {
 // Rough conductor: anisotropic GGX, f = D G2 F / (4 cos θo cos θi) (Walter et al. 2007
 // Eq. 20), sampled by visible normals.
 struct RoughConductor {
-  float alpha_u = 0.1f, alpha_v = 0.1f;
+  float alpha_x = 0.1f, alpha_y = 0.1f;
   glm::vec3 eta{0.0f}, k{1.0f};
   glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
   float pdf(glm::vec3 wo, glm::vec3 wi) const;
@@ -62,7 +62,7 @@ struct Dielectric {
 // Rough dielectric interface, GGX (Walter et al. 2007, Eqs. 20, 21, 38, 41; generalized
 // half vector Eq. 16). Lobe chosen with probability F(wo·wm) after sampling wm.
 struct RoughDielectric {
-  float alpha_u = 0.1f, alpha_v = 0.1f;
+  float alpha_x = 0.1f, alpha_y = 0.1f;
   float eta = 1.5f;  // η_int / η_ext
   glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
   float pdf(glm::vec3 wo, glm::vec3 wi) const;

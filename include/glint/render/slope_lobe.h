@@ -10,7 +10,7 @@
 // Model. `slope` = n~ is the normal map's microsurface tilt at the point, as a slope in
 // the base frame (n~ = normal_to_slope(n_map), ndf/slope.h). The microfacet slope density
 // is the GGX slope density translated by n~:
-//     P_t(m~) = P(m~ − n~; αu, αv)                        (P = pdf_ggx_slope)
+//     P_t(m~) = P(m~ − n~; αx, αy)                        (P = pdf_ggx_slope)
 // The gnomonic map m~ ↦ m = normalize(−m~x, −m~y, 1) has dω_m = cos³θm dA(m~), so the
 // solid-angle density of m is P_t / cos³θm and the normal distribution (projected-area
 // normalised, ∫ D_t(m) cos θm dω_m = ∫ P_t dA = 1 over the upper hemisphere, for every n~)
@@ -19,7 +19,7 @@
 // BRDF, h = normalize(wo + wi):
 //     f = F(wo·h) G2(wo, wi) D_t(h) / (4 cos θo cos θi)
 // with F the conductor Fresnel (eta + i k per RGB) and G2 the height-correlated Smith term
-// of GgxDistribution(αu, αv) in the BASE frame.
+// of GgxDistribution(αx, αy) in the BASE frame.
 //   APPROXIMATION: the translated lobe is not the normal distribution of a Smith
 //   microsurface over the base plane (its mean normal is (−n~, 1), not z), so its exact
 //   masking is not a Smith term; the base-frame G2 is a choice, not a derivation. For
@@ -45,7 +45,7 @@ namespace glint {
 
 struct SlopeTranslatedConductor {
   glm::vec2 slope{0.0f};                 // n~: map tilt as a slope in the base frame
-  float alpha_u = 0.1f, alpha_v = 0.1f;  // GGX roughness along the base x / y axes
+  float alpha_x = 0.1f, alpha_y = 0.1f;  // GGX roughness along the base x / y axes
   glm::vec3 eta{0.0f}, k{1.0f};          // default: perfect mirror
   glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
   float pdf(glm::vec3 wo, glm::vec3 wi) const;
@@ -55,9 +55,9 @@ struct SlopeTranslatedConductor {
   // 0 for m.z ≤ 0. m need not be normalised (its direction is used).
   double D(glm::dvec3 m) const;
 
-  // alpha_u = alpha_v = 0: a single mirror microfacet of slope n~ (a Dirac lobe; eval and
+  // alpha_x = alpha_y = 0: a single mirror microfacet of slope n~ (a Dirac lobe; eval and
   // pdf are 0, sample returns it with is_delta, weight F |wo·m| / (cos θo cos θm)).
-  bool is_smooth() const { return alpha_u <= 0.0f && alpha_v <= 0.0f; }
+  bool is_smooth() const { return alpha_x <= 0.0f && alpha_y <= 0.0f; }
 };
 
 // ---- Dielectric base -------------------------------------------------------------------------
@@ -105,13 +105,13 @@ DielectricTerms dielectric_terms(const DielectricHalf& hv, glm::dvec3 wo, glm::d
 // |wo·m| / (|cos θo| cos θm) (× 1/etap² for transmission): the limit of the rough weight).
 struct SlopeTranslatedDielectric {
   glm::vec2 slope{0.0f};
-  float alpha_u = 0.1f, alpha_v = 0.1f;
+  float alpha_x = 0.1f, alpha_y = 0.1f;
   float eta = 1.5f;  // η_int / η_ext
   glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
   float pdf(glm::vec3 wo, glm::vec3 wi) const;
   std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
   double D(glm::dvec3 m) const;  // as SlopeTranslatedConductor::D
-  bool is_smooth() const { return alpha_u <= 0.0f && alpha_v <= 0.0f; }
+  bool is_smooth() const { return alpha_x <= 0.0f && alpha_y <= 0.0f; }
 };
 
 }  // namespace glint
