@@ -34,7 +34,7 @@ struct NdfOptions {
   int size = 512;
   double window = 0.0;
   double dhalf = 0.0;
-  std::vector<double> window_center{0.0, 0.0};
+  std::vector<double> window_centre{0.0, 0.0};
   uint64_t seed = 1;
   bool log_scale = false;
   std::string output = "out/ndf.exr";
@@ -102,7 +102,7 @@ void run_ndf(const NdfOptions& o) {
   FootprintKernel kernel(q.footprint, map.width(), map.height());
 
   // Window: centred on the footprint's mean slope unless given, wide enough for its slopes.
-  glm::dvec2 centre(o.window_center[0], o.window_center[1]);
+  glm::dvec2 centre(o.window_centre[0], o.window_centre[1]);
   double half = o.window;
   if (half == 0.0) {
     glm::dvec2 lo(1e30), hi(-1e30);
@@ -218,7 +218,7 @@ void add_ndf_command(CLI::App& app) {
   cmd->add_option("--size", opts->size, "Image size in pixels (square)")->capture_default_str();
   cmd->add_option("--window", opts->window,
                   "Half-width of the slope window; 0 = fit the footprint's slopes")->capture_default_str();
-  cmd->add_option("--window-center", opts->window_center, "Centre of the slope window (with --window)")
+  cmd->add_option("--window-center", opts->window_centre, "Centre of the slope window (with --window)")
       ->expected(2);
   cmd->add_option("--dhalf", opts->dhalf,
                   "Half-vector slope change per texel across the footprint (Eq. 24); spreads the "

@@ -87,7 +87,7 @@ glm::i64vec2 FootprintKernel::lattice_strides(const glm::dmat2& cov, double c) {
 Footprint Footprint::from_differentials(glm::dvec2 uv, glm::dvec2 duv_dx, glm::dvec2 duv_dy,
                                         double sigma_pixels, double truncation) {
   Footprint f;
-  f.center = uv;
+  f.centre = uv;
   double s2 = sigma_pixels * sigma_pixels;
   // σ² J Jᵀ with J's columns the one-pixel differentials.
   f.covariance = s2 * (glm::outerProduct(duv_dx, duv_dx) + glm::outerProduct(duv_dy, duv_dy));
@@ -98,7 +98,7 @@ Footprint Footprint::from_differentials(glm::dvec2 uv, glm::dvec2 duv_dx, glm::d
 Footprint Footprint::isotropic_texels(glm::dvec2 uv, double sigma_texels, int width, int height,
                                       double truncation) {
   Footprint f;
-  f.center = uv;
+  f.centre = uv;
   f.covariance = glm::dmat2(sqr(sigma_texels / width), 0.0, 0.0, sqr(sigma_texels / height));
   f.truncation = truncation;
   return f;
@@ -128,7 +128,7 @@ struct FootprintKernel::KernelWalker {
   }
 
   void restart(int64_t ri, int64_t rj) {
-    const double dx = double(ri) + kCellCentre - f.m_center.x, dy = double(rj) + kCellCentre - f.m_center.y;
+    const double dx = double(ri) + kCellCentre - f.m_centre.x, dy = double(rj) + kCellCentre - f.m_centre.y;
     const double a = f.m_precision[0][0], b = f.m_precision[0][1], d = f.m_precision[1][1];
     const double sx = double(f.m_stride.x), sy = double(f.m_stride.y);
     w = std::exp(-0.5 * (a * dx * dx + 2.0 * b * dx * dy + d * dy * dy));
@@ -170,7 +170,7 @@ struct FootprintKernel::KernelWalker {
 FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int height,
                                  const FootprintLattice& lattice)
     : m_width(width), m_height(height), m_truncation(footprint.truncation) {
-  m_center = glm::dvec2(footprint.center.x * width - 0.5, footprint.center.y * height - 0.5);
+  m_centre = glm::dvec2(footprint.centre.x * width - 0.5, footprint.centre.y * height - 0.5);
   glm::dmat2 scale(double(width), 0.0, 0.0, double(height));
   m_covariance = clamp_eigenvalues(scale * footprint.covariance * scale, 1.0, &m_clamped);
   m_precision = glm::inverse(m_covariance);
@@ -188,9 +188,9 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
 
   double ex = m_truncation * std::sqrt(m_covariance[0][0]);
   double ey = m_truncation * std::sqrt(m_covariance[1][1]);
-  m_cell_lo = glm::i64vec2(int64_t(std::floor(m_center.x - ex - 1.0)),
-                           int64_t(std::floor(m_center.y - ey - 1.0)));
-  m_cell_hi = glm::i64vec2(int64_t(std::ceil(m_center.x + ex)), int64_t(std::ceil(m_center.y + ey)));
+  m_cell_lo = glm::i64vec2(int64_t(std::floor(m_centre.x - ex - 1.0)),
+                           int64_t(std::floor(m_centre.y - ey - 1.0)));
+  m_cell_hi = glm::i64vec2(int64_t(std::ceil(m_centre.x + ex)), int64_t(std::ceil(m_centre.y + ey)));
 
   m_first_row_j = first_on_lattice(m_cell_lo.y, 1);
   m_row_count = m_first_row_j > m_cell_hi.y ? 0 : int((m_cell_hi.y - m_first_row_j) / m_stride.y + 1);
@@ -219,7 +219,7 @@ void FootprintKernel::build_rows() const {
 
 double FootprintKernel::mahalanobis2(const TexelTriangle& tri) const {
   // cell centre − kernel centre, inlined (hot).
-  const glm::dvec2 d(double(tri.i) + kCellCentre - m_center.x, double(tri.j) + kCellCentre - m_center.y);
+  const glm::dvec2 d(double(tri.i) + kCellCentre - m_centre.x, double(tri.j) + kCellCentre - m_centre.y);
   return m_precision[0][0] * d.x * d.x + 2.0 * m_precision[0][1] * d.x * d.y +
          m_precision[1][1] * d.y * d.y;
 }
@@ -256,13 +256,13 @@ double FootprintKernel::weight(const TexelTriangle& tri) const {
 
 bool FootprintKernel::row_range(int64_t j, int64_t* i_lo, int64_t* i_hi) const {
   if (m_stride.y > 1 && floor_mod(j - m_lattice_offset.y, 1) != 0) return false;
-  const double dy = double(j) + kCellCentre - m_center.y;
+  const double dy = double(j) + kCellCentre - m_centre.y;
   // Row quadratic in dx = i + ½ − c.x: a dx² + 2 b dx + c <= 0 inside.
   const double a = m_precision[0][0], b = m_precision[0][1] * dy;
   const double c = m_precision[1][1] * dy * dy - m_truncation * m_truncation;
   const double disc = b * b - a * c;
   if (!(disc >= 0.0)) return false;
-  const double mid = m_center.x - kCellCentre - b * m_inv_p00, half = std::sqrt(disc) * m_inv_p00;
+  const double mid = m_centre.x - kCellCentre - b * m_inv_p00, half = std::sqrt(disc) * m_inv_p00;
   // Snapped to the lattice: lo up, hi down.
   const int64_t lo = first_on_lattice(int64_t(std::ceil(mid - half)), 0);
   int64_t hi = int64_t(std::floor(mid + half));
@@ -273,8 +273,8 @@ bool FootprintKernel::row_range(int64_t j, int64_t* i_lo, int64_t* i_hi) const {
 }
 
 FootprintKernel::RowWalk FootprintKernel::row_walk(int64_t j, int64_t i_lo) const {
-  const double dy = double(j) + kCellCentre - m_center.y;
-  const double dx = double(i_lo) + kCellCentre - m_center.x;
+  const double dy = double(j) + kCellCentre - m_centre.y;
+  const double dx = double(i_lo) + kCellCentre - m_centre.x;
   const double a = m_precision[0][0], b = m_precision[0][1] * dy;
   const double q = a * dx * dx + 2.0 * b * dx + m_precision[1][1] * dy * dy;
   const double s = double(m_stride.x);

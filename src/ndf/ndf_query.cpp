@@ -35,15 +35,15 @@ enum class Test { Clamp, Solve, All };
 struct Geometry {
   const NormalMap* map;
   const FootprintKernel* kernel;
-  glm::dvec2 g_center;  // h~_c
+  glm::dvec2 g_centre;  // h~_c
   glm::dmat2 A;         // ∂(h~ − n~_s)/∂t per texel
-  glm::dvec2 center;    // c (texel coordinates)
+  glm::dvec2 centre;    // c (texel coordinates)
   glm::dvec2 alpha, inv_alpha;
   Test test;
   double radius2 = 0.0;  // clamp radius² in unit-roughness (u) space
   bool no_tree = false;
 
-  glm::dvec2 g(glm::dvec2 t) const { return g_center + A * (t - center); }
+  glm::dvec2 g(glm::dvec2 t) const { return g_centre + A * (t - centre); }
 };
 
 }  // namespace
@@ -62,9 +62,9 @@ Geometry make_geometry(const SlopeTree& tree, const FootprintKernel& kernel, con
   Geometry geo{};
   geo.map = &map;
   geo.kernel = &kernel;
-  geo.g_center = q.half_slope;
+  geo.g_centre = q.half_slope;
   geo.A = texel_gradient(q, map.width(), map.height());
-  geo.center = kernel.center();
+  geo.centre = kernel.centre();
   geo.alpha = q.alpha;
   bool smooth = !(q.alpha.x > 0.0 && q.alpha.y > 0.0);
   geo.inv_alpha = smooth ? glm::dvec2(0.0) : 1.0 / q.alpha;
@@ -259,12 +259,12 @@ class Traversal {
     // Bound g over the vertices of the cells [c0, c1] (affine: its corners), minus the
     // node's slope box.
     const SlopeBox& box = m_tree.node(level, nx, ny);
-    glm::dvec2 t0 = glm::dvec2(c0 + m_offset) - m_geo.center;
-    glm::dvec2 t1 = glm::dvec2(c1 + m_offset) + 1.0 - m_geo.center;
+    glm::dvec2 t0 = glm::dvec2(c0 + m_offset) - m_geo.centre;
+    glm::dvec2 t1 = glm::dvec2(c1 + m_offset) + 1.0 - m_geo.centre;
     glm::dvec2 gx_a = m_geo.A[0] * t0.x, gx_b = m_geo.A[0] * t1.x;
     glm::dvec2 gy_a = m_geo.A[1] * t0.y, gy_b = m_geo.A[1] * t1.y;
-    glm::dvec2 g_lo = m_geo.g_center + glm::min(gx_a, gx_b) + glm::min(gy_a, gy_b);
-    glm::dvec2 g_hi = m_geo.g_center + glm::max(gx_a, gx_b) + glm::max(gy_a, gy_b);
+    glm::dvec2 g_lo = m_geo.g_centre + glm::min(gx_a, gx_b) + glm::min(gy_a, gy_b);
+    glm::dvec2 g_hi = m_geo.g_centre + glm::max(gx_a, gx_b) + glm::max(gy_a, gy_b);
     glm::dvec2 s_lo = g_lo - glm::dvec2(box.hi_x, box.hi_y);
     glm::dvec2 s_hi = g_hi - glm::dvec2(box.lo_x, box.lo_y);
     if (!box_may_contribute(m_geo, s_lo, s_hi)) return true;
@@ -514,7 +514,7 @@ glm::dvec2 wrap_uv(glm::dvec2 t, int w, int h) {
 glm::dvec2 texel_near(glm::dvec2 uv, const FootprintKernel& k) {
   glm::dvec2 t(uv.x * k.width() - 0.5, uv.y * k.height() - 0.5);
   glm::dvec2 size(k.width(), k.height());
-  return t + size * glm::round((k.center() - t) / size);
+  return t + size * glm::round((k.centre() - t) / size);
 }
 
 }  // namespace
@@ -529,7 +529,7 @@ NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, con
   Geometry geo = make_geometry(tree, kernel, query);
   double sum = 0.0;
   glm::dvec2 moment(0.0);  // Σ c_i (centroid_i − centre)
-  const glm::dvec2 centre = kernel.center();
+  const glm::dvec2 centre = kernel.centre();
   auto accumulate = [&sum, &moment, centre](const TexelTriangle& tri, const SlopeTriangle&, double c) {
     sum += c;
     moment += c * (FootprintKernel::centroid(tri) - centre);
@@ -643,7 +643,7 @@ glm::dvec2 sample_microfacet_slope(const SlopeTree& tree, const FootprintKernel&
   if (texel) *texel = fs.t;
   // n~(t): barycentric interpolation of the map slopes; n~_s(t): curvature (Eq. 23).
   Geometry geo = make_geometry(tree, kernel, query);
-  geo.g_center = glm::dvec2(0.0);
+  geo.g_centre = glm::dvec2(0.0);
   geo.A = -glm::dmat2(query.dnormal_duv[0] / double(map.width()),
                       query.dnormal_duv[1] / double(map.height()));
   SlopeTriangle st = slope_triangle(geo, fs.triangle);  // s_j = −n~_s(t_j) − n~_j

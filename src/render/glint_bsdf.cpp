@@ -312,7 +312,7 @@ std::optional<BsdfSample> GlintBsdf::sample_pixel(const double u[5]) const {
   // The point of the tangent plane at t and the view from the camera there: the same
   // first-order surface as the linearized evaluation's, without its linearized h~.
   const NormalMap& map = m_params->map->map();
-  const glm::dvec2 duv = (texel - kernel.center()) / glm::dvec2(map.width(), map.height());
+  const glm::dvec2 duv = (texel - kernel.centre()) / glm::dvec2(map.width(), map.height());
   const glm::dvec3 p_l = m_pixel_offset_l + m_dpdu_l * duv.x + m_dpdv_l * duv.y;
   const glm::vec3 wo_l = glm::vec3(glm::normalize(m_camera_l - p_l));
   if (wo_l.z <= 0.0f) return std::nullopt;

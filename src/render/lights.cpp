@@ -93,19 +93,19 @@ std::optional<LightSample> sample_area(const AreaLight& l, glm::vec3 p, glm::vec
 // 1 − sqrt(1 − sin²) would cancel.
 struct SphereCone {
   glm::vec3 axis;           // unit, p → centre
-  float dist_center;        // |centre − p|
-  float sin2_max;           // (r / dist_center)²
+  float dist_centre;        // |centre − p|
+  float sin2_max;           // (r / dist_centre)²
   float one_minus_cos_max;  // 1 − cos θ_max
 };
 // nullopt when p is inside (or on) the sphere: area sampling is used there.
 std::optional<SphereCone> sphere_cone(const AreaLight& l, glm::vec3 p) {
-  const glm::vec3 d = l.sphere_center - p;
+  const glm::vec3 d = l.sphere_centre - p;
   const float dc2 = glm::dot(d, d);
   const float r2 = l.sphere_radius * l.sphere_radius;
   if (!(dc2 > r2)) return std::nullopt;
   SphereCone c;
-  c.dist_center = std::sqrt(dc2);
-  c.axis = d / c.dist_center;
+  c.dist_centre = std::sqrt(dc2);
+  c.axis = d / c.dist_centre;
   c.sin2_max = r2 / dc2;
   const float cos_max = safe_sqrt(1.0f - c.sin2_max);
   c.one_minus_cos_max = c.sin2_max / (1.0f + cos_max);
@@ -131,7 +131,7 @@ std::optional<LightSample> sample_sphere_cone(const AreaLight& l, const SphereCo
       frame.to_world({sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta}));
   // Nearest intersection with the analytic sphere: t = dc cos θ − sqrt(r² − dc² sin²θ),
   // with r² − dc² sin²θ = dc² (sin²θ_max − sin²θ).
-  s.dist = c.dist_center * (cos_theta - safe_sqrt(c.sin2_max - sin2_theta));
+  s.dist = c.dist_centre * (cos_theta - safe_sqrt(c.sin2_max - sin2_theta));
   s.pdf = pdf_sphere_cone(c);
   s.Li = l.radiance;
   s.first_hit_mesh = l.mesh_id;

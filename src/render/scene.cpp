@@ -30,7 +30,7 @@ TriangleMesh build_shape_mesh(const ShapeDesc& s, const SceneLoadOptions& option
     case ShapeType::Cube: return make_cube(s.to_world, s.flip_normals);
     case ShapeType::Disk: return make_disk(s.to_world, options.disk_segments, s.flip_normals);
     case ShapeType::Sphere:
-      return make_sphere(s.center, static_cast<float>(s.radius), s.to_world,
+      return make_sphere(s.centre, static_cast<float>(s.radius), s.to_world,
                          options.sphere_subdivisions, s.flip_normals);
   }
   return {};
@@ -38,7 +38,7 @@ TriangleMesh build_shape_mesh(const ShapeDesc& s, const SceneLoadOptions& option
 
 // World centre and radius of a sphere shape if to_world is a similarity (rotation,
 // uniform scale, translation): then the analytic sphere can be cone-sampled.
-bool analytic_sphere(const ShapeDesc& s, glm::vec3* center, float* radius) {
+bool analytic_sphere(const ShapeDesc& s, glm::vec3* centre, float* radius) {
   const glm::mat3 m(s.to_world);
   const float l0 = glm::length(m[0]), l1 = glm::length(m[1]), l2 = glm::length(m[2]);
   const float tol = 1e-4f * l0;
@@ -46,7 +46,7 @@ bool analytic_sphere(const ShapeDesc& s, glm::vec3* center, float* radius) {
   if (std::abs(glm::dot(m[0], m[1])) > tol * l0 || std::abs(glm::dot(m[0], m[2])) > tol * l0 ||
       std::abs(glm::dot(m[1], m[2])) > tol * l0)
     return false;
-  *center = glm::vec3(s.to_world * glm::vec4(s.center, 1.0f));
+  *centre = glm::vec3(s.to_world * glm::vec4(s.centre, 1.0f));
   *radius = static_cast<float>(s.radius) * l0;
   return true;
 }
@@ -149,7 +149,7 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
       throw Error(where(s.file, s.line) + err.what());
     }
     if (s.type == ShapeType::Sphere && !s.flip_normals) {
-      light.sphere = analytic_sphere(s, &light.sphere_center, &light.sphere_radius);
+      light.sphere = analytic_sphere(s, &light.sphere_centre, &light.sphere_radius);
     }
     sc.m_mesh_light[i] = static_cast<int>(sc.m_lights.size());
     sc.m_lights.push_back(std::move(light));
@@ -164,7 +164,7 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
   sc.m_accel = std::make_unique<const Accel>(sc.m_meshes);
   const Accel::Bounds b = sc.m_accel->bounds();
   if (!b.empty()) {
-    sc.m_sphere.center = 0.5f * (b.lower + b.upper);
+    sc.m_sphere.centre = 0.5f * (b.lower + b.upper);
     sc.m_sphere.radius = std::max(0.5f * glm::length(b.upper - b.lower), 1e-3f);
   }
   sc.m_light_sampler = LightSampler(sc.m_lights, sc.m_sphere);

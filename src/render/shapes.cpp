@@ -56,7 +56,7 @@ TriangleMesh make_cube(const glm::mat4& to_world, bool flip_normals) {
   return finish(std::move(mesh), to_world, flip_normals);
 }
 
-TriangleMesh make_sphere(const glm::vec3& center, float radius, const glm::mat4& to_world,
+TriangleMesh make_sphere(const glm::vec3& centre, float radius, const glm::mat4& to_world,
                          int subdivisions, bool flip_normals) {
   if (!(radius > 0.0f) || !std::isfinite(radius))
     throw Error("sphere: radius must be positive and finite, got " + std::to_string(radius));
@@ -103,8 +103,8 @@ TriangleMesh make_sphere(const glm::vec3& center, float radius, const glm::mat4&
       }
     }
   }
-  glm::mat4 local(radius);  // translate(center) · scale(radius)
-  local[3] = glm::vec4(center, 1.0f);
+  glm::mat4 local(radius);  // translate(centre) · scale(radius)
+  local[3] = glm::vec4(centre, 1.0f);
   return finish(std::move(mesh), to_world * local, flip_normals);
 }
 

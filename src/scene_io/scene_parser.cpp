@@ -1020,7 +1020,7 @@ class Parser {
     s.to_world = p.props.get_transform("to_world", glm::mat4(1.0f));
     s.flip_normals = p.props.get_bool("flip_normals", false);
     s.face_normals = p.props.get_bool("face_normals", false);
-    s.center = p.props.get_vec3("center", glm::vec3(0.0f));
+    s.centre = p.props.get_vec3("center", glm::vec3(0.0f));
     s.radius = p.props.get_float("radius", 1.0);
     check_unused(p);
     if (p.nested.size() > 1) fail(src, p.nested[1].first, "a shape takes one bsdf");

@@ -17,7 +17,7 @@ double direct_normalization(const FootprintKernel& k, size_t* count) {
     for (int64_t i = k.cell_lo().x - 2; i <= k.cell_hi().x + 2; ++i)
       for (int t = 0; t < 2; ++t) {
         TexelTriangle tri{i, j, t};
-        glm::dvec2 d = FootprintKernel::weight_point(tri) - k.center();
+        glm::dvec2 d = FootprintKernel::weight_point(tri) - k.centre();
         glm::dmat2 p = k.precision();
         double q = d.x * (p[0][0] * d.x + p[1][0] * d.y) + d.y * (p[0][1] * d.x + p[1][1] * d.y);
         if (q > k.truncation() * k.truncation()) continue;
@@ -34,7 +34,7 @@ Footprint random_footprint(Rng& rng, int size) {
   double phi = 2.0 * kPi * rng.next_double();
   glm::dmat2 r(std::cos(phi), std::sin(phi), -std::sin(phi), std::cos(phi));
   Footprint f;
-  f.center = {2.0 * rng.next_double() - 0.5, 2.0 * rng.next_double() - 0.5};  // also off the map
+  f.centre = {2.0 * rng.next_double() - 0.5, 2.0 * rng.next_double() - 0.5};  // also off the map
   f.covariance = r * glm::dmat2(s1 * s1, 0, 0, s2 * s2) * glm::transpose(r) / double(size * size);
   f.truncation = 2.0 + 2.0 * rng.next_double();
   return f;
@@ -69,7 +69,7 @@ TEST(FootprintKernel, ClampsToOneTexel) {
   EXPECT_NEAR(k.covariance()[0][1], 0.0, 1e-12);
   // A thin anisotropic footprint keeps its long axis and gets 1 texel across.
   Footprint f;
-  f.center = {0.5, 0.5};
+  f.centre = {0.5, 0.5};
   double c = std::cos(0.5), s = std::sin(0.5);
   glm::dvec2 axis(c, s);
   f.covariance = (100.0 * glm::outerProduct(axis, axis) + 1e-4 * glm::outerProduct(glm::dvec2(-s, c), glm::dvec2(-s, c))) / (256.0 * 256.0);

@@ -18,15 +18,15 @@ namespace glint {
 namespace {
 
 double exponent(const FootprintKernel& k, const TexelTriangle& tri) {
-  glm::dvec2 d = FootprintKernel::weight_point(tri) - k.center();
+  glm::dvec2 d = FootprintKernel::weight_point(tri) - k.centre();
   glm::dmat2 p = k.precision();
   return d.x * (p[0][0] * d.x + p[1][0] * d.y) + d.y * (p[0][1] * d.x + p[1][1] * d.y);
 }
 
-Footprint rotated(glm::dvec2 center, double s1, double s2, double phi, int size) {
+Footprint rotated(glm::dvec2 centre, double s1, double s2, double phi, int size) {
   glm::dmat2 r(std::cos(phi), std::sin(phi), -std::sin(phi), std::cos(phi));
   Footprint f;
-  f.center = center;
+  f.centre = centre;
   f.covariance = r * glm::dmat2(s1 * s1, 0, 0, s2 * s2) * glm::transpose(r) / double(size * size);
   return f;
 }
@@ -202,7 +202,7 @@ NdfQuery lattice_query(Rng& rng, const NormalMap& map, bool smooth) {
   const int w = map.width();
   q.footprint = rotated({rng.next_double(), rng.next_double()}, 4.0 + 14.0 * rng.next_double(),
                         3.0 + 6.0 * rng.next_double(), 6.28 * rng.next_double(), w);
-  const glm::ivec2 tx(int(q.footprint.center.x * w), int(q.footprint.center.y * w));
+  const glm::ivec2 tx(int(q.footprint.centre.x * w), int(q.footprint.centre.y * w));
   q.half_slope = glm::dvec2(map.slope(tx.x, tx.y)) +
                  glm::dvec2(rng.next_double() - 0.5, rng.next_double() - 0.5) * 0.05;
   q.dhalf_duv = glm::dmat2(rng.next_double() - 0.5, rng.next_double() - 0.5,

@@ -34,9 +34,9 @@ NdfQuery random_query(Rng& rng, const NormalMap& map, glm::dvec2 alpha, NdfMode 
   double phi = 2.0 * kPi * rng.next_double();
   glm::dmat2 r(std::cos(phi), std::sin(phi), -std::sin(phi), std::cos(phi));
   glm::dmat2 d(s1 * s1, 0, 0, s2 * s2);
-  q.footprint.center = {rng.next_double(), rng.next_double()};
+  q.footprint.centre = {rng.next_double(), rng.next_double()};
   q.footprint.covariance = (r * d * glm::transpose(r)) / double(w * w);
-  glm::ivec2 tx(int(q.footprint.center.x * w), int(q.footprint.center.y * w));
+  glm::ivec2 tx(int(q.footprint.centre.x * w), int(q.footprint.centre.y * w));
   q.half_slope = glm::dvec2(map.slope(tx.x, tx.y)) +
                  glm::dvec2(rng.next_double() - 0.5, rng.next_double() - 0.5) * 0.1;
   q.dhalf_duv = glm::dmat2(rng.next_double() - 0.5, rng.next_double() - 0.5,
@@ -75,7 +75,7 @@ TEST(NdfQuery, FlatMapSmoothIsDelta) {
   NdfResult r = evaluate_ndf(tree, q);
   FootprintKernel k(q.footprint, 128, 128);
   // t* = centre; W there ≈ exp(0) at the containing cell's centre.
-  TexelTriangle tri = FootprintKernel::triangle_at(k.center());
+  TexelTriangle tri = FootprintKernel::triangle_at(k.centre());
   double expect = k.weight(tri) / k.normalization() / (0.3 * 0.2);
   EXPECT_NEAR(r.value, expect, 1e-9 * expect);
   EXPECT_EQ(r.stats.triangles_integrated, 1u);
@@ -114,8 +114,8 @@ TEST(NdfQuery, OffsetIsWhereTheContributionsLie) {
                                     {rng.next_double(), rng.next_double(), rng.next_double(), rng.next_double()}, &ps));
     // Unwrapped texel coordinates of the sample, relative to the kernel's centre.
     glm::dvec2 t(ps.uv.x * 128 - 0.5, ps.uv.y * 128 - 0.5);
-    t += 128.0 * glm::round((k.center() - t) / 128.0);
-    mean += (t - k.center()) / double(n);
+    t += 128.0 * glm::round((k.centre() - t) / 128.0);
+    mean += (t - k.centre()) / double(n);
   }
   EXPECT_LT(glm::length(mean - rr.offset), 0.3) << "sampled " << mean.x << " " << mean.y << ", offset "
                                                 << rr.offset.x << " " << rr.offset.y;
@@ -290,10 +290,10 @@ TEST(NdfQuery, TreeMatchesNoTreeOnNonSquareMap) {
   int nonzero = 0;
   for (int it = 0; it < 200; ++it) {
     NdfQuery q;
-    q.footprint.center = {rng.next_double(), rng.next_double()};
+    q.footprint.centre = {rng.next_double(), rng.next_double()};
     double s = 1.0 + 20.0 * rng.next_double();
     q.footprint.covariance = glm::dmat2(s * s / (203.0 * 203.0), 0.0, 0.0, s * s / (77.0 * 77.0));
-    q.half_slope = glm::dvec2(map.slope(int(q.footprint.center.x * 203), int(q.footprint.center.y * 77)));
+    q.half_slope = glm::dvec2(map.slope(int(q.footprint.centre.x * 203), int(q.footprint.centre.y * 77)));
     q.dhalf_duv = glm::dmat2(3.0, 1.0, -1.0, 2.0);
     bool smooth = it % 2 == 0;
     q.alpha = smooth ? glm::dvec2(0.0) : glm::dvec2(0.05);

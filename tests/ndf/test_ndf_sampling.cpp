@@ -136,7 +136,7 @@ TEST(NdfSampling, PositionSamplerMatchesPdf) {
                            t == 0 ? glm::dvec2(i + 1, j + 1) : glm::dvec2(i, j + 1)};
         glm::dvec2 sv[3];
         for (int c = 0; c < 3; ++c)
-          sv[c] = q.half_slope + a * (v[c] - k.center()) - glm::dvec2(m.map->slope(int(v[c].x), int(v[c].y)));
+          sv[c] = q.half_slope + a * (v[c] - k.centre()) - glm::dvec2(m.map->slope(int(v[c].x), int(v[c].y)));
         double c = k.pdf(tri) * 0.5 * ggx_triangle_mean_density(sv[0], sv[1], sv[2], q.alpha);
         contribution[{i, j, t}] = c;
         total += c;

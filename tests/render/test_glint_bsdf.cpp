@@ -699,13 +699,13 @@ TEST(GlintBsdfDielectric, LinearizedMatchesFootprintAverage) {
     const GlintEval lin = bsdf.eval_linearized(wo, wi, {src_o, false}, {src_i, false}, glm::dvec3(0.5));
     const GlintEval fixed = bsdf.eval(wo, wi, glm::dvec3(0.5));
     auto slope_at = [&](glm::dvec2 t) {
-      const glm::dvec2 d = (t - kernel.center()) / glm::dvec2(kernel.width(), kernel.height());
+      const glm::dvec2 d = (t - kernel.centre()) / glm::dvec2(kernel.width(), kernel.height());
       const glm::vec3 p = si.p + si.dpdu * float(d.x) + si.dpdv * float(d.y);
       const auto hv = dielectric_half(glm::dvec3(frame.to_local(glm::normalize(src_o - p))),
                                       glm::dvec3(frame.to_local(glm::normalize(src_i - p))), kGlassEta);
       return hv ? normal_to_slope(hv->h) : glm::dvec2(1e9);
     };
-    const double p_center = pdf_ggx_slope(slope_at(kernel.center()), alpha);
+    const double p_centre = pdf_ggx_slope(slope_at(kernel.centre()), alpha);
     Rng rng(83, 1);
     double sum = 0.0;
     const int n = 400000;
@@ -713,7 +713,7 @@ TEST(GlintBsdfDielectric, LinearizedMatchesFootprintAverage) {
       const FootprintSample fs = kernel.sample(glm::dvec3(rng.next_double(), rng.next_double(), rng.next_double()));
       sum += pdf_ggx_slope(slope_at(fs.t), alpha);
     }
-    const double expected = double(fixed.f.x) * (sum / n) / p_center;
+    const double expected = double(fixed.f.x) * (sum / n) / p_centre;
     const bool transmission = glm::dot(wi, frame.n) < 0.0f;
     std::printf("dielectric linearized %s: eval_linearized=%.5g footprint average=%.5g fixed h=%.5g\n",
                 transmission ? "transmission" : "reflection", lin.f.x, expected, fixed.f.x);

@@ -139,7 +139,7 @@ glm::mat4 quad_to_world() {
   return glm::scale(m, glm::vec3(0.8f, 0.5f, 1.0f));
 }
 
-const glm::vec3 kSphereCenter(0.5f, -0.3f, 3.0f);
+const glm::vec3 kSphereCentre(0.5f, -0.3f, 3.0f);
 constexpr float kSphereRadius = 1.0f;
 
 Image test_envmap_image() {
@@ -172,9 +172,9 @@ constexpr int kChi2Tests = 5;
 TEST(LightsChi2, QuadAreaLight) {
   const TriangleMesh mesh = make_rectangle(quad_to_world());
   const Light light = make_area_light(&mesh, 0, glm::vec3(2.0f));
-  glm::vec3 center(0.0f);
-  for (glm::vec3 v : mesh.positions) center += v / float(mesh.positions.size());
-  const SphereCoords sc(center - kQuadP);
+  glm::vec3 centre(0.0f);
+  for (glm::vec3 v : mesh.positions) centre += v / float(mesh.positions.size());
+  const SphereCoords sc(centre - kQuadP);
   double cmin = 1.0;
   for (glm::vec3 v : mesh.positions) cmin = std::min(cmin, sc.to_coords(glm::normalize(v - kQuadP)).x);
   test::Chi2Domain dom{{cmin - 0.005, 0.0}, {1.0, 2.0 * kPi}, 30, 30};
@@ -191,15 +191,15 @@ TEST(LightsChi2, QuadAreaLight) {
 }
 
 TEST(LightsChi2, SphereLightFromOutsideCone) {
-  const TriangleMesh mesh = make_sphere(kSphereCenter, kSphereRadius, glm::mat4(1.0f), 16);
+  const TriangleMesh mesh = make_sphere(kSphereCentre, kSphereRadius, glm::mat4(1.0f), 16);
   AreaLight al = make_area_light(&mesh, 3, glm::vec3(1.5f));
   al.sphere = true;
-  al.sphere_center = kSphereCenter;
+  al.sphere_centre = kSphereCentre;
   al.sphere_radius = kSphereRadius;
   const Light light = al;
   const glm::vec3 p(0.0f);
-  const SphereCoords sc(kSphereCenter - p);
-  const double dc = glm::length(glm::dvec3(kSphereCenter));
+  const SphereCoords sc(kSphereCentre - p);
+  const double dc = glm::length(glm::dvec3(kSphereCentre));
   const double cos_max = std::sqrt(1.0 - sqr(kSphereRadius / dc));
   test::Chi2Domain dom{{cos_max - 0.002, 0.0}, {1.0, 2.0 * kPi}, 30, 30};
   test::Chi2Options opt;
@@ -278,14 +278,14 @@ TEST(LightsIntegral, QuadSolidAngle) {
 }
 
 TEST(LightsIntegral, SphereCone) {
-  const TriangleMesh mesh = make_sphere(kSphereCenter, kSphereRadius, glm::mat4(1.0f), 16);
+  const TriangleMesh mesh = make_sphere(kSphereCentre, kSphereRadius, glm::mat4(1.0f), 16);
   AreaLight al = make_area_light(&mesh, 3, glm::vec3(1.5f));
   al.sphere = true;
-  al.sphere_center = kSphereCenter;
+  al.sphere_centre = kSphereCentre;
   al.sphere_radius = kSphereRadius;
   const Light light = al;
   const glm::vec3 p(0.0f);
-  const double dc = glm::length(glm::dvec3(kSphereCenter));
+  const double dc = glm::length(glm::dvec3(kSphereCentre));
   const double one_minus_cos = 1.0 - std::sqrt(1.0 - sqr(kSphereRadius / dc));
   const Estimate e = estimate_integral(light, p, 20000, 12);
   expect_estimate(e, 2.0 * kPi * one_minus_cos * glm::dvec3(1.5), 1e-4, "sphere cone");
@@ -300,7 +300,7 @@ TEST(LightsIntegral, SphereCone) {
     EXPECT_EQ(s->first_hit_mesh, 3u);
     EXPECT_FALSE(s->is_delta);
     EXPECT_NEAR(glm::length(s->wi), 1.0f, 1e-6f);
-    EXPECT_NEAR(glm::length(p + s->wi * s->dist - kSphereCenter), kSphereRadius, 1e-4f);
+    EXPECT_NEAR(glm::length(p + s->wi * s->dist - kSphereCentre), kSphereRadius, 1e-4f);
     const auto h = intersect(mesh, p, s->wi);
     if (h) {
       ++hits;
@@ -314,7 +314,7 @@ TEST(LightsIntegral, SphereCone) {
   AreaLight inward = al;
   inward.sphere_outward = false;
   EXPECT_FALSE(light_sample_li(Light(inward), {p}, {0.3f, 0.3f}));
-  EXPECT_EQ(light_pdf_li(Light(inward), {p}, glm::normalize(kSphereCenter), {}, {}), 0.0f);
+  EXPECT_EQ(light_pdf_li(Light(inward), {p}, glm::normalize(kSphereCentre), {}, {}), 0.0f);
 }
 
 TEST(LightsIntegral, SphereInsideArea) {

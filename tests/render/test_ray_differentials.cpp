@@ -469,8 +469,8 @@ TEST(RayDifferentials, FootprintCovariance) {
   sd.duvdy = {-0.001f, 0.02f};
   const double sigma = 0.5 / std::sqrt(2.0);
   const Footprint fp = footprint_from_differentials({0.25f, 0.75f}, sd, sigma);
-  EXPECT_NEAR(fp.center.x, 0.25, 1e-7);
-  EXPECT_NEAR(fp.center.y, 0.75, 1e-7);
+  EXPECT_NEAR(fp.centre.x, 0.25, 1e-7);
+  EXPECT_NEAR(fp.centre.y, 0.75, 1e-7);
   // covariance = σ² J Jᵀ, J = [duvdx duvdy].
   const double j00 = 0.01, j10 = 0.002, j01 = -0.001, j11 = 0.02;
   EXPECT_NEAR(fp.covariance[0][0], sigma * sigma * (j00 * j00 + j01 * j01), 1e-10);

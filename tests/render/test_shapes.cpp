@@ -37,7 +37,7 @@ float uv_orientation(const TriangleMesh& m, size_t t) {
 // Unit normals; every corner's normal within acos(min_cos) of the counter-clockwise
 // geometric normal; uvs in [0,1]; with a centre, normals and faces point away from it
 // (sign = -1: towards it, for flip_normals).
-void check_shape(const TriangleMesh& m, float min_cos, std::optional<glm::vec3> center = std::nullopt,
+void check_shape(const TriangleMesh& m, float min_cos, std::optional<glm::vec3> centre = std::nullopt,
                  float sign = 1.0f) {
   ASSERT_TRUE(m.has_normals());
   ASSERT_TRUE(m.has_uvs());
@@ -49,8 +49,8 @@ void check_shape(const TriangleMesh& m, float min_cos, std::optional<glm::vec3> 
     EXPECT_LE(m.uvs[i].x, 1.0f);
     EXPECT_GE(m.uvs[i].y, 0.0f);
     EXPECT_LE(m.uvs[i].y, 1.0f);
-    if (center) {
-      EXPECT_GT(sign * glm::dot(m.normals[i], m.positions[i] - *center), 0.0f) << "vertex " << i;
+    if (centre) {
+      EXPECT_GT(sign * glm::dot(m.normals[i], m.positions[i] - *centre), 0.0f) << "vertex " << i;
     }
   }
   for (size_t t = 0; t < m.triangle_count(); ++t) {
@@ -58,8 +58,8 @@ void check_shape(const TriangleMesh& m, float min_cos, std::optional<glm::vec3> 
     ASSERT_GT(glm::length(ng), 0.0f) << "degenerate triangle " << t;
     for (int k = 0; k < 3; ++k)
       EXPECT_GT(glm::dot(m.normals[m.indices[3 * t + k]], glm::normalize(ng)), min_cos) << "triangle " << t;
-    if (center) {
-      EXPECT_GT(sign * glm::dot(ng, corner(m, t, 0) - *center), 0.0f) << "triangle " << t;
+    if (centre) {
+      EXPECT_GT(sign * glm::dot(ng, corner(m, t, 0) - *centre), 0.0f) << "triangle " << t;
     }
   }
 }
@@ -154,13 +154,13 @@ TEST(Shapes, SphereAreaWithinTessellationError) {
 }
 
 TEST(Shapes, Sphere) {
-  const glm::vec3 center(0.5f, -1.0f, 2.0f);
+  const glm::vec3 centre(0.5f, -1.0f, 2.0f);
   const float radius = 1.5f;
-  const TriangleMesh m = make_sphere(center, radius, glm::mat4(1), 32);
+  const TriangleMesh m = make_sphere(centre, radius, glm::mat4(1), 32);
   EXPECT_EQ(m.name, "sphere");
-  check_shape(m, 0.995f, center);
+  check_shape(m, 0.995f, centre);
   for (size_t i = 0; i < m.positions.size(); ++i) {
-    const glm::vec3 d = (m.positions[i] - center) / radius;
+    const glm::vec3 d = (m.positions[i] - centre) / radius;
     EXPECT_NEAR(glm::length(d), 1.0f, 1e-5f);
     EXPECT_NEAR(glm::length(m.normals[i] - d), 0.0f, 1e-5f);  // analytic normal
     // Mitsuba 3: u = φ / 2π, v = θ / π (v = 0 at +z).
@@ -175,9 +175,9 @@ TEST(Shapes, Sphere) {
   // Mitsuba 3's sphere uvs: dp/du × dp/dv points inwards (u along φ, v along θ).
   for (size_t t = 0; t < m.triangle_count(); ++t) EXPECT_LT(uv_orientation(m, t), 0.0f);
 
-  // to_world after centre and radius: world centre to_world(center), radius 2·radius.
-  const TriangleMesh w = make_sphere(center, radius, kToWorld, 32);
-  const glm::vec3 wc = glm::vec3(kToWorld * glm::vec4(center, 1));
+  // to_world after centre and radius: world centre to_world(centre), radius 2·radius.
+  const TriangleMesh w = make_sphere(centre, radius, kToWorld, 32);
+  const glm::vec3 wc = glm::vec3(kToWorld * glm::vec4(centre, 1));
   check_shape(w, 0.995f, wc);
   for (const glm::vec3& p : w.positions) EXPECT_NEAR(glm::length(p - wc), 2 * radius, 1e-4f);
   const double rel = 1.0 - total_area(w) / (4 * kPi * sqr(2.0 * radius));

@@ -106,7 +106,7 @@ TEST(SceneParser, CornellBox) {
   const ShapeDesc& ball = shape_by_id(s, "ball");
   EXPECT_EQ(ball.type, ShapeType::Sphere);
   EXPECT_DOUBLE_EQ(ball.radius, 0.3);
-  EXPECT_EQ(ball.center, glm::vec3(-0.4f, 0.3f, 0.3f));
+  EXPECT_EQ(ball.centre, glm::vec3(-0.4f, 0.3f, 0.3f));
   EXPECT_DOUBLE_EQ(s.bsdfs[ball.bsdf].params.get_float("int_ior", 0), 1.5046);  // named "bk7"
 
   const ShapeDesc& mesh = shape_by_id(s, "mesh");

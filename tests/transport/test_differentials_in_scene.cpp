@@ -170,8 +170,8 @@ TEST(DifferentialsInScene, CameraRaysOnTexturedPlaneMatchFiniteDifferences) {
         // derivative's differentials, relative in the trace norm).
         for (double sigma : {0.35355339, 1.0}) {
           const Footprint fp = footprint_from_differentials(si.uv, si.diff, sigma);
-          EXPECT_EQ(fp.center.x, double(si.uv.x));
-          EXPECT_EQ(fp.center.y, double(si.uv.y));
+          EXPECT_EQ(fp.centre.x, double(si.uv.x));
+          EXPECT_EQ(fp.centre.y, double(si.uv.y));
           const glm::dvec2 jx(si.diff.duvdx), jy(si.diff.duvdy);
           const double s2 = sigma * sigma;
           const double cxx = s2 * (jx.x * jx.x + jy.x * jy.x), cyy = s2 * (jx.y * jx.y + jy.y * jy.y),

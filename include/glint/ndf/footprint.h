@@ -12,7 +12,7 @@ namespace glint {
 // A Gaussian kernel W(t) over texture space (uv in [0,1)², maps tile), truncated at
 // `truncation` standard deviations (Mahalanobis radius).
 struct Footprint {
-  glm::dvec2 center{0.5};                  // uv
+  glm::dvec2 centre{0.5};                  // uv
   glm::dmat2 covariance{1e-6, 0, 0, 1e-6};  // uv² (symmetric, positive semi-definite)
   double truncation = 3.0;
 
@@ -107,7 +107,7 @@ class FootprintKernel {
   // Cells that may hold a triangle of positive weight: [cell_lo, cell_hi] inclusive.
   glm::i64vec2 cell_lo() const { return m_cell_lo; }
   glm::i64vec2 cell_hi() const { return m_cell_hi; }
-  glm::dvec2 center() const { return m_center; }            // texel coordinates
+  glm::dvec2 centre() const { return m_centre; }            // texel coordinates
   glm::dmat2 covariance() const { return m_covariance; }    // texel², after clamping
   glm::dmat2 precision() const { return m_precision; }      // inverse covariance
   double truncation() const { return m_truncation; }
@@ -203,7 +203,7 @@ class FootprintKernel {
   mutable double m_cell_count = 0.0;
 
   int m_width, m_height;
-  glm::dvec2 m_center;
+  glm::dvec2 m_centre;
   glm::dmat2 m_covariance, m_precision;
   double m_truncation;
   mutable double m_z = 0.0;

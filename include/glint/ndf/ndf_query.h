@@ -92,7 +92,7 @@ double pdf_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
 // t ~ W (discrete footprint), then m~ = n~(t) + n~_s(t) + s with s ~ P (the translated
 // lobe). For α = 0, s = 0. The marginal density of m~ (slope-area measure) is P̄ at
 // fixed h~ = m~: pdf_microfacet_slope. u: five uniforms (3 for t, 2 for s). texel: if
-// given, receives t (texel coordinates, unwrapped, as FootprintKernel::center()).
+// given, receives t (texel coordinates, unwrapped, as FootprintKernel::centre()).
 glm::dvec2 sample_microfacet_slope(const SlopeTree& tree, const FootprintKernel& kernel,
                                    const NdfQuery& query, const double u[5],
                                    glm::dvec2* texel = nullptr);

@@ -57,7 +57,7 @@ struct LightSample {
 
 // Bounding sphere of the scene, for lights at infinity (power estimates).
 struct SceneSphere {
-  glm::vec3 center{0.0f};
+  glm::vec3 centre{0.0f};
   float radius = 1.0f;
 };
 
@@ -90,7 +90,7 @@ struct AreaLight {
   Distribution1D triangle_areas;       // built by make_area_light
   float total_area = 0.0f;
   bool sphere = false;
-  glm::vec3 sphere_center{0.0f};
+  glm::vec3 sphere_centre{0.0f};
   float sphere_radius = 0.0f;
   // Addition: the side the sphere's normals face (false: flip_normals, emits inwards).
   // Cone sampling from outside only sees the outer side, so an inward-emitting sphere gives

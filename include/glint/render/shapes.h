@@ -24,14 +24,14 @@ TriangleMesh make_rectangle(const glm::mat4& to_world = glm::mat4(1.0f), bool fl
 TriangleMesh make_cube(const glm::mat4& to_world = glm::mat4(1.0f), bool flip_normals = false);
 
 // A UV sphere: `subdivisions` bands in θ (≥ 2) and 2·subdivisions in φ, vertices on the
-// sphere with analytic normals. Object-to-world is to_world · translate(center) ·
+// sphere with analytic normals. Object-to-world is to_world · translate(centre) ·
 // scale(radius), as in Mitsuba 3. uv as Mitsuba 3's sphere: u = φ / 2π with φ = atan2(y, x)
 // in [0, 2π), v = θ / π with θ measured from +z (v = 0 at the +z pole); the seam at φ = 0
 // has duplicated vertices (u = 0 and u = 1), each pole one vertex per band triangle.
 // As in Mitsuba 3, dp/du × dp/dv points inwards here (u along φ, v along θ).
 // The area falls short of 4πr² by a fraction ≈ (5/24)(π/n)², below (π/n)²/4 for all n
 // (n = subdivisions; 0.2 % at n = 32).
-TriangleMesh make_sphere(const glm::vec3& center = glm::vec3(0.0f), float radius = 1.0f,
+TriangleMesh make_sphere(const glm::vec3& centre = glm::vec3(0.0f), float radius = 1.0f,
                          const glm::mat4& to_world = glm::mat4(1.0f), int subdivisions = 32,
                          bool flip_normals = false);
 

@@ -139,7 +139,7 @@ struct ShapeDesc {
   glm::mat4 to_world{1.0f};
   bool flip_normals = false;
   bool face_normals = false;        // obj, ply: ignore the file's normals
-  glm::vec3 center{0.0f};           // sphere
+  glm::vec3 centre{0.0f};           // sphere
   double radius = 1.0;              // sphere
   int bsdf = -1;                    // index into SceneDesc::bsdfs; -1: default diffuse
   std::optional<EmitterDesc> emitter;  // area emitter
