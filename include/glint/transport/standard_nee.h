@@ -30,7 +30,7 @@ class StandardNee {
   // Scenes with at most kAllLightsMax lights: one sample of every light (no selection
   // noise: a point light next to a directional one would otherwise be picked rarely).
   // More lights: one light chosen ∝ power. One shadow ray per sample; MIS weight
-  // w = h(p_light, p_bsdf), p_light including the selection probability.
+  // w = h(pdf_light, pdf_mis), pdf_light including the selection probability.
   static constexpr size_t kAllLightsMax = 4;
 
   glm::vec3 direct(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
@@ -53,7 +53,7 @@ class StandardNee {
   // (zero density or radiance, or a non-delta light under DirectMode::BsdfOnly).
   std::optional<LightSample> sample_light(const Scene& scene, size_t index, float pmf,
                                           const SurfaceInteraction& si, glm::vec2 u2) const;
-  // The light sample's contribution f |cos θi| Li w / p_light, f the BSDF value (no cosine)
+  // The light sample's contribution f |cos θi| Li w / pdf_light, f the BSDF value (no cosine)
   // for ls.wi, after its shadow ray (counted in *rays). With `combine` and DirectMode::Mis
   // a non-delta light gets the MIS weight against BSDF sampling's density pdf_mis(), asked
   // only when the light is visible; without `combine`, light sampling takes it alone.
@@ -101,10 +101,10 @@ glm::vec3 StandardNee::shade(const Scene& scene, const SurfaceInteraction& si, c
   if (f.x <= 0.0f && f.y <= 0.0f && f.z <= 0.0f) return glm::vec3(0.0f);
   ++*rays;
   if (!light_visible(scene, si.p, si.ng, ls)) return glm::vec3(0.0f);
-  const float p_light = pmf * ls.pdf;
+  const float pdf_light = pmf * ls.pdf;
   float w = 1.0f;
-  if (!ls.is_delta && m_mode == DirectMode::Mis && combine) w = mis(p_light, pdf_mis());
-  return f * ls.Li * (w / p_light);
+  if (!ls.is_delta && m_mode == DirectMode::Mis && combine) w = mis(pdf_light, pdf_mis());
+  return f * ls.Li * (w / pdf_light);
 }
 
 static_assert(LightTransportStrategy<StandardNee>);
