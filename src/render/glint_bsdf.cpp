@@ -271,12 +271,12 @@ float GlintBsdf::pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const {
     const auto d = dielectric_at(wo_l, wi_l);
     if (!d) return 0.0f;
     const glm::dvec3 h = d->half.h;
-    return static_cast<float>(ggx_slope_pdf(normal_to_slope(h), m_alpha_mis) / (h.z * h.z * h.z) * d->terms.jacobian);
+    return static_cast<float>(pdf_ggx_slope(normal_to_slope(h), m_alpha_mis) / (h.z * h.z * h.z) * d->terms.jacobian);
   }
   if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return 0.0f;
   const glm::vec3 h = glm::normalize(wo_l + wi_l);
   if (!(h.z > 0.0f)) return 0.0f;
-  return reflection_density(ggx_slope_pdf(normal_to_slope(glm::dvec3(h)), m_alpha_mis), wo_l, h);
+  return reflection_density(pdf_ggx_slope(normal_to_slope(glm::dvec3(h)), m_alpha_mis), wo_l, h);
 }
 
 std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5], double u_lobe) const {
@@ -312,7 +312,7 @@ std::optional<BsdfSample> GlintBsdf::sample_pixel(const double u[5]) const {
   // The point of the tangent plane at t and the view from the camera there: the same
   // first-order surface as the linearized evaluation's, without its linearized h~.
   const NormalMap& map = m_params->map->map();
-  const glm::dvec2 duv = (texel - kernel.center()) / glm::dvec2(map.width(), map.height());
+  const glm::dvec2 duv = (texel - kernel.centre()) / glm::dvec2(map.width(), map.height());
   const glm::dvec3 p_l = m_pixel_offset_l + m_dpdu_l * duv.x + m_dpdv_l * duv.y;
   const glm::vec3 wo_l = glm::vec3(glm::normalize(m_camera_l - p_l));
   if (wo_l.z <= 0.0f) return std::nullopt;

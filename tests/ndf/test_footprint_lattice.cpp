@@ -18,15 +18,15 @@ namespace glint {
 namespace {
 
 double exponent(const FootprintKernel& k, const TexelTriangle& tri) {
-  glm::dvec2 d = FootprintKernel::weight_point(tri) - k.center();
+  glm::dvec2 d = FootprintKernel::weight_point(tri) - k.centre();
   glm::dmat2 p = k.precision();
   return d.x * (p[0][0] * d.x + p[1][0] * d.y) + d.y * (p[0][1] * d.x + p[1][1] * d.y);
 }
 
-Footprint rotated(glm::dvec2 center, double s1, double s2, double phi, int size) {
+Footprint rotated(glm::dvec2 centre, double s1, double s2, double phi, int size) {
   glm::dmat2 r(std::cos(phi), std::sin(phi), -std::sin(phi), std::cos(phi));
   Footprint f;
-  f.center = center;
+  f.centre = centre;
   f.covariance = r * glm::dmat2(s1 * s1, 0, 0, s2 * s2) * glm::transpose(r) / double(size * size);
   return f;
 }
@@ -76,7 +76,7 @@ TEST(FootprintLattice, StridesKeepTheDualLatticeClearAndWeightsLieOnTheLattice) 
           }
         }
     ASSERT_NEAR(k.normalization(), z, 1e-11 * z) << "footprint " << it;
-    EXPECT_DOUBLE_EQ(k.texel_count(), 0.5 * double(count));
+    EXPECT_DOUBLE_EQ(k.cell_count(), 0.5 * double(count));
   }
   EXPECT_GT(subsampled, 40);
   // Isotropic footprints: ⌊σ/c⌋ on both axes.
@@ -94,7 +94,7 @@ TEST(FootprintLattice, GrazingFootprintsGetLongStrides) {
   EXPECT_GE(k.stride().x * k.stride().y, 100) << k.stride().x << " " << k.stride().y;
   EXPECT_TRUE(dual_lattice_clear(k, 1.0));
   const FootprintKernel full(f, 4096, 4096);
-  EXPECT_LT(k.texel_count(), 0.05 * full.texel_count());
+  EXPECT_LT(k.cell_count(), 0.05 * full.cell_count());
 }
 
 TEST(FootprintLattice, NoSubsamplingIsTheFullKernel) {
@@ -202,7 +202,7 @@ NdfQuery lattice_query(Rng& rng, const NormalMap& map, bool smooth) {
   const int w = map.width();
   q.footprint = rotated({rng.next_double(), rng.next_double()}, 4.0 + 14.0 * rng.next_double(),
                         3.0 + 6.0 * rng.next_double(), 6.28 * rng.next_double(), w);
-  const glm::ivec2 tx(int(q.footprint.center.x * w), int(q.footprint.center.y * w));
+  const glm::ivec2 tx(int(q.footprint.centre.x * w), int(q.footprint.centre.y * w));
   q.half_slope = glm::dvec2(map.slope(tx.x, tx.y)) +
                  glm::dvec2(rng.next_double() - 0.5, rng.next_double() - 0.5) * 0.05;
   q.dhalf_duv = glm::dmat2(rng.next_double() - 0.5, rng.next_double() - 0.5,
@@ -212,8 +212,8 @@ NdfQuery lattice_query(Rng& rng, const NormalMap& map, bool smooth) {
   return q;
 }
 
-// The traversal visits exactly the lattice's triangles: tree == flat loop.
-TEST(FootprintLattice, TreeMatchesFlatOnALattice) {
+// The traversal visits exactly the lattice's triangles: tree == no-tree loop.
+TEST(FootprintLattice, TreeMatchesNoTreeOnALattice) {
   GeneratedMap g = make_map(NormalMapKind::Scratches, 256, 5);
   Rng rng(3);
   int nonzero = 0;
@@ -222,11 +222,11 @@ TEST(FootprintLattice, TreeMatchesFlatOnALattice) {
     FootprintKernel k(q.footprint, 256, 256,
                       FootprintLattice{it % 3 == 0 ? 0.5 : 1.0, {rng.next_double(), rng.next_double()}});
     NdfResult tree = evaluate_ndf(*g.tree, k, q);
-    q.flat = true;
-    NdfResult flat = evaluate_ndf(*g.tree, k, q);
-    ASSERT_NEAR(tree.value, flat.value, 1e-5 * flat.value + 1e-300) << "query " << it;
-    EXPECT_EQ(tree.stats.triangles_integrated, flat.stats.triangles_integrated) << "query " << it;
-    nonzero += flat.value > 0.0;
+    q.no_tree = true;
+    NdfResult no_tree = evaluate_ndf(*g.tree, k, q);
+    ASSERT_NEAR(tree.value, no_tree.value, 1e-5 * no_tree.value + 1e-300) << "query " << it;
+    EXPECT_EQ(tree.stats.triangles_integrated, no_tree.stats.triangles_integrated) << "query " << it;
+    nonzero += no_tree.value > 0.0;
   }
   EXPECT_GT(nonzero, 50);
 }
@@ -270,7 +270,7 @@ TEST(FootprintLattice, WholeMapFootprintIsBounded) {
   NdfResult r = evaluate_ndf(*g.tree, k, q);
   EXPECT_GT(r.value, 0.0);
   EXPECT_LT(r.stats.triangles_tested, 400u);
-  EXPECT_LT(k.texel_count(), 200.0);
+  EXPECT_LT(k.cell_count(), 200.0);
 }
 
 }  // namespace

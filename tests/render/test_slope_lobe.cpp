@@ -45,7 +45,7 @@ SlopeTranslatedConductor lobe(glm::vec2 s, Alpha a, const ConductorIor& ior = kM
 std::string name(const SlopeTranslatedConductor& b) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "n~=(%.2f,%.2f) a=(%.2f,%.2f)", b.slope.x, b.slope.y,
-                b.alpha_u, b.alpha_v);
+                b.alpha_x, b.alpha_y);
   return buf;
 }
 double rel_err(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-30); }
@@ -116,7 +116,7 @@ TEST(SlopeLobe, JacobiansMatchFiniteDifferences) {
         if (cos_om < 1e-3 || m.z < 0.05) continue;
         EXPECT_LE(rel_err(ji / jm, 4.0 * cos_om), 1e-4) << "reflection, wo·m=" << cos_om;
         // The slope density maps onto D_t: D_t(m) cos⁴θm = P(m~ − n~).
-        const double P = ggx_slope_pdf(s, glm::dvec2(a.u, a.v));
+        const double P = pdf_ggx_slope(s, glm::dvec2(a.u, a.v));
         EXPECT_LE(rel_err(st.D(m) * sqr(m.z * m.z), P), 1e-9);
         const glm::dvec3 wi = to_wi(mt);
         if (wi.z < 1e-3) continue;
@@ -284,7 +284,7 @@ double projected_area_ratio(const SlopeTranslatedConductor& b, glm::vec3 wo, int
   double s1 = 0;
   for (int i = 0; i < n; ++i) {
     const glm::dvec2 s = sample_ggx_slope(glm::dvec2(rng.next_double(), rng.next_double()),
-                                          glm::dvec2(b.alpha_u, b.alpha_v));
+                                          glm::dvec2(b.alpha_x, b.alpha_y));
     const glm::dvec3 m = slope_to_normal(glm::dvec2(b.slope) + s);
     s1 += std::max(0.0, glm::dot(glm::dvec3(wo), m)) / m.z;
   }

@@ -12,7 +12,7 @@ namespace glint {
 // A Gaussian kernel W(t) over texture space (uv in [0,1)², maps tile), truncated at
 // `truncation` standard deviations (Mahalanobis radius).
 struct Footprint {
-  glm::dvec2 center{0.5};                  // uv
+  glm::dvec2 centre{0.5};                  // uv
   glm::dmat2 covariance{1e-6, 0, 0, 1e-6};  // uv² (symmetric, positive semi-definite)
   double truncation = 3.0;
 
@@ -107,16 +107,16 @@ class FootprintKernel {
   // Cells that may hold a triangle of positive weight: [cell_lo, cell_hi] inclusive.
   glm::i64vec2 cell_lo() const { return m_cell_lo; }
   glm::i64vec2 cell_hi() const { return m_cell_hi; }
-  glm::dvec2 center() const { return m_center; }            // texel coordinates
+  glm::dvec2 centre() const { return m_centre; }            // texel coordinates
   glm::dmat2 covariance() const { return m_covariance; }    // texel², after clamping
   glm::dmat2 precision() const { return m_precision; }      // inverse covariance
   double truncation() const { return m_truncation; }
   bool was_clamped() const { return m_clamped; }
   int width() const { return m_width; }
   int height() const { return m_height; }
-  double texel_count() const {  // cells inside the truncation
+  double cell_count() const {  // cells inside the truncation
     ensure_rows();
-    return m_texel_count;
+    return m_cell_count;
   }
   // The sub-lattice (strides (1, 1), offset 0 without subsampling).
   glm::i64vec2 stride() const { return m_stride; }
@@ -143,7 +143,7 @@ class FootprintKernel {
 
  private:
   // The rows' ranges and running sums (and Z) are built on first use (normalization(),
-  // sample(), pdf(), texel_count()): a query that finds no contributing triangle never
+  // sample(), pdf(), cell_count()): a query that finds no contributing triangle never
   // needs them. Before, contains() takes each row's range from its roots; after, from the
   // cache — the same integers. A kernel is used by one thread (a shading point's).
   void ensure_rows() const {
@@ -200,10 +200,10 @@ class FootprintKernel {
   glm::i64vec2 m_lattice_offset{0};
   double m_walk_step = 1.0;  // exp(−P₀₀ s.x²): RowWalk's constant second-order factor
   double m_inv_p00 = 1.0;    // 1 / P₀₀ (row_range)
-  mutable double m_texel_count = 0.0;
+  mutable double m_cell_count = 0.0;
 
   int m_width, m_height;
-  glm::dvec2 m_center;
+  glm::dvec2 m_centre;
   glm::dmat2 m_covariance, m_precision;
   double m_truncation;
   mutable double m_z = 0.0;
