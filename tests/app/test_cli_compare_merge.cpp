@@ -15,6 +15,8 @@
 namespace glint {
 namespace {
 
+using test::shell_quoted;
+
 namespace fs = std::filesystem;
 
 Image image(int w, int h, int c, float base) {
@@ -28,7 +30,6 @@ Image image(int w, int h, int c, float base) {
 }
 
 // Quotes a path for the shell.
-std::string q(const std::string& path) { return "'" + path + "'"; }
 
 TEST(CliCompare, TwoImagesPrintsChannelTable) {
   const std::string dir = test::scratch_dir("cli_compare"), log = dir + "/log.txt";
@@ -36,7 +37,7 @@ TEST(CliCompare, TwoImagesPrintsChannelTable) {
   a.at(1, 0, 2) += 2.0f;  // one value off by 2: RMSE of B = sqrt(4/2), overall sqrt(4/6)
   write_exr(dir + "/a.exr", a);
   write_exr(dir + "/b.exr", b);
-  ASSERT_EQ(test::run_cli("compare " + q(dir + "/a.exr") + " " + q(dir + "/b.exr"), log), 0)
+  ASSERT_EQ(test::run_cli("compare " + shell_quoted(dir + "/a.exr") + " " + shell_quoted(dir + "/b.exr"), log), 0)
       << test::read_text(log);
   const std::string out = test::read_text(log);
   EXPECT_CONTAINS(out, "relMSE = mean((A-B)^2 / (B^2 + 0.01))");
@@ -57,7 +58,7 @@ TEST(CliCompare, JsonCropAndReferenceTable) {
   write_exr(dir + "/r.exr", r);
   write_exr(dir + "/a.exr", a);
   write_exr(dir + "/b.exr", b);
-  ASSERT_EQ(test::run_cli("compare --json " + q(dir + "/a.exr") + " " + q(dir + "/r.exr"), log), 0);
+  ASSERT_EQ(test::run_cli("compare --json " + shell_quoted(dir + "/a.exr") + " " + shell_quoted(dir + "/r.exr"), log), 0);
   std::string out = test::read_text(log);
   EXPECT_EQ(out.front(), '{');
   EXPECT_CONTAINS(out, "\"rel_mse_epsilon\": 0.01");
@@ -65,8 +66,8 @@ TEST(CliCompare, JsonCropAndReferenceTable) {
   EXPECT_CONTAINS(out, "\"max_abs\": 1,");
   EXPECT_CONTAINS(out, "\"crop\": null");
   // --ref: one row per image, the NaN counted; --crop leaves a's differing pixel out.
-  ASSERT_EQ(test::run_cli("compare --crop 1 0 2 2 --ref " + q(dir + "/r.exr") + " " + q(dir + "/a.exr") + " " +
-                              q(dir + "/b.exr"), log), 0) << test::read_text(log);
+  ASSERT_EQ(test::run_cli("compare --crop 1 0 2 2 --ref " + shell_quoted(dir + "/r.exr") + " " + shell_quoted(dir + "/a.exr") + " " +
+                              shell_quoted(dir + "/b.exr"), log), 0) << test::read_text(log);
   out = test::read_text(log);
   EXPECT_CONTAINS(out, "window 1 0 2 2");
   const size_t ra = out.find(dir + "/a.exr"), rb = out.find(dir + "/b.exr");
@@ -87,7 +88,7 @@ TEST(CliCompare, ReferenceHalvesGiveCorrectedMeasures) {
   write_exr(dir + "/ha.exr", ha);
   write_exr(dir + "/hb.exr", hb);
   write_exr(dir + "/t.exr", t);
-  const std::string args = "--ref-halves " + q(dir + "/ha.exr") + " " + q(dir + "/hb.exr") + " " + q(dir + "/t.exr");
+  const std::string args = "--ref-halves " + shell_quoted(dir + "/ha.exr") + " " + shell_quoted(dir + "/hb.exr") + " " + shell_quoted(dir + "/t.exr");
   ASSERT_EQ(test::run_cli("compare " + args, log), 0) << test::read_text(log);
   std::string out = test::read_text(log);
   EXPECT_CONTAINS(out, "RMSE corr.");
@@ -107,17 +108,17 @@ TEST(CliCompare, BadInputExits2) {
   write_exr(dir + "/b.exr", image(3, 4, 3, 0.0f));
   write_exr(dir + "/c1.exr", image(2, 2, 3, 0.0f), {{"glint:film", "8 8"}, {"glint:crop", "0 0 2 2"}});
   write_exr(dir + "/c2.exr", image(2, 2, 3, 0.0f), {{"glint:film", "8 8"}, {"glint:crop", "4 4 2 2"}});
-  const std::string a = q(dir + "/a.exr");
+  const std::string a = shell_quoted(dir + "/a.exr");
   const struct {
     std::string args, expect;
   } cases[] = {
-      {a + " " + q(dir + "/b.exr"), "a.exr (4x3 with 3 channels) with " + dir + "/b.exr (3x4"},
-      {q(dir + "/c1.exr") + " " + q(dir + "/c2.exr"), "different windows"},
+      {a + " " + shell_quoted(dir + "/b.exr"), "a.exr (4x3 with 3 channels) with " + dir + "/b.exr (3x4"},
+      {shell_quoted(dir + "/c1.exr") + " " + shell_quoted(dir + "/c2.exr"), "different windows"},
       {a, "give two images"},
       {"--crop 3 0 2 1 " + a + " " + a, "--crop 3 0 2 1"},
       {"--ref " + a + " --ref-halves " + a + " " + a + " " + a, "either --ref or --ref-halves"},
-      {"--ref-halves " + a + " " + q(dir + "/b.exr") + " " + a, "reference halves"},
-      {"--ref-halves " + q(dir + "/c1.exr") + " " + q(dir + "/c2.exr") + " " + q(dir + "/c1.exr"),
+      {"--ref-halves " + a + " " + shell_quoted(dir + "/b.exr") + " " + a, "reference halves"},
+      {"--ref-halves " + shell_quoted(dir + "/c1.exr") + " " + shell_quoted(dir + "/c2.exr") + " " + shell_quoted(dir + "/c1.exr"),
        "cover different windows"},
   };
   for (const auto& c : cases) {
@@ -151,8 +152,8 @@ TEST(CliMerge, MergesCropsWithMetadataAndPreview) {
   const Image full = image(4, 3, 3, 0.5f);
   write_part(dir + "/p1.exr", full, 0, 0, 4, 2, 16, 1);
   write_part(dir + "/p2.exr", full, 0, 2, 4, 1, 16, 2);
-  ASSERT_EQ(test::run_cli("merge -o " + q(dir + "/out/final.exr") + " " + q(dir + "/p1.exr") + " " +
-                              q(dir + "/p2.exr"), log), 0) << test::read_text(log);
+  ASSERT_EQ(test::run_cli("merge -o " + shell_quoted(dir + "/out/final.exr") + " " + shell_quoted(dir + "/p1.exr") + " " +
+                              shell_quoted(dir + "/p2.exr"), log), 0) << test::read_text(log);
   EXPECT_CONTAINS(test::read_text(log), "merged 2 images");
   ImageFileInfo info;
   const Image out = read_image(dir + "/out/final.exr", &info);
@@ -166,8 +167,8 @@ TEST(CliMerge, MergesCropsWithMetadataAndPreview) {
   // --no-png; --allow-holes warns.
   write_part(dir + "/c1.exr", full, 0, 0, 1, 1, 4, 1);
   write_part(dir + "/c2.exr", full, 3, 2, 1, 1, 4, 1);
-  ASSERT_EQ(test::run_cli("merge --no-png --allow-holes -o " + q(dir + "/holes.exr") + " " + q(dir + "/c1.exr") +
-                              " " + q(dir + "/c2.exr"), log), 0) << test::read_text(log);
+  ASSERT_EQ(test::run_cli("merge --no-png --allow-holes -o " + shell_quoted(dir + "/holes.exr") + " " + shell_quoted(dir + "/c1.exr") +
+                              " " + shell_quoted(dir + "/c2.exr"), log), 0) << test::read_text(log);
   EXPECT_CONTAINS(test::read_text(log), "glint: warning: 10 of 12 pixels");
   EXPECT_TRUE(fs::exists(dir + "/holes.exr"));
   EXPECT_FALSE(fs::exists(dir + "/holes.png"));
@@ -183,7 +184,7 @@ TEST(CliMerge, BadInputExits2WithoutOutput) {
   write_part(dir + "/nospp.exr", full, 0, 0, 4, 3, 4, 4, false);
   write_exr(dir + "/other_film.exr", image(2, 2, 1, 0.0f), {{"glint:film", "5 3"}, {"glint:crop", "0 0 2 2"},
                                                              {"glint:spp", "4"}, {"glint:seed", "9"}});
-  auto f = [&](const char* name) { return q(dir + "/" + name) + " "; };
+  auto f = [&](const char* name) { return shell_quoted(dir + "/" + name) + " "; };
   const struct {
     std::string args, expect;
   } cases[] = {
@@ -194,7 +195,7 @@ TEST(CliMerge, BadInputExits2WithoutOutput) {
   };
   const std::string out = dir + "/out.exr";
   for (const auto& c : cases) {
-    EXPECT_EQ(test::run_cli("merge -o " + q(out) + " " + c.args, log), 2) << c.args;
+    EXPECT_EQ(test::run_cli("merge -o " + shell_quoted(out) + " " + c.args, log), 2) << c.args;
     const std::string text = test::read_text(log);
     EXPECT_CONTAINS(text, "glint: error: ");
     EXPECT_CONTAINS(text, c.expect);
@@ -202,7 +203,7 @@ TEST(CliMerge, BadInputExits2WithoutOutput) {
     EXPECT_FALSE(fs::exists(dir + "/out.png")) << c.args;
   }
   // --equal-weights accepts the file without glint:spp.
-  EXPECT_EQ(test::run_cli("merge --equal-weights -o " + q(out) + " " + f("a.exr") + f("nospp.exr"), log), 0)
+  EXPECT_EQ(test::run_cli("merge --equal-weights -o " + shell_quoted(out) + " " + f("a.exr") + f("nospp.exr"), log), 0)
       << test::read_text(log);
   EXPECT_TRUE(fs::exists(out));
 }

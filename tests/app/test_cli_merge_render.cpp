@@ -2,6 +2,7 @@
 // the statistics of one render of the summed spp (same mean, same error against a converged
 // reference), and a crop split merges into exactly the full render with that seed.
 #include "support/cli.h"
+#include "support/estimate.h"
 #include "support/scratch.h"
 
 #include <glint/io/image.h>
@@ -16,25 +17,26 @@
 namespace glint {
 namespace {
 
+using test::shell_quoted;
+
 const std::string kCornell = GLINT_SOURCE_DIR "/scenes/cornell-box.xml";
 constexpr int kRes = 32;
 
-std::string q(const std::string& path) { return "'" + path + "'"; }
 
 // Renders the 32×32 Cornell box into dir/name.exr (no PNG); `extra` adds flags.
 void render(const std::string& dir, const std::string& name, int spp, int seed,
             const std::string& extra = "") {
   const std::string log = dir + "/" + name + ".log";
-  ASSERT_EQ(test::run_cli("render " + q(kCornell) + " -D res=" + std::to_string(kRes) + " --spp " +
+  ASSERT_EQ(test::run_cli("render " + shell_quoted(kCornell) + " -D res=" + std::to_string(kRes) + " --spp " +
                               std::to_string(spp) + " --seed " + std::to_string(seed) + " " + extra +
-                              " --no-png -q -o " + q(dir + "/" + name + ".exr"), log), 0)
+                              " --no-png -q -o " + shell_quoted(dir + "/" + name + ".exr"), log), 0)
       << test::read_text(log);
 }
 
 void merge(const std::string& dir, const std::string& out, const std::string& a, const std::string& b) {
   const std::string log = dir + "/" + out + ".log";
-  ASSERT_EQ(test::run_cli("merge --no-png -o " + q(dir + "/" + out + ".exr") + " " + q(dir + "/" + a + ".exr") +
-                              " " + q(dir + "/" + b + ".exr"), log), 0)
+  ASSERT_EQ(test::run_cli("merge --no-png -o " + shell_quoted(dir + "/" + out + ".exr") + " " + shell_quoted(dir + "/" + a + ".exr") +
+                              " " + shell_quoted(dir + "/" + b + ".exr"), log), 0)
       << test::read_text(log);
   EXPECT_CONTAINS(test::read_text(log), "merged 2 images");
 }
@@ -45,19 +47,14 @@ void merge(const std::string& dir, const std::string& out, const std::string& a,
 // the residual are nearly independent, and their spread / √(blocks) is the standard error.
 double standard_error_of_mean(const Image& img, const Image& ref) {
   constexpr int kBlock = 4;
-  double s = 0.0, s2 = 0.0;
-  int n = 0;
+  test::MeanEstimator<> blocks;
   for (int y = 0; y < img.height; y += kBlock) {
     for (int x = 0; x < img.width; x += kBlock) {
       const ImageStats st = compare_images(img, ref, PixelWindow{x, y, kBlock, kBlock});
-      const double r = st.overall.mean - st.overall.mean_ref;
-      s += r;
-      s2 += r * r;
-      ++n;
+      blocks.add(st.overall.mean - st.overall.mean_ref);
     }
   }
-  const double var = (s2 - s * s / n) / (n - 1);
-  return std::sqrt(var / n);
+  return blocks.estimate(test::StderrDivisor::NMinus1).stderr_;
 }
 
 TEST(CliMergeRender, SeedSplitMatchesOneRenderOfTheSummedSpp) {

@@ -6,6 +6,8 @@
 #include <glint/ndf/ndf_query.h>
 #include <glint/ndf/slope.h>
 
+#include "support/estimate.h"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -205,16 +207,16 @@ TEST(NdfQuery, RoughResidualIsUnbiased) {
     q.mode = NdfMode::Rough;
     FootprintKernel k(q.footprint, 256, 256);
     const int n = 2500;
-    double sum = 0.0, sum2 = 0.0, det = 0.0;
+    test::MeanEstimator<> acc;
+    double det = 0.0;
     for (int s = 0; s < n; ++s) {
       q.residual_u = {rng.next_double(), rng.next_double(), rng.next_double()};
       NdfResult r = evaluate_ndf(*g.tree, k, q);
-      sum += r.value;
-      sum2 += r.value * r.value;
+      acc.add(r.value);
       det = r.deterministic;
     }
-    double mean = sum / n, var = std::max(0.0, sum2 / n - mean * mean);
-    double se = std::sqrt(var / n);
+    const test::Estimate<> e = acc.estimate();
+    double mean = e.mean, se = e.stderr_;
     if (ref.value - det > 1e-3 * ref.value) ++checked;  // the residual matters here
     // 40 tests: a Šidák-corrected two-sided threshold for a 1% family-wise error is 3.7 SE;
     // the pooled deviation below is held to 3 SE.

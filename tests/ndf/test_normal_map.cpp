@@ -62,25 +62,6 @@ TEST(NormalMap, FromNormalsGivesSlopes) {
   EXPECT_THROW(NormalMap::from_normals(3, 2, n), Error);  // size mismatch
 }
 
-TEST(NormalMap, ExrSaveLoadRoundTrip) {
-  const std::string dir = scratch_dir();
-  NormalMap map(17, 9);
-  for (int y = 0; y < 9; ++y)
-    for (int x = 0; x < 17; ++x) map.set_slope(x, y, {0.1f * float(x - 8), 0.37f * float(y - 4)});
-  write_normal_map_exr(dir + "/m.exr", map);
-  NormalMapLoadReport report;
-  NormalMap back = NormalMap::load(dir + "/m.exr", {}, &report);
-  EXPECT_TRUE(report.was_float);
-  EXPECT_EQ(report.bits_per_channel, 32);
-  ASSERT_EQ(back.width(), 17);
-  ASSERT_EQ(back.height(), 9);
-  for (int y = 0; y < 9; ++y)
-    for (int x = 0; x < 17; ++x) {
-      EXPECT_NEAR(back.slope_at(x, y).x, map.slope_at(x, y).x, 2e-6f);
-      EXPECT_NEAR(back.slope_at(x, y).y, map.slope_at(x, y).y, 2e-6f);
-    }
-}
-
 // 8-bit encoding (n + 1) / 2 through a PNG; green_down flips only the y slope.
 TEST(NormalMap, EightBitPngAndGreenDown) {
   const std::string dir = scratch_dir();

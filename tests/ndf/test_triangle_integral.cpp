@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "support/numerical_integration.h"
+#include "support/rel_err.h"
 
 namespace glint {
 namespace {
@@ -39,7 +40,7 @@ double reference_mean(const Tri& t, double rel_tol = 1e-10) {
   return test::integrate_triangle(f, glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(0, 1), opt).value;
 }
 
-double rel_err(double v, double ref) { return std::abs(v - ref) / std::abs(ref); }
+using test::rel_err;
 
 double log_uniform(Rng& rng, double lo, double hi) {
   return lo * std::pow(hi / lo, rng.next_double());

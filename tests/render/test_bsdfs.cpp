@@ -12,11 +12,14 @@
 
 #include "support/chi2.h"
 #include "support/directions.h"
+#include "support/estimate.h"
 
 namespace glint {
 namespace {
 
 using test::dir_from;
+using test::Estimate;
+using test::MeanEstimator;
 glm::vec3 dir_theta(double theta, double phi) { return dir_from(std::cos(theta), phi); }
 glm::vec3 uniform_sphere(Rng& rng) {
   return dir_from(1.0 - 2.0 * rng.next_double(), 2.0 * kPi * rng.next_double());
@@ -111,13 +114,10 @@ TEST(Bsdfs, SampleMatchesEvalAndPdf) {
 }
 
 // ---- white furnace ------------------------------------------------------------------------
-struct Estimate {
-  double mean, stderr_;
-};
 // ∫ f |cos θi| dωi, with transmission counted as energy (× η_rel², undoing the radiance
 // 1/η_rel² factor), so that a lossless interface gives exactly 1.
-Estimate furnace_own(const Bsdf& b, glm::vec3 wo, int n, Rng& rng) {
-  double s1 = 0, s2 = 0;
+Estimate<> furnace_own(const Bsdf& b, glm::vec3 wo, int n, Rng& rng) {
+  MeanEstimator<> acc;
   for (int i = 0; i < n; ++i) {
     const auto s = bsdf_sample(b, wo, rng.next_float(), {rng.next_float(), rng.next_float()});
     double w = 0;
@@ -125,23 +125,19 @@ Estimate furnace_own(const Bsdf& b, glm::vec3 wo, int n, Rng& rng) {
       w = double(s->f.y) * std::abs(s->wi.z) / s->pdf;
       if (s->is_transmission) w *= sqr(double(s->eta));
     }
-    s1 += w;
-    s2 += w * w;
+    acc.add(w);
   }
-  const double m = s1 / n;
-  return {m, std::sqrt(std::max(0.0, s2 / n - m * m) / n)};
+  return acc.estimate();
 }
-Estimate furnace_uniform(const Bsdf& b, glm::vec3 wo, int n, Rng& rng, float eta) {
-  double s1 = 0, s2 = 0;
+Estimate<> furnace_uniform(const Bsdf& b, glm::vec3 wo, int n, Rng& rng, float eta) {
+  MeanEstimator<> acc;
   for (int i = 0; i < n; ++i) {
     const glm::vec3 wi = uniform_sphere(rng);
     double w = double(bsdf_eval(b, wo, wi).y) * std::abs(wi.z) * 4.0 * kPi;
     if (wi.z * wo.z < 0) w *= sqr(double(wo.z > 0 ? eta : 1.0f / eta));
-    s1 += w;
-    s2 += w * w;
+    acc.add(w);
   }
-  const double m = s1 / n;
-  return {m, std::sqrt(std::max(0.0, s2 / n - m * m) / n)};
+  return acc.estimate();
 }
 
 TEST(Bsdfs, WhiteFurnace) {
@@ -155,7 +151,7 @@ TEST(Bsdfs, WhiteFurnace) {
   };
   for (const auto& nb : lossless) {
     for (glm::vec3 wo : test_wos(nb.bsdf)) {
-      const Estimate e = furnace_own(nb.bsdf, wo, 20000, rng);
+      const Estimate<> e = furnace_own(nb.bsdf, wo, 20000, rng);
       EXPECT_NEAR(e.mean, 1.0, 4.0 * e.stderr_ + 1e-4) << nb.name << " wo.z=" << wo.z;
       std::printf("furnace %-20s wo.z=%+.3f own=%.5f±%.5f\n", nb.name.c_str(), wo.z, e.mean, e.stderr_);
     }
@@ -184,8 +180,8 @@ TEST(Bsdfs, WhiteFurnace) {
                           ? std::get<RoughDielectric>(nb.bsdf).eta
                           : 1.0f;
     for (glm::vec3 wo : test_wos(nb.bsdf)) {
-      const Estimate a = furnace_own(nb.bsdf, wo, 40000, rng);
-      const Estimate b = furnace_uniform(nb.bsdf, wo, 100000, rng, eta);
+      const Estimate<> a = furnace_own(nb.bsdf, wo, 40000, rng);
+      const Estimate<> b = furnace_uniform(nb.bsdf, wo, 100000, rng, eta);
       std::printf("furnace %-38s wo.z=%+.3f own=%.4f±%.4f uniform=%.4f±%.4f\n", nb.name.c_str(),
                   wo.z, a.mean, a.stderr_, b.mean, b.stderr_);
       EXPECT_LE(a.mean, 1.0 + 4.0 * a.stderr_ + 1e-4) << nb.name;
@@ -200,7 +196,7 @@ TEST(Bsdfs, WhiteFurnace) {
   // D = 1/π, G1 = 2μ/(1+μ) ⇒ E = ∫0^1 μ/(1+μ) dμ = 1 − ln 2.
   {
     const Bsdf rc = RoughConductor{1.0f, 1.0f, kMirror.eta, kMirror.k};
-    const Estimate e = furnace_own(rc, glm::vec3(0, 0, 1), 100000, rng);
+    const Estimate<> e = furnace_own(rc, glm::vec3(0, 0, 1), 100000, rng);
     EXPECT_NEAR(e.mean, 1.0 - std::log(2.0), 4.0 * e.stderr_ + 1e-4);
     std::printf("furnace mirror GGX a=1 normal: %.4f±%.4f (1-ln2 = %.4f)\n", e.mean, e.stderr_,
                 1.0 - std::log(2.0));

@@ -1,6 +1,8 @@
 // test_camera.cpp — the perspective camera: Mitsuba's axes, fov_axis, projection, differentials.
 #include <glint/render/camera.h>
 
+#include "support/camera.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,18 +11,7 @@
 namespace glint {
 namespace {
 
-// Mitsuba's Transform::look_at (columns left, up', dir, origin).
-glm::mat4 lookat(glm::vec3 origin, glm::vec3 target, glm::vec3 up) {
-  const glm::vec3 dir = glm::normalize(target - origin);
-  const glm::vec3 left = glm::normalize(glm::cross(up, dir));
-  const glm::vec3 new_up = glm::cross(dir, left);
-  glm::mat4 m(1.0f);
-  m[0] = glm::vec4(left, 0.0f);
-  m[1] = glm::vec4(new_up, 0.0f);
-  m[2] = glm::vec4(dir, 0.0f);
-  m[3] = glm::vec4(origin, 1.0f);
-  return m;
-}
+using test::lookat;
 
 float angle_between(glm::vec3 a, glm::vec3 b) {
   return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f));

@@ -25,6 +25,7 @@
 
 #include "support/chi2.h"
 #include "support/directions.h"
+#include "support/estimate.h"
 #include "support/numerical_integration.h"
 
 namespace glint {
@@ -624,17 +625,17 @@ TEST(GlintBsdfDielectric, WhiteFurnace) {
   const int n = 40000;
   auto energy = [&](auto&& sample_weight, uint64_t seed, double* reflected) {
     Rng rng(73, seed);
-    double s1 = 0.0, s2 = 0.0, refl = 0.0;
+    test::MeanEstimator<> acc;
+    double refl = 0.0;
     for (int k = 0; k < n; ++k) {
       bool transmitted = false;
       const double w = sample_weight(rng, &transmitted);
-      s1 += w;
-      s2 += w * w;
+      acc.add(w);
       if (!transmitted) refl += w;
     }
-    const double mean = s1 / n;
     *reflected = refl / n;
-    return glm::dvec2(mean, std::sqrt(std::max(0.0, s2 / n - mean * mean) / n));
+    const test::Estimate<> e = acc.estimate();
+    return glm::dvec2(e.mean, e.stderr_);
   };
   for (double a : {0.0, 0.05, 0.2}) {
     const GlintParams params = make_dielectric(flat_map(), glm::dvec2(a), NdfMode::Rough);

@@ -18,6 +18,8 @@
 
 #include "support/chi2.h"
 #include "support/directions.h"
+#include "support/estimate.h"
+#include "support/scratch.h"
 
 namespace glint {
 namespace {
@@ -97,26 +99,22 @@ test::Chi2Result chi2_light(const Light& light, glm::vec3 p, const SphereCoords&
       dom, opt);
 }
 
-struct Estimate {
-  glm::dvec3 mean{0.0}, stderr_{0.0};
-};
+using Estimate3 = test::Estimate<glm::dvec3>;
 // E[Li/pdf] over n samples (failed samples count 0).
-Estimate estimate_integral(const Light& light, glm::vec3 p, int n, uint64_t seed) {
+Estimate3 estimate_integral(const Light& light, glm::vec3 p, int n, uint64_t seed) {
   Rng rng(seed, 5);
-  glm::dvec3 s1(0.0), s2(0.0);
+  test::MeanEstimator<glm::dvec3> acc;
   for (int i = 0; i < n; ++i) {
     const auto s = light_sample_li(light, {p}, next2(rng));
-    if (!s || !(s->pdf > 0.0f)) continue;
-    const glm::dvec3 v = glm::dvec3(s->Li) / double(s->pdf);
-    s1 += v;
-    s2 += v * v;
+    if (!s || !(s->pdf > 0.0f)) {
+      acc.add(glm::dvec3(0.0));
+      continue;
+    }
+    acc.add(glm::dvec3(s->Li) / double(s->pdf));
   }
-  Estimate e;
-  e.mean = s1 / double(n);
-  e.stderr_ = glm::sqrt(glm::max(glm::dvec3(0.0), s2 / double(n) - e.mean * e.mean) / double(n));
-  return e;
+  return acc.estimate();
 }
-void expect_estimate(const Estimate& e, glm::dvec3 ref, double rel_tol, const char* what) {
+void expect_estimate(const Estimate3& e, glm::dvec3 ref, double rel_tol, const char* what) {
   for (int c = 0; c < 3; ++c)
     EXPECT_NEAR(e.mean[c], ref[c], 4.0 * e.stderr_[c] + rel_tol * std::abs(ref[c]))
         << what << " channel " << c << " ±" << e.stderr_[c];
@@ -287,7 +285,7 @@ TEST(LightsIntegral, SphereCone) {
   const glm::vec3 p(0.0f);
   const double dc = glm::length(glm::dvec3(kSphereCenter));
   const double one_minus_cos = 1.0 - std::sqrt(1.0 - sqr(kSphereRadius / dc));
-  const Estimate e = estimate_integral(light, p, 20000, 12);
+  const Estimate3 e = estimate_integral(light, p, 20000, 12);
   expect_estimate(e, 2.0 * kPi * one_minus_cos * glm::dvec3(1.5), 1e-4, "sphere cone");
   // Samples: on the analytic sphere, first-hit visibility, consistent pdf; the tessellated
   // sphere (inside the analytic one) is hit by almost every sampled direction.
@@ -349,7 +347,7 @@ TEST(LightsIntegral, SphereInsideArea) {
 
 TEST(LightsIntegral, ConstantAndEnvmap) {
   const glm::vec3 L(0.5f, 1.0f, 2.0f);
-  const Estimate ec = estimate_integral(ConstantLight{L}, glm::vec3(3.0f), 10000, 14);
+  const Estimate3 ec = estimate_integral(ConstantLight{L}, glm::vec3(3.0f), 10000, 14);
   expect_estimate(ec, 4.0 * kPi * glm::dvec3(L), 1e-6, "constant");
   EXPECT_EQ(light_Le(ConstantLight{L}, glm::vec3(0, 1, 0)), L);
 
@@ -368,7 +366,7 @@ TEST(LightsIntegral, ConstantAndEnvmap) {
     }
   }
   ref *= 2.0 * kPi * kPi / (double(nu) * nv);
-  const Estimate ee = estimate_integral(env, glm::vec3(0.0f), 400000, 15);
+  const Estimate3 ee = estimate_integral(env, glm::vec3(0.0f), 400000, 15);
   expect_estimate(ee, ref, 2e-3, "envmap");
   // Σ pixel × pixel solid angle (what light_power uses) is close to the bilinear integral.
   const Image img = std::get<EnvmapLight>(env).image;
@@ -543,15 +541,7 @@ TEST(LightsArea, SamplePdfAndEmission) {
 
 // ---- errors ------------------------------------------------------------------------------
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(LightsErrors, MakeEnvmapLight) {
   const glm::mat4 I(1.0f);

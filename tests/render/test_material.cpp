@@ -13,16 +13,18 @@
 #include <string>
 
 #include "support/directions.h"
+#include "support/estimate.h"
+#include "support/scene_xml.h"
 #include "support/scratch.h"
 
 namespace glint {
 namespace {
 
-std::string wrap(const std::string& body) { return "<scene version=\"3.0.0\">\n" + body + "</scene>\n"; }
+using test::wrap_scene;
 
 // The last bsdf of the scene (a parent is stored after its inline children).
 Material build_last(const std::string& body, const std::string& dir = ".") {
-  const SceneDesc s = parse_scene_string(wrap(body), dir, {}, "mat.xml");
+  const SceneDesc s = parse_scene_string(wrap_scene(body), dir, {}, "mat.xml");
   TextureCache cache;
   return build_material(s, static_cast<int>(s.bsdfs.size()) - 1, cache);
 }
@@ -334,7 +336,7 @@ struct Albedo {
 };
 Albedo albedo(const ShadingBsdf& b, glm::vec3 wo, int n, uint64_t seed, std::vector<double>* weights = nullptr) {
   Rng rng(seed);
-  double sum = 0.0, sum2 = 0.0;
+  test::MeanEstimator<> acc;
   for (int i = 0; i < n; ++i) {
     const float u_lobe = rng.next_float();
     const glm::vec2 u2(rng.next_float(), rng.next_float());
@@ -342,13 +344,10 @@ Albedo albedo(const ShadingBsdf& b, glm::vec3 wo, int n, uint64_t seed, std::vec
     if (auto s = b.sample(wo, u_lobe, u2); s && s->pdf > 0.0f)
       w = double(s->f.x) * std::abs(double(glm::dot(s->wi, b.frame.n))) / double(s->pdf);
     if (weights) weights->push_back(w);
-    sum += w;
-    sum2 += w * w;
+    acc.add(w);
   }
-  Albedo a;
-  a.mean = sum / n;
-  a.sigma = std::sqrt(std::max(0.0, sum2 / n - a.mean * a.mean) / n);
-  return a;
+  const test::Estimate<> e = acc.estimate();
+  return {e.mean, e.stderr_};
 }
 
 TEST(Material, WhiteFurnaceNormalMapped) {

@@ -3,6 +3,9 @@
 #include <glint/render/camera.h>
 #include <glint/render/ray_differentials.h>
 
+#include "support/camera.h"
+#include "support/rel_err.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,20 +19,8 @@ namespace {
 
 constexpr float kTwoPi = 2.0f * kPiF;
 
-glm::mat4 lookat(glm::vec3 origin, glm::vec3 target, glm::vec3 up) {  // Mitsuba's look_at
-  const glm::vec3 dir = glm::normalize(target - origin);
-  const glm::vec3 left = glm::normalize(glm::cross(up, dir));
-  glm::mat4 m(1.0f);
-  m[0] = glm::vec4(left, 0.0f);
-  m[1] = glm::vec4(glm::cross(dir, left), 0.0f);
-  m[2] = glm::vec4(dir, 0.0f);
-  m[3] = glm::vec4(origin, 1.0f);
-  return m;
-}
-
-// |a − b| relative to |b|, with an absolute floor.
-float rel_err(glm::vec3 a, glm::vec3 b) { return glm::length(a - b) / (glm::length(b) + 1e-6f); }
-float rel_err2(glm::vec2 a, glm::vec2 b) { return glm::length(a - b) / (glm::length(b) + 1e-6f); }
+using test::lookat;
+using test::rel_err;
 
 // ---- analytic surfaces ----------------------------------------------------------------
 // The plane q + u U + v V.
@@ -134,12 +125,12 @@ TEST(RayDifferentials, PlaneMatchesFiniteDifferences) {
     ++tested;
     const SurfaceDifferentials sd = compute_surface_differentials(rd, *p, pl.n(), pl.U, pl.V);
     const glm::vec3 fd_px = (off->x1 - off->x0) / (2.0f * eps), fd_py = (off->y1 - off->y0) / (2.0f * eps);
-    EXPECT_LT(rel_err(sd.dpdx, fd_px), 2e-2f) << i;
-    EXPECT_LT(rel_err(sd.dpdy, fd_py), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.dpdx, fd_px, 1e-6f), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.dpdy, fd_py, 1e-6f), 2e-2f) << i;
     const glm::vec2 fd_uvx = (pl.uv(off->x1) - pl.uv(off->x0)) / (2.0f * eps);
     const glm::vec2 fd_uvy = (pl.uv(off->y1) - pl.uv(off->y0)) / (2.0f * eps);
-    EXPECT_LT(rel_err2(sd.duvdx, fd_uvx), 2e-2f) << i;
-    EXPECT_LT(rel_err2(sd.duvdy, fd_uvy), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.duvdx, fd_uvx, 1e-6f), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.duvdy, fd_uvy, 1e-6f), 2e-2f) << i;
   }
   EXPECT_GT(tested, 100);
 }
@@ -159,8 +150,8 @@ TEST(RayDifferentials, TriangleMatchesFiniteDifferences) {
     glm::vec3 dpdu, dpdv;
     ASSERT_TRUE(triangle_dpduv(p0, p1, p2, uv0, uv1, uv2, &dpdu, &dpdv));
     // dp/du reproduces the edges.
-    EXPECT_LT(rel_err(dpdu * (uv1 - uv0).x + dpdv * (uv1 - uv0).y, p1 - p0), 1e-4f);
-    EXPECT_LT(rel_err(dpdu * (uv2 - uv0).x + dpdv * (uv2 - uv0).y, p2 - p0), 1e-4f);
+    EXPECT_LT(rel_err(dpdu * (uv1 - uv0).x + dpdv * (uv1 - uv0).y, p1 - p0, 1e-6f), 1e-4f);
+    EXPECT_LT(rel_err(dpdu * (uv2 - uv0).x + dpdv * (uv2 - uv0).y, p2 - p0, 1e-6f), 1e-4f);
     float b1 = b01(rng), b2 = b01(rng);
     if (b1 + b2 > 0.9f) { b1 *= 0.5f; b2 *= 0.5f; }
     const glm::vec3 target = (1.0f - b1 - b2) * p0 + b1 * p1 + b2 * p2;
@@ -176,10 +167,10 @@ TEST(RayDifferentials, TriangleMatchesFiniteDifferences) {
     if (!p || !off) continue;
     ++tested;
     const SurfaceDifferentials sd = compute_surface_differentials(rd, *p, ng, dpdu, dpdv);
-    EXPECT_LT(rel_err(sd.dpdx, (off->x1 - off->x0) / (2.0f * eps)), 2e-2f) << i;
-    EXPECT_LT(rel_err(sd.dpdy, (off->y1 - off->y0) / (2.0f * eps)), 2e-2f) << i;
-    EXPECT_LT(rel_err2(sd.duvdx, (pl.uv(off->x1) - pl.uv(off->x0)) / (2.0f * eps)), 2e-2f) << i;
-    EXPECT_LT(rel_err2(sd.duvdy, (pl.uv(off->y1) - pl.uv(off->y0)) / (2.0f * eps)), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.dpdx, (off->x1 - off->x0) / (2.0f * eps), 1e-6f), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.dpdy, (off->y1 - off->y0) / (2.0f * eps), 1e-6f), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.duvdx, (pl.uv(off->x1) - pl.uv(off->x0)) / (2.0f * eps), 1e-6f), 2e-2f) << i;
+    EXPECT_LT(rel_err(sd.duvdy, (pl.uv(off->y1) - pl.uv(off->y0)) / (2.0f * eps), 1e-6f), 2e-2f) << i;
   }
   EXPECT_GT(tested, 100);
 }
@@ -224,8 +215,8 @@ TEST(RayDifferentials, TriangleNormalDerivativesMatchFiniteDifferences) {
   const float h = 1e-3f;
   const glm::vec3 fdu = (normal_at(uvc + glm::vec2(h, 0)) - normal_at(uvc - glm::vec2(h, 0))) / (2 * h);
   const glm::vec3 fdv = (normal_at(uvc + glm::vec2(0, h)) - normal_at(uvc - glm::vec2(0, h))) / (2 * h);
-  EXPECT_LT(rel_err(dndu, fdu), 1e-2f);
-  EXPECT_LT(rel_err(dndv, fdv), 1e-2f);
+  EXPECT_LT(rel_err(dndu, fdu, 1e-6f), 1e-2f);
+  EXPECT_LT(rel_err(dndv, fdv, 1e-6f), 1e-2f);
   EXPECT_NEAR(glm::dot(dndu, normal_at(uvc)), 0.0f, 1e-5f);
 }
 
@@ -260,10 +251,10 @@ TEST(RayDifferentials, SphereReflectionAndRefractionMatchFiniteDifferences) {
     sph.dpduv(p, &dpdu, &dpdv);
     const SurfaceDifferentials sd = compute_surface_differentials(rd, p, n, dpdu, dpdv);
     const float tol = 3e-2f;
-    EXPECT_LT(rel_err(sd.dpdx, (x1->second - x0->second) / (2 * eps)), tol) << i;
-    EXPECT_LT(rel_err(sd.dpdy, (y1->second - y0->second) / (2 * eps)), tol) << i;
-    EXPECT_LT(rel_err2(sd.duvdx, (sph.uv(x1->second) - sph.uv(x0->second)) / (2 * eps)), tol) << i;
-    EXPECT_LT(rel_err2(sd.duvdy, (sph.uv(y1->second) - sph.uv(y0->second)) / (2 * eps)), tol) << i;
+    EXPECT_LT(rel_err(sd.dpdx, (x1->second - x0->second) / (2 * eps), 1e-6f), tol) << i;
+    EXPECT_LT(rel_err(sd.dpdy, (y1->second - y0->second) / (2 * eps), 1e-6f), tol) << i;
+    EXPECT_LT(rel_err(sd.duvdx, (sph.uv(x1->second) - sph.uv(x0->second)) / (2 * eps), 1e-6f), tol) << i;
+    EXPECT_LT(rel_err(sd.duvdy, (sph.uv(y1->second) - sph.uv(y0->second)) / (2 * eps), 1e-6f), tol) << i;
 
     // n = (p − c)/r ⇒ dn/du = dp/du / r.
     const NormalDifferentials dn = normal_differentials(sd, dpdu / sph.r, dpdv / sph.r);
@@ -275,8 +266,8 @@ TEST(RayDifferentials, SphereReflectionAndRefractionMatchFiniteDifferences) {
     auto refl_of = [&](const std::pair<Ray, glm::vec3>& h) {
       return reflect_dir(h.first.d, normal(h.second));
     };
-    EXPECT_LT(rel_err(rr.rx_d - refl.d, (refl_of(*x1) - refl_of(*x0)) / (2 * eps)), tol) << i;
-    EXPECT_LT(rel_err(rr.ry_d - refl.d, (refl_of(*y1) - refl_of(*y0)) / (2 * eps)), tol) << i;
+    EXPECT_LT(rel_err(rr.rx_d - refl.d, (refl_of(*x1) - refl_of(*x0)) / (2 * eps), 1e-6f), tol) << i;
+    EXPECT_LT(rel_err(rr.ry_d - refl.d, (refl_of(*y1) - refl_of(*y0)) / (2 * eps), 1e-6f), tol) << i;
     EXPECT_LT(glm::length(rr.rx_o - (p + sd.dpdx)), 1e-6f);
 
     const auto t = refract_dir(rd.ray.d, n, eta);
@@ -287,8 +278,8 @@ TEST(RayDifferentials, SphereReflectionAndRefractionMatchFiniteDifferences) {
     auto refr_of = [&](const std::pair<Ray, glm::vec3>& h) {
       return *refract_dir(h.first.d, normal(h.second), eta);
     };
-    EXPECT_LT(rel_err(rt.rx_d - refr.d, (refr_of(*x1) - refr_of(*x0)) / (2 * eps)), tol) << i;
-    EXPECT_LT(rel_err(rt.ry_d - refr.d, (refr_of(*y1) - refr_of(*y0)) / (2 * eps)), tol) << i;
+    EXPECT_LT(rel_err(rt.rx_d - refr.d, (refr_of(*x1) - refr_of(*x0)) / (2 * eps), 1e-6f), tol) << i;
+    EXPECT_LT(rel_err(rt.ry_d - refr.d, (refr_of(*y1) - refr_of(*y0)) / (2 * eps), 1e-6f), tol) << i;
     // Passing the normal from the other side must not change anything.
     const RayDifferential rt2 = refract_differentials(
         rd, refr, p, -n, eta, sd, NormalDifferentials{-dn.dndx, -dn.dndy});
@@ -386,10 +377,10 @@ TEST(RayDifferentials, CurvedMeshMatchesFiniteDifferences) {
                                mesh.uv[t.z], {h.b1, h.b2}, &dndu, &dndv));
     const glm::vec3 p = rd.ray.at(h.t);
     const SurfaceDifferentials sd = compute_surface_differentials(rd, p, ng, dpdu, dpdv);
-    EXPECT_LT(rel_err(sd.dpdx, (rx1.at(hx1.t) - rx0.at(hx0.t)) / (2 * eps)), tol) << i;
-    EXPECT_LT(rel_err(sd.dpdy, (ry1.at(hy1.t) - ry0.at(hy0.t)) / (2 * eps)), tol) << i;
-    EXPECT_LT(rel_err2(sd.duvdx, (mesh.interp_uv(hx1) - mesh.interp_uv(hx0)) / (2 * eps)), tol) << i;
-    EXPECT_LT(rel_err2(sd.duvdy, (mesh.interp_uv(hy1) - mesh.interp_uv(hy0)) / (2 * eps)), tol) << i;
+    EXPECT_LT(rel_err(sd.dpdx, (rx1.at(hx1.t) - rx0.at(hx0.t)) / (2 * eps), 1e-6f), tol) << i;
+    EXPECT_LT(rel_err(sd.dpdy, (ry1.at(hy1.t) - ry0.at(hy0.t)) / (2 * eps), 1e-6f), tol) << i;
+    EXPECT_LT(rel_err(sd.duvdx, (mesh.interp_uv(hx1) - mesh.interp_uv(hx0)) / (2 * eps), 1e-6f), tol) << i;
+    EXPECT_LT(rel_err(sd.duvdy, (mesh.interp_uv(hy1) - mesh.interp_uv(hy0)) / (2 * eps), 1e-6f), tol) << i;
 
     const glm::vec3 ns = mesh.interp_n(h);
     const NormalDifferentials dn = normal_differentials(sd, dndu, dndv);
@@ -398,8 +389,8 @@ TEST(RayDifferentials, CurvedMeshMatchesFiniteDifferences) {
     ASSERT_TRUE(rr.has_differentials);
     const glm::vec3 fdx = (reflect_dir(rx1.d, mesh.interp_n(hx1)) - reflect_dir(rx0.d, mesh.interp_n(hx0))) / (2 * eps);
     const glm::vec3 fdy = (reflect_dir(ry1.d, mesh.interp_n(hy1)) - reflect_dir(ry0.d, mesh.interp_n(hy0))) / (2 * eps);
-    EXPECT_LT(rel_err(rr.rx_d - refl.d, fdx), tol) << i;
-    EXPECT_LT(rel_err(rr.ry_d - refl.d, fdy), tol) << i;
+    EXPECT_LT(rel_err(rr.rx_d - refl.d, fdx, 1e-6f), tol) << i;
+    EXPECT_LT(rel_err(rr.ry_d - refl.d, fdy, 1e-6f), tol) << i;
   }
   EXPECT_GT(tested, 40);
 }

@@ -17,12 +17,17 @@
 
 #include "support/chi2.h"
 #include "support/directions.h"
+#include "support/estimate.h"
 #include "support/numerical_integration.h"
+#include "support/rel_err.h"
 
 namespace glint {
 namespace {
 
 using test::dir_from;
+using test::Estimate;
+using test::MeanEstimator;
+using test::rel_err;
 glm::vec3 dir_theta(double theta, double phi) { return dir_from(std::cos(theta), phi); }
 glm::vec3 upper_hemisphere(Rng& rng) {
   return dir_from(rng.next_double(), 2.0 * kPi * rng.next_double());
@@ -48,7 +53,6 @@ std::string name(const SlopeTranslatedConductor& b) {
                 b.alpha_u, b.alpha_v);
   return buf;
 }
-double rel_err(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-30); }
 
 // ---- (1) n~ = 0: the model is RoughConductor (eval), with the D-sampling pdf ---------------
 TEST(SlopeLobe, ZeroSlopeEqualsRoughConductor) {
@@ -62,14 +66,14 @@ TEST(SlopeLobe, ZeroSlopeEqualsRoughConductor) {
       const glm::vec3 wo = upper_hemisphere(rng), wi = upper_hemisphere(rng);
       if (wo.z < 1e-3f || wi.z < 1e-3f) continue;
       const glm::vec3 f = st.eval(wo, wi), g = rc.eval(wo, wi);
-      for (int c = 0; c < 3; ++c) EXPECT_LE(rel_err(f[c], g[c]), 1e-4) << name(st) << " c=" << c;
+      for (int c = 0; c < 3; ++c) EXPECT_LE(rel_err(f[c], g[c], 1e-30), 1e-4) << name(st) << " c=" << c;
       const glm::vec3 h = glm::normalize(wo + wi);
       // D_t is GGX's D (Heitz 2014 Eq. 85) ...
-      EXPECT_LE(rel_err(st.D(glm::dvec3(h)), mf.D(h)), 1e-4) << name(st);
+      EXPECT_LE(rel_err(st.D(glm::dvec3(h)), mf.D(h), 1e-30), 1e-4) << name(st);
       // ... and the pdf is the classical D-sampling one, D cos θh / (4 |wo·h|). It is NOT
       // RoughConductor::pdf, which samples visible normals.
       const double ref = double(mf.D(h)) * h.z / (4.0 * std::abs(glm::dot(wo, h)));
-      EXPECT_LE(rel_err(st.pdf(wo, wi), ref), 1e-4) << name(st);
+      EXPECT_LE(rel_err(st.pdf(wo, wi), ref, 1e-30), 1e-4) << name(st);
       if (f.y > 0) ++nonzero;
     }
     EXPECT_GT(nonzero, 15000);
@@ -111,16 +115,16 @@ TEST(SlopeLobe, JacobiansMatchFiniteDifferences) {
           return 2.0 * glm::dot(wo, mm) * mm - wo;
         };
         const double jm = area(to_m, mt), ji = area(to_wi, mt);
-        EXPECT_LE(rel_err(jm, m.z * m.z * m.z), 1e-5) << "gnomonic, m.z=" << m.z;
+        EXPECT_LE(rel_err(jm, m.z * m.z * m.z, 1e-30), 1e-5) << "gnomonic, m.z=" << m.z;
         const double cos_om = glm::dot(wo, m);
         if (cos_om < 1e-3 || m.z < 0.05) continue;
-        EXPECT_LE(rel_err(ji / jm, 4.0 * cos_om), 1e-4) << "reflection, wo·m=" << cos_om;
+        EXPECT_LE(rel_err(ji / jm, 4.0 * cos_om, 1e-30), 1e-4) << "reflection, wo·m=" << cos_om;
         // The slope density maps onto D_t: D_t(m) cos⁴θm = P(m~ − n~).
         const double P = ggx_slope_pdf(s, glm::dvec2(a.u, a.v));
-        EXPECT_LE(rel_err(st.D(m) * sqr(m.z * m.z), P), 1e-9);
+        EXPECT_LE(rel_err(st.D(m) * sqr(m.z * m.z), P, 1e-30), 1e-9);
         const glm::dvec3 wi = to_wi(mt);
         if (wi.z < 1e-3) continue;
-        EXPECT_LE(rel_err(double(st.pdf(glm::vec3(wo), glm::vec3(wi))) * ji, P), 2e-3)
+        EXPECT_LE(rel_err(double(st.pdf(glm::vec3(wo), glm::vec3(wi))) * ji, P, 1e-30), 2e-3)
             << name(st) << " wo·m=" << cos_om << " wi.z=" << wi.z;
         ++checked;
       }
@@ -252,31 +256,24 @@ TEST(SlopeLobe, PdfIntegratesToAcceptanceProbability) {
 }
 
 // ---- (4) white furnace (perfect mirror F = 1) ------------------------------------------------
-struct Estimate {
-  double mean, stderr_;
-};
-Estimate furnace_own(const SlopeTranslatedConductor& b, glm::vec3 wo, int n, Rng& rng) {
-  double s1 = 0, s2 = 0;
+Estimate<> furnace_own(const SlopeTranslatedConductor& b, glm::vec3 wo, int n, Rng& rng) {
+  MeanEstimator<> acc;
   for (int i = 0; i < n; ++i) {
     const auto s = b.sample(wo, rng.next_float(), {rng.next_float(), rng.next_float()});
     const double w = (s && s->pdf > 0) ? double(s->f.y) * s->wi.z / s->pdf : 0.0;
-    s1 += w;
-    s2 += w * w;
+    acc.add(w);
   }
-  const double m = s1 / n;
-  return {m, std::sqrt(std::max(0.0, s2 / n - m * m) / n)};
+  return acc.estimate();
 }
-Estimate furnace_cosine(const SlopeTranslatedConductor& b, glm::vec3 wo, int n, Rng& rng) {
-  double s1 = 0, s2 = 0;  // wi ~ cos θ / π (Malley), weight f π
+Estimate<> furnace_cosine(const SlopeTranslatedConductor& b, glm::vec3 wo, int n, Rng& rng) {
+  MeanEstimator<> acc;  // wi ~ cos θ / π (Malley), weight f π
   for (int i = 0; i < n; ++i) {
     const double r = std::sqrt(rng.next_double()), phi = 2 * kPi * rng.next_double();
     const glm::vec3 wi = dir_from(std::sqrt(std::max(0.0, 1 - r * r)), phi);
     const double w = double(b.eval(wo, wi).y) * kPi;
-    s1 += w;
-    s2 += w * w;
+    acc.add(w);
   }
-  const double m = s1 / n;
-  return {m, std::sqrt(std::max(0.0, s2 / n - m * m) / n)};
+  return acc.estimate();
 }
 // Upper bound with G2 → 1 and no horizon loss: ∫ D_t max(0, wo·m) dω_m / cos θo
 // = E_{s~P}[max(0, wo·m) / cos θm] / cos θo  (D_t dω_m = P dA / cos θm).
@@ -300,8 +297,8 @@ TEST(SlopeLobe, WhiteFurnace) {
     for (Alpha a : kAlphas) {
       const SlopeTranslatedConductor st = lobe(ns, a);
       for (glm::vec3 wo : kWos) {
-        const Estimate e = furnace_own(st, wo, 40000, rng);
-        const Estimate u = furnace_cosine(st, wo, 60000, rng);
+        const Estimate<> e = furnace_own(st, wo, 40000, rng);
+        const Estimate<> u = furnace_cosine(st, wo, 60000, rng);
         const double bound = projected_area_ratio(st, wo, 20000, rng);
         std::printf("furnace %-28s wo.z=%.3f own=%.4f±%.4f cos=%.4f±%.4f area-bound=%.4f\n",
                     name(st).c_str(), wo.z, e.mean, e.stderr_, u.mean, u.stderr_, bound);
@@ -323,7 +320,7 @@ TEST(SlopeLobe, WhiteFurnace) {
   {
     const SlopeTranslatedConductor st = lobe({1.0f, 0.5f}, {0.05f, 0.05f});
     const glm::vec3 wo = glm::normalize(glm::vec3(-1.0f, -0.5f, 1.0f));
-    const Estimate e = furnace_own(st, wo, 40000, rng);
+    const Estimate<> e = furnace_own(st, wo, 40000, rng);
     std::printf("furnace tilted, wo = map normal: %.4f±%.4f (1+|n~|^2 = 2.25)\n", e.mean,
                 e.stderr_);
     EXPECT_GT(e.mean, 2.0);
@@ -371,7 +368,7 @@ TEST(SlopeLobeDielectric, ZeroSlopeEqualsRoughDielectricAndSamplerMatches) {
     if (hv && std::min(std::abs(glm::dot(hv->h, glm::dvec3(wo))), std::abs(glm::dot(hv->h, glm::dvec3(wi)))) < 0.03)
       continue;
     const float f = flat.eval(wo, wi).x, g = rd.eval(wo, wi).x;
-    EXPECT_LE(rel_err(f, g), 2e-4) << "wo.z=" << wo.z << " wi.z=" << wi.z;
+    EXPECT_LE(rel_err(f, g, 1e-30), 2e-4) << "wo.z=" << wo.z << " wi.z=" << wi.z;
     nonzero += f > 0.0f;
   }
   EXPECT_GT(nonzero, 5000);
@@ -386,7 +383,7 @@ TEST(SlopeLobeDielectric, ZeroSlopeEqualsRoughDielectricAndSamplerMatches) {
       EXPECT_TRUE(a->is_delta);
       EXPECT_EQ(a->is_transmission, b->is_transmission);
       EXPECT_NEAR(glm::length(a->wi - b->wi), 0.0f, 1e-5f);
-      EXPECT_LE(rel_err(a->f.x * std::abs(a->wi.z) / a->pdf, b->f.x * std::abs(b->wi.z) / b->pdf), 1e-5);
+      EXPECT_LE(rel_err(a->f.x * std::abs(a->wi.z) / a->pdf, b->f.x * std::abs(b->wi.z) / b->pdf, 1e-30), 1e-5);
     }
   }
   // Tilted lobe: weight = eval cos / pdf and χ² over the sphere, wo above and below.
@@ -404,7 +401,7 @@ TEST(SlopeLobeDielectric, ZeroSlopeEqualsRoughDielectricAndSamplerMatches) {
           if (!smp) return glm::dvec2(nan, nan);
           if (std::abs(smp->wi.z) > 1e-2f)
             worst = std::max(worst, rel_err(smp->f.x * std::abs(smp->wi.z) / smp->pdf,
-                                            st.eval(wo, smp->wi).x * std::abs(smp->wi.z) / st.pdf(wo, smp->wi)));
+                                            st.eval(wo, smp->wi).x * std::abs(smp->wi.z) / st.pdf(wo, smp->wi), 1e-30));
           double phi = std::atan2(double(smp->wi.y), double(smp->wi.x));
           return glm::dvec2(smp->wi.z, phi < 0.0 ? phi + 2.0 * kPi : phi);
         },

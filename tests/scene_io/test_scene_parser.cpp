@@ -3,6 +3,8 @@
 #include <glint/core/error.h>
 #include <glint/scene_io/scene_desc.h>
 
+#include "support/scene_xml.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,7 +17,7 @@ namespace fs = std::filesystem;
 
 const std::string kDir = std::string(GLINT_SOURCE_DIR) + "/tests/data/scenes";
 
-std::string error_of(const std::string& xml, const std::map<std::string, std::string>& defines = {}) {
+std::string parse_error_of(const std::string& xml, const std::map<std::string, std::string>& defines = {}) {
   try {
     parse_scene_string(xml, kDir, defines, "err.xml");
   } catch (const Error& e) {
@@ -26,12 +28,12 @@ std::string error_of(const std::string& xml, const std::map<std::string, std::st
 
 // The message must name `where` ("err.xml:3") and contain `what`.
 void expect_error(const std::string& xml, const std::string& where, const std::string& what) {
-  const std::string m = error_of(xml);
+  const std::string m = parse_error_of(xml);
   EXPECT_NE(m.find(where + ": "), std::string::npos) << "message: " << m;
   EXPECT_NE(m.find(what), std::string::npos) << "message: " << m;
 }
 
-std::string wrap(const std::string& body) { return "<scene version=\"3.0.0\">\n" + body + "</scene>\n"; }
+using test::wrap_scene;
 
 void expect_mat(const glm::mat4& m, const glm::mat4& want) {
   for (int c = 0; c < 4; ++c)
@@ -136,7 +138,7 @@ TEST(SceneParser, DefinesOverrideDefaults) {
 }
 
 TEST(SceneParser, SubstitutionInsideValues) {
-  const SceneDesc s = parse_scene_string(wrap(R"(<default name="n" value="3"/>
+  const SceneDesc s = parse_scene_string(wrap_scene(R"(<default name="n" value="3"/>
 <sensor type="perspective"><sampler type="independent"><integer name="sample_count" value="1$n"/></sampler></sensor>
 )"), kDir, {});
   EXPECT_EQ(s.sensor.sample_count, 13);
@@ -144,7 +146,7 @@ TEST(SceneParser, SubstitutionInsideValues) {
 }
 
 TEST(SceneParser, Defaults) {
-  const SceneDesc s = parse_scene_string(wrap("<sensor type=\"perspective\"/>\n"), kDir, {});
+  const SceneDesc s = parse_scene_string(wrap_scene("<sensor type=\"perspective\"/>\n"), kDir, {});
   EXPECT_EQ(s.sensor.width, 768);
   EXPECT_EQ(s.sensor.height, 576);
   EXPECT_EQ(s.sensor.rfilter, FilterType::Gaussian);
@@ -153,22 +155,22 @@ TEST(SceneParser, Defaults) {
   EXPECT_EQ(s.integrator.max_depth, -1);
   EXPECT_EQ(s.integrator.rr_depth, 5);
   EXPECT_EQ(s.sensor.fov_axis, FovAxis::X);
-  const SceneDesc g = parse_scene_string(wrap(R"(<sensor type="perspective"><film type="hdrfilm">
+  const SceneDesc g = parse_scene_string(wrap_scene(R"(<sensor type="perspective"><film type="hdrfilm">
 <rfilter type="gaussian"><float name="stddev" value="0.25"/></rfilter></film></sensor>
 )"), kDir, {});
   EXPECT_DOUBLE_EQ(g.sensor.rfilter_stddev, 0.25);
   EXPECT_DOUBLE_EQ(g.sensor.rfilter_radius, 1.0);
-  const SceneDesc t = parse_scene_string(wrap(R"(<sensor type="perspective"><film type="hdrfilm">
+  const SceneDesc t = parse_scene_string(wrap_scene(R"(<sensor type="perspective"><film type="hdrfilm">
 <rfilter type="tent"><float name="radius" value="1.5"/></rfilter></film></sensor>
 )"), kDir, {});
   EXPECT_EQ(t.sensor.rfilter, FilterType::Tent);
   EXPECT_DOUBLE_EQ(t.sensor.rfilter_radius, 1.5);
-  expect_error(wrap("<sensor type=\"perspective\">\n<float name=\"fov\" value=\"180\"/>\n</sensor>\n"),
+  expect_error(wrap_scene("<sensor type=\"perspective\">\n<float name=\"fov\" value=\"180\"/>\n</sensor>\n"),
                "err.xml:2", "for 'fov' (must be < 180)");
 }
 
 TEST(SceneParser, TransformOperations) {
-  const SceneDesc s = parse_scene_string(wrap(R"(
+  const SceneDesc s = parse_scene_string(wrap_scene(R"(
 <shape type="rectangle" id="m"><transform name="to_world">
   <matrix value="1 0 0 5  0 1 0 6  0 0 1 7  0 0 0 1"/>
 </transform></shape>
@@ -185,7 +187,7 @@ TEST(SceneParser, TransformOperations) {
 }
 
 TEST(SceneParser, TextureRefAndEmitters) {
-  const SceneDesc s = parse_scene_string(wrap(R"(
+  const SceneDesc s = parse_scene_string(wrap_scene(R"(
 <texture type="bitmap" id="tex"><string name="filename" value="../normalmaps/water_normals.jpg"/></texture>
 <bsdf type="diffuse" id="d"><ref name="reflectance" id="tex"/></bsdf>
 <emitter type="point"><point name="position" value="1, 2, 3"/><rgb name="intensity" value="5"/></emitter>
@@ -209,7 +211,7 @@ TEST(SceneParser, TextureRefAndEmitters) {
 }
 
 TEST(SceneParser, GlintBsdf) {
-  const SceneDesc s = parse_scene_string(wrap(R"(
+  const SceneDesc s = parse_scene_string(wrap_scene(R"(
 <bsdf type="glint" id="g">
   <string name="normalmap" value="scratches:8192:seed=3"/>
   <float name="tiling" value="4"/>
@@ -220,15 +222,15 @@ TEST(SceneParser, GlintBsdf) {
 )"), kDir, {});
   EXPECT_EQ(s.bsdfs[0].params.get_string("normalmap", ""), "scratches:8192:seed=3");
   EXPECT_EQ(s.bsdfs[0].params.get_string("mode", ""), "conservative");
-  expect_error(wrap("<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n"
+  expect_error(wrap_scene("<bsdf type=\"glint\">\n<string name=\"normalmap\" value=\"flat:64\"/>\n"
                     "<string name=\"mode\" value=\"fast\"/>\n</bsdf>\n"),
                "err.xml:4", "expected one of rough|conservative");
-  expect_error(wrap("<bsdf type=\"glint\">\n<float name=\"alpha\" value=\"0.1\"/>\n</bsdf>\n"), "err.xml:2",
+  expect_error(wrap_scene("<bsdf type=\"glint\">\n<float name=\"alpha\" value=\"0.1\"/>\n</bsdf>\n"), "err.xml:2",
                "needs the parameter 'normalmap'");
 }
 
 TEST(SceneParser, IncludeFromStringAndInlineIds) {
-  const SceneDesc s = parse_scene_string(wrap(R"(<include filename="cornell_materials.xml"/>
+  const SceneDesc s = parse_scene_string(wrap_scene(R"(<include filename="cornell_materials.xml"/>
 <default name="kind" value="conductor"/>
 <shape type="sphere" id="a"><bsdf type="$kind" id="metal"><string name="material" value="Ag"/></bsdf></shape>
 <shape type="sphere" id="b"><ref id="metal"/></shape>
@@ -258,23 +260,23 @@ TEST(SceneParser, PropertiesRememberQueries) {
 }
 
 TEST(SceneParserErrors, UnknownElementAttributeTypeParameter) {
-  expect_error(wrap("\n<camera type=\"perspective\"/>\n"), "err.xml:3", "unknown element <camera>");
-  expect_error(wrap("<shape type=\"sphere\">\n  <color name=\"x\" value=\"1\"/>\n</shape>\n"), "err.xml:3",
+  expect_error(wrap_scene("\n<camera type=\"perspective\"/>\n"), "err.xml:3", "unknown element <camera>");
+  expect_error(wrap_scene("<shape type=\"sphere\">\n  <color name=\"x\" value=\"1\"/>\n</shape>\n"), "err.xml:3",
                "unknown element <color>");
-  expect_error(wrap("<shape type=\"sphere\"\n colour=\"red\"/>\n"), "err.xml:2", "unknown attribute 'colour'");
-  expect_error(wrap("<shape type=\"sphere\">\n<float name=\"radius\" value=\"1\" unit=\"m\"/>\n</shape>\n"),
+  expect_error(wrap_scene("<shape type=\"sphere\"\n colour=\"red\"/>\n"), "err.xml:2", "unknown attribute 'colour'");
+  expect_error(wrap_scene("<shape type=\"sphere\">\n<float name=\"radius\" value=\"1\" unit=\"m\"/>\n</shape>\n"),
                "err.xml:3", "unknown attribute 'unit'");
-  expect_error(wrap("<bsdf type=\"plastic\"/>\n"), "err.xml:2", "unknown bsdf type 'plastic'");
-  expect_error(wrap("<bsdf type=\"diffuse\">\n\n<float name=\"foo\" value=\"1\"/>\n</bsdf>\n"), "err.xml:4",
+  expect_error(wrap_scene("<bsdf type=\"plastic\"/>\n"), "err.xml:2", "unknown bsdf type 'plastic'");
+  expect_error(wrap_scene("<bsdf type=\"diffuse\">\n\n<float name=\"foo\" value=\"1\"/>\n</bsdf>\n"), "err.xml:4",
                "unknown parameter 'foo' of bsdf 'diffuse'");
-  expect_error(wrap("<shape type=\"cube\"><transform name=\"to_world\">\n<shear value=\"1\"/>\n</transform></shape>\n"),
+  expect_error(wrap_scene("<shape type=\"cube\"><transform name=\"to_world\">\n<shear value=\"1\"/>\n</transform></shape>\n"),
                "err.xml:3", "unknown element <shear> in <transform>");
-  expect_error(wrap("<sensor type=\"orthographic\"/>\n"), "err.xml:2", "unknown sensor type");
-  expect_error(wrap("<emitter type=\"area\"/>\n"), "err.xml:2", "must be inside a <shape>");
+  expect_error(wrap_scene("<sensor type=\"orthographic\"/>\n"), "err.xml:2", "unknown sensor type");
+  expect_error(wrap_scene("<emitter type=\"area\"/>\n"), "err.xml:2", "must be inside a <shape>");
 }
 
 TEST(SceneParserErrors, BadValues) {
-  auto sphere = [](const std::string& prop) { return wrap("<shape type=\"sphere\">\n" + prop + "\n</shape>\n"); };
+  auto sphere = [](const std::string& prop) { return wrap_scene("<shape type=\"sphere\">\n" + prop + "\n</shape>\n"); };
   expect_error(sphere("<float name=\"radius\" value=\"1.0abc\"/>"), "err.xml:3",
                "bad value '1.0abc' for 'radius' of shape 'sphere'");
   expect_error(sphere("<float name=\"size\" value=\"abc\"/>"), "err.xml:3", "unknown parameter 'size'");
@@ -285,48 +287,48 @@ TEST(SceneParserErrors, BadValues) {
   expect_error(sphere("<boolean name=\"flip_normals\" value=\"yes\"/>"), "err.xml:3", "expected true or false");
   expect_error(sphere("<point name=\"center\" value=\"1, 2\"/>"), "err.xml:3", "expected 3 numbers");
   expect_error(sphere("<vector name=\"center\" value=\"1, 2, 3\"/>"), "err.xml:3", "must be a <point>");
-  expect_error(wrap("<sensor type=\"perspective\"><film type=\"hdrfilm\">\n<integer name=\"width\" value=\"0\"/>\n"
+  expect_error(wrap_scene("<sensor type=\"perspective\"><film type=\"hdrfilm\">\n<integer name=\"width\" value=\"0\"/>\n"
                     "</film></sensor>\n"),
                "err.xml:3", "bad value 0 for 'width'");
-  expect_error(wrap("<sensor type=\"perspective\"><film type=\"hdrfilm\">\n<integer name=\"width\" value=\"6.5\"/>\n"
+  expect_error(wrap_scene("<sensor type=\"perspective\"><film type=\"hdrfilm\">\n<integer name=\"width\" value=\"6.5\"/>\n"
                     "</film></sensor>\n"),
                "err.xml:3", "expected an integer");
-  expect_error(wrap("<sensor type=\"perspective\">\n<string name=\"fov_axis\" value=\"z\"/>\n</sensor>\n"),
+  expect_error(wrap_scene("<sensor type=\"perspective\">\n<string name=\"fov_axis\" value=\"z\"/>\n</sensor>\n"),
                "err.xml:3", "expected one of x|y|diagonal|smaller|larger");
-  expect_error(wrap("<bsdf type=\"diffuse\">\n<rgb name=\"reflectance\" value=\"0.5, 0.5\"/>\n</bsdf>\n"),
+  expect_error(wrap_scene("<bsdf type=\"diffuse\">\n<rgb name=\"reflectance\" value=\"0.5, 0.5\"/>\n</bsdf>\n"),
                "err.xml:3", "expected 1 or 3 numbers");
-  expect_error(wrap("<bsdf type=\"diffuse\">\n<spectrum name=\"reflectance\" value=\"400:0.1, 700:0.5\"/>\n</bsdf>\n"),
+  expect_error(wrap_scene("<bsdf type=\"diffuse\">\n<spectrum name=\"reflectance\" value=\"400:0.1, 700:0.5\"/>\n</bsdf>\n"),
                "err.xml:3", "spectra are not supported");
-  expect_error(wrap("<bsdf type=\"dielectric\">\n<string name=\"int_ior\" value=\"glass\"/>\n</bsdf>\n"),
+  expect_error(wrap_scene("<bsdf type=\"dielectric\">\n<string name=\"int_ior\" value=\"glass\"/>\n</bsdf>\n"),
                "err.xml:3", "unknown IOR name 'glass'");
-  expect_error(wrap("<bsdf type=\"conductor\">\n<string name=\"material\" value=\"Unobtainium\"/>\n</bsdf>\n"),
+  expect_error(wrap_scene("<bsdf type=\"conductor\">\n<string name=\"material\" value=\"Unobtainium\"/>\n</bsdf>\n"),
                "err.xml:3", "unknown conductor material 'Unobtainium'");
-  expect_error(wrap("<shape type=\"cube\"><transform name=\"to_world\">\n<scale x=\"0\"/>\n</transform></shape>\n"),
+  expect_error(wrap_scene("<shape type=\"cube\"><transform name=\"to_world\">\n<scale x=\"0\"/>\n</transform></shape>\n"),
                "err.xml:3", "zero factor");
-  expect_error(wrap("<shape type=\"cube\"><transform name=\"to_world\">\n<lookat origin=\"0,0,0\" target=\"0,0,0\"/>\n"
+  expect_error(wrap_scene("<shape type=\"cube\"><transform name=\"to_world\">\n<lookat origin=\"0,0,0\" target=\"0,0,0\"/>\n"
                     "</transform></shape>\n"),
                "err.xml:3", "bad <lookat>");
-  expect_error(wrap("<bsdf type=\"diffuse\">\n<float name=\"reflectance\" value=\"0.5\"/>\n"
+  expect_error(wrap_scene("<bsdf type=\"diffuse\">\n<float name=\"reflectance\" value=\"0.5\"/>\n"
                     "<rgb name=\"reflectance\" value=\"0.5\"/>\n</bsdf>\n"),
                "err.xml:4", "duplicate parameter 'reflectance'");
 }
 
 TEST(SceneParserErrors, RefsAndIds) {
-  expect_error(wrap("<shape type=\"cube\">\n<ref id=\"nope\"/>\n</shape>\n"), "err.xml:3", "unknown id 'nope'");
-  expect_error(wrap("<bsdf type=\"diffuse\" id=\"a\"/>\n<bsdf type=\"diffuse\" id=\"a\"/>\n"), "err.xml:3",
+  expect_error(wrap_scene("<shape type=\"cube\">\n<ref id=\"nope\"/>\n</shape>\n"), "err.xml:3", "unknown id 'nope'");
+  expect_error(wrap_scene("<bsdf type=\"diffuse\" id=\"a\"/>\n<bsdf type=\"diffuse\" id=\"a\"/>\n"), "err.xml:3",
                "duplicate id 'a'");
-  expect_error(wrap("<bsdf type=\"twosided\">\n</bsdf>\n"), "err.xml:2", "one or two nested bsdfs, got 0");
-  expect_error(wrap("<bsdf type=\"diffuse\">\n<bsdf type=\"diffuse\"/>\n</bsdf>\n"), "err.xml:2", "no nested bsdf");
-  expect_error(wrap("<shape type=\"obj\">\n</shape>\n"), "err.xml:2", "needs the parameter 'filename'");
-  expect_error(wrap("<shape type=\"ply\">\n<string name=\"filename\" value=\"meshes/missing.ply\"/>\n</shape>\n"),
+  expect_error(wrap_scene("<bsdf type=\"twosided\">\n</bsdf>\n"), "err.xml:2", "one or two nested bsdfs, got 0");
+  expect_error(wrap_scene("<bsdf type=\"diffuse\">\n<bsdf type=\"diffuse\"/>\n</bsdf>\n"), "err.xml:2", "no nested bsdf");
+  expect_error(wrap_scene("<shape type=\"obj\">\n</shape>\n"), "err.xml:2", "needs the parameter 'filename'");
+  expect_error(wrap_scene("<shape type=\"ply\">\n<string name=\"filename\" value=\"meshes/missing.ply\"/>\n</shape>\n"),
                "err.xml:3", (fs::absolute(kDir) / "meshes/missing.ply").lexically_normal().string());
 }
 
 TEST(SceneParserErrors, UndefinedVariable) {
-  expect_error(wrap("<sensor type=\"perspective\">\n\n<float name=\"fov\" value=\"$fov\"/>\n</sensor>\n"), "err.xml:4",
+  expect_error(wrap_scene("<sensor type=\"perspective\">\n\n<float name=\"fov\" value=\"$fov\"/>\n</sensor>\n"), "err.xml:4",
                "undefined parameter '$fov'");
   // A -D definition makes it defined.
-  EXPECT_EQ(error_of(wrap("<sensor type=\"perspective\"><float name=\"fov\" value=\"$fov\"/></sensor>\n"),
+  EXPECT_EQ(parse_error_of(wrap_scene("<sensor type=\"perspective\"><float name=\"fov\" value=\"$fov\"/></sensor>\n"),
                      {{"fov", "30"}}),
             "(no error)");
 }
@@ -357,7 +359,7 @@ TEST(SceneParserErrors, Includes) {
 }
 
 TEST(SceneParserErrors, MalformedXml) {
-  expect_error(wrap("<shape type=\"cube\">\n\n<float name=\"x\" value=\"1\">\n</shape>\n"), "err.xml:5",
+  expect_error(wrap_scene("<shape type=\"cube\">\n\n<float name=\"x\" value=\"1\">\n</shape>\n"), "err.xml:5",
                "malformed XML");
   expect_error("<scene version=\"3.0.0\">\n\n<bsdf type=\"diffuse\" id=\"a/>\n</scene>\n", "err.xml:3",
                "malformed XML");

@@ -18,6 +18,9 @@ inline int run_cli(const std::string& args, const std::string& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// `path` in single quotes, for a shell command line.
+inline std::string shell_quoted(const std::string& path) { return "'" + path + "'"; }
+
 inline std::string read_text(const std::string& path) {
   std::ifstream in(path);
   return std::string(std::istreambuf_iterator<char>(in), {});

@@ -9,7 +9,8 @@
 // renderer's one-pixel differentials against the same derivative (they differ at second
 // order over one pixel: loose tolerances); and the one-pixel differentials against traced
 // one-pixel steps p(f + 1) − p(f).
-#include "render_helpers.h"
+#include "support/rel_err.h"
+#include "support/render.h"
 
 #include <glint/core/math.h>
 #include <glint/render/bsdfs.h>
@@ -33,12 +34,8 @@ namespace {
 std::unique_ptr<Scene> load_with(const std::string& xml, int sphere_subdivisions) {
   SceneLoadOptions options;
   options.sphere_subdivisions = sphere_subdivisions;
-  return Scene::load(parse_scene_string(xml, GLINT_SOURCE_DIR "/tests/data/scenes", {}, "test.xml"),
-                     options);
+  return load_scene_xml(xml, options);
 }
-
-double rel_err(glm::dvec3 a, glm::dvec3 ref) { return glm::length(a - ref) / glm::length(ref); }
-double rel_err(glm::dvec2 a, glm::dvec2 ref) { return glm::length(a - ref) / glm::length(ref); }
 
 // A traced path: the hit at its last vertex (nullopt when the chain of hits does not go as
 // expected, e.g. a neighbouring ray misses the sphere).

@@ -1,7 +1,8 @@
 // tests/transport/test_path_tracer.cpp — the integrator against closed forms: white
 // furnaces, direct light from point/spot/directional/sphere emitters on a diffuse plane,
 // and NEE-only / BSDF-only / MIS agreement.
-#include "render_helpers.h"
+#include "support/estimate.h"
+#include "support/render.h"
 
 #include <glint/core/math.h>
 
@@ -204,11 +205,9 @@ std::string mis_scene() {
 TEST(PathTracerMis, LightOnlyBsdfOnlyAndMisAgree) {
   const auto scene = load_scene_xml(mis_scene());
   constexpr int kSeeds = 12, kSpp = 16, kBlocks = 4;
-  struct Stats {
-    std::vector<double> sum, sum2;
-  };
+  using Stats = std::vector<MeanEstimator<>>;  // per block, the whole image last
   auto block_stats = [&](DirectMode mode) {
-    Stats s{std::vector<double>(kBlocks * kBlocks + 1, 0.0), std::vector<double>(kBlocks * kBlocks + 1, 0.0)};
+    Stats s(kBlocks * kBlocks + 1);
     for (int seed = 0; seed < kSeeds; ++seed) {
       const Image img = render_image(*scene, kSpp, uint64_t(100 + seed), mode);
       const int bw = img.width / kBlocks;
@@ -219,8 +218,7 @@ TEST(PathTracerMis, LightOnlyBsdfOnlyAndMisAgree) {
                    ? channel_mean(img, (b % kBlocks) * bw, (b / kBlocks) * bw,
                                   (b % kBlocks + 1) * bw, (b / kBlocks + 1) * bw, c)
                    : channel_mean(img, 0, 0, img.width, img.height, c);
-        s.sum[b] += v;
-        s.sum2[b] += v * v;
+        s[size_t(b)].add(v);
       }
     }
     return s;
@@ -228,10 +226,9 @@ TEST(PathTracerMis, LightOnlyBsdfOnlyAndMisAgree) {
   const Stats mis = block_stats(DirectMode::Mis), light = block_stats(DirectMode::LightOnly),
               bsdf = block_stats(DirectMode::BsdfOnly);
   auto mean_se = [&](const Stats& s, int b, double* se) {
-    const double m = s.sum[b] / kSeeds;
-    const double var = std::max(0.0, (s.sum2[b] / kSeeds - m * m) * kSeeds / (kSeeds - 1));
-    *se = std::sqrt(var / kSeeds);
-    return m;
+    const Estimate<> e = s[size_t(b)].estimate(StderrDivisor::NMinus1);
+    *se = e.stderr_;
+    return e.mean;
   };
   for (int b = 0; b <= kBlocks * kBlocks; ++b) {
     double se_m, se_l, se_b;
@@ -258,12 +255,11 @@ TEST(PathTracerMis, BalanceAndPowerHeuristicsAgree) {
   // differences is 0 within its standard error (the pixels' differences are independent).
   const int n = power.width * power.height;
   for (int c = 0; c < 3; ++c) {
-    double sum = 0.0, sum2 = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double d = double(power.pixels[3 * size_t(i) + size_t(c)]) - balance.pixels[3 * size_t(i) + size_t(c)];
-      sum += d, sum2 += d * d;
-    }
-    const double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / (n - 1));
+    MeanEstimator<> diff;
+    for (int i = 0; i < n; ++i)
+      diff.add(double(power.pixels[3 * size_t(i) + size_t(c)]) - balance.pixels[3 * size_t(i) + size_t(c)]);
+    const Estimate<> e = diff.estimate(StderrDivisor::NMinus1);
+    const double mean = e.mean, se = e.stderr_;
     const double level = channel_mean(balance, 0, 0, 16, 16, c);
     EXPECT_LT(std::abs(mean), 4.0 * se) << "channel " << c << ": power − balance " << mean << " ± " << se
                                         << " (image mean " << level << ")";

@@ -1,5 +1,5 @@
 // tests/transport/test_renderer.cpp — tiles, passes, threads, crops, cancellation.
-#include "render_helpers.h"
+#include "support/render.h"
 #include "support/scratch.h"
 
 #include <glint/core/error.h>

@@ -1,13 +1,14 @@
-// tests/transport/render_helpers.h — small scenes built in code and rendered in-process.
+// tests/support/scene_xml.h — scene descriptions (Mitsuba 3 XML) built as strings in tests.
 #pragma once
 
-#include <glint/render/scene.h>
-#include <glint/transport/renderer.h>
-
-#include <memory>
 #include <string>
 
 namespace glint::test {
+
+// `body` inside a <scene version="3.0.0"> element.
+inline std::string wrap_scene(const std::string& body) {
+  return "<scene version=\"3.0.0\">\n" + body + "</scene>\n";
+}
 
 // A <scene> around `body` with a perspective sensor looking from `origin` at `target`.
 inline std::string scene_xml(const std::string& body, const std::string& origin,
@@ -28,20 +29,6 @@ inline std::string scene_xml(const std::string& body, const std::string& origin,
          "\"/><rfilter type=\"" + filter + "\"/></film><sampler type=\"" + sampler +
          "\"><integer name=\"sample_count\" value=\"64\"/></sampler></sensor>\n" + body +
          "</scene>\n";
-}
-
-inline std::unique_ptr<Scene> load_scene_xml(const std::string& xml) {
-  return Scene::load(parse_scene_string(xml, GLINT_SOURCE_DIR "/tests/data/scenes", {}, "test.xml"));
-}
-
-inline Image render_image(const Scene& scene, int64_t spp, uint64_t seed = 1,
-                          DirectMode mode = DirectMode::Mis, int threads = 0) {
-  RenderOptions o;
-  o.spp = spp;
-  o.seed = seed;
-  o.direct_mode = mode;
-  o.threads = threads;
-  return render(scene, o).film.develop();
 }
 
 }  // namespace glint::test

@@ -1,8 +1,9 @@
-// tests/transport/test_glints.cpp — glint materials through the whole renderer: a flat map
+// tests/transport/test_glint_nee.cpp — glint materials through the whole renderer: a flat map
 // renders as the rough conductor (rough dielectric), and glint images converge to the plain
 // normal-mapped baseline (`--glints off`) for rough and smooth microfacets, conductor and
 // dielectric base (reflection and transmission to lights on both sides; DESIGN §6).
-#include "render_helpers.h"
+#include "support/estimate.h"
+#include "support/render.h"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +21,7 @@ constexpr int kRes = 32, kGrid = 8;
 // The plate fills the view: a footprint straddling a geometric edge would integrate texels
 // where the surface is not (the map wraps), which the plain baseline never sees. Tiling 4:
 // ~6 texels per pixel, so the footprint (σ/√2 px) is not clamped to its 1-texel minimum,
-// which blurs close-ups on purpose (measured: block means up to 50% off at 0.7 texel/px).
+// which blurs close-ups on purpose and would move block means far from the baseline.
 std::string plate_scene(const std::string& bsdf, const std::string& extra_emitters = "") {
   return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"
                    "<rotate x=\"1\" angle=\"-90\"/></transform>" + bsdf + "</shape>\n"
@@ -41,7 +42,7 @@ std::unique_ptr<Scene> load(const std::string& xml, bool glints) {
   SceneLoadOptions options;
   options.glints = glints;
   options.map_cache_dir = GLINT_TEST_TMP_DIR "/glint-maps";
-  return Scene::load(parse_scene_string(xml, GLINT_SOURCE_DIR "/tests/data/scenes", {}, "glints.xml"), options);
+  return load_scene_xml(xml, options, "glints.xml");
 }
 
 // Block means (kGrid × kGrid blocks, then the whole image last) of the red+green+blue sum,
@@ -53,7 +54,7 @@ struct BlockStats {
 BlockStats block_stats(const Scene& scene, int seeds, int64_t spp, uint64_t seed0,
                        DirectMode mode = DirectMode::Mis) {
   const int n = kGrid * kGrid + 1, bw = kRes / kGrid;
-  std::vector<double> s1(n, 0.0), s2(n, 0.0);
+  std::vector<MeanEstimator<>> acc(static_cast<size_t>(n));
   for (int k = 0; k < seeds; ++k) {
     const Image img = render_image(scene, spp, seed0 + uint64_t(k), mode);
     std::vector<double> v(n, 0.0);
@@ -63,20 +64,18 @@ BlockStats block_stats(const Scene& scene, int seeds, int64_t spp, uint64_t seed
         v[(y / bw) * kGrid + x / bw] += c / (bw * bw);
         v[n - 1] += c / (kRes * kRes);
       }
-    for (int b = 0; b < n; ++b) {
-      s1[b] += v[b];
-      s2[b] += v[b] * v[b];
-    }
+    for (int b = 0; b < n; ++b) acc[size_t(b)].add(v[size_t(b)]);
   }
   BlockStats st{std::vector<double>(n), std::vector<double>(n)};
   for (int b = 0; b < n; ++b) {
-    st.mean[b] = s1[b] / seeds;
-    st.se[b] = std::sqrt(std::max(0.0, (s2[b] / seeds - sqr(st.mean[b])) / (seeds - 1)));
+    const Estimate<> e = acc[size_t(b)].estimate(StderrDivisor::NMinus1);
+    st.mean[size_t(b)] = e.mean;
+    st.se[size_t(b)] = e.stderr_;
   }
   return st;
 }
 
-// The whole image's mean within 3 standard errors (the criterion); each of the 64
+// The whole image's mean within 3 standard errors; each of the 64
 // blocks within 4.5 (64 comparisons of t statistics with 15 degrees of freedom: 4.5 keeps a
 // false alarm below ~2% for the family, 3 would fail ~10% of correct runs).
 void expect_agree(const BlockStats& a, const BlockStats& b, const std::string& what) {
@@ -366,9 +365,9 @@ TEST(GlintDielectric, SmoothGlintsConvergeToGlintsOff) {
   // α = 0: light sampling only through the glint material (reflected and refracted, with the
   // linearized generalized half vector); the baseline's smooth interface finds the lights by
   // BSDF sampling only. The glint estimate is heavy-tailed (the smooth Jacobian is singular
-  // where the slope-space triangle folds, and refraction near the critical angle): measured
-  // over 24 seeds × 160 spp, the typical image mean was 6% below the 16384-spp mean, so a
-  // mean of 16 × 160 spp could sit 4 standard errors low; 640 spp per seed.
+  // where the slope-space triangle folds, and refraction near the critical angle): at
+  // 160 spp per seed the typical image mean sits below the converged one by several
+  // standard errors of a 16-seed mean, hence 640 spp per seed.
   const std::string xml = glass_scene(glint_glass("bumps:128:seed=2", 0.0));
   expect_agree(block_stats(*load(xml, true), 16, 640, 1100), block_stats(*load(xml, false), 16, 64, 1200),
                "smooth glint glass on vs off");
