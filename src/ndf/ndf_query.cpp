@@ -228,9 +228,8 @@ class Traversal {
         m_hi = glm::min(hi - m_offset, glm::i64vec2(w - 1, h - 1));
         if (m_lo.x > m_hi.x || m_lo.y > m_hi.y) continue;
         // Lattice strides of a leaf block or more (both axes) leave at most one cell per
-        // leaf: the tree would cost more node visits than it prunes. (From half a leaf the
-        // scan was 25% faster on the scratch map's strides of 5 × 7 to 10 × 15, but 15–25%
-        // slower on the hammered glass, whose smooth map the tree prunes well.)
+        // leaf: the tree would cost more node visits than it prunes. Shorter strides keep the
+        // tree, which prunes smooth maps well (docs/results.md, "Tried and dropped").
         if (m_geo.flat || std::min(m_stride.x, m_stride.y) >= (int64_t(1) << SlopeTree::kLeafLevel)) {
           if (!scan_cells(m_lo, m_hi, false)) return;
           continue;

@@ -90,7 +90,8 @@ class GlintBsdf {
   // itself (E[w²] = 4/3: a third of the estimate's square even where the image is smooth).
   // The pixel footprint is cut where the filter is (radius/σ standard deviations, 3 to 5),
   // not at the hit footprint's 3σ: a pixel beside a small highlight sees it through the
-  // filter's tail, and a 3σ cut made such pixels 10% too dark. Its lattice has the hit
+  // filter's tail, which a 3σ cut would darken (docs/results.md, "Light sampling and MIS at
+  // glint vertices"). Its lattice has the hit
   // footprint's density in texels (√2 lattice_sigma steps per σ). It is used only when
   // its lattice keeps at most 1 cell in 36 (a pixel of ≳ 17 texels across: 256² on an 8k
   // map), where the lattice bounds its cost; smaller footprints keep the split, whose query
@@ -144,18 +145,17 @@ class GlintBsdf {
   // h~ linearized (eval_linearized), instead of MIS with BSDF sampling at fixed h (eval):
   // smooth glints, and rough conductors for finite emitters. At fixed h the footprint does
   // not spread a highlight over the pixel — of the pixel filter only the jitter's half
-  // would apply (DESIGN §6's split): a small light mirrored in a flat rough map came out
-  // ~10% too bright at its centre (14–17% on the scratch map), and right with light
-  // sampling alone (a 32² crop at 2048 spp against --glints off: RMS difference 40 → 5). Rough dielectrics keep MIS for finite
+  // would apply (DESIGN §6's split) — so a small light mirrored in
+  // a rough map would come out too bright at its centre; light sampling alone with h~
+  // linearized filters the whole pixel (docs/results.md, "Light sampling and MIS at glint
+  // vertices"). Rough dielectrics keep MIS for finite
   // emitters: near the critical angle the linearized h~ of refraction is ill-conditioned
   // (∂h~ ∝ 1/|wo + η wi|) and light sampling alone throws fireflies. Environments: MIS.
   // With the pixel footprint the two techniques estimate the same pixel integral
-  // (samples_pixel), and MIS for finite emitters would be unbiased, but it lost: light
+  // (samples_pixel), and MIS for finite emitters would be unbiased, but noisier: light
   // sampling's points are spread over the pixel's samples (PathSampler::light2d), BSDF
   // sampling's are not, and the power heuristic gives the core of a light wider than the
-  // lobe to BSDF sampling (the scratched plate's core, 64² crop, 64 spp, with a pixel
-  // lattice twice as dense as now: seed-to-seed RMS difference 5.3 alone, 8.7 with MIS;
-  // BSDF sampling alone 18.2, plain 16.2).
+  // lobe to BSDF sampling (docs/results.md, "First-hit sampling").
   bool light_alone(bool infinite_emitter) const {
     return is_smooth() || (!infinite_emitter && !is_dielectric());
   }

@@ -21,9 +21,8 @@ inline uint64_t mix_bits(uint64_t x) {
 }
 
 // The stream's state mixes all three numbers, not only (seed, sample index): PCG32 streams
-// that start from the same state and differ only in the increment are correlated (measured:
-// −0.06 between dimensions 5 and 9 of pixels 256 apart, vertical neighbours of a 256² film,
-// which gave neighbouring pixels errors of the same sign).
+// that start from the same state and differ only in the increment are correlated, which
+// gives neighbouring pixels errors of the same sign.
 class PathSampler {
  public:
   // `stratified`: the first 2D sample (the pixel filter offset) is jittered in one stratum
@@ -66,10 +65,9 @@ class PathSampler {
   // evenly, and the light points the light, instead of repeating by chance: their sampling
   // noise cancels across the pixel. A small light's mirrored core is a few pixels wide and
   // its pixels change quickly with the light point. One 4D sequence, not two shifted copies
-  // of R2 (the light pair a constant shift of the lattice pair): the core's seed-to-seed RMS
-  // difference (16² crop, 256 spp, with a pixel lattice twice as dense as now) was 10.4 with
-  // random light points, 4.6 with the shifted R2 copy, 1.4 with R4 (1.2 for a point light:
-  // the lattice's part).
+  // of R2 (the light pair a constant shift of the lattice pair), because the copies' points
+  // are correlated and cancel less of the light's noise; docs/results.md, "First-hit
+  // sampling" (R4 first-hit points).
   glm::vec2 lattice2d() const { return roberts_pair(m_lattice_shift, 0.8566748838545029, 0.733891856627126); }
   glm::vec2 light2d() const { return roberts_pair(m_light_shift, 0.6287067210378086, 0.53859725722361); }
   float next1d() { return m_rng.next_float(); }
