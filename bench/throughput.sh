@@ -88,7 +88,7 @@ OUTDIR=$(cd "$OUTDIR" && pwd)
 export GLINT_MAP_CACHE=${GLINT_MAP_CACHE:-$ROOT/normalmaps/cache}
 mkdir -p "$GLINT_MAP_CACHE"
 
-# The targets hold for the full configuration only (1024², 50 spp, 8192² maps).
+# The throughput targets hold for the full configuration only (1024², 50 spp, 8192² maps).
 target_for() {
   [[ $RES == 1024 && $SPP == 50 ]] || { echo "—"; return; }
   case $2 in *:8192*) ;; *) echo "—"; return ;; esac

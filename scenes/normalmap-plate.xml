@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!-- A normal-mapped mirror plate under a small spherical light: the plain path tracer's
-     hard case that the glint materials are made for (the brief's Mitsuba 0.6 / pbrt-v4
-     comparison scene). The map is a real brushed-copper normal map
+     hard case that the glint materials are made for (the scene to compare against Mitsuba 0.6
+     and pbrt-v4 renders of normal-mapped mirrors). The map is a real brushed-copper normal map
      (tests/data/normalmaps/copper_brushed_normal.png, BSD-3-Clause), tiled 4 times. -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- Scratched metal, the README's default scene: an aluminium plate with an 8192² generated
+<!-- Scratched metal, the scene that tools/run.sh renders by default (tools/main-job.sh): an aluminium plate with an 8192² generated
      scratch map (glint BSDF; generated into normalmaps/cache on first use, a few seconds)
      under a small spherical light. At 256² a pixel covers ~30 texels across: the footprint
      is subsampled on a random lattice (docs/scene-format.md, "Large footprints").

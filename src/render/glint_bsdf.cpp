@@ -51,10 +51,9 @@ glm::dvec3 direction_change(glm::dvec3 w, double distance, glm::dvec3 dp) {
   return -(dp - w * glm::dot(w, dp)) / distance;
 }
 
-// The pixel footprint is used when its lattice keeps at most one cell in this many. (A
-// lattice twice as dense per axis cut the lattice noise of a small light's mirrored core,
-// 16² crop, 256 spp, seed-to-seed RMS difference 3.5 → 1.6 over 7 pairs, for 3.4× the time;
-// at equal time the whole frame came out no better, 0.29 vs 0.22 between two seeds.)
+// The pixel footprint is used when its lattice keeps at most one cell in this many: the
+// lattice bounds the query's cost, and a denser lattice lowers the core's noise less than
+// its cost at equal time (docs/results.md, "First-hit sampling").
 constexpr double kPixelLatticeMinCells = 36.0;
 
 // The pixel footprint's denser lattices (pixel_query_kernel): a query predicted to find at
@@ -111,9 +110,9 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
                          FootprintLattice{c_lattice, lattice_u});
   m_pixel_footprint = pf;
   m_lattice_u = lattice_u;
-  // Only where the lattice bounds its cost: unsubsampled, its 2 × (4/3)² the hit
-  // footprint's area made the throughput benchmark's queries 2.5× slower, and with short
-  // strides (a few texels per pixel, grazing) 1.5×.
+  // Only where the lattice bounds its cost: unsubsampled, the pixel footprint covers
+  // 2 × (4/3)² the hit footprint's area (docs/results.md, "Light sampling and MIS at glint
+  // vertices").
   const glm::i64vec2 stride = m_pixel_kernel->stride();
   if (double(stride.x * stride.y) < kPixelLatticeMinCells) {
     m_pixel_kernel.reset();

@@ -97,10 +97,9 @@ TEST(CliMergeRender, SeedSplitMatchesOneRenderOfTheSummedSpp) {
 
   // Same error against the reference, below the light (film rows 8–31). Over the whole film
   // the RMSE is dominated by the ≈ 20 pixels straddling the light's edge (radiance ≈ 17
-  // against ≈ 0.1 elsewhere, weighted by the Gaussian filter over a few samples): measured
-  // over 15 independent 16-spp renders it ranged 0.13–0.24, far too heavy-tailed for a ratio
-  // test. Below the light the same 15 renders (8 full, 7 merged pairs, these seeds among
-  // them) gave 0.0217–0.0251: mean 0.0234, standard deviation ≈ 4.3% (≈ 768×3 values,
+  // against ≈ 0.1 elsewhere, weighted by the Gaussian filter over a few samples), far too
+  // heavy-tailed for a ratio test. Below the light, independent 16-spp renders (full and
+  // merged pairs) spread by a few % (≈ 768×3 values,
   // correlated within a pixel and over ≈ 4 pixels by the filter: a few hundred independent
   // squares, so a few % spread is what theory says too), ≈ 6% for a ratio of two. [0.8, 1.25]
   // is ≈ 4σ either side, while a merge that counted only one input, or weighted one twice,

@@ -616,9 +616,8 @@ TEST(GlintBsdfDielectric, Chi2AndWeight) {
 // ∫ f_r cos + (η_i/η_o)² ∫ f_t cos (the flux; 1/η² is radiance compression) ≤ 1, ≈ 1 on a
 // flat map at normal incidence, from both sides, and equal to roughdielectric's (the same
 // integrand, estimated with its own visible-normal sampler). Smooth: exactly R + T = 1.
-// Measured (40k samples): α = 0.05: 0.9996 above, 0.997 below; α = 0.2: 0.995 above, 0.954
-// below (from inside, refraction widens the lobe towards the horizon: masking and
-// single-scattering loss).
+// Rougher lobes, and light from inside, reflect less than 1: refraction widens the lobe
+// towards the horizon, where masking and single scattering lose energy.
 TEST(GlintBsdfDielectric, WhiteFurnace) {
   const SurfaceInteraction si = make_si({0.62f, 0.17f}, 0.02f);
   const Frame frame = frame_of(si);

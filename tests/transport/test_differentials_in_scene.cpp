@@ -287,11 +287,11 @@ TEST(DifferentialsInScene, MirrorSphereReflectionMatchesFiniteDifferences) {
       sphere_scene("<bsdf type=\"conductor\"><string name=\"material\" value=\"none\"/></bsdf>",
                    "<scale value=\"40\"/><rotate y=\"1\" angle=\"180\"/><translate z=\"10\"/>"),
       256);
-  // Derivative (differentials scaled to 1/16 px): within 3% (facets of the 256-band sphere;
-  // measured 0.8%). One pixel: the reflected rays spread ≈ 0.07 rad per pixel and meet the
+  // Derivative (differentials scaled to 1/16 px): within 3% (facets of the 256-band
+  // sphere). One pixel: the reflected rays spread ≈ 0.07 rad per pixel and meet the
   // plane up to ≈ 55° off its normal, so the one-pixel differentials differ from the
-  // derivative at second order, by up to ≈ tan 55° · 0.07 · 2 ≈ 20% (measured 16%), and from
-  // the traced one-pixel steps by less (measured 5.7%).
+  // derivative at second order, by up to ≈ tan 55° · 0.07 · 2 ≈ 20%, and from
+  // the traced one-pixel steps by less; the test prints the worst errors.
   const Errors e = check_specular(*scene, false, 1, 12, 0.03, 0.25, 0.1);
   EXPECT_GE(e.checked, 50);
   std::printf("[mirror sphere] %d checks: worst rel. error: derivative dp %.4f; one-pixel vs "
@@ -303,8 +303,8 @@ TEST(DifferentialsInScene, MirrorSphereReflectionMatchesFiniteDifferences) {
 TEST(DifferentialsInScene, GlassSphereRefractionMatchesFiniteDifferences) {
   // Two refractions (in and out; the ball lens images the camera near z ≈ −2.1), then the
   // plane at z = −8 behind the sphere. Offsets ≤ 8 px stay well inside the lens (normals ≤ 20°).
-  // eta is the sample's (η_t/η_i: 1.5 in, 1/1.5 out), as trace_path passes it. Measured:
-  // derivative 0.3%, one pixel against the derivative 1.3%, against traced steps 2.3%.
+  // eta is the sample's (η_t/η_i: 1.5 in, 1/1.5 out), as trace_path passes it; the test
+  // prints the worst errors.
   const auto scene = load_with(
       sphere_scene("<bsdf type=\"dielectric\"><float name=\"int_ior\" value=\"1.5\"/>"
                    "<float name=\"ext_ior\" value=\"1\"/></bsdf>",

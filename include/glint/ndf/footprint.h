@@ -50,10 +50,8 @@ struct TexelTriangle {
 // strides along a grazing footprint's major axis, not just the isotropic ⌊σ_minor/c⌋. A
 // subsampled kernel is truncated at 5σ instead of 3σ (W < 4e-6 at the cut), so the cut's
 // discreteness is negligible too, and the ratio (lattice sum / lattice Z) keeps the full
-// footprint's mean. Approximation, measured in tests/ndf/test_footprint_lattice.cpp:
-// |s.x s.y Z_lattice / Z − 1| ≤ 3.4e-6 for every offset (σ = 3.2–40 texels, anisotropic,
-// and grazing), and queries averaged over all offsets match the full footprint's within
-// 2e-5. A query then costs ~π (5c)² cells (a whole 8k map in one pixel, or a sliver
+// footprint's mean. The approximation's error is checked by
+// tests/ndf/test_footprint_lattice.cpp (docs/results.md, "Accuracy checks"). A query then costs ~π (5c)² cells (a whole 8k map in one pixel, or a sliver
 // thousands of texels long).
 struct FootprintLattice {
   double sigma_per_stride = 0.0;  // c; ≤ 0: no subsampling (stride 1, every triangle)
