@@ -1,8 +1,9 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- Scratched metal, the scene that tools/run.sh renders by default (tools/main-job.sh): an aluminium plate with an 8192² generated
-     scratch map (glint BSDF; generated into normalmaps/cache on first use, a few seconds)
-     under a small spherical light. At 256² a pixel covers ~30 texels across: the footprint
-     is subsampled on a random lattice (docs/scene-format.md, "Large footprints").
+<!-- Scratched metal, the scene that tools/run.sh renders by default (tools/main-job.sh):
+     an aluminium plate with an 8192² generated scratch map (glint BSDF; generated into
+     normalmaps/cache on first use, a few seconds) under a small spherical light. At 256² a
+     pixel covers ~30 texels across: the footprint is subsampled on a random lattice
+     (docs/scene-format.md, "Large footprints").
      `glint render scenes/scratched-plate.xml` (glints) vs `--glints off` (plain normal
      mapping, the baseline); -D map=scratches:2048:seed=3 for a quick look. -->
 <scene version="3.0.0">

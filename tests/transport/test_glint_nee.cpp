@@ -142,12 +142,11 @@ void pixel_moments(const Scene& scene, int seeds, int64_t spp, uint64_t seed0, s
 
 // The pixel filter applied once, pixel by pixel (not only in block means): a small light
 // mirrored by a flat rough map is a highlight a few pixels wide. Estimated at fixed h (MIS
-// with BSDF sampling) the footprint did not spread it: its edge pixels came out a third too
-// dark (glint_bsdf.h, light_alone). The pixels are small (7.5° over 32 pixels, 0.004 rad,
-// as 256² at 35°): the pixel footprint linearizes h~ over the whole pixel, whose dropped
-// second-order term grows with the pixel's angle — with 0.016 rad pixels this highlight's
-// edge pixels were 7–8% off. Here, against 65536 spp of the rough conductor, every bright
-// pixel was within 1.8% (pixel footprint) and 2.2% (split).
+// with BSDF sampling) the footprint would not spread it, and its edge pixels would come out
+// too dark (glint_bsdf.h, light_alone). The pixels are small (7.5° over 32 pixels, 0.004
+// rad, as 256² at 35°): the pixel footprint linearizes h~ over the whole pixel, whose
+// dropped second-order term grows with the pixel's angle (docs/results.md, "Light sampling
+// and MIS at glint vertices").
 TEST(Glints, SmallHighlightMatchesTheRoughConductorPixelByPixel) {
   auto xml = [](const std::string& bsdf) {
     return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"
