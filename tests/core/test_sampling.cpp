@@ -12,17 +12,15 @@
 #include "support/chi2.h"
 #include "support/directions.h"
 #include "support/numerical_integration.h"
+#include "support/random.h"
 
 namespace glint {
 namespace {
 
 using test::dir_from;
 
-double phi_of(glm::vec3 w) {
-  double phi = std::atan2(double(w.y), double(w.x));
-  return phi < 0.0 ? phi + 2.0 * kPi : phi;
-}
-glm::vec2 next2(Rng& rng) { return {rng.next_float(), rng.next_float()}; }
+using test::next2;
+using test::phi_of;
 
 constexpr size_t kWarpSamples = 200000;
 

@@ -20,7 +20,7 @@ namespace {
 using test::dir_from;
 using test::Estimate;
 using test::MeanEstimator;
-glm::vec3 dir_theta(double theta, double phi) { return dir_from(std::cos(theta), phi); }
+using test::dir_theta;
 glm::vec3 uniform_sphere(Rng& rng) {
   return dir_from(1.0 - 2.0 * rng.next_double(), 2.0 * kPi * rng.next_double());
 }

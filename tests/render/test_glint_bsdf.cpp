@@ -176,10 +176,7 @@ struct Chi2Case {
   double alpha;
 };
 
-double phi_of(glm::vec3 w) {
-  double phi = std::atan2(double(w.y), double(w.x));
-  return phi < 0.0 ? phi + 2.0 * kPi : phi;
-}
+using test::phi_of;
 
 TEST(GlintBsdfSample, Chi2BruteForce) {
   const std::vector<Chi2Case> cases = {

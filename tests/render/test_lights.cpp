@@ -19,6 +19,7 @@
 #include "support/chi2.h"
 #include "support/directions.h"
 #include "support/estimate.h"
+#include "support/random.h"
 #include "support/scratch.h"
 
 namespace glint {
@@ -27,7 +28,7 @@ namespace {
 using test::dir_from;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-glm::vec2 next2(Rng& rng) { return {rng.next_float(), rng.next_float()}; }
+using test::next2;
 
 // (cos θ, φ) coordinates of directions around `axis`; dω = d cos θ dφ, so solid-angle
 // pdfs are pdfs in these coordinates.

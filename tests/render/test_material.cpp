@@ -14,6 +14,7 @@
 
 #include "support/directions.h"
 #include "support/estimate.h"
+#include "support/expect_vec.h"
 #include "support/scene_xml.h"
 #include "support/scratch.h"
 
@@ -40,11 +41,7 @@ SurfaceInteraction hit(glm::vec3 wo, glm::vec2 uv = glm::vec2(0.5f)) {
   return si;
 }
 
-void expect_vec(glm::vec3 a, glm::vec3 b, float tol = 1e-6f) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
+using test::expect_vec;
 
 // A 1×1 float image (linear, so raw or not it reads back as written).
 std::string constant_exr(const std::string& dir, const std::string& name, glm::vec3 c) {

@@ -4,6 +4,7 @@
 #include <glint/core/error.h>
 #include <glint/render/shapes.h>
 
+#include "support/mesh.h"
 #include "support/scratch.h"
 
 #include <gtest/gtest.h>
@@ -18,15 +19,8 @@ using test::error_of;
 
 glm::vec3 corner(const TriangleMesh& m, size_t t, int k) { return m.positions[m.indices[3 * t + k]]; }
 
-glm::vec3 geometric_normal(const TriangleMesh& m, size_t t) {
-  return glm::cross(corner(m, t, 1) - corner(m, t, 0), corner(m, t, 2) - corner(m, t, 0));
-}
-
-double total_area(const TriangleMesh& m) {
-  double a = 0;
-  for (size_t t = 0; t < m.triangle_count(); ++t) a += 0.5 * double(glm::length(geometric_normal(m, t)));
-  return a;
-}
+using test::geometric_normal;
+using test::total_area;
 
 // Signed uv area of triangle t: > 0 when dp/du × dp/dv points along the winding's normal.
 float uv_orientation(const TriangleMesh& m, size_t t) {

@@ -28,7 +28,7 @@ using test::dir_from;
 using test::Estimate;
 using test::MeanEstimator;
 using test::rel_err;
-glm::vec3 dir_theta(double theta, double phi) { return dir_from(std::cos(theta), phi); }
+using test::dir_theta;
 glm::vec3 upper_hemisphere(Rng& rng) {
   return dir_from(rng.next_double(), 2.0 * kPi * rng.next_double());
 }

@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 
+#include "support/expect_vec.h"
 #include "support/scratch.h"
 
 namespace glint {
@@ -42,11 +43,7 @@ TextureRef ref_of(const std::string& path, const std::string& filter = "bilinear
   return r;
 }
 
-void expect_vec(glm::vec3 a, glm::vec3 b, float tol = 1e-6f) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
+using test::expect_vec;
 
 float srgb_eotf(double c) {
   return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));

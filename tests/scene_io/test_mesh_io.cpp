@@ -3,6 +3,7 @@
 #include <glint/core/error.h>
 #include <glint/scene_io/mesh_io.h>
 
+#include "support/mesh.h"
 #include "support/scratch.h"
 
 #include <gtest/gtest.h>
@@ -63,17 +64,8 @@ std::string binary_ply(const std::vector<std::vector<float>>& vertices,
 const std::vector<std::vector<float>> kQuadVertices = {
     {0, 0, 0, 0, 0, 1, 0, 0}, {1, 0, 0, 0, 0, 1, 1, 0}, {1, 1, 0, 0, 0, 1, 1, 1}, {0, 1, 0, 0, 0, 1, 0.25f, 0.75f}};
 
-glm::vec3 geometric_normal(const TriangleMesh& m, size_t t) {
-  const glm::vec3 &a = m.positions[m.indices[3 * t]], &b = m.positions[m.indices[3 * t + 1]],
-                  &c = m.positions[m.indices[3 * t + 2]];
-  return glm::cross(b - a, c - a);
-}
-
-double total_area(const TriangleMesh& m) {
-  double a = 0;
-  for (size_t t = 0; t < m.triangle_count(); ++t) a += 0.5 * double(glm::length(geometric_normal(m, t)));
-  return a;
-}
+using test::geometric_normal;
+using test::total_area;
 
 // Every vertex normal is unit and agrees with the counter-clockwise geometric normal.
 void expect_winding_matches_normals(const TriangleMesh& m) {
