@@ -83,7 +83,7 @@ TEST(Slope, ClampRadiiMasses) {
 
 TEST(Slope, SampleChi2) {
   // The sampler is scale-equivariant, so the two lobes get different seeds and grids (the
-  // p-values over 40 seeds were checked to be uniform).
+  // p-values over seeds are uniform).
   struct Setup {
     glm::dvec2 alpha;
     uint64_t seed;

@@ -347,8 +347,8 @@ TEST(TriangleIntegral, TiledPlaneSumsToOne) {
 }
 
 TEST(TriangleIntegral, FloatOverloadsPromote) {
-  // Inputs are dyadic with <= 20 bits so they are exact in float: GCC 12 at -O3 was seen
-  // to elide a double -> float -> double round trip of the test inputs themselves.
+  // Inputs are dyadic with <= 20 bits so they are exact in float: an optimizer may elide a
+  // double -> float -> double round trip of the test inputs themselves (GCC 12 at -O3).
   auto dyadic = [](double x) { return float(std::ldexp(std::round(std::ldexp(x, 20)), -20)); };
   Rng rng(8);
   for (int i = 0; i < 200; ++i) {

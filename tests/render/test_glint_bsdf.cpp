@@ -312,9 +312,9 @@ TEST(GlintBsdfSample, WeightMatchesRecomputed) {
 // bounded (a truncated footprint on a smooth map). ∫ pdf_mis dω is estimated by jittered
 // (stratified, unbiased) sampling of (cos θ, φ) on 512 × 512 strata over the bounding box of
 // 200k samples (padded), plus a 256 × 512 jittered pass over the rest of the hemisphere
-// (must be ~0). The error is dominated by strata cut by the jumps: over 8 independent
-// jitters the box integral had std. dev. ≈ 0.003 (0.9626 … 0.9710, mean 0.9671 vs the
-// acceptance 0.9664 ± 0.0004), so the tolerance 0.015 (≈ 4.5σ) is coarse on purpose.
+// (must be ~0). The error is dominated by strata cut by the jumps, whose scatter over
+// independent jitters (std. dev. ≈ 0.003) makes the tolerance 0.015 (≈ 4.5σ) coarse on
+// purpose.
 TEST(GlintBsdfSmooth, EvalFiniteAndPdfIntegratesToAcceptance) {
   const SurfaceInteraction si = make_si({0.52f, 0.77f}, 0.04f);
   const Frame frame = frame_of(si);

@@ -253,7 +253,7 @@ class GlintBsdf {
   // same footprint built into *dense. A highlight of the
   // base surface (a small light mirrored by the flat metal between the scratches) spreads
   // over thousands of the footprint's texels, of which the lattice (1 cell in ~350) keeps a few
-  // dozen: its noise was most of the default scene's error. The prediction uses g at the
+  // dozen, whose noise dominates such a highlight's error. The prediction uses g at the
   // centre, its spread over the footprint and the lobe's clamp radius against the whole
   // map's histogram — never the lattice's offset — so each lattice stays unbiased (the
   // density is chosen before its offset is drawn).
