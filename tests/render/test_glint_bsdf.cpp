@@ -25,6 +25,7 @@
 
 #include "support/chi2.h"
 #include "support/directions.h"
+#include "support/estimate.h"
 #include "support/numerical_integration.h"
 
 namespace glint {
@@ -175,10 +176,7 @@ struct Chi2Case {
   double alpha;
 };
 
-double phi_of(glm::vec3 w) {
-  double phi = std::atan2(double(w.y), double(w.x));
-  return phi < 0.0 ? phi + 2.0 * kPi : phi;
-}
+using test::phi_of;
 
 TEST(GlintBsdfSample, Chi2BruteForce) {
   const std::vector<Chi2Case> cases = {
@@ -314,9 +312,9 @@ TEST(GlintBsdfSample, WeightMatchesRecomputed) {
 // bounded (a truncated footprint on a smooth map). ∫ pdf_mis dω is estimated by jittered
 // (stratified, unbiased) sampling of (cos θ, φ) on 512 × 512 strata over the bounding box of
 // 200k samples (padded), plus a 256 × 512 jittered pass over the rest of the hemisphere
-// (must be ~0). The error is dominated by strata cut by the jumps: over 8 independent
-// jitters the box integral had std. dev. ≈ 0.003 (0.9626 … 0.9710, mean 0.9671 vs the
-// acceptance 0.9664 ± 0.0004), so the tolerance 0.015 (≈ 4.5σ) is coarse on purpose.
+// (must be ~0). The error is dominated by strata cut by the jumps, whose scatter over
+// independent jitters (std. dev. ≈ 0.003) makes the tolerance 0.015 (≈ 4.5σ) coarse on
+// purpose.
 TEST(GlintBsdfSmooth, EvalFiniteAndPdfIntegratesToAcceptance) {
   const SurfaceInteraction si = make_si({0.52f, 0.77f}, 0.04f);
   const Frame frame = frame_of(si);
@@ -615,26 +613,25 @@ TEST(GlintBsdfDielectric, Chi2AndWeight) {
 // ∫ f_r cos + (η_i/η_o)² ∫ f_t cos (the flux; 1/η² is radiance compression) ≤ 1, ≈ 1 on a
 // flat map at normal incidence, from both sides, and equal to roughdielectric's (the same
 // integrand, estimated with its own visible-normal sampler). Smooth: exactly R + T = 1.
-// Measured (40k samples): α = 0.05: 0.9996 above, 0.997 below; α = 0.2: 0.995 above, 0.954
-// below (from inside, refraction widens the lobe towards the horizon: masking and
-// single-scattering loss).
+// Rougher lobes, and light from inside, reflect less than 1: refraction widens the lobe
+// towards the horizon, where masking and single scattering lose energy.
 TEST(GlintBsdfDielectric, WhiteFurnace) {
   const SurfaceInteraction si = make_si({0.62f, 0.17f}, 0.02f);
   const Frame frame = frame_of(si);
   const int n = 40000;
   auto energy = [&](auto&& sample_weight, uint64_t seed, double* reflected) {
     Rng rng(73, seed);
-    double s1 = 0.0, s2 = 0.0, refl = 0.0;
+    test::MeanEstimator<> acc;
+    double refl = 0.0;
     for (int k = 0; k < n; ++k) {
       bool transmitted = false;
       const double w = sample_weight(rng, &transmitted);
-      s1 += w;
-      s2 += w * w;
+      acc.add(w);
       if (!transmitted) refl += w;
     }
-    const double mean = s1 / n;
     *reflected = refl / n;
-    return glm::dvec2(mean, std::sqrt(std::max(0.0, s2 / n - mean * mean) / n));
+    const test::Estimate<> e = acc.estimate();
+    return glm::dvec2(e.mean, e.stderr_);
   };
   for (double a : {0.0, 0.05, 0.2}) {
     const GlintParams params = make_dielectric(flat_map(), glm::dvec2(a), NdfMode::Rough);
