@@ -5,6 +5,7 @@
 #include <glint/core/error.h>
 #include <glint/ndf/slope.h>
 
+#include "core/text.h"
 #include "io/atomic_write.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -26,8 +27,6 @@
 
 namespace glint {
 namespace {
-
-std::string quoted(const std::string& path) { return "'" + path + "'"; }
 
 // OpenEXR compresses blocks on its global pool, which is empty by default.
 void ensure_exr_threads() {

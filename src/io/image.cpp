@@ -2,6 +2,7 @@
 // Writers go through a temporary file in the target directory and rename it over the
 // target, so readers never see a partial file.
 #include <glint/core/error.h>
+#include "core/text.h"
 #include "io/atomic_write.h"
 #include <glint/io/image.h>
 
@@ -29,8 +30,6 @@ namespace glint {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string quoted(const std::string& path) { return "'" + path + "'"; }
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // Procedural normal maps: spec parsing and canonical form, defaults, dispatch to the
 // per-kind generators (src/ndf/generators/), and the on-disk cache.
 #include <glint/core/error.h>
+#include "core/parse_number.h"
 #include "io/atomic_write.h"
 #include <glint/ndf/generators.h>
 #include <glint/ndf/slope.h>
@@ -10,7 +11,6 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -113,11 +113,12 @@ GeneratorSpec resolve(const GeneratorSpec& spec, const std::string& prefix = {})
   return r;
 }
 
+// Stores the whole of `text` as a T (parse_exact) in value; false if it is not one.
 template <class T>
 bool parse_number(const std::string& text, T& value) {
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  return ec == std::errc() && ptr == end && !text.empty();
+  const std::optional<T> v = parse_exact<T>(text);
+  if (v) value = *v;
+  return v.has_value();
 }
 
 std::vector<std::string> split(const std::string& s, char sep) {

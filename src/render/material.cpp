@@ -13,6 +13,8 @@
 //    perturbed and unperturbed normal are cut (ShadingBsdf::unperturbed_n).
 //  * roughconductor/roughdielectric with GgxDistribution(alpha_u, alpha_v)
 //    .effectively_smooth() become the smooth Conductor/Dielectric (delta lobes).
+#include "core/text.h"
+
 #include <glint/core/error.h>
 #include <glint/render/fresnel.h>
 #include <glint/render/material.h>
@@ -178,7 +180,7 @@ ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame&
 // ---- building ------------------------------------------------------------------------------
 
 
-std::string where(const BsdfDesc& d) { return d.file + ":" + std::to_string(d.line); }
+std::string where(const BsdfDesc& d) { return file_line(d.file, d.line); }
 
 std::shared_ptr<const BitmapTexture> load_texture(const BsdfDesc& d, const TextureRef& ref,
                                                   TextureCache& textures) {

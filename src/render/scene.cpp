@@ -1,6 +1,7 @@
 // src/render/scene.cpp — SceneDesc → meshes, materials, lights, BVH; hit → interaction.
 #include <glint/render/scene.h>
 
+#include "core/text.h"
 #include "render/accel.h"
 
 #include <glint/core/error.h>
@@ -14,9 +15,7 @@ namespace glint {
 
 namespace {
 
-std::string where(const std::string& file, int line) {
-  return file + ":" + std::to_string(line) + ": ";
-}
+std::string where(const std::string& file, int line) { return file_line(file, line) + ": "; }
 
 TriangleMesh build_shape_mesh(const ShapeDesc& s, const SceneLoadOptions& options) {
   switch (s.type) {

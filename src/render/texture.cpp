@@ -24,17 +24,13 @@ int wrap_coord(int64_t i, int n, int mode) {
   switch (mode) {
     case 1: {  // mirror
       const int64_t period = 2 * static_cast<int64_t>(n);
-      int64_t m = i % period;
-      if (m < 0) m += period;
+      const int64_t m = wrap_mod(i, period);
       return static_cast<int>(m < n ? m : period - 1 - m);
     }
     case 2:  // clamp
       return static_cast<int>(std::clamp<int64_t>(i, 0, n - 1));
-    default: {  // repeat
-      int64_t m = i % n;
-      if (m < 0) m += n;
-      return static_cast<int>(m);
-    }
+    default:  // repeat
+      return static_cast<int>(wrap_mod<int64_t>(i, n));
   }
 }
 

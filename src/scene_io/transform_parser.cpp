@@ -1,34 +1,33 @@
 // transform_parser.cpp — Mitsuba's transform operations (lookat, translate, rotate, scale,
 // matrix) as 4x4 matrices, and strict number parsing shared with the scene parser.
-#include "scene_parser_internal.h"
+#include "core/parse_number.h"
+#include "scene_io/scene_parser_internal.h"
 
 #include <cctype>
-#include <charconv>
 #include <cmath>
 
 namespace glint::scene_detail {
 
-std::optional<double> parse_number(std::string_view s) {
+namespace {
+
+// The scene format's number syntax around parse_exact's: surrounding blanks and one
+// leading '+' are allowed.
+std::string_view strip_blanks_and_plus(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return std::nullopt;
-  double v = 0.0;
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return s;
+}
+
+}  // namespace
+
+std::optional<double> parse_number(std::string_view s) {
+  const std::optional<double> v = parse_exact<double>(strip_blanks_and_plus(s));
+  if (!v || !std::isfinite(*v)) return std::nullopt;
   return v;
 }
 
-std::optional<int64_t> parse_integer(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return std::nullopt;
-  int64_t v = 0;
-  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return v;
-}
+std::optional<int64_t> parse_integer(std::string_view s) { return parse_exact<int64_t>(strip_blanks_and_plus(s)); }
 
 std::optional<std::vector<double>> parse_number_list(std::string_view s) {
   // Mitsuba separates list items by commas and/or whitespace.

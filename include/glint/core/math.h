@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 
 namespace glint {
@@ -25,6 +26,15 @@ constexpr T sqr(T x) { return x * x; }
 // 2D cross product (signed parallelogram area).
 template <class T>
 constexpr T cross2(glm::vec<2, T> a, glm::vec<2, T> b) { return a.x * b.y - a.y * b.x; }
+
+// i mod n in [0, n) for n > 0 and i of either sign (the built-in % truncates towards
+// zero): the one integer wrap of tiling maps, textures and periodic tables. Computed in
+// T, so the int and int64_t versions give the same value wherever both are defined.
+template <std::integral T>
+constexpr T wrap_mod(T i, T n) {
+  const T r = i % n;
+  return r < 0 ? r + n : r;
+}
 
 // A 2x2 matrix stored by columns: m[0] = first column. GLM's mat2 is column-major too.
 using Mat2 = glm::dmat2;

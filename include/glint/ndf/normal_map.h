@@ -92,10 +92,7 @@ class NormalMap {
 
   size_t bytes() const { return (m_sx.capacity() + m_sy.capacity()) * sizeof(float); }
 
-  static int wrap(int i, int n) {
-    int r = i % n;
-    return r < 0 ? r + n : r;
-  }
+  static int wrap(int i, int n) { return wrap_mod(i, n); }
 
  private:
   size_t index(int x, int y) const { return size_t(y) * size_t(m_width) + size_t(x); }

@@ -81,7 +81,7 @@ void generate_waves(const GeneratorSpec& spec, NormalMap& map) {
     sine[size_t(j)] = float(std::sin(kPi * double(j) / size));
     cosine[size_t(j)] = float(std::cos(kPi * double(j) / size));
   }
-  auto mod = [period](int64_t v) { return ((v % period) + period) % period; };
+  auto mod = [period](int64_t v) { return wrap_mod(v, period); };
 
   // Blocks of kRows × kCols texels: the x part of each wave is tabulated once per block
   // and reused for its rows; the inner loop is a vectorizable multiply-add.
