@@ -47,12 +47,8 @@ struct Placed {
   std::set<std::string> seeds;
 };
 
-}  // namespace
-
-MergeResult merge_images(const std::vector<MergeInput>& inputs, const MergeOptions& options) {
-  if (inputs.empty()) throw Error("merge: no input images");
-
-  // Placement, weights and seeds of every input; they must share the film and channels.
+// Placement, weights and seeds of every input; they must share the film and channels.
+std::vector<Placed> place_inputs(const std::vector<MergeInput>& inputs, const MergeOptions& options) {
   std::vector<Placed> placed;
   for (const MergeInput& in : inputs) {
     Placed p{&in, film_placement(in.image, in.metadata, in.name), 0, 1.0, seeds_of(in)};
@@ -76,8 +72,11 @@ MergeResult merge_images(const std::vector<MergeInput>& inputs, const MergeOptio
                   std::to_string(in.image.channels));
     placed.push_back(std::move(p));
   }
+  return placed;
+}
 
-  // Overlapping windows must come from different sample streams.
+// Overlapping windows must come from different sample streams.
+void check_seed_independence(const std::vector<Placed>& placed) {
   for (size_t i = 0; i < placed.size(); ++i)
     for (size_t j = i + 1; j < placed.size(); ++j) {
       const Placed &a = placed[i], &b = placed[j];
@@ -89,8 +88,10 @@ MergeResult merge_images(const std::vector<MergeInput>& inputs, const MergeOptio
                       to_string(b.place.crop) + "): their samples are identical, not independent; "
                       "render the parts with different --seed values");
     }
+}
 
-  // Output window: the union bounding box.
+// Output window: the union bounding box.
+PixelWindow union_window(const std::vector<Placed>& placed) {
   PixelWindow box = placed.front().place.crop;
   for (const Placed& p : placed) {
     const PixelWindow& c = p.place.crop;
@@ -100,12 +101,22 @@ MergeResult merge_images(const std::vector<MergeInput>& inputs, const MergeOptio
     box.w = x1 - box.x;
     box.h = y1 - box.y;
   }
+  return box;
+}
 
-  // Weighted sums per pixel.
-  const int nc = inputs.front().image.channels;
+// Weighted sums per pixel of the output window.
+struct WeightedSums {
+  std::vector<double> sum, wsum;
+  std::vector<int64_t> spp;
+};
+
+WeightedSums accumulate(const std::vector<Placed>& placed, const PixelWindow& box, int nc) {
   const size_t npix = size_t(box.w) * size_t(box.h);
-  std::vector<double> sum(npix * size_t(nc), 0.0), wsum(npix, 0.0);
-  std::vector<int64_t> spp(npix, 0);
+  WeightedSums ws{std::vector<double>(npix * size_t(nc), 0.0), std::vector<double>(npix, 0.0),
+                  std::vector<int64_t>(npix, 0)};
+  std::vector<double>& sum = ws.sum;
+  std::vector<double>& wsum = ws.wsum;
+  std::vector<int64_t>& spp = ws.spp;
   for (const Placed& p : placed) {
     const Image& im = p.input->image;
     const int ox = p.place.crop.x - box.x, oy = p.place.crop.y - box.y;
@@ -117,11 +128,17 @@ MergeResult merge_images(const std::vector<MergeInput>& inputs, const MergeOptio
         spp[o] += p.spp;
       }
   }
+  return ws;
+}
 
-  MergeResult r;
-  r.window = box;
-  r.film_w = placed.front().place.film_w;
-  r.film_h = placed.front().place.film_h;
+// The means into r.image, the per-pixel sample range and the uncovered pixels (an error
+// unless allow_holes).
+void resolve_pixels(const WeightedSums& ws, const PixelWindow& box, int nc, const MergeOptions& options,
+                    MergeResult& r) {
+  const std::vector<double>& sum = ws.sum;
+  const std::vector<double>& wsum = ws.wsum;
+  const std::vector<int64_t>& spp = ws.spp;
+  const size_t npix = size_t(box.w) * size_t(box.h);
   r.image.width = box.w;
   r.image.height = box.h;
   r.image.channels = nc;
@@ -151,22 +168,27 @@ MergeResult merge_images(const std::vector<MergeInput>& inputs, const MergeOptio
     if (!options.allow_holes) throw Error(what + "; render that window too, or pass --allow-holes");
     r.warnings.push_back(what + "; filled with 0");
   }
+}
 
-  // Inputs should be renders of one configuration; paths may differ between machines, so
-  // a difference is only a warning.
+// Inputs should be renders of one configuration; paths may differ between machines, so
+// a difference is only a warning.
+void warn_configuration_differences(const std::vector<MergeInput>& inputs, std::vector<std::string>& warnings) {
   for (const char* key : {"glint:scene", "glint:defines", "glint:integrator"}) {
     const std::string* v0 = find(inputs.front().metadata, key);
     for (const MergeInput& in : inputs) {
       const std::string* v = find(in.metadata, key);
       if ((v == nullptr) != (v0 == nullptr) || (v && *v != *v0)) {
-        r.warnings.push_back(std::string("inputs differ in ") + key + ": " + inputs.front().name + " has '" +
-                             (v0 ? *v0 : "") + "', " + in.name + " has '" + (v ? *v : "") + "'");
+        warnings.push_back(std::string("inputs differ in ") + key + ": " + inputs.front().name + " has '" +
+                           (v0 ? *v0 : "") + "', " + in.name + " has '" + (v ? *v : "") + "'");
         break;
       }
     }
   }
+}
 
-  // Metadata.
+// Metadata.
+void write_merged_metadata(const std::vector<Placed>& placed, const PixelWindow& box, const MergeOptions& options,
+                           MergeResult& r) {
   bool all_spp = true, interrupted = false;
   std::set<std::string> seeds, scenes;
   std::string from;
@@ -192,6 +214,24 @@ MergeResult merge_images(const std::vector<MergeInput>& inputs, const MergeOptio
   if (scenes.size() == 1 && !scenes.begin()->empty()) m["glint:scene"] = *scenes.begin();
   if (options.equal_weights) m["glint:merge_weights"] = "equal";
   if (r.holes > 0) m["glint:holes"] = std::to_string(r.holes);
+}
+
+}  // namespace
+
+MergeResult merge_images(const std::vector<MergeInput>& inputs, const MergeOptions& options) {
+  if (inputs.empty()) throw Error("merge: no input images");
+  const std::vector<Placed> placed = place_inputs(inputs, options);
+  check_seed_independence(placed);
+  const PixelWindow box = union_window(placed);
+  const int nc = inputs.front().image.channels;
+
+  MergeResult r;
+  r.window = box;
+  r.film_w = placed.front().place.film_w;
+  r.film_h = placed.front().place.film_h;
+  resolve_pixels(accumulate(placed, box, nc), box, nc, options, r);
+  warn_configuration_differences(inputs, r.warnings);
+  write_merged_metadata(placed, box, options, r);
   if (r.min_spp == std::numeric_limits<int64_t>::max()) r.min_spp = 0;
   return r;
 }
