@@ -4,7 +4,9 @@
 #include <glint/core/error.h>
 #include <glint/scene_io/scene_desc.h>
 
-#include "scene_parser_internal.h"
+#include "core/text.h"
+#include "scene_io/plugin_schema.h"
+#include "scene_io/scene_parser_internal.h"
 
 #include <pugixml.hpp>
 
@@ -20,291 +22,7 @@ namespace glint {
 namespace fs = std::filesystem;
 using namespace scene_detail;
 
-// ---- Properties ------------------------------------------------------------------
-
 namespace {
-
-std::string where(const std::string& file, int line) { return file + ":" + std::to_string(line); }
-
-const char* value_kind_name(const PropertyValue& v) {
-  switch (v.index()) {
-    case 0: return "float";
-    case 1: return "boolean";
-    case 2: return "integer";
-    case 3: return "string";
-    case 4: return "rgb";
-    case 5: return "point/vector";
-    case 6: return "texture";
-    case 7: return "bsdf";
-    default: return "transform";
-  }
-}
-
-[[noreturn]] void wrong_type(const std::string& name, const Properties::Entry& e, const char* want) {
-  throw Error(where(e.file, e.line) + ": parameter '" + name + "' must be " + want + ", got " +
-              value_kind_name(e.value));
-}
-
-}  // namespace
-
-void Properties::set(const std::string& name, PropertyValue value, const std::string& file, int line) {
-  auto it = m_entries.find(name);
-  if (it != m_entries.end())
-    throw Error(where(file, line) + ": duplicate parameter '" + name + "' (first set at " +
-                where(it->second.file, it->second.line) + ")");
-  m_entries.emplace(name, Entry{std::move(value), file, line, false});
-}
-
-const Properties::Entry* Properties::find(const std::string& name) const {
-  auto it = m_entries.find(name);
-  if (it == m_entries.end()) return nullptr;
-  it->second.queried = true;
-  return &it->second;
-}
-
-double Properties::get_float(const std::string& name, double def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* d = std::get_if<double>(&e->value)) return *d;
-  if (auto* i = std::get_if<int64_t>(&e->value)) return static_cast<double>(*i);
-  wrong_type(name, *e, "a float");
-}
-
-int64_t Properties::get_int(const std::string& name, int64_t def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* i = std::get_if<int64_t>(&e->value)) return *i;
-  wrong_type(name, *e, "an integer");
-}
-
-bool Properties::get_bool(const std::string& name, bool def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* b = std::get_if<bool>(&e->value)) return *b;
-  wrong_type(name, *e, "a boolean");
-}
-
-std::string Properties::get_string(const std::string& name, const std::string& def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* s = std::get_if<std::string>(&e->value)) return *s;
-  wrong_type(name, *e, "a string");
-}
-
-glm::vec3 Properties::get_rgb(const std::string& name, glm::vec3 def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* c = std::get_if<Rgb>(&e->value)) return c->value;
-  wrong_type(name, *e, "an rgb colour");
-}
-
-glm::vec3 Properties::get_vec3(const std::string& name, glm::vec3 def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* v = std::get_if<glm::vec3>(&e->value)) return *v;
-  wrong_type(name, *e, "a point or vector");
-}
-
-glm::mat4 Properties::get_transform(const std::string& name, const glm::mat4& def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* m = std::get_if<glm::mat4>(&e->value)) return *m;
-  wrong_type(name, *e, "a transform");
-}
-
-std::vector<std::string> Properties::unqueried() const {
-  std::vector<std::string> out;
-  for (const auto& [name, e] : m_entries)
-    if (!e.queried) out.push_back(name);
-  return out;
-}
-
-// ---- named IORs and conductors (Mitsuba 3 documentation) -------------------------------
-
-std::optional<double> lookup_ior(const std::string& name) {
-  static const std::map<std::string, double> kIors = {
-      {"vacuum", 1.0},          {"helium", 1.00004},         {"hydrogen", 1.00013},
-      {"air", 1.00028},         {"carbon dioxide", 1.00045}, {"water", 1.3330},
-      {"acetone", 1.36},        {"ethanol", 1.361},          {"carbon tetrachloride", 1.461},
-      {"glycerol", 1.4729},     {"benzene", 1.501},          {"silicone oil", 1.52045},
-      {"bromine", 1.661},       {"water ice", 1.31},         {"fused quartz", 1.458},
-      {"pyrex", 1.470},         {"acrylic glass", 1.49},     {"polypropylene", 1.49},
-      {"bk7", 1.5046},          {"sodium chloride", 1.544},  {"amber", 1.55},
-      {"pet", 1.5750},          {"diamond", 2.419},
-  };
-  auto it = kIors.find(name);
-  if (it == kIors.end()) return std::nullopt;
-  return it->second;
-}
-
-const std::vector<std::string>& mitsuba_conductor_names() {
-  static const std::vector<std::string> kConductors = {
-      "none", "a-C", "Ag", "Al", "AlAs", "AlAs_palik", "AlSb", "AlSb_palik", "Au", "Be",
-      "Be_palik", "Cr", "CsI", "CsI_palik", "Cu", "Cu_palik", "Cu2O", "Cu2O_palik", "CuO",
-      "CuO_palik", "d-C", "d-C_palik", "Hg", "Hg_palik", "HgTe", "HgTe_palik", "Ir",
-      "Ir_palik", "K", "K_palik", "Li", "Li_palik", "MgO", "MgO_palik", "Mo", "Mo_palik",
-      "Na_palik", "Nb", "Nb_palik", "Ni_palik", "Rh", "Rh_palik", "Se", "Se_palik", "SiC",
-      "SiC_palik", "SnTe", "SnTe_palik", "Ta", "Ta_palik", "Te", "Te_palik", "ThF4",
-      "ThF4_palik", "TiC", "TiC_palik", "TiN", "TiN_palik", "TiO2", "TiO2_palik", "VC",
-      "VC_palik", "V_palik", "VN", "VN_palik", "W",
-  };
-  return kConductors;
-}
-
-bool is_known_conductor(const std::string& name) {
-  const auto& names = mitsuba_conductor_names();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-// ---- the plugin table --------------------------------------------------------------
-
-namespace {
-
-enum class Kind {
-  Float, Int, Bool, String,
-  Choice,          // a string from ParamSpec::choices ("a|b|c")
-  Path,            // a string: a file, resolved against the XML's directory, must exist
-  MapSpec,         // a Path or a normal-map generator spec ("scratches:8192:seed=3")
-  Conductor,       // a string: a Mitsuba conductor name
-  Ior,             // a float or a named IOR, stored as a float
-  Color,           // rgb, grey spectrum or float
-  ColorOrTexture,  // Color or a bitmap texture
-  Texture,         // a bitmap texture
-  Point, Vector, Transform,
-};
-
-enum class Range { Any, Positive, NonNegative };
-
-struct ParamSpec {
-  const char* name;
-  Kind kind;
-  Range range = Range::Any;
-  bool required = false;
-  const char* choices = nullptr;
-};
-
-struct PluginSpec {
-  const char* category;
-  const char* type;
-  std::vector<ParamSpec> params;
-};
-
-const std::vector<PluginSpec>& plugin_table() {
-  using K = Kind;
-  using R = Range;
-  static const std::vector<PluginSpec> kPlugins = {
-      {"sensor", "perspective",
-       {{"fov", K::Float, R::Positive}, {"fov_axis", K::Choice, R::Any, false, "x|y|diagonal|smaller|larger"},
-        {"near_clip", K::Float, R::Positive}, {"far_clip", K::Float, R::Positive},
-        {"to_world", K::Transform}}},
-      {"film", "hdrfilm",
-       {{"width", K::Int, R::Positive}, {"height", K::Int, R::Positive},
-        {"pixel_format", K::Choice, R::Any, false, "rgb|rgba"},
-        {"file_format", K::Choice, R::Any, false, "openexr|exr"},
-        {"component_format", K::Choice, R::Any, false, "float16|float32"}}},
-      {"rfilter", "box", {}},
-      {"rfilter", "gaussian", {{"stddev", K::Float, R::Positive}}},
-      {"rfilter", "tent", {{"radius", K::Float, R::Positive}}},
-      {"sampler", "independent",
-       {{"sample_count", K::Int, R::Positive}, {"seed", K::Int, R::NonNegative}}},
-      {"sampler", "stratified",
-       {{"sample_count", K::Int, R::Positive}, {"seed", K::Int, R::NonNegative},
-        {"jitter", K::Bool}}},
-      {"integrator", "path",
-       {{"max_depth", K::Int}, {"rr_depth", K::Int, R::Positive}, {"hide_emitters", K::Bool}}},
-      {"shape", "obj",
-       {{"filename", K::Path, R::Any, true}, {"to_world", K::Transform}, {"flip_normals", K::Bool},
-        {"face_normals", K::Bool}}},
-      {"shape", "ply",
-       {{"filename", K::Path, R::Any, true}, {"to_world", K::Transform}, {"flip_normals", K::Bool},
-        {"face_normals", K::Bool}}},
-      {"shape", "rectangle", {{"to_world", K::Transform}, {"flip_normals", K::Bool}}},
-      {"shape", "cube", {{"to_world", K::Transform}, {"flip_normals", K::Bool}}},
-      {"shape", "disk", {{"to_world", K::Transform}, {"flip_normals", K::Bool}}},
-      {"shape", "sphere",
-       {{"center", K::Point}, {"radius", K::Float, R::Positive}, {"to_world", K::Transform},
-        {"flip_normals", K::Bool}}},
-      {"bsdf", "diffuse", {{"reflectance", K::ColorOrTexture}}},
-      {"bsdf", "conductor",
-       {{"material", K::Conductor}, {"eta", K::Color}, {"k", K::Color},
-        {"specular_reflectance", K::ColorOrTexture}}},
-      {"bsdf", "roughconductor",
-       {{"material", K::Conductor}, {"eta", K::Color}, {"k", K::Color},
-        {"specular_reflectance", K::ColorOrTexture},
-        {"distribution", K::Choice, R::Any, false, "ggx"}, {"alpha", K::Float, R::NonNegative},
-        {"alpha_u", K::Float, R::NonNegative}, {"alpha_v", K::Float, R::NonNegative},
-        {"sample_visible", K::Bool}}},
-      {"bsdf", "dielectric",
-       {{"int_ior", K::Ior, R::Positive}, {"ext_ior", K::Ior, R::Positive},
-        {"specular_reflectance", K::ColorOrTexture}, {"specular_transmittance", K::ColorOrTexture}}},
-      {"bsdf", "roughdielectric",
-       {{"int_ior", K::Ior, R::Positive}, {"ext_ior", K::Ior, R::Positive},
-        {"specular_reflectance", K::ColorOrTexture}, {"specular_transmittance", K::ColorOrTexture},
-        {"distribution", K::Choice, R::Any, false, "ggx"}, {"alpha", K::Float, R::NonNegative},
-        {"alpha_u", K::Float, R::NonNegative}, {"alpha_v", K::Float, R::NonNegative},
-        {"sample_visible", K::Bool}}},
-      {"bsdf", "twosided", {}},
-      {"bsdf", "normalmap", {{"normalmap", K::Texture, R::Any, true}}},
-      // The glint material (material.cpp, glint_bsdf.h; docs/scene-format.md).
-      {"bsdf", "glint",
-       {{"normalmap", K::MapSpec, R::Any, true}, {"tiling", K::Float, R::Positive},
-        {"alpha", K::Float, R::NonNegative}, {"alpha_u", K::Float, R::NonNegative},
-        {"alpha_v", K::Float, R::NonNegative}, {"material", K::Conductor}, {"eta", K::Color},
-        {"k", K::Color}, {"int_ior", K::Ior, R::Positive}, {"ext_ior", K::Ior, R::Positive},
-        {"mode", K::Choice, R::Any, false, "rough|conservative"}, {"green_down", K::Bool},
-        {"lattice_sigma", K::Float, R::NonNegative}, {"highlight_cells", K::Float, R::NonNegative}}},
-      {"emitter", "point",
-       {{"intensity", K::Color}, {"position", K::Point}, {"to_world", K::Transform}}},
-      {"emitter", "spot",
-       {{"intensity", K::Color}, {"cutoff_angle", K::Float, R::Positive},
-        {"beam_width", K::Float, R::Positive}, {"to_world", K::Transform}}},
-      {"emitter", "area", {{"radiance", K::Color}}},
-      {"emitter", "directional",
-       {{"irradiance", K::Color}, {"direction", K::Vector}, {"to_world", K::Transform}}},
-      {"emitter", "envmap",
-       {{"filename", K::Path, R::Any, true}, {"scale", K::Float, R::NonNegative},
-        {"to_world", K::Transform}}},
-      {"emitter", "constant", {{"radiance", K::Color}}},
-      {"texture", "bitmap",
-       {{"filename", K::Path, R::Any, true}, {"raw", K::Bool},
-        {"filter_type", K::Choice, R::Any, false, "bilinear|nearest"},
-        {"wrap_mode", K::Choice, R::Any, false, "repeat|mirror|clamp"}}},
-  };
-  return kPlugins;
-}
-
-const PluginSpec* find_plugin(const std::string& category, const std::string& type) {
-  for (const PluginSpec& p : plugin_table())
-    if (category == p.category && type == p.type) return &p;
-  return nullptr;
-}
-
-std::string plugin_types(const std::string& category) {
-  std::string out;
-  for (const PluginSpec& p : plugin_table())
-    if (category == p.category) out += (out.empty() ? "" : ", ") + std::string(p.type);
-  return out;
-}
-
-bool choice_ok(const char* choices, const std::string& v) {
-  std::string_view c(choices);
-  size_t i = 0;
-  while (i <= c.size()) {
-    size_t j = c.find('|', i);
-    if (j == std::string_view::npos) j = c.size();
-    if (c.substr(i, j - i) == v) return true;
-    i = j + 1;
-  }
-  return false;
-}
-
-bool is_generator_spec(const std::string& s) {
-  static const char* kGenerators[] = {"scratches", "brushed", "flakes", "bumps", "waves", "flat"};
-  const std::string head = s.substr(0, s.find(':'));
-  for (const char* g : kGenerators)
-    if (head == g) return true;
-  return false;
-}
 
 glm::vec3 to_vec3(glm::dvec3 v) { return glm::vec3(v); }
 
@@ -347,7 +65,7 @@ class Parser {
     pugi::xml_document doc;
     pugi::xml_parse_result res = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
     if (!res)
-      throw Error(where(name, src.line_of(res.offset)) + ": malformed XML: " + res.description());
+      throw Error(file_line(name, src.line_of(res.offset)) + ": malformed XML: " + res.description());
     pugi::xml_node root = doc.document_element();
     if (std::string(root.name()) != "scene")
       fail(src, root, "the root element must be <scene>, got <" + std::string(root.name()) + ">");
@@ -368,7 +86,7 @@ class Parser {
   // ---- helpers ----
 
   [[noreturn]] void fail(const Source& src, pugi::xml_node node, const std::string& msg) const {
-    throw Error(where(src.name, src.line_of(node.offset_debug())) + ": " + msg);
+    throw Error(file_line(src.name, src.line_of(node.offset_debug())) + ": " + msg);
   }
 
   int line(const Source& src, pugi::xml_node node) const { return src.line_of(node.offset_debug()); }
@@ -651,10 +369,25 @@ class Parser {
   // Checks a value against the plugin's table entry, converts it, and stores it.
   void add_param(const Source& src, pugi::xml_node c, Plugin& p, const std::string& name, PropertyValue v,
                  const std::string& tag = "") {
+    const ParamSpec& spec = param_spec(src, c, p, name);
+    convert_to_kind(src, c, p, name, spec, v, tag);
+    check_range(src, c, p, name, spec, v);
+    p.props.set(name, std::move(v), src.name, line(src, c));
+  }
+
+  // The table's entry for parameter `name` of p; unknown parameters are an error.
+  const ParamSpec& param_spec(const Source& src, pugi::xml_node c, const Plugin& p, const std::string& name) const {
     const ParamSpec* spec = nullptr;
     for (const ParamSpec& s : p.spec->params)
       if (name == s.name) spec = &s;
     if (!spec) fail(src, c, "unknown parameter '" + name + "' of " + p.label());
+    return *spec;
+  }
+
+  // Checks v against the parameter's kind and converts it to the stored form (integers to
+  // floats, names to IORs, greys to rgb, paths resolved).
+  void convert_to_kind(const Source& src, pugi::xml_node c, const Plugin& p, const std::string& name,
+                       const ParamSpec& spec, PropertyValue& v, const std::string& tag) const {
     auto bad_type = [&](const char* want) {
       fail(src, c, "parameter '" + name + "' of " + p.label() + " must be " + want + ", got <" +
                        (tag.empty() ? std::string(value_kind_name(v)) : tag) + ">");
@@ -662,7 +395,7 @@ class Parser {
     auto* d = std::get_if<double>(&v);
     auto* i = std::get_if<int64_t>(&v);
     auto* s = std::get_if<std::string>(&v);
-    switch (spec->kind) {
+    switch (spec.kind) {
       case Kind::Float:
         if (i) v = static_cast<double>(*i);
         else if (!d) bad_type("a <float>");
@@ -678,15 +411,15 @@ class Parser {
         break;
       case Kind::Choice:
         if (!s) bad_type("a <string>");
-        if (!choice_ok(spec->choices, *s))
+        if (!choice_ok(spec.choices, *s))
           fail(src, c, "bad value '" + *s + "' for '" + name + "' of " + p.label() + " (expected one of " +
-                           spec->choices + ")");
+                           spec.choices + ")");
         break;
       case Kind::Path:
       case Kind::MapSpec: {
         if (!s) bad_type("a <string>");
         if (s->empty()) fail(src, c, "empty file name for '" + name + "' of " + p.label());
-        if (spec->kind == Kind::MapSpec && is_generator_spec(*s)) break;
+        if (spec.kind == Kind::MapSpec && is_generator_spec(*s)) break;
         const fs::path path = resolve(src, *s);
         if (!fs::exists(path)) fail(src, c, p.label() + ": file not found: '" + path.string() + "'");
         v = path.string();
@@ -710,43 +443,47 @@ class Parser {
       case Kind::ColorOrTexture:
         if (d) v = Rgb{glm::vec3(static_cast<float>(*d))};
         else if (i) v = Rgb{glm::vec3(static_cast<float>(*i))};
-        else if (spec->kind == Kind::ColorOrTexture && std::holds_alternative<TextureRef>(v)) break;
+        else if (spec.kind == Kind::ColorOrTexture && std::holds_alternative<TextureRef>(v)) break;
         else if (!std::holds_alternative<Rgb>(v))
-          bad_type(spec->kind == Kind::Color ? "an <rgb>" : "an <rgb> or a <texture>");
+          bad_type(spec.kind == Kind::Color ? "an <rgb>" : "an <rgb> or a <texture>");
         break;
       case Kind::Texture:
         if (!std::holds_alternative<TextureRef>(v)) bad_type("a <texture>");
         break;
       case Kind::Point:
       case Kind::Vector:
-        if (!std::holds_alternative<glm::vec3>(v) || (spec->kind == Kind::Point && tag == "vector") ||
-            (spec->kind == Kind::Vector && tag == "point"))
-          bad_type(spec->kind == Kind::Point ? "a <point>" : "a <vector>");
+        if (!std::holds_alternative<glm::vec3>(v) || (spec.kind == Kind::Point && tag == "vector") ||
+            (spec.kind == Kind::Vector && tag == "point"))
+          bad_type(spec.kind == Kind::Point ? "a <point>" : "a <vector>");
         break;
       case Kind::Transform:
         if (!std::holds_alternative<glm::mat4>(v)) bad_type("a <transform>");
         break;
     }
-    if (spec->range != Range::Any) {
+  }
+
+  // Positive / NonNegative parameters.
+  void check_range(const Source& src, pugi::xml_node c, const Plugin& p, const std::string& name,
+                   const ParamSpec& spec, const PropertyValue& v) const {
+    if (spec.range != Range::Any) {
       double x = 0.0;
       if (auto* dd = std::get_if<double>(&v)) x = *dd;
       else if (auto* ii = std::get_if<int64_t>(&v)) x = static_cast<double>(*ii);
-      const bool ok = spec->range == Range::Positive ? x > 0.0 : x >= 0.0;
+      const bool ok = spec.range == Range::Positive ? x > 0.0 : x >= 0.0;
       if (!ok) {
         std::ostringstream os;
         os << "bad value " << x << " for '" << name << "' of " << p.label()
-           << (spec->range == Range::Positive ? " (must be > 0)" : " (must be >= 0)");
+           << (spec.range == Range::Positive ? " (must be > 0)" : " (must be >= 0)");
         fail(src, c, os.str());
       }
     }
-    p.props.set(name, std::move(v), src.name, line(src, c));
   }
 
   // Reports parameters the builder did not consume (the table and builders disagree).
   void check_unused(const Plugin& p) const {
     for (const std::string& n : p.props.unqueried()) {
       const Properties::Entry* e = p.props.find(n);
-      throw Error(where(e->file, e->line) + ": unknown parameter '" + n + "' of " + p.label());
+      throw Error(file_line(e->file, e->line) + ": unknown parameter '" + n + "' of " + p.label());
     }
   }
 

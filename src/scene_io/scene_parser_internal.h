@@ -1,7 +1,9 @@
-// scene_parser_internal.h — helpers shared by scene_parser.cpp and transform_parser.cpp.
+// scene_parser_internal.h — helpers shared by the scene parser's sources (scene_parser.cpp,
+// properties.cpp, transform_parser.cpp).
 #pragma once
 
 #include <glint/core/math.h>
+#include <glint/scene_io/scene_desc.h>
 
 #include <cstdint>
 #include <optional>
@@ -9,6 +11,9 @@
 #include <vector>
 
 namespace glint::scene_detail {
+
+// The XML element name of a value's type ("float", "rgb", ...), for messages.
+const char* value_kind_name(const PropertyValue& v);
 
 // Strict: the whole string (surrounding blanks allowed) must be one finite number.
 std::optional<double> parse_number(std::string_view s);
