@@ -3,17 +3,17 @@
 
 #include <glint/core/error.h>
 
+#include "core/text.h"
+#include "scene_io/ply_check.h"
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <cctype>
-#include <charconv>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <new>
 #include <string>
@@ -26,214 +26,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
-// For echoing file content in a one-line message: at most 32 characters, non-printable as '?'.
-std::string printable(std::string_view s) {
-  std::string out(s.substr(0, 32));
-  for (char& c : out)
-    if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
-  return out;
-}
-
 bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 bool finite(const glm::vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 std::string vec_string(const glm::vec3& v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "(%g, %g, %g)", double(v.x), double(v.y), double(v.z));
   return buf;
-}
-
-// ---- PLY structure check -------------------------------------------------------
-// Assimp's PLY reader sizes its buffers from the header's element counts and each list's
-// count without comparing them to the file size, so a corrupt file can make it allocate
-// gigabytes. This walk checks that every element fits in the file first (values are not
-// decoded, only list counts).
-
-struct PlyType {
-  int size = 0;  // bytes in binary files; 0 = unknown type
-  bool is_signed = false;
-  bool is_integer = false;
-};
-
-PlyType ply_type(std::string_view t) {
-  if (t == "char" || t == "int8") return {1, true, true};
-  if (t == "uchar" || t == "uint8") return {1, false, true};
-  if (t == "short" || t == "int16") return {2, true, true};
-  if (t == "ushort" || t == "uint16") return {2, false, true};
-  if (t == "int" || t == "int32") return {4, true, true};
-  if (t == "uint" || t == "uint32") return {4, false, true};
-  if (t == "float" || t == "float32") return {4, true, false};
-  if (t == "double" || t == "float64") return {8, true, false};
-  return {};
-}
-
-struct PlyProperty {
-  bool list = false;
-  PlyType count;  // list length type
-  PlyType item;   // value type (list items)
-};
-
-struct PlyElement {
-  std::string name;
-  uint64_t count = 0;
-  std::vector<PlyProperty> properties;
-};
-
-std::vector<std::string_view> split_words(std::string_view line) {
-  std::vector<std::string_view> words;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-    const size_t start = i;
-    while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-    if (i > start) words.push_back(line.substr(start, i - start));
-  }
-  return words;
-}
-
-// Reads an unsigned list length of type `t` at data[pos] (binary); false if negative.
-bool read_binary_count(const std::string& data, size_t pos, PlyType t, bool big_endian, uint64_t& n) {
-  uint64_t v = 0;
-  for (int b = 0; b < t.size; ++b) {
-    const auto byte = static_cast<unsigned char>(data[pos + size_t(big_endian ? b : t.size - 1 - b)]);
-    v = (v << 8) | byte;
-  }
-  if (t.is_signed && (v >> (8 * t.size - 1)) != 0) return false;
-  n = v;
-  return true;
-}
-
-void check_ply_structure(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto fail = [&](const std::string& why) { throw Error(what + ": corrupt PLY file: " + why); };
-
-  // Header: "ply", "format ...", then element/property lines up to "end_header".
-  std::vector<PlyElement> elements;
-  enum class Format { ascii, binary_le, binary_be } format = Format::ascii;
-  size_t pos = 0, line_no = 0;
-  bool header_done = false;
-  while (pos < data.size() && !header_done) {
-    size_t eol = data.find('\n', pos);
-    if (eol == std::string::npos) eol = data.size();
-    const auto words = split_words(std::string_view(data).substr(pos, eol - pos));
-    pos = std::min(eol + 1, data.size());
-    ++line_no;
-    const std::string at = "header line " + std::to_string(line_no);
-    if (line_no == 1) {
-      // Assimp takes any file starting with "ply" as PLY; others it rejects itself.
-      if (data.compare(0, 3, "ply") != 0 && data.compare(0, 3, "PLY") != 0) return;
-      if (words.size() != 1 || words[0].size() != 3) fail("first line is not 'ply'");
-      continue;
-    }
-    if (words.empty() || words[0] == "comment" || words[0] == "obj_info") continue;
-    if (words[0] == "end_header") {
-      header_done = true;
-    } else if (words[0] == "format" && words.size() >= 2) {
-      if (words[1] == "ascii") format = Format::ascii;
-      else if (words[1] == "binary_little_endian") format = Format::binary_le;
-      else if (words[1] == "binary_big_endian") format = Format::binary_be;
-      else fail(at + ": unknown format '" + printable(words[1]) + "'");
-    } else if (words[0] == "element" && words.size() == 3) {
-      PlyElement e;
-      e.name = printable(words[1]);
-      const auto [end, ec] = std::from_chars(words[2].data(), words[2].data() + words[2].size(), e.count);
-      if (ec != std::errc() || end != words[2].data() + words[2].size())
-        fail(at + ": bad element count '" + printable(words[2]) + "'");
-      elements.push_back(std::move(e));
-    } else if (words[0] == "property" && !elements.empty()) {
-      PlyProperty prop;
-      if (words.size() == 5 && words[1] == "list") {
-        prop.list = true;
-        prop.count = ply_type(words[2]);
-        prop.item = ply_type(words[3]);
-        if (prop.count.size == 0 || prop.item.size == 0 || !prop.count.is_integer)
-          fail(at + ": unsupported list types");
-      } else if (words.size() == 3) {
-        prop.item = ply_type(words[1]);
-        if (prop.item.size == 0) fail(at + ": unknown property type '" + printable(words[1]) + "'");
-      } else {
-        fail(at + ": malformed property");
-      }
-      elements.back().properties.push_back(prop);
-    } else {
-      // Assimp's header parser can loop forever on garbage, so it never sees any.
-      fail(at + ": unexpected '" + printable(words[0]) + "'");
-    }
-  }
-  if (!header_done) fail("no end_header");
-
-  const size_t size = data.size();
-  for (const PlyElement& e : elements) {
-    // Fast bound first: a binary element takes at least the bytes of its scalars and list
-    // lengths, an ASCII one two characters per property (value and separator).
-    uint64_t min_bytes = 0;
-    bool fixed = true;
-    for (const PlyProperty& p : e.properties) {
-      min_bytes += format == Format::ascii ? 2u : uint64_t(p.list ? p.count.size : p.item.size);
-      fixed = fixed && !p.list;
-    }
-    const uint64_t left = size - pos;
-    if (e.count > left || (min_bytes > 0 && e.count > left / min_bytes))
-      fail("the header declares " + std::to_string(e.count) + " " + e.name + " elements but only " +
-           std::to_string(left) + " bytes follow");
-    const std::string past = "element '" + e.name + "' runs past the end of the file (truncated?)";
-    if (format != Format::ascii) {
-      if (fixed) {
-        pos += size_t(e.count * min_bytes);
-        continue;
-      }
-      for (uint64_t i = 0; i < e.count; ++i) {
-        for (const PlyProperty& p : e.properties) {
-          if (!p.list) {
-            if (size - pos < size_t(p.item.size)) fail(past);
-            pos += size_t(p.item.size);
-            continue;
-          }
-          uint64_t n = 0;
-          if (size - pos < size_t(p.count.size)) fail(past);
-          if (!read_binary_count(data, pos, p.count, format == Format::binary_be, n))
-            fail("negative list length in element '" + e.name + "'");
-          pos += size_t(p.count.size);
-          if (n > (size - pos) / size_t(p.item.size)) fail(past);
-          pos += size_t(n * uint64_t(p.item.size));
-        }
-      }
-    } else {
-      auto skip_token = [&]() -> std::string_view {
-        while (pos < size && std::isspace(static_cast<unsigned char>(data[pos]))) ++pos;
-        const size_t start = pos;
-        while (pos < size && !std::isspace(static_cast<unsigned char>(data[pos]))) ++pos;
-        if (pos == start) fail(past);
-        return std::string_view(data).substr(start, pos - start);
-      };
-      for (uint64_t i = 0; i < e.count; ++i) {
-        for (const PlyProperty& p : e.properties) {
-          if (!p.list) {
-            skip_token();
-            continue;
-          }
-          const std::string_view t = skip_token();
-          uint64_t n = 0;
-          const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), n);
-          if (ec != std::errc() || end != t.data() + t.size())
-            fail("bad list length '" + printable(t) + "' in element '" + printable(e.name) + "'");
-          if (n > (size - pos) / 2 + 1) fail(past);
-          for (uint64_t k = 0; k < n; ++k) skip_token();
-        }
-      }
-    }
-  }
 }
 
 // Rejects faces without indices or with indices out of range, and recomputes each mesh's
