@@ -12,8 +12,10 @@
 #include <glint/io/image.h>
 #include <glint/ndf/footprint.h>
 #include <glint/ndf/generators.h>
+#include <glint/ndf/ndf_image.h>
 #include <glint/ndf/ndf_query.h>
 #include <glint/ndf/normal_map.h>
+#include <glint/ndf/normal_map_tools.h>
 #include <glint/ndf/slope.h>
 #include <glint/ndf/slope_histogram.h>
 #include <glint/ndf/slope_tree.h>

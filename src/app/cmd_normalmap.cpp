@@ -1,19 +1,14 @@
 // `glint normalmap`: generate a procedural normal map, write it as EXR (and optionally a
 // PNG preview), print one summary line.
 #include "commands.h"
+#include "core/text.h"
 
 #include <glint/core/error.h>
 #include <glint/image/exr.h>
 #include <glint/io/image.h>
 #include <glint/ndf/generators.h>
-#include <glint/ndf/slope.h>
+#include <glint/ndf/normal_map_tools.h>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
-
-#include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,54 +29,6 @@ struct NormalmapOptions {
   std::string output;
   std::string png;
 };
-
-struct SlopeStats {
-  double sum = 0;  // of |slope|
-  double max = 0;
-};
-
-SlopeStats slope_stats(const NormalMap& map) {
-  const float* sx = map.slopes_x();
-  const float* sy = map.slopes_y();
-  return tbb::parallel_reduce(
-      tbb::blocked_range<size_t>(0, map.texel_count()), SlopeStats{},
-      [&](const tbb::blocked_range<size_t>& r, SlopeStats acc) {
-        for (size_t i = r.begin(); i < r.end(); ++i) {
-          const double m = std::hypot(double(sx[i]), double(sy[i]));
-          acc.sum += m;
-          acc.max = std::max(acc.max, m);
-        }
-        return acc;
-      },
-      [](SlopeStats a, const SlopeStats& b) {
-        a.sum += b.sum;
-        a.max = std::max(a.max, b.max);
-        return a;
-      });
-}
-
-bool has_extension(const std::string& path, const std::string& ext) {
-  std::string e = std::filesystem::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return e == ext;
-}
-
-// The (n + 1) / 2 colour encoding of 8-bit normal maps.
-Image normal_colours(const NormalMap& map) {
-  Image image;
-  image.width = map.width();
-  image.height = map.height();
-  image.channels = 3;
-  image.pixels.resize(map.texel_count() * 3);
-  tbb::parallel_for(tbb::blocked_range<int>(0, map.height()), [&](const auto& rows) {
-    for (int y = rows.begin(); y < rows.end(); ++y)
-      for (int x = 0; x < map.width(); ++x) {
-        const glm::vec3 n = slope_to_normal(map.slope_at(x, y));
-        for (int c = 0; c < 3; ++c) image.at(x, y, c) = 0.5f * (n[c] + 1.0f);
-      }
-  });
-  return image;
-}
 
 void run(const NormalmapOptions& o, const CLI::App& cmd) {
   auto num = [](double v) {
@@ -114,9 +61,9 @@ void run(const NormalmapOptions& o, const CLI::App& cmd) {
     spec.count = o.count;
   }
   const std::string canonical = to_string(spec);  // validates before any work
-  if (!has_extension(o.output, ".exr"))
+  if (lower_extension(o.output) != ".exr")
     throw Error("output '" + o.output + "' must end in .exr");
-  if (!o.png.empty() && !has_extension(o.png, ".png"))
+  if (!o.png.empty() && lower_extension(o.png) != ".png")
     throw Error("preview '" + o.png + "' must end in .png");
 
   using Clock = std::chrono::steady_clock;
