@@ -74,7 +74,8 @@ std::string format_number(double x) {
   return buf;
 }
 
-void run_render(const RenderCliOptions& o) {
+// The flags' RenderOptions (seed, cancel flag and progress are set by run_render).
+RenderOptions render_options(const RenderCliOptions& o) {
   RenderOptions ro;
   ro.spp = o.spp;
   ro.time_limit = o.time;
@@ -90,7 +91,57 @@ void run_render(const RenderCliOptions& o) {
   if (o.heuristic == "power") ro.heuristic = MisHeuristic::Power;
   else if (o.heuristic == "balance") ro.heuristic = MisHeuristic::Balance;
   else throw Error("--mis: unknown '" + o.heuristic + "' (power, balance)");
+  return ro;
+}
 
+// The glint:* attributes of the output EXR (what merge and compare read back).
+std::map<std::string, std::string> render_metadata(const RenderCliOptions& o, const SceneDesc& desc,
+                                                   const RenderOptions& ro, const RenderStats& st) {
+  std::map<std::string, std::string> meta{
+      {"glint:scene", o.scene},
+      {"glint:spp", std::to_string(st.spp)},
+      {"glint:seed", std::to_string(ro.seed)},
+      {"glint:render_time", format_number(st.seconds)},
+      {"glint:film", std::to_string(desc.sensor.width) + " " + std::to_string(desc.sensor.height)},
+      {"glint:integrator", "path max_depth=" + std::to_string(desc.integrator.max_depth) +
+                               " rr_depth=" + std::to_string(desc.integrator.rr_depth) +
+                               " direct=" + o.direct + " mis=" + o.heuristic},
+      {"glint:rays", std::to_string(st.rays)},
+      {"glint:glints", o.glints}};
+  if (!o.crop.empty())
+    meta["glint:crop"] = std::to_string(o.crop[0]) + " " + std::to_string(o.crop[1]) + " " +
+                         std::to_string(o.crop[2]) + " " + std::to_string(o.crop[3]);
+  if (!o.defines.empty()) {
+    std::string d;
+    for (const std::string& s : o.defines) d += (d.empty() ? "" : " ") + s;
+    meta["glint:defines"] = d;
+  }
+  if (st.interrupted) meta["glint:interrupted"] = "true";
+  return meta;
+}
+
+// The summary lines on stderr: throughput, memory, and the NDF query counters.
+void print_render_summary(const std::string& output, const Image& image, const RenderStats& st,
+                          const NdfCounters& ndf) {
+  const double mrays = st.seconds > 0.0 ? double(st.rays) / st.seconds * 1e-6 : 0.0;
+  const double msamples = st.seconds > 0.0 ? double(st.samples) / st.seconds * 1e-6 : 0.0;
+  std::fprintf(stderr, "glint: %s%s: %dx%d, %lld spp in %.2f s (%.2f Msamples/s, %.1f Mrays/s), "
+               "peak memory %.0f MiB\n",
+               st.interrupted ? "interrupted, saved " : "wrote ", output.c_str(), image.width,
+               image.height, static_cast<long long>(st.spp), st.seconds, msamples, mrays,
+               peak_memory_mib());
+  if (ndf.queries > 0) {
+    const double q = double(ndf.queries);
+    std::fprintf(stderr, "glint: ndf queries: %.4g (%.3g M/s, %.1f per sample), %.1f nodes/query, "
+                 "%.1f triangles tested/query, %.1f integrated/query\n",
+                 q, st.seconds > 0.0 ? q / st.seconds * 1e-6 : 0.0,
+                 st.samples > 0 ? q / double(st.samples) : 0.0, double(ndf.nodes_visited) / q,
+                 double(ndf.triangles_tested) / q, double(ndf.triangles_integrated) / q);
+  }
+}
+
+void run_render(const RenderCliOptions& o) {
+  RenderOptions ro = render_options(o);
   g_interrupted.store(false);
   ro.cancel = &g_interrupted;
   const auto previous = std::signal(SIGINT, on_sigint);
@@ -124,45 +175,12 @@ void run_render(const RenderCliOptions& o) {
   if (!o.quiet) progress.finish();
   const RenderStats& st = result.stats;
 
-  std::map<std::string, std::string> meta{
-      {"glint:scene", o.scene},
-      {"glint:spp", std::to_string(st.spp)},
-      {"glint:seed", std::to_string(ro.seed)},
-      {"glint:render_time", format_number(st.seconds)},
-      {"glint:film", std::to_string(desc.sensor.width) + " " + std::to_string(desc.sensor.height)},
-      {"glint:integrator", "path max_depth=" + std::to_string(desc.integrator.max_depth) +
-                               " rr_depth=" + std::to_string(desc.integrator.rr_depth) +
-                               " direct=" + o.direct + " mis=" + o.heuristic},
-      {"glint:rays", std::to_string(st.rays)},
-      {"glint:glints", o.glints}};
-  if (!o.crop.empty())
-    meta["glint:crop"] = std::to_string(o.crop[0]) + " " + std::to_string(o.crop[1]) + " " +
-                         std::to_string(o.crop[2]) + " " + std::to_string(o.crop[3]);
-  if (!o.defines.empty()) {
-    std::string d;
-    for (const std::string& s : o.defines) d += (d.empty() ? "" : " ") + s;
-    meta["glint:defines"] = d;
-  }
-  if (st.interrupted) meta["glint:interrupted"] = "true";
+  const std::map<std::string, std::string> meta = render_metadata(o, desc, ro, st);
   const Image image = result.film.develop();
   write_exr(output, image, meta);
   if (!o.no_png) write_png_preview(replace_extension(output, ".png"), image, o.exposure);
 
-  const double mrays = st.seconds > 0.0 ? double(st.rays) / st.seconds * 1e-6 : 0.0;
-  const double msamples = st.seconds > 0.0 ? double(st.samples) / st.seconds * 1e-6 : 0.0;
-  std::fprintf(stderr, "glint: %s%s: %dx%d, %lld spp in %.2f s (%.2f Msamples/s, %.1f Mrays/s), "
-               "peak memory %.0f MiB\n",
-               st.interrupted ? "interrupted, saved " : "wrote ", output.c_str(), image.width,
-               image.height, static_cast<long long>(st.spp), st.seconds, msamples, mrays,
-               peak_memory_mib());
-  if (ndf.queries > 0) {
-    const double q = double(ndf.queries);
-    std::fprintf(stderr, "glint: ndf queries: %.4g (%.3g M/s, %.1f per sample), %.1f nodes/query, "
-                 "%.1f triangles tested/query, %.1f integrated/query\n",
-                 q, st.seconds > 0.0 ? q / st.seconds * 1e-6 : 0.0,
-                 st.samples > 0 ? q / double(st.samples) : 0.0, double(ndf.nodes_visited) / q,
-                 double(ndf.triangles_tested) / q, double(ndf.triangles_integrated) / q);
-  }
+  print_render_summary(output, image, st, ndf);
   if (st.interrupted) throw Interrupted();
 }
 

@@ -80,11 +80,6 @@ Geometry make_geometry(const SlopeTree& tree, const FootprintKernel& kernel, con
   return geo;
 }
 
-int wrap64(int64_t i, int n) {
-  int64_t r = i % n;
-  return int(r < 0 ? r + n : r);
-}
-
 struct SlopeTriangle {
   glm::dvec2 t[3];  // texel-space vertices (unwrapped)
   glm::dvec2 s[3];  // slope-space vertices
@@ -97,8 +92,8 @@ SlopeTriangle slope_triangle(const Geometry& geo, const TexelTriangle& tri) {
   st.t[1] = tri.k == 0 ? glm::dvec2(x + 1, y) : glm::dvec2(x + 1, y + 1);
   st.t[2] = tri.k == 0 ? glm::dvec2(x + 1, y + 1) : glm::dvec2(x, y + 1);
   for (int m = 0; m < 3; ++m) {
-    glm::vec2 n = geo.map->slope_at(wrap64(int64_t(st.t[m].x), geo.map->width()),
-                                    wrap64(int64_t(st.t[m].y), geo.map->height()));
+    glm::vec2 n = geo.map->slope_at(int(wrap_mod<int64_t>(int64_t(st.t[m].x), geo.map->width())),
+                                    int(wrap_mod<int64_t>(int64_t(st.t[m].y), geo.map->height())));
     st.s[m] = geo.g(st.t[m]) - glm::dvec2(n);
   }
   return st;
@@ -288,34 +283,48 @@ class Traversal {
   bool scan_cells(glm::i64vec2 c0, glm::i64vec2 c1, bool prefilter) {
     const glm::i64vec2 s = m_stride;
     if (!prefilter || s.x > 3 || s.y > 3 || c1.x - c0.x + 2 > kMaxVertices ||
-        c1.y - c0.y + 2 > kMaxVertices) {
-      const glm::i64vec2 first = first_lattice_cell(c0);
-      // Sparse lattice cells are far apart in memory: ask for all their texels first, so
-      // the cache misses overlap instead of being paid one after another.
-      if (m_subsampled && (s.x > 3 || s.y > 3)) {
-        prefetch_cells(first, c1);
-        // Row by row: the kernel's row intervals instead of a membership test per triangle
-        // (both triangles of a cell share its row).
-        const FootprintKernel& kernel = *m_geo.kernel;
-        for (int64_t y = first.y; y <= c1.y; y += s.y) {
-          int64_t lo, hi;
-          if (!kernel.row_interval(y + m_offset.y, 0, &lo, &hi)) continue;
-          lo = std::max(lo - m_offset.x, first.x);  // both on the lattice
-          hi = std::min(hi - m_offset.x, c1.x);
-          for (int64_t x = lo; x <= hi; x += s.x)
-            if (!scan_lattice_cell(x, y)) return false;
-        }
-        return true;
+        c1.y - c0.y + 2 > kMaxVertices)
+      return scan_cells_without_prefilter(c0, c1);
+    const int nvx = int(c1.x - c0.x + 2), nvy = int(c1.y - c0.y + 2);
+    const float smax = form_block_vertex_slopes(c0, nvx, nvy);
+    // Single-precision error of the vertices, with a wide safety factor.
+    const float margin = 1e-5f * (1.0f + smax);
+    return scan_block_cells(c0, nvx, nvy, margin);
+  }
+
+  // scan_cells without the block prefilter: each lattice cell's triangles get the exact test.
+  [[gnu::always_inline]] bool scan_cells_without_prefilter(glm::i64vec2 c0, glm::i64vec2 c1) {
+    const glm::i64vec2 s = m_stride;
+    const glm::i64vec2 first = first_lattice_cell(c0);
+    // Sparse lattice cells are far apart in memory: ask for all their texels first, so
+    // the cache misses overlap instead of being paid one after another.
+    if (m_subsampled && (s.x > 3 || s.y > 3)) {
+      prefetch_cells(first, c1);
+      // Row by row: the kernel's row intervals instead of a membership test per triangle
+      // (both triangles of a cell share its row).
+      const FootprintKernel& kernel = *m_geo.kernel;
+      for (int64_t y = first.y; y <= c1.y; y += s.y) {
+        int64_t lo, hi;
+        if (!kernel.row_interval(y + m_offset.y, 0, &lo, &hi)) continue;
+        lo = std::max(lo - m_offset.x, first.x);  // both on the lattice
+        hi = std::min(hi - m_offset.x, c1.x);
+        for (int64_t x = lo; x <= hi; x += s.x)
+          if (!scan_lattice_cell(x, y)) return false;
       }
-      for (int64_t y = first.y; y <= c1.y; y += s.y)
-        for (int64_t x = first.x; x <= c1.x; x += s.x)
-          for (int k = 0; k < 2; ++k)
-            if (!test_triangle({x + m_offset.x, y + m_offset.y, k})) return false;
       return true;
     }
+    for (int64_t y = first.y; y <= c1.y; y += s.y)
+      for (int64_t x = first.x; x <= c1.x; x += s.x)
+        for (int k = 0; k < 2; ++k)
+          if (!test_triangle({x + m_offset.x, y + m_offset.y, k})) return false;
+    return true;
+  }
+
+  // The block prefilter's vertex slopes g(t) − n of the nvx × nvy vertices from cell c0 in
+  // single precision, into m_sx / m_sy; returns their largest magnitude.
+  [[gnu::always_inline]] float form_block_vertex_slopes(glm::i64vec2 c0, int nvx, int nvy) {
     const NormalMap& map = *m_geo.map;
     const int w = map.width(), h = map.height();
-    const int nvx = int(c1.x - c0.x + 2), nvy = int(c1.y - c0.y + 2);
     const glm::dvec2 g0d = m_geo.g(glm::dvec2(c0 + m_offset));
     const float g0x = float(g0d.x), g0y = float(g0d.y);
     const float axx = float(m_geo.A[0].x), axy = float(m_geo.A[0].y);
@@ -345,8 +354,13 @@ class Traversal {
       }
       for (int vx = 0; vx < nvx; ++vx) smax = std::max(smax, std::max(std::abs(sx[vx]), std::abs(sy[vx])));
     }
-    // Single-precision error of the vertices, with a wide safety factor.
-    const float margin = 1e-5f * (1.0f + smax);
+    return smax;
+  }
+
+  // The block prefilter's box tests over the vertex slopes in m_sx / m_sy, per cell row and
+  // then per triangle; the exact test for the triangles that pass.
+  [[gnu::always_inline]] bool scan_block_cells(glm::i64vec2 c0, int nvx, int nvy, float margin) {
+    const glm::i64vec2 s = m_stride;
     const BoxTest box(m_geo, margin);
     const glm::i64vec2 first = first_lattice_cell(c0) - c0;
     for (int cy = int(first.y); cy + 1 < nvy; cy += int(s.y)) {

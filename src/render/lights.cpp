@@ -175,8 +175,7 @@ glm::vec3 envmap_lookup(const Image& img, glm::vec2 uv) {
                               static_cast<float>(img.height - 1));
   const float x0f = std::floor(xf), y0f = std::floor(yf);
   const float tx = xf - x0f, ty = yf - y0f;
-  int x0 = static_cast<int>(x0f) % img.width;
-  if (x0 < 0) x0 += img.width;
+  const int x0 = wrap_mod(static_cast<int>(x0f), img.width);
   const int x1 = x0 + 1 == img.width ? 0 : x0 + 1;
   const int y0 = std::min(static_cast<int>(y0f), img.height - 1);
   const int y1 = std::min(y0 + 1, img.height - 1);
@@ -267,19 +266,10 @@ AreaLight make_area_light(const TriangleMesh* mesh, uint32_t mesh_id, glm::vec3 
   return l;
 }
 
-EnvmapLight make_envmap_light(Image image, const glm::mat4& to_world, float scale,
-                              const std::string& what) {
-  const std::string name = "envmap '" + what + "'";
-  if (image.channels < 3)
-    throw Error(name + ": needs at least 3 (RGB) channels, the image has " +
-                std::to_string(image.channels));
-  if (image.width <= 0 || image.height <= 0 ||
-      image.pixels.size() != size_t(image.width) * size_t(image.height) * size_t(image.channels))
-    throw Error(name + ": empty or inconsistent image");
-  if (!(scale > 0.0f) || !std::isfinite(scale))
-    throw Error(name + ": scale must be finite and positive, got " + std::to_string(scale));
+namespace {
 
-  // to_world: a rotation, possibly times a uniform scale (removed).
+// to_world without its uniform scale; anything but a rotation times a uniform scale is an error.
+glm::mat3 envmap_rotation(const glm::mat4& to_world, const std::string& name) {
   glm::mat3 m(to_world);
   const float len0 = glm::length(m[0]), len1 = glm::length(m[1]), len2 = glm::length(m[2]);
   if (!(len0 > 0.0f && len1 > 0.0f && len2 > 0.0f))
@@ -293,7 +283,12 @@ EnvmapLight make_envmap_light(Image image, const glm::mat4& to_world, float scal
       std::abs(glm::dot(m[1], m[2])) > tol)
     throw Error(name + ": to_world must be a rotation (shear and non-uniform scale are not "
                        "supported for environment maps)");
+  return m;
+}
 
+// The image's RGB times scale; a pixel that is negative, not finite or overflows, or an
+// image without a positive value, is an error.
+Image scaled_envmap_rgb(const Image& image, float scale, const std::string& name) {
   const int w = image.width, h = image.height;
   Image rgb;
   rgb.width = w;
@@ -317,11 +312,15 @@ EnvmapLight make_envmap_light(Image image, const glm::mat4& to_world, float scal
     }
   }
   if (!any_positive) throw Error(name + ": the image has no positive value");
+  return rgb;
+}
 
-  // Sampling density over pixels ∝ (luminance + floor) × sin θ (pbrt-v3 InfiniteAreaLight,
-  // Mitsuba's envmap warp). The floor (1e-3 of the mean luminance) makes every direction
-  // sampleable, including the half-pixel rims where bilinear filtering bleeds radiance of a
-  // bright pixel into black neighbours, so the estimator stays unbiased.
+// Sampling density over pixels ∝ (luminance + floor) × sin θ (pbrt-v3 InfiniteAreaLight,
+// Mitsuba's envmap warp). The floor (1e-3 of the mean luminance) makes every direction
+// sampleable, including the half-pixel rims where bilinear filtering bleeds radiance of a
+// bright pixel into black neighbours, so the estimator stays unbiased.
+std::vector<float> envmap_sampling_density(const Image& rgb) {
+  const int w = rgb.width, h = rgb.height;
   std::vector<float> lum(size_t(w) * size_t(h));
   double lum_sum = 0.0;
   for (int y = 0; y < h; ++y)
@@ -340,6 +339,28 @@ EnvmapLight make_envmap_light(Image image, const glm::mat4& to_world, float scal
       v = (v + floor_value) * sin_theta;
     }
   }
+  return lum;
+}
+
+}  // namespace
+
+EnvmapLight make_envmap_light(Image image, const glm::mat4& to_world, float scale,
+                              const std::string& what) {
+  const std::string name = "envmap '" + what + "'";
+  if (image.channels < 3)
+    throw Error(name + ": needs at least 3 (RGB) channels, the image has " +
+                std::to_string(image.channels));
+  if (image.width <= 0 || image.height <= 0 ||
+      image.pixels.size() != size_t(image.width) * size_t(image.height) * size_t(image.channels))
+    throw Error(name + ": empty or inconsistent image");
+  if (!(scale > 0.0f) || !std::isfinite(scale))
+    throw Error(name + ": scale must be finite and positive, got " + std::to_string(scale));
+
+  // to_world: a rotation, possibly times a uniform scale (removed).
+  const glm::mat3 m = envmap_rotation(to_world, name);
+  Image rgb = scaled_envmap_rgb(image, scale, name);
+  const int w = rgb.width, h = rgb.height;
+  std::vector<float> lum = envmap_sampling_density(rgb);
 
   EnvmapLight l;
   l.image = std::move(rgb);
