@@ -1,9 +1,9 @@
-// NDF query throughput (DESIGN §6): maps of 1k, 4k, 8k (generated scratches) × pixel
+// NDF query throughput (docs/method.md §5): maps of 1k, 4k, 8k (generated scratches) × pixel
 // footprints of about 16, 256, 4096 texels × α ∈ {0, 0.001, 0.01, 0.05} × mode; plus tree
 // build time and memory.
 //
 // A "footprint of N texels" is a pixel covering N texels; its Gaussian has the standard
-// deviation σ_fp = 0.5/√2 pixels (DESIGN §6), i.e. σ = 0.354·√N texels. Half vectors are
+// deviation σ_fp = 0.5/√2 pixels (docs/method.md §5), i.e. σ = 0.354·√N texels. Half vectors are
 // drawn over the map's slope range with a per-pixel variation of 5e-4, as for a camera
 // pixel of ~1 mrad.
 #include <glint/core/rng.h>

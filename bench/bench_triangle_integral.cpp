@@ -1,4 +1,4 @@
-// Cost of the slope-space triangle integral, mean density, sampler and pdf (DESIGN §3–5),
+// Cost of the slope-space triangle integral, mean density, sampler and pdf (docs/method.md §2–4),
 // per call, over 1024 random triangles per case (so branches are not trivially predicted).
 //
 // Cases, in unit-roughness units (α = (0.2, 0.1)):

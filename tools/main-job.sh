@@ -5,7 +5,7 @@
 # two real third-party maps (tests/data/normalmaps).
 # Expects a built build/glint: run it through `bash tools/run.sh`.
 #
-# Each image is P-bar (the footprint-filtered slope density, DESIGN §6) over a window of
+# Each image is P-bar (the footprint-filtered slope density, docs/method.md §5) over a window of
 # half-vector slopes, for a footprint of sigma texels at the map's centre: the kind of
 # picture in Yan et al. 2014. Logarithmic colour scale (4 decades).
 set -euo pipefail

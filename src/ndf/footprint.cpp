@@ -1,4 +1,4 @@
-// The discrete Gaussian footprint kernel (DESIGN §6, "Footprint").
+// The discrete Gaussian footprint kernel (docs/method.md §5).
 #include <glint/ndf/footprint.h>
 
 #include <algorithm>

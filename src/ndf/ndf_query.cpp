@@ -1,5 +1,5 @@
 // Filtered NDF queries: tree traversal, per-triangle tests and contributions, residual,
-// sampling (DESIGN §6; paper §5.2–5.5).
+// sampling (docs/method.md §5; paper §5.2–5.5).
 #include <glint/ndf/ndf_query.h>
 
 #include "ndf/ndf_counters.h"

@@ -1,4 +1,4 @@
-// Normal maps: decoding, validation and conversion to slopes (DESIGN §2, §6).
+// Normal maps: decoding, validation and conversion to slopes (docs/method.md §1, §5).
 #include <glint/core/error.h>
 #include <glint/io/image.h>
 #include <glint/ndf/normal_map.h>

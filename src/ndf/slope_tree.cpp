@@ -1,4 +1,4 @@
-// Building the implicit min/max pyramid of slope bounds (DESIGN §6).
+// Building the implicit min/max pyramid of slope bounds (docs/method.md §5).
 #include <glint/ndf/slope_tree.h>
 
 #include <tbb/blocked_range2d.h>

@@ -1,4 +1,4 @@
-// The specular solution of a smooth (α = 0) triangle (DESIGN §5; paper §3.8, Eq. 15–16).
+// The specular solution of a smooth (α = 0) triangle (docs/method.md §4; paper §3.8, Eq. 15–16).
 //
 // Cramer's rule for [d1-d0, d2-d0] (b1, b2)ᵀ = -d0 with the numerators written as the edge
 // functions of the slope triangle seen from the origin: b0 = E(d1,d2)/det, b1 = E(d2,d0)/det,

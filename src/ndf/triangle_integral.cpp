@@ -1,4 +1,4 @@
-// Closed-form GGX slope integral over a triangle (DESIGN §3; paper §3.5, Eq. 13–14).
+// Closed-form GGX slope integral over a triangle (docs/method.md §2; paper §3.5, Eq. 13–14).
 //
 // Three evaluation paths, all in unit-roughness space u = s / α, where P ds = Pstd du with
 // Pstd(u) = 1 / (π (1 + |u|²)²):

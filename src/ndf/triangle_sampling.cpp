@@ -1,4 +1,4 @@
-// Sampling the GGX slope density restricted to a triangle (DESIGN §4; paper §3.6).
+// Sampling the GGX slope density restricted to a triangle (docs/method.md §3; paper §3.6).
 //
 // In unit-roughness space u = s/α the target density is ∝ (1+|u|²)^-2 = cos⁴θ, and the
 // gnomonic map has dω = cos³θ du, so the target is the cosine-weighted spherical triangle

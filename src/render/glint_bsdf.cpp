@@ -1,4 +1,4 @@
-// src/render/glint_bsdf.cpp — the filtered glint BRDF at a shading point (DESIGN §6).
+// src/render/glint_bsdf.cpp — the filtered glint BRDF at a shading point (docs/method.md §5).
 #include <glint/render/glint_bsdf.h>
 
 #include <glint/ndf/slope.h>
@@ -33,7 +33,7 @@ NdfQuery base_query(const GlintParams& p, const SurfaceInteraction& si, const Fr
   return q;
 }
 
-// Solid-angle density of wi from a slope density P̄ at h (DESIGN §6): slope area → solid
+// Solid-angle density of wi from a slope density P̄ at h (docs/method.md §5): slope area → solid
 // angle of h, d(slope area) = dω_h / cos³θh; reflection: 1/(4|wo·h|).
 float reflection_density(double slope_density, glm::vec3 wo_l, glm::vec3 h_l) {
   return static_cast<float>(slope_density /
@@ -76,7 +76,7 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
                             2.0 * params.map->rms_slope() * params.map->rms_slope())) {
   m_alpha_mis = glm::max(m_alpha_mis, glm::dvec2(1e-3));  // a flat smooth map: still a density
   if (!pixel || !(pixel->filter_sigma > 0.0f)) return;
-  // DESIGN §6: w(x) = K_{σ/√2}(x) / K_σ(x) for what the hit's own footprint filters.
+  // docs/method.md §8: w(x) = K_{σ/√2}(x) / K_σ(x) for what the hit's own footprint filters.
   const float s = pixel->filter_sigma;
   m_fixed_h_weight = 2.0f * std::exp(-glm::dot(pixel->offset, pixel->offset) / (2.0f * s * s));
   // The pixel footprint is used only with a sparse lattice (see the header): skip the
@@ -323,7 +323,7 @@ std::optional<BsdfSample> GlintBsdf::sample_pixel(const double u[5]) const {
 // ---- Dielectric base -------------------------------------------------------------------------
 // The conductor's structure with the generalized half vector (Walter et al. 2007 Eq. 16) and
 // the terms of dielectric_terms (slope_lobe.h): f = D(h) · value with D = P̄/cos⁴θh, and the
-// fixed-h density P̄_det/cos³θh · jacobian (DESIGN §6, "Sampling and MIS").
+// fixed-h density P̄_det/cos³θh · jacobian (docs/method.md §7).
 
 double GlintBsdf::masking(glm::vec3 wo_l, glm::vec3 wi_l) const {
   if (m_query.mode == NdfMode::Smooth) return 1.0;

@@ -337,7 +337,7 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     node->glint = glint_param(d, ctx);
     node->transmits = node->glint.is_dielectric();  // not allowed in twosided
     node->glints = ctx.glints;
-    // Footprint σ (DESIGN §6): half the pixel filter's σ² goes to the jitter, half to the
+    // Footprint σ (docs/method.md §5): half the pixel filter's σ² goes to the jitter, half to the
     // footprint (σ/√2); box and tent filters have no exact split: 0.5/√2 px, a little blur.
     const SensorDesc& sensor = scene.sensor;
     node->glint.footprint_sigma =

@@ -1,4 +1,4 @@
-// The discrete footprint kernel (DESIGN §6, "Footprint").
+// The discrete footprint kernel (docs/method.md §5).
 #include <glint/core/rng.h>
 #include <glint/ndf/footprint.h>
 

@@ -1,4 +1,4 @@
-// NDF queries against their references (DESIGN §6): flat map = analytic GGX, ∫ P̄ dh~ = 1,
+// NDF queries against their references (docs/method.md §5): flat map = analytic GGX, ∫ P̄ dh~ = 1,
 // tree = no-tree traversal, the residual estimator is unbiased.
 #include "../support/generated_map.h"
 #include <glint/core/rng.h>
@@ -125,7 +125,7 @@ TEST(NdfQuery, OffsetIsWhereTheContributionsLie) {
   std::printf("rough offset %.3f %.3f, sampled mean %.3f %.3f\n", rr.offset.x, rr.offset.y, mean.x, mean.y);
 }
 
-// ∫ P̄ dh~ = 1 with h~ constant over the footprint (DESIGN §6).
+// ∫ P̄ dh~ = 1 with h~ constant over the footprint (docs/method.md §5).
 TEST(NdfQuery, IntegratesToOneOverHalfVectorSlopes) {
   GeneratedMap g = make_map(NormalMapKind::Bumps, 128, 5);
   for (double alpha : {0.05, 0.0}) {
@@ -195,7 +195,7 @@ INSTANTIATE_TEST_SUITE_P(Maps, TreeMatchesNoTree,
                          [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 
 // The 95% clamp + residual is unbiased: its mean over many residual draws equals the
-// brute-force sum within 3 standard errors (DESIGN §6, "Rough").
+// brute-force sum within 3 standard errors (docs/method.md §6).
 TEST(NdfQuery, RoughResidualIsUnbiased) {
   GeneratedMap g = make_map(NormalMapKind::Flakes, 256, 3);
   Rng rng(7);
@@ -237,7 +237,7 @@ TEST(NdfQuery, RoughResidualIsUnbiased) {
 namespace glint {
 namespace {
 
-// The pyramid stays within 10% of the slope map (DESIGN §6), for power-of-two, odd and
+// The pyramid stays within 10% of the slope map (docs/method.md §5), for power-of-two, odd and
 // non-square sizes, and has a single root.
 TEST(SlopeTree, MemoryWithinTenPercentOfTheSlopeMap) {
   for (glm::ivec2 size : {glm::ivec2(64), glm::ivec2(100), glm::ivec2(1000), glm::ivec2(2048), glm::ivec2(300, 100)}) {

@@ -1,4 +1,4 @@
-// Sampling from the footprint and the filtered NDF (DESIGN §6, "Sampling and MIS"):
+// Sampling from the footprint and the filtered NDF (docs/method.md §7):
 // χ² of every sampler against its pdf.
 #include "support/chi2.h"
 
@@ -111,7 +111,7 @@ TEST(NdfSampling, MicrofacetSlopeChi2) {
 }
 
 // sample_ndf_position: triangle frequencies ∝ contributions (χ² against contributions
-// recomputed here from DESIGN §6's formula), the pdf function equals the sampler's pdf,
+// recomputed here from docs/method.md §7's formula), the pdf function equals the sampler's pdf,
 // and within a triangle the pdf integrates to the triangle's probability.
 TEST(NdfSampling, PositionSamplerMatchesPdf) {
   SmallMap m(NormalMapKind::Flakes, 128, 4);

@@ -1,4 +1,4 @@
-// Slope space and the GGX slope density (DESIGN §2; paper §3.3).
+// Slope space and the GGX slope density (docs/method.md §1; paper §3.3).
 #include <glint/core/rng.h>
 #include <glint/ndf/slope.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The smooth (α = 0) specular solve of a triangle (DESIGN §5; paper §3.8, Eq. 15–16).
+// The smooth (α = 0) specular solve of a triangle (docs/method.md §4; paper §3.8, Eq. 15–16).
 #include <glint/core/rng.h>
 #include <glint/ndf/smooth_solve.h>
 #include <gtest/gtest.h>

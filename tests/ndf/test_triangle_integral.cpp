@@ -1,4 +1,4 @@
-// ∫_T P ds and ⟨P⟩_T against adaptive numerical integration (DESIGN §3; paper Eq. 13–14).
+// ∫_T P ds and ⟨P⟩_T against adaptive numerical integration (docs/method.md §2; paper Eq. 13–14).
 #include <glint/core/rng.h>
 #include <glint/ndf/slope.h>
 #include <glint/ndf/triangle_integral.h>

@@ -1,4 +1,4 @@
-// Sampling P restricted to a slope triangle (DESIGN §4; paper §3.6): χ² against the pdf,
+// Sampling P restricted to a slope triangle (docs/method.md §3; paper §3.6): χ² against the pdf,
 // normalization, importance quality, and the exact sample/pdf pairing.
 #include <glint/core/rng.h>
 #include <glint/ndf/slope.h>

@@ -1,7 +1,7 @@
 // tests/transport/test_glint_nee.cpp — glint materials through the whole renderer: a flat map
 // renders as the rough conductor (rough dielectric), and glint images converge to the plain
 // normal-mapped baseline (`--glints off`) for rough and smooth microfacets, conductor and
-// dielectric base (reflection and transmission to lights on both sides; DESIGN §6).
+// dielectric base (reflection and transmission to lights on both sides; docs/method.md §5).
 #include "support/estimate.h"
 #include "support/render.h"
 

@@ -1,5 +1,5 @@
 // glint/ndf/footprint.h — the Gaussian pixel footprint in texture space and its discrete
-// normalization over the normal map's texel triangles (DESIGN §6, "Footprint").
+// normalization over the normal map's texel triangles (docs/method.md §5).
 #pragma once
 
 #include <glint/core/math.h>
@@ -18,7 +18,7 @@ struct Footprint {
 
   // From one-pixel uv differentials (Igehy 1999): covariance = σ² J Jᵀ with
   // J = [duv_dx, duv_dy] and σ the footprint's standard deviation in pixels (a standard
-  // deviation, not a filter radius; DESIGN §6 uses σ = 0.5/√2 for a Gaussian pixel filter
+  // deviation, not a filter radius; docs/method.md §8 uses σ = 0.5/√2 for a Gaussian pixel filter
   // of σ = 0.5 split into jitter and footprint).
   static Footprint from_differentials(glm::dvec2 uv, glm::dvec2 duv_dx, glm::dvec2 duv_dy,
                                       double sigma_pixels, double truncation = 3.0);
@@ -38,7 +38,7 @@ struct TexelTriangle {
   int k = 0;
 };
 
-// Large footprints are subsampled (DESIGN §6, "Footprint"; an addition to the paper): of
+// Large footprints are subsampled (docs/method.md §5; an addition to the paper): of
 // the cells (i, j) only those of a sub-lattice i ≡ o.x (mod s.x), j ≡ o.y (mod s.y) are
 // kept, with an offset o placed by two uniforms. Over the offsets each cell is kept with
 // probability 1/(s.x s.y), so any lattice sum Σ_i W_i c_i is that fraction of the full sum
@@ -67,7 +67,7 @@ struct FootprintSample {
 // The footprint in a map's texel coordinates, with the weights the NDF query uses:
 // W is treated as constant over each texel cell — both of its triangles —, W_i =
 // exp(−d_i²/2) at the cell's centre (d = Mahalanobis distance), 0 when d_i > truncation, and
-// normalized discretely, Z = Σ_i W_i · area_i, so Σ_i (W_i/Z) area_i = 1 exactly (DESIGN §6,
+// normalized discretely, Z = Σ_i W_i · area_i, so Σ_i (W_i/Z) area_i = 1 exactly (docs/method.md §5,
 // which takes W per triangle: per cell halves the kernel's rows and keeps Σ W·area exact;
 // at σ ≥ 1 texel the discrete sum is the continuous integral to ~1e-4 either way).
 // Close-ups: the covariance is clamped from below to σ ≥ 1 texel in every direction

@@ -1,4 +1,4 @@
-// glint/ndf/ndf_query.h — filtered NDF queries over a normal map (DESIGN §6; paper §5).
+// glint/ndf/ndf_query.h — filtered NDF queries over a normal map (docs/method.md §5; paper §5).
 //
 // The filtered slope density over a Gaussian footprint W is
 //   P̄(h~) = Σ_i (W_i / Z) · area_tex(Δ_i) · ⟨P⟩_{Δ~_i}
@@ -47,7 +47,7 @@ struct NdfStats {
 
 struct NdfResult {
   double value = 0.0;          // P̄ estimate: deterministic + residual (unbiased)
-  double deterministic = 0.0;  // clamped part: use it for MIS weights (DESIGN §6)
+  double deterministic = 0.0;  // clamped part: use it for MIS weights (docs/method.md §5)
   double residual = 0.0;       // one-sample estimate of what the clamp left out
   // Where the deterministic part lies: Σ c_i (centroid_i − centre) / Σ c_i over the
   // contributing triangles i (c_i their weighted contributions), in texels from the
@@ -88,7 +88,7 @@ bool sample_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
 double pdf_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
                         const NdfQuery& query, glm::dvec2 uv);
 
-// --- Sampling a microfacet slope from the footprint (DESIGN §6, "Sampling and MIS") ----
+// --- Sampling a microfacet slope from the footprint (docs/method.md §7) ----
 // t ~ W (discrete footprint), then m~ = n~(t) + n~_s(t) + s with s ~ P (the translated
 // lobe). For α = 0, s = 0. The marginal density of m~ (slope-area measure) is P̄ at
 // fixed h~ = m~: pdf_microfacet_slope. u: five uniforms (3 for t, 2 for s). texel: if

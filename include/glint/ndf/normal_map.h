@@ -1,4 +1,4 @@
-// glint/ndf/normal_map.h — a tangent-space normal map stored as slopes (DESIGN §6).
+// glint/ndf/normal_map.h — a tangent-space normal map stored as slopes (docs/method.md §5).
 //
 // Texel (x, y) holds the slope of its normal, m~ = (-n.x/n.z, -n.y/n.z), in structure-of-
 // arrays form (two float planes). Texel centres form the vertices of the triangle grid the

@@ -1,5 +1,5 @@
 // glint/ndf/slope.h — slope space and the anisotropic GGX slope distribution
-// (DESIGN §2; paper §3.3, Eq. 3–4).
+// (docs/method.md §1; paper §3.3, Eq. 3–4).
 //
 // Local frame: z is the macro normal. A unit normal m with m.z > 0 has slope
 //   m~ = (-m.x / m.z, -m.y / m.z),   m = normalize(-m~.x, -m~.y, 1).
@@ -11,7 +11,7 @@
 namespace glint {
 
 // Mass of the centred GGX slope distribution inside the unit-roughness radius r is
-// r²/(1+r²) (DESIGN §2). These are the clamp radii, in units of alpha.
+// r²/(1+r²) (docs/method.md §1). These are the clamp radii, in units of alpha.
 inline constexpr double kClampRadius95 = 4.358898943540674;    // sqrt(19):  95%
 inline constexpr double kClampRadius999 = 31.606961258558215;  // sqrt(999): 99.9%
 
@@ -26,7 +26,7 @@ glm::vec<3, T> slope_to_normal(glm::vec<2, T> s) {
   return glm::normalize(glm::vec<3, T>(-s.x, -s.y, T(1)));
 }
 
-// Anisotropic GGX as a normalized density over slopes, ∫ P ds = 1 over R² (DESIGN §2):
+// Anisotropic GGX as a normalized density over slopes, ∫ P ds = 1 over R² (docs/method.md §1):
 //   P(s) = 1 / (π αx αy (1 + sx²/αx² + sy²/αy²)²)
 // Measure: slope-space area. alpha must be > 0 in both axes.
 template <class T>

@@ -1,5 +1,5 @@
 // glint/ndf/slope_tree.h — the quad-tree of slope bounds over a normal map's texel grid
-// (DESIGN §6, "Quad-tree"; paper §5.3, after Yan et al. 2014).
+// (docs/method.md §6; paper §5.3, after Yan et al. 2014).
 //
 // An implicit min/max pyramid: level L has ceil(W/2^L) × ceil(H/2^L) nodes, node (x, y)
 // covering grid cells [x·2^L, (x+1)·2^L) × [y·2^L, (y+1)·2^L) clipped to the map, and

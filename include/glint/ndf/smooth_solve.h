@@ -1,5 +1,5 @@
 // glint/ndf/smooth_solve.h — the specular solution inside a triangle for smooth (α = 0)
-// materials (DESIGN §5; paper §3.8).
+// materials (docs/method.md §4; paper §3.8).
 #pragma once
 
 #include <glint/core/math.h>

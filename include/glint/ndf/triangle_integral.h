@@ -1,5 +1,5 @@
 // glint/ndf/triangle_integral.h — closed-form integral of the centred anisotropic GGX
-// slope density P over a slope-space triangle (DESIGN §3; paper §3.5, Eq. 13–14).
+// slope density P over a slope-space triangle (docs/method.md §2; paper §3.5, Eq. 13–14).
 #pragma once
 
 #include <glint/core/math.h>
@@ -14,7 +14,7 @@ double ggx_triangle_integral(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::d
 // Mean density over the triangle, ⟨P⟩_T = ∫_T P ds / area(T), defined for every triangle
 // (including degenerate ones) as the expectation of P at a uniformly distributed point of
 // T, i.e. E_b[P(b0 s0 + b1 s1 + b2 s2)] over uniform barycentrics b. This is what the NDF
-// query needs (contribution = W · area_tex · ⟨P⟩, DESIGN §6) without dividing by a tiny
+// query needs (contribution = W · area_tex · ⟨P⟩, docs/method.md §5) without dividing by a tiny
 // slope area. Same accuracy as ggx_triangle_integral.
 double ggx_triangle_mean_density(glm::dvec2 s0, glm::dvec2 s1, glm::dvec2 s2, glm::dvec2 alpha);
 

@@ -1,5 +1,5 @@
 // glint/ndf/triangle_sampling.h — sampling the centred GGX slope density restricted to a
-// slope-space triangle (DESIGN §4; paper §3.6).
+// slope-space triangle (docs/method.md §3; paper §3.6).
 #pragma once
 
 #include <glint/core/math.h>

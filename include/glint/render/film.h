@@ -43,7 +43,7 @@ struct PixelFilter {
     return glm::vec2(0.0f);
   }
 
-  // The σ of DESIGN §6's filter split for glint footprints (glint_bsdf.h, PixelSample): the
+  // The σ of docs/method.md §8's filter split for glint footprints (glint_bsdf.h, PixelSample): the
   // gaussian's; 0 for the other filters, which have no exact split.
   float gaussian_sigma() const { return type == FilterType::Gaussian ? stddev : 0.0f; }
 

@@ -1,5 +1,5 @@
 // glint/render/glint_bsdf.h — the glint conductor or dielectric at one shading point: the
-// BSDF filtered over the pixel footprint on a high-resolution normal map (DESIGN §6, paper §5).
+// BSDF filtered over the pixel footprint on a high-resolution normal map (docs/method.md §5, paper §5).
 //
 //   f(wo, wi) = F(wo·h) G2(wo, wi) P̄(h~) / (4 cos θo cos θi cos⁴θh)
 //
@@ -18,7 +18,7 @@
 // (the 1/etap² is the radiance factor of bsdfs.h, so a flat map equals roughdielectric).
 // Terms: dielectric_terms (slope_lobe.h). Sides and masking as RoughDielectric.
 //
-// Two evaluations differ by the far-field approximation (DESIGN §6):
+// Two evaluations differ by the far-field approximation (docs/method.md §5):
 //  * eval_linearized (light sampling): h~ linearized over the footprint from where wo and
 //    wi come from (Eq. 24), and the base normal's curvature (Eq. 23);
 //  * eval / pdf at fixed h (BSDF sampling's marginal density: what sample() draws).
@@ -50,7 +50,7 @@ struct GlintParams {
   // normal (bsdfs.h); eta and k are then unused. 0: the conductor base.
   float dielectric_eta = 0.0f;
   bool is_dielectric() const { return dielectric_eta > 0.0f; }
-  double footprint_sigma = 0.3536;  // footprint std. dev. in pixels (DESIGN §6: σ_filter/√2)
+  double footprint_sigma = 0.3536;  // footprint std. dev. in pixels (docs/method.md §8: σ_filter/√2)
   // Large footprints are subsampled on a random lattice with at least this many lattice
   // steps per footprint standard deviation (footprint.h, FootprintLattice); 0 = never.
   double lattice_sigma = 1.0;
@@ -83,7 +83,7 @@ class GlintBsdf {
   // filter it gives the hit a second footprint for eval_linearized, the pixel footprint:
   // centred where the pixel-centre ray meets the hit's tangent plane, with that ray's
   // differentials and the filter's whole σ. A linearized evaluation then filters the pixel
-  // completely and no longer depends on where in the pixel the sample landed; DESIGN §6's
+  // completely and no longer depends on where in the pixel the sample landed; docs/method.md §8's
   // split (jitter σ/√2, footprint σ/√2, weight w(x) = 2 exp(−|x|²/(2σ²))) is kept for what
   // is evaluated at fixed h (eval, sample, pdf_mis). For a point light, or a small light
   // taken by light sampling alone, this removes the jitter's variance and that of w(x)
@@ -114,7 +114,7 @@ class GlintBsdf {
   // f at fixed h (no linearization): consistent with sample() and pdf().
   GlintEval eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const;
   // Density of sample() in solid angle of wi, from the deterministic part of P̄ at fixed h
-  // (P̄_det / (cos³θh · 4 |wo·h|), DESIGN §6): for MIS weights. Dielectric base: P̄_det/cos³θh
+  // (P̄_det / (cos³θh · 4 |wo·h|), docs/method.md §5): for MIS weights. Dielectric base: P̄_det/cos³θh
   // times F/(4|wo·h|) (reflection) or (1 − F)|wi·h|/(wi·h + wo·h/etap)² (refraction).
   float pdf_mis(glm::vec3 wo, glm::vec3 wi) const;
   // The density MIS weights use against infinite emitters (environments), in place of
@@ -145,7 +145,7 @@ class GlintBsdf {
   // h~ linearized (eval_linearized), instead of MIS with BSDF sampling at fixed h (eval):
   // smooth glints, and rough conductors for finite emitters. At fixed h the footprint does
   // not spread a highlight over the pixel — of the pixel filter only the jitter's half
-  // would apply (DESIGN §6's split) — so a small light mirrored in
+  // would apply (docs/method.md §8's split) — so a small light mirrored in
   // a rough map would come out too bright at its centre; light sampling alone with h~
   // linearized filters the whole pixel (docs/results.md, "Light sampling and MIS at glint
   // vertices"). Rough dielectrics keep MIS for finite

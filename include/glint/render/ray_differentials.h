@@ -1,7 +1,7 @@
 // glint/render/ray_differentials.h — ray differentials (Igehy 1999, "Tracing Ray
 // Differentials"), the differential geometry they give at a hit (pbrt-v4's
 // SurfaceInteraction::ComputeDifferentials), their propagation through perfect specular
-// reflection and refraction, and the uv footprint the glint materials consume (DESIGN §6, §7).
+// reflection and refraction, and the uv footprint the glint materials consume (docs/method.md §5, §9).
 #pragma once
 
 #include <glint/core/math.h>
@@ -63,7 +63,7 @@ SurfaceDifferentials compute_surface_differentials(const RayDifferential& rd, gl
                                                    glm::vec3 dpdv);
 
 // The Gaussian uv footprint at a hit: centre uv, covariance σ² J Jᵀ with σ = sigma_px a
-// standard deviation in pixels (DESIGN §6: σ/√2 of the pixel filter's σ).
+// standard deviation in pixels (docs/method.md §8: σ/√2 of the pixel filter's σ).
 Footprint footprint_from_differentials(glm::vec2 uv, const SurfaceDifferentials& sd,
                                        double sigma_px, double truncation = 3.0);
 

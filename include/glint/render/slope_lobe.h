@@ -1,6 +1,6 @@
 // glint/render/slope_lobe.h — the slope-translated GGX conductor: the closed-form BSDF of
 // the `--glints off` baseline (plain normal mapping that matches what the glint NDF
-// queries integrate). DESIGN: "a translation in slope space, not a lobe in a rotated
+// queries integrate). docs/method.md §7: "a translation in slope space, not a lobe in a rotated
 // shading frame".
 //
 // Frame and conventions: those of bsdfs.h. The local frame is the BASE shading normal
