@@ -33,8 +33,13 @@ struct PrevVertex {
   bool is_delta = true;      // sampled a Dirac lobe (or the camera): emission weight 1
   bool is_camera = false;    // the camera: the ray is a camera ray, its hit the first
   bool has_density = true;   // false: pdf is not a density; ask bsdf->pdf (BsdfSample)
+  bool is_transmission = false;  // the sampled direction crossed the surface
   int depth = 0;             // the vertex's path depth (the camera: 0; its first hit: 1)
   uint32_t mesh_id = 0, prim_id = 0;  // the surface p lies on (not the camera)
+  // Where the ray that reached p came from (the vertex before this one): with p, mesh_id,
+  // prim_id and is_transmission what a strategy needs to recognise a path
+  // … → p_before → p → emitter as one of its own (a caustic through the triangle at p).
+  glm::vec3 p_before{0.0f};
   // The vertex's BSDF (null for the camera): trace_path keeps it alive while the ray it
   // sampled is traced and its emission weighted.
   const ShadingBsdf* bsdf = nullptr;
