@@ -44,7 +44,7 @@ endif()
 # ---- the libraries -----------------------------------------------------------
 # Modules (dependencies point down; docs/architecture.md):
 #   glint::ndf     core -> io -> ndf                              GLM, oneTBB, OpenImageIO
-#   glint::render  image, scene_io -> render -> transport         + OpenEXR, Embree, pugixml, Assimp
+#   glint::render  image, scene_io -> render -> snee -> transport + OpenEXR, Embree, pugixml, Assimp
 #   glint (CLI)    app
 # Public headers: include/glint/<module>/; internal ones sit beside their sources in src/.
 function(glint_library target export_name)
@@ -69,7 +69,8 @@ target_link_libraries(glint_ndf
 
 file(GLOB_RECURSE GLINT_RENDER_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/image/*.cpp ${PROJECT_SOURCE_DIR}/src/scene_io/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/render/*.cpp ${PROJECT_SOURCE_DIR}/src/transport/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/render/*.cpp ${PROJECT_SOURCE_DIR}/src/snee/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/transport/*.cpp)
 glint_library(glint_render render ${GLINT_RENDER_SOURCES})
 target_link_libraries(glint_render
   PUBLIC glint_ndf

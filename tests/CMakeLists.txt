@@ -4,6 +4,7 @@ file(GLOB_RECURSE GLINT_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/ndf/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/scene_io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/snee/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/transport/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(glint_tests ${GLINT_TEST_SOURCES})

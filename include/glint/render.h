@@ -27,6 +27,7 @@
 #include <glint/render/shapes.h>
 #include <glint/render/slope_lobe.h>
 #include <glint/render/texture.h>
+#include <glint/snee/caustic_bvh.h>
 #include <glint/transport/glint_nee.h>
 #include <glint/transport/path_tracer.h>
 #include <glint/transport/renderer.h>

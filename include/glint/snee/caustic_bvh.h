@@ -1,0 +1,106 @@
+// glint/snee/caustic_bvh.h — the weighted bounding-volume hierarchy of caustic boxes of
+// specular next event estimation (paper §4.4–4.5): for one light, each caster triangle and
+// lobe (reflection, refraction) has the axis-aligned box of the receiver points its light
+// reaches and the expected irradiance it brings there; a receiver point p_v asks which boxes
+// contain it, with stochastic pruning of the weak ones (Eq. 18).
+//
+// Stochastic pruning: a node whose bounds contain p is explored with probability
+// q = min(1, I_max / T), I_max the largest irradiance of the boxes below it and T the
+// user's threshold (T = 0: every node, the plain range query); the decisions are made
+// independently per node (one shared random number would make the probability of reaching
+// a box the smallest q on its path, not their product). A box reached has the probability
+// Q = Π q over the nodes on its path, its own leaf included; an estimator that divides what
+// it takes from a box by Q stays unbiased (sum_candidates_estimate's test). Boxes must have
+// irradiance > 0, so that every one is reached with Q > 0.
+#pragma once
+
+#include <glint/core/math.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace glint {
+
+struct CausticBox {
+  glm::vec3 lower{std::numeric_limits<float>::infinity()};
+  glm::vec3 upper{-std::numeric_limits<float>::infinity()};
+  float irradiance = 0.0f;  // expected irradiance the box's caustic brings (W/m²), > 0
+  uint32_t triangle = 0;    // the caster triangle (the caller's index)
+  bool refracted = false;   // the lobe: refraction, else reflection
+
+  bool contains(glm::vec3 p) const {
+    return p.x >= lower.x && p.y >= lower.y && p.z >= lower.z && p.x <= upper.x &&
+           p.y <= upper.y && p.z <= upper.z;
+  }
+};
+
+class CausticBvh {
+ public:
+  CausticBvh() = default;
+  // Builds top down, splitting by the surface area heuristic over binned box centroids,
+  // one box per leaf. Throws glint::Error for a box with irradiance ≤ 0 or not finite, or
+  // with non-finite or inverted bounds.
+  explicit CausticBvh(std::vector<CausticBox> boxes);
+
+  // Calls on_candidate(box_index, Q) for every box that contains p and that the stochastic
+  // pruning reaches, Q its reach probability (see the header comment). threshold: T ≥ 0.
+  // uniform(): a uniform number in [0, 1), drawn once per node with q < 1.
+  // Allocation-free; the traversal stack holds kMaxDepth entries.
+  template <class Uniform, class OnCandidate>
+  void query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandidate&& on_candidate) const;
+
+  const std::vector<CausticBox>& boxes() const { return m_boxes; }
+  size_t node_count() const { return m_nodes.size(); }
+  size_t bytes() const { return m_nodes.size() * sizeof(Node) + m_boxes.size() * sizeof(CausticBox); }
+  int depth() const { return m_depth; }
+  static constexpr int kMaxDepth = 64;
+
+ private:
+  struct Node {
+    glm::vec3 lower, upper;
+    float irradiance_max;
+    // Leaf: first = box index, count = 1. Inner: first = right child (the left child is
+    // the next node), count = 0.
+    uint32_t first, count;
+  };
+  uint32_t build(uint32_t begin, uint32_t end, int depth);
+  std::vector<CausticBox> m_boxes;
+  std::vector<Node> m_nodes;
+  int m_depth = 0;
+};
+
+template <class Uniform, class OnCandidate>
+void CausticBvh::query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandidate&& on_candidate) const {
+  if (m_nodes.empty()) return;
+  struct Entry {
+    uint32_t node;
+    float reach;  // Π q of the nodes above it
+  };
+  Entry stack[kMaxDepth + 1];
+  int top = 0;
+  stack[top++] = {0, 1.0f};
+  while (top > 0) {
+    const Entry e = stack[--top];
+    const Node& n = m_nodes[e.node];
+    if (p.x < n.lower.x || p.y < n.lower.y || p.z < n.lower.z || p.x > n.upper.x ||
+        p.y > n.upper.y || p.z > n.upper.z)
+      continue;
+    // Eq. 18: explored with q = min(1, I_max / T), independently of every other node.
+    float reach = e.reach;
+    if (threshold > 0.0f && n.irradiance_max < threshold) {
+      const float q = n.irradiance_max / threshold;
+      if (!(uniform() < q)) continue;
+      reach *= q;
+    }
+    if (n.count > 0) {
+      on_candidate(n.first, reach);
+      continue;
+    }
+    stack[top++] = {n.first, reach};
+    stack[top++] = {e.node + 1, reach};
+  }
+}
+
+}  // namespace glint
