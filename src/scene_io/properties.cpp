@@ -31,6 +31,20 @@ namespace {
               scene_detail::value_kind_name(e.value));
 }
 
+// The entry's value as a T (a Stored in the variant, projected to T), def when there is no
+// entry, or the wrong-type error.
+template <class Stored, class T = Stored, class Project>
+T stored_as(const Properties::Entry* e, const std::string& name, T def, const char* want, Project project) {
+  if (!e) return def;
+  if (auto* v = std::get_if<Stored>(&e->value)) return project(*v);
+  wrong_type(name, *e, want);
+}
+
+template <class Stored>
+Stored stored_as(const Properties::Entry* e, const std::string& name, Stored def, const char* want) {
+  return stored_as<Stored>(e, name, std::move(def), want, [](const Stored& v) { return v; });
+}
+
 }  // namespace
 
 void Properties::set(const std::string& name, PropertyValue value, const std::string& file, int line) {
@@ -57,45 +71,27 @@ double Properties::get_float(const std::string& name, double def) const {
 }
 
 int64_t Properties::get_int(const std::string& name, int64_t def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* i = std::get_if<int64_t>(&e->value)) return *i;
-  wrong_type(name, *e, "an integer");
+  return stored_as<int64_t>(find(name), name, def, "an integer");
 }
 
 bool Properties::get_bool(const std::string& name, bool def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* b = std::get_if<bool>(&e->value)) return *b;
-  wrong_type(name, *e, "a boolean");
+  return stored_as<bool>(find(name), name, def, "a boolean");
 }
 
 std::string Properties::get_string(const std::string& name, const std::string& def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* s = std::get_if<std::string>(&e->value)) return *s;
-  wrong_type(name, *e, "a string");
+  return stored_as<std::string>(find(name), name, def, "a string");
 }
 
 glm::vec3 Properties::get_rgb(const std::string& name, glm::vec3 def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* c = std::get_if<Rgb>(&e->value)) return c->value;
-  wrong_type(name, *e, "an rgb colour");
+  return stored_as<Rgb, glm::vec3>(find(name), name, def, "an rgb colour", [](const Rgb& c) { return c.value; });
 }
 
 glm::vec3 Properties::get_vec3(const std::string& name, glm::vec3 def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* v = std::get_if<glm::vec3>(&e->value)) return *v;
-  wrong_type(name, *e, "a point or vector");
+  return stored_as<glm::vec3>(find(name), name, def, "a point or vector");
 }
 
 glm::mat4 Properties::get_transform(const std::string& name, const glm::mat4& def) const {
-  const Entry* e = find(name);
-  if (!e) return def;
-  if (auto* m = std::get_if<glm::mat4>(&e->value)) return *m;
-  wrong_type(name, *e, "a transform");
+  return stored_as<glm::mat4>(find(name), name, def, "a transform");
 }
 
 std::vector<std::string> Properties::unqueried() const {
