@@ -1,0 +1,113 @@
+// glint/snee/specular_triangle.h — one caster triangle between a receiver point p_v and a
+// light: the slope-space triangle of its half vectors, the estimate of what it carries, and
+// where in it to sample (paper §3.5–3.8 applied to §4; docs/method.md §11).
+//
+// Notation. p_s a point of the triangle Δ, v = unit(p_v − p_s), l = unit(p_l − p_s) (for a
+// light at infinity l is its fixed direction), n = frame.n the base normal. The caster's BSDF
+// is the slope-translated GGX lobe (render/caster_geometry.h, render/slope_lobe.h):
+//     f_s(v, l) = K(v, l) · D_t(h),   D_t(h) = P(h~ − n~(p_s)) / cos⁴θ_h,
+// h the (generalized, Walter et al. 2007 Eq. 16) half vector of the lobe, h~ its slope in the
+// base frame, K the lobe's terms without D (dielectric_terms().value, or F G /(4|n·v||n·l|)
+// for a conductor). The triangle's transport towards p_v (per unit light term, which the
+// caller multiplies in: I/|p_s − p_l|² for a point light, the radiance over the light's
+// solid-angle density for an area light, the irradiance for a directional one) is
+//     X = ∫_Δ τ(p_s) dA(p_s),    τ = f_s(v, l) |n·v| |n·l| / |p_v − p_s|².
+// Far-field linearisation (paper §3.8): d~(p_s) = h~(p_s) − n~(p_s) is taken as affine over
+// Δ, interpolating its corner values d_j — the slope triangle Δ~ = (d0, d1, d2) — so that
+//     X ≈ [τ / P](p_c) · area(Δ)/area(Δ~) · ∫_Δ~ P(s) ds      (rough; Eq. 13–14 closed form)
+//     X ≈ [τ / P](p*) · area(Δ)/area(Δ~),  d~(p*) = 0           (smooth; P → δ)
+// with p_c the centroid and [τ/P] = K |n·v||n·l| / (|p_v − p_s|² cos⁴θ_h).
+//   APPROXIMATION (far field): the smooth value is the linearised Jacobian; subdivision
+//   (for_each_subtriangle) bounds its error. The rough estimate only steers sampling: rough
+//   samples are evaluated exactly by the caller, the estimator stays unbiased.
+#pragma once
+
+#include <glint/core/frame.h>
+#include <glint/core/math.h>
+
+#include <cstdint>
+
+namespace glint {
+
+// A caster triangle or a piece of one (subdivision): corner positions, the corners' mean
+// slopes n~_j in the parent triangle's base frame, and the corners' barycentrics (b1, b2) in
+// the parent triangle.
+struct CasterTriangle {
+  glm::vec3 p[3]{};
+  glm::vec2 slope[3]{};
+  glm::vec2 bary[3]{glm::vec2(0.0f, 0.0f), glm::vec2(1.0f, 0.0f), glm::vec2(0.0f, 1.0f)};
+  Frame frame;  // the parent triangle's base frame (TriangleSlopeFrame::frame)
+
+  float area() const { return 0.5f * glm::length(glm::cross(p[1] - p[0], p[2] - p[0])); }
+  // The longest edge: the triangle's size in the subdivision criterion.
+  float size() const;
+};
+
+// What the estimate and the smooth solve need of a caster's BSDF (one lobe of it).
+struct CasterLobe {
+  glm::vec2 alpha{0.0f};       // GGX roughness along frame.s, frame.t; (0, 0): smooth
+  bool dielectric = false;
+  float eta = 1.5f;            // dielectric: η_int / η_ext, the interior below frame.n
+  glm::vec3 eta_c{0.0f}, k_c{1.0f};  // conductor: complex IOR per RGB
+  bool refract = false;        // the lobe: transmission (dielectrics only), else reflection
+  bool is_smooth() const { return alpha.x <= 0.0f && alpha.y <= 0.0f; }
+};
+
+// The light end of a caster path: a point, or a direction at infinity.
+struct LightEnd {
+  glm::vec3 p{0.0f};        // the light point (not at infinity)
+  glm::vec3 dir{0.0f};      // at infinity: unit direction towards the light
+  bool at_infinity = false;
+  glm::vec3 towards(glm::vec3 x) const { return at_infinity ? dir : glm::normalize(p - x); }
+};
+
+// Δ~: d_j = h~_j − n~_j at the three corners, h_j the lobe's half vector of (v_j, l_j).
+// False when a corner has none: reflection needs v_j and l_j above the base plane,
+// refraction on opposite sides of it (and no total internal reflection), as
+// dielectric_half (render/slope_lobe.h) decides.
+bool caster_slope_triangle(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
+                           const LightEnd& light, glm::dvec2 d[3]);
+
+// [τ / P] at p_s (see above), luminance of K (conductor Fresnel per RGB), G = 1. 0 when the
+// lobe has no half vector there.
+double caster_transport_over_P(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_s,
+                               glm::vec3 p_v, const LightEnd& light);
+
+// ĉ, the estimate of X (luminance), ≥ 0; 0 when Δ~ does not exist or (smooth) has no solution.
+double estimate_caster_transport(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
+                                 const LightEnd& light);
+
+// A point of the triangle.
+struct CasterPoint {
+  glm::vec3 p{0.0f};
+  glm::vec2 bary{0.0f};     // (b1, b2) in the PARENT triangle
+  double pdf_area = 0.0;    // rough: the area density of sample_caster_point (per m²)
+  glm::vec3 value{0.0f};    // smooth: X (RGB, τ with the lobe's Fresnel per channel)
+};
+
+// Rough lobes: s ∈ Δ~ drawn ∝ P (sample_ggx_triangle, ndf/triangle_sampling.h, uniform in
+// Δ~ where it is tiny against the lobe), mapped to p_s by the inverse of the affine map;
+// pdf_area = p(s) · area(Δ~) / area(Δ). Every point of Δ has pdf_area > 0. False for a
+// degenerate Δ~ (the caller may then sample Δ uniformly: pdf_area = 1/area(Δ)).
+bool sample_caster_point(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
+                         const LightEnd& light, glm::vec2 u, CasterPoint* out);
+// The density sample_caster_point draws p_s (a point of Δ) with; 0 outside Δ.
+double pdf_caster_point(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
+                        const LightEnd& light, glm::vec3 p_s);
+
+// Smooth lobes: the specular point p* (solve_smooth_triangle on Δ~, ndf/smooth_solve.h) and
+// its value X. False when there is none in Δ.
+bool solve_caster_point(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
+                        const LightEnd& light, CasterPoint* out);
+
+// Subdivision (paper §4.6): calls f(piece) for the pieces of tri, splitting a piece into
+// four (edge midpoints; slopes interpolated linearly) while p_v or the light point is closer
+// to it than N × its size, down to max_depth levels. The pieces tile tri exactly.
+// Allocation-free (an explicit stack of depth ≤ max_depth ≤ 20).
+template <class F>
+void for_each_subtriangle(const CasterTriangle& tri, glm::vec3 p_v, const LightEnd& light,
+                          float N, int max_depth, F&& f);
+
+}  // namespace glint
+
+#include <glint/snee/specular_triangle_subdivision.h>
