@@ -9,6 +9,7 @@
 #include <glint/io/image.h>
 #include "ndf/ndf_counters.h"
 #include <glint/render/scene.h>
+#include <glint/snee/caustic_precompute.h>
 #include <glint/transport/renderer.h>
 
 #include <sys/resource.h>
@@ -17,6 +18,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -48,6 +50,7 @@ struct RenderCliOptions {
   std::string heuristic = "power";
   bool quiet = false;
   std::string glints = "on";
+  std::string snee;  // empty: the scene's integrator setting
   std::string map_cache;
 };
 
@@ -107,7 +110,9 @@ std::map<std::string, std::string> render_metadata(const RenderCliOptions& o, co
                                " rr_depth=" + std::to_string(desc.integrator.rr_depth) +
                                " direct=" + o.direct + " mis=" + o.heuristic},
       {"glint:rays", std::to_string(st.rays)},
-      {"glint:glints", o.glints}};
+      {"glint:glints", o.glints},
+      {"glint:snee", !desc.integrator.snee.enabled ? "off"
+                     : desc.integrator.snee.pruning == SneePruning::Walter ? "walter" : "on"}};
   if (!o.crop.empty())
     meta["glint:crop"] = std::to_string(o.crop[0]) + " " + std::to_string(o.crop[1]) + " " +
                          std::to_string(o.crop[2]) + " " + std::to_string(o.crop[3]);
@@ -140,6 +145,25 @@ void print_render_summary(const std::string& output, const Image& image, const R
   }
 }
 
+// Per scene mesh: whether its shape casts caustics (the shape's `caustics` flag).
+std::vector<bool> caster_flags(const SceneDesc& desc) {
+  std::vector<bool> casts;
+  for (const ShapeDesc& s : desc.shapes) casts.push_back(s.caustics);
+  return casts;
+}
+
+void print_caustic_summary(const CausticMap& map) {
+  const CausticPrecomputeStats& s = map.stats();
+  std::fprintf(stderr, "glint: caustic boxes: %zu caster triangles, %zu lights, %llu boxes, BVH %.1f MiB, "
+               "%.2f s (%.1f Mrays/s)", map.casters().size(), map.lights().size(),
+               static_cast<unsigned long long>(s.boxes), double(s.bvh_bytes) / 1048576.0, s.seconds,
+               s.seconds > 0.0 ? double(s.rays + s.coverage_rays) / s.seconds * 1e-6 : 0.0);
+  if (s.outside_share >= 0.0) std::fprintf(stderr, ", %.2f%% of test rays outside their box", 100.0 * s.outside_share);
+  if (s.triangles_skipped > 0)
+    std::fprintf(stderr, ", %llu pairs below the activation threshold", static_cast<unsigned long long>(s.triangles_skipped));
+  std::fprintf(stderr, "\n");
+}
+
 void run_render(const RenderCliOptions& o) {
   RenderOptions ro = render_options(o);
   g_interrupted.store(false);
@@ -151,7 +175,14 @@ void run_render(const RenderCliOptions& o) {
   } restore{previous};
 
   const auto t_load = std::chrono::steady_clock::now();
-  const SceneDesc desc = parse_scene_file(o.scene, parse_defines(o.defines));
+  SceneDesc desc = parse_scene_file(o.scene, parse_defines(o.defines));
+  if (o.snee == "off") desc.integrator.snee.enabled = false;
+  else if (o.snee == "on" || o.snee == "walter") {
+    desc.integrator.snee.enabled = true;
+    desc.integrator.snee.pruning = o.snee == "on" ? SneePruning::Stochastic : SneePruning::Walter;
+  } else if (!o.snee.empty()) {
+    throw Error("--snee: expected on, off or walter, got '" + o.snee + "'");
+  }
   ro.seed = o.seed_given ? o.seed : static_cast<uint64_t>(desc.sensor.seed);
   SceneLoadOptions load_options;
   if (o.glints == "on") load_options.glints = true;
@@ -166,6 +197,18 @@ void run_render(const RenderCliOptions& o) {
     std::fprintf(stderr, "glint: %s: %zu triangles, %zu lights, %dx%d, loaded in %.2f s\n",
                  o.scene.c_str(), scene->triangle_count(), scene->lights().size(),
                  desc.sensor.width, desc.sensor.height, load_seconds);
+
+  // Caustic NEE: the boxes of every caustic light, before the first sample.
+  CausticMap caustics;
+  if (desc.integrator.snee.enabled) {
+    Progress pre("caustic boxes", 1);
+    caustics = precompute_caustics(*scene, desc.integrator.snee, caster_flags(desc),
+                                   o.quiet ? std::function<void(double)>() : [&](double f) { pre.update(f); });
+    if (!o.quiet) pre.finish();
+    if (!o.quiet && !caustics.casters().empty()) print_caustic_summary(caustics);
+    ro.caustics = &caustics;
+    ro.snee = desc.integrator.snee;
+  }
 
   Progress progress("rendering", 1);
   if (!o.quiet) ro.progress = [&](double f) { progress.update(f); };
@@ -213,6 +256,9 @@ void add_render_command(CLI::App& app) {
                   "on: glint BSDFs filter the normal map over each pixel's footprint; off: plain "
                   "normal-mapped microfacets (the baseline)")
       ->capture_default_str();
+  cmd->add_option("--snee", opts->snee,
+                  "Caustic NEE: on (stochastic pruning), walter (Walter et al. 2009 pruning) or off "
+                  "(default: the scene's `snee` integrator parameter, on)");
   cmd->add_option("--map-cache", opts->map_cache,
                   "Directory for generated glint normal maps (default $GLINT_MAP_CACHE or normalmaps/cache)");
   cmd->callback([opts]() { run_render(*opts); });

@@ -63,24 +63,15 @@ float pdf_area(const AreaLight& l, glm::vec3 p, glm::vec3 wi, glm::vec3 p_light,
 }
 
 std::optional<LightSample> sample_area(const AreaLight& l, glm::vec3 p, glm::vec2 u) {
-  if (!l.mesh || !(l.total_area > 0.0f)) return std::nullopt;
-  float pmf = 0.0f, u_tri = 0.0f;
-  const size_t t = l.triangle_areas.sample_discrete(u.x, &pmf, &u_tri);
-  if (!(pmf > 0.0f)) return std::nullopt;
-  const auto [p0, p1, p2] = triangle(*l.mesh, t);
-  const glm::vec2 b = sample_uniform_triangle({u_tri, u.y});
-  const glm::vec3 p_light = (1.0f - b.x - b.y) * p0 + b.x * p1 + b.y * p2;
-  const glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
-  const float ng_len = glm::length(ng);
-  if (!(ng_len > 0.0f)) return std::nullopt;
-  const glm::vec3 n = ng / ng_len;
-  const glm::vec3 d = p_light - p;
+  const std::optional<AreaLightPoint> q = sample_area_light_point(l, u);
+  if (!q) return std::nullopt;
+  const glm::vec3 d = q->p - p;
   const float d2 = glm::dot(d, d);
   if (!(d2 > 0.0f)) return std::nullopt;
   LightSample s;
   s.dist = std::sqrt(d2);
   s.wi = d / s.dist;
-  const float cos_l = -glm::dot(s.wi, n);
+  const float cos_l = -glm::dot(s.wi, q->n);
   if (!(cos_l > 0.0f)) return std::nullopt;  // back side: no emission
   s.pdf = d2 / (cos_l * l.total_area);
   if (!(s.pdf > 0.0f) || !std::isfinite(s.pdf)) return std::nullopt;
@@ -231,6 +222,23 @@ double envmap_row_solid_angle(int y, int width, int height) {
 // Mitsuba 3 (src/emitters/spot.cpp, falloff_curve): 1 for θ ≤ beam_width, linear ramp
 // (cutoff_angle − θ)/(cutoff_angle − beam_width) for beam_width < θ < cutoff_angle, 0 for
 // θ ≥ cutoff_angle. Mitsuba documents it as "a spot light with a linear falloff".
+std::optional<AreaLightPoint> sample_area_light_point(const AreaLight& l, glm::vec2 u) {
+  if (!l.mesh || !(l.total_area > 0.0f)) return std::nullopt;
+  float pmf = 0.0f, u_tri = 0.0f;
+  const size_t t = l.triangle_areas.sample_discrete(u.x, &pmf, &u_tri);
+  if (!(pmf > 0.0f)) return std::nullopt;
+  const auto [p0, p1, p2] = triangle(*l.mesh, t);
+  const glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
+  const float ng_len = glm::length(ng);
+  if (!(ng_len > 0.0f)) return std::nullopt;
+  const glm::vec2 b = sample_uniform_triangle({u_tri, u.y});
+  AreaLightPoint q;
+  q.p = (1.0f - b.x - b.y) * p0 + b.x * p1 + b.y * p2;
+  q.n = ng / ng_len;
+  q.pdf_area = 1.0f / l.total_area;
+  return q;
+}
+
 float SpotLight::falloff(float cos_theta) const {
   const float theta = std::acos(std::clamp(cos_theta, -1.0f, 1.0f));
   if (theta >= cutoff_angle) return 0.0f;

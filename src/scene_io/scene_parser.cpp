@@ -633,6 +633,22 @@ class Parser {
     if (d.max_depth < -1) fail(src, node, "bad value " + std::to_string(d.max_depth) + " for 'max_depth' (>= -1)");
     d.rr_depth = p.props.get_int("rr_depth", 5);
     d.hide_emitters = p.props.get_bool("hide_emitters", false);
+    SneeSettings& snee = d.snee;
+    snee.enabled = p.props.get_bool("snee", snee.enabled);
+    snee.pruning = p.props.get_string("snee_pruning", "stochastic") == "walter" ? SneePruning::Walter
+                                                                              : SneePruning::Stochastic;
+    snee.prune_fraction = static_cast<float>(p.props.get_float("snee_threshold", snee.prune_fraction));
+    snee.activation = static_cast<float>(p.props.get_float("snee_activation", snee.activation));
+    snee.rays_smooth = static_cast<int>(p.props.get_int("snee_rays", snee.rays_smooth));
+    snee.rays_rough = static_cast<int>(p.props.get_int("snee_rays_rough", snee.rays_rough));
+    snee.subdivision = static_cast<float>(p.props.get_float("snee_subdivision", snee.subdivision));
+    snee.max_subdivision = static_cast<int>(p.props.get_int("snee_max_subdivision", snee.max_subdivision));
+    if (snee.max_subdivision > 20)
+      fail(src, node, "bad value " + std::to_string(snee.max_subdivision) + " for 'snee_max_subdivision' (0 to 20)");
+    if (snee.rays_smooth > 1000000 || snee.rays_rough > 1000000)
+      fail(src, node, "bad value for 'snee_rays'/'snee_rays_rough' (at most 1000000 per triangle)");
+    snee.box_margin = static_cast<float>(p.props.get_float("snee_margin", snee.box_margin));
+    snee.seed = static_cast<uint64_t>(p.props.get_int("snee_seed", 0));
     check_unused(p);
   }
 
@@ -757,6 +773,7 @@ class Parser {
     s.to_world = p.props.get_transform("to_world", glm::mat4(1.0f));
     s.flip_normals = p.props.get_bool("flip_normals", false);
     s.face_normals = p.props.get_bool("face_normals", false);
+    s.caustics = p.props.get_bool("caustics", true);
     s.centre = p.props.get_vec3("center", glm::vec3(0.0f));
     s.radius = p.props.get_float("radius", 1.0);
     check_unused(p);

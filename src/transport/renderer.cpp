@@ -2,6 +2,7 @@
 #include <glint/transport/renderer.h>
 
 #include <glint/core/error.h>
+#include <glint/transport/caustic_nee.h>
 #include <glint/transport/glint_nee.h>
 #include <glint/transport/standard_nee.h>
 
@@ -171,11 +172,21 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   result.film = Film(crop.x, crop.y, crop.width, crop.height);
   // The strategies the scene needs: glint light sampling only where a material renders
   // glints (it defers every other vertex to the standard strategy).
+  // Caustic NEE, where the scene has caustic boxes, layered on either.
   const StandardNee standard(opt.direct_mode, opt.heuristic);
-  if (scene.has_glint_materials())
-    render_passes(scene, GlintNee(standard), opt, spp_target, &result);
-  else
+  const bool caustics = opt.caustics && !opt.caustics->empty();
+  const int max_depth = opt.max_depth ? *opt.max_depth : static_cast<int>(scene.desc().integrator.max_depth);
+  if (scene.has_glint_materials()) {
+    const GlintNee glint(standard);
+    if (caustics)
+      render_passes(scene, CausticNee(glint, standard, *opt.caustics, opt.snee, max_depth), opt, spp_target, &result);
+    else
+      render_passes(scene, glint, opt, spp_target, &result);
+  } else if (caustics) {
+    render_passes(scene, CausticNee(standard, standard, *opt.caustics, opt.snee, max_depth), opt, spp_target, &result);
+  } else {
     render_passes(scene, standard, opt, spp_target, &result);
+  }
 
   result.stats.spp = result.film.min_count();
   uint64_t samples = 0;

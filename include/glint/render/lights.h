@@ -101,6 +101,15 @@ struct AreaLight {
 // of range, has zero (or non-finite) area, or the radiance is negative or not finite.
 AreaLight make_area_light(const TriangleMesh* mesh, uint32_t mesh_id, glm::vec3 radiance);
 
+// A point of an area light drawn uniformly by area (triangle ∝ area, then uniform in it):
+// the position, the unit geometric normal of its triangle (the emitting side) and the area
+// density 1/total_area. nullopt for a light without area. u: two uniforms.
+struct AreaLightPoint {
+  glm::vec3 p{0.0f}, n{0.0f, 0.0f, 1.0f};
+  float pdf_area = 0.0f;
+};
+std::optional<AreaLightPoint> sample_area_light_point(const AreaLight& light, glm::vec2 u);
+
 // Parallel light arriving from −direction (direction = the direction light travels).
 struct DirectionalLight {
   glm::vec3 direction{0.0f, 0.0f, -1.0f};  // unit, direction of travel

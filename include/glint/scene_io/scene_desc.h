@@ -4,6 +4,7 @@
 #pragma once
 
 #include <glint/core/math.h>
+#include <glint/scene_io/snee_settings.h>
 
 #include <cstdint>
 #include <map>
@@ -97,6 +98,7 @@ struct IntegratorDesc {
   int64_t max_depth = -1;           // -1: unbounded
   int64_t rr_depth = 5;
   bool hide_emitters = false;
+  SneeSettings snee;                // caustic NEE (snee_settings.h)
 };
 
 // A BSDF node. Nested BSDFs (twosided, normalmap) are BsdfRef entries named "bsdf" and
@@ -139,6 +141,7 @@ struct ShapeDesc {
   glm::mat4 to_world{1.0f};
   bool flip_normals = false;
   bool face_normals = false;        // obj, ply: ignore the file's normals
+  bool caustics = true;             // a caster mesh casts caustics by caustic NEE
   glm::vec3 centre{0.0f};           // sphere
   double radius = 1.0;              // sphere
   int bsdf = -1;                    // index into SceneDesc::bsdfs; -1: default diffuse

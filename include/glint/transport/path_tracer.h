@@ -112,7 +112,8 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
       beta /= q;
     }
     prev = PrevVertex{si.p, si.wo, bs->pdf, bs->is_delta, false, bs->has_density,
-                      bs->is_transmission, depth, si.mesh_id, si.prim_id, prev.p, &bsdf};
+                      bs->is_transmission, depth, si.mesh_id, si.prim_id, prev.p,
+                      prev.is_camera ? Hit::kInvalidId : prev.mesh_id, &bsdf};
     // A sample may leave from another point than si.p (BsdfSample::origin_offset).
     rd = spawn_ray(rd, si, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
                    settings.rough_spread, bs->origin_offset);

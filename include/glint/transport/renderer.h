@@ -5,6 +5,8 @@
 
 #include <glint/render/film.h>
 #include <glint/render/scene.h>
+#include <glint/snee/caustic_map.h>
+#include <glint/scene_io/snee_settings.h>
 #include <glint/transport/path_tracer.h>
 #include <glint/transport/standard_nee.h>
 
@@ -30,6 +32,10 @@ struct RenderOptions {
   int tile_size = 16;
   std::optional<int> max_depth;  // overrides the scene integrator's max_depth
   int64_t pass_spp = 0;        // samples per pixel per pass; 0 = spp/16 (fixed spp) or adaptive (--time)
+  // Caustic NEE (transport/caustic_nee.h): the precomputed boxes (caustic_precompute.h),
+  // null or empty for none, and the query parameters.
+  const CausticMap* caustics = nullptr;
+  SneeSettings snee;
   // Polled between pixels: set → stop early and return what was rendered.
   const std::atomic<bool>* cancel = nullptr;
   // Called from worker threads (serialize yourself) with the fraction done in [0, 1].

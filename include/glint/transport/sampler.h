@@ -12,14 +12,6 @@
 
 namespace glint {
 
-// SplitMix64 finaliser (Steele et al. 2014): decorrelates nearby integers.
-inline uint64_t mix_bits(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 // The stream's state mixes all three numbers, not only (seed, sample index): PCG32 streams
 // that start from the same state and differ only in the increment are correlated, which
 // gives neighbouring pixels errors of the same sign.

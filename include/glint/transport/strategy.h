@@ -40,6 +40,7 @@ struct PrevVertex {
   // prim_id and is_transmission what a strategy needs to recognise a path
   // … → p_before → p → emitter as one of its own (a caustic through the triangle at p).
   glm::vec3 p_before{0.0f};
+  uint32_t mesh_before = 0xffffffffu;  // the surface p_before lies on (Hit::kInvalidId: the camera)
   // The vertex's BSDF (null for the camera): trace_path keeps it alive while the ray it
   // sampled is traced and its emission weighted.
   const ShadingBsdf* bsdf = nullptr;

@@ -1,0 +1,37 @@
+// glint/scene_io/snee_settings.h — the parameters of caustic NEE (specular next event
+// estimation, paper §4), as the `path` integrator's scene parameters and `glint render
+// --snee` set them (docs/scene-format.md, "Integrator").
+#pragma once
+
+#include <cstdint>
+
+namespace glint {
+
+// Which candidates a receiver point evaluates: the boxes its range query reaches with
+// stochastic pruning (paper §4.5, Eq. 18), or every caster triangle that the position /
+// normal-cone hierarchy of Walter et al. 2009 cannot rule out (the baseline).
+enum class SneePruning { Stochastic, Walter };
+
+struct SneeSettings {
+  bool enabled = true;               // `snee`: false = the plain path tracer for caustics
+  SneePruning pruning = SneePruning::Stochastic;
+  // T of Eq. 18 as a fraction of the light's largest box irradiance (`snee_threshold`);
+  // 0: no pruning (every box containing p_v is a candidate).
+  float prune_fraction = 0.01f;
+  // Selective activation (`snee_activation`): a (light, caster) pair whose plain
+  // path-tracing sample value (≈ emitted radiance × the lobe's mean Fresnel weight) is below
+  // this is left to the path tracer; delta lights are always kept. 0: every pair.
+  float activation = 0.0f;
+  int rays_smooth = 500;             // precomputation rays per smooth caster triangle
+  int rays_rough = 2000;             // … per rough one (sampling microfacet normals)
+  // Subdivision (paper §4.6): a triangle closer than N × its size to p_v or the light point
+  // is split in four, recursively, at most max_subdivision levels.
+  float subdivision = 10.0f;
+  int max_subdivision = 20;
+  // Boxes are padded by this fraction of their diagonal (plus a scene-scale ε): the rays
+  // only sample the caustic's footprint.
+  float box_margin = 0.05f;
+  uint64_t seed = 0;                 // precomputation randomness (deterministic for a seed)
+};
+
+}  // namespace glint

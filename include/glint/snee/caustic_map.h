@@ -1,0 +1,77 @@
+// glint/snee/caustic_map.h — what caustic NEE knows after its precomputation
+// (caustic_precompute.h): the casters, and per caustic light the boxes of the receiver
+// points each caster triangle's reflection or refraction reaches, in a weighted BVH
+// (caustic_bvh.h); and the rule that splits caustic paths between it and the path tracer.
+//
+// Ownership (docs/method.md §11, "Partition"): a path light → caster triangle c → receiver
+// point p_v belongs to caustic NEE iff the light has a caustic BVH, p_v lies on a receiver
+// (Material::is_receiver) inside the box of (light, c, lobe), the lobe being refraction iff
+// the light and p_v are on opposite sides of c's base plane. Caustic NEE samples exactly
+// those paths; the path tracer gives them weight 0 in both of its techniques that make them
+// (next event estimation at the caster point, and the emitter found after BSDF sampling
+// there) and keeps every other path as it was. Both use owns() — the same predicate at the
+// same vertices.
+#pragma once
+
+#include <glint/snee/caster_set.h>
+#include <glint/snee/caustic_bvh.h>
+#include <glint/scene_io/snee_settings.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace glint {
+
+struct CausticLight {
+  uint32_t light = 0;          // index into Scene::lights()
+  CausticBvh bvh;
+  std::vector<int32_t> box_of; // per caster c: [2c] its reflection box, [2c+1] refraction (−1: none)
+  float threshold = 0.0f;      // the pruning threshold T of this light (Eq. 18), ≥ 0
+};
+
+struct CausticPrecomputeStats {
+  double seconds = 0.0;
+  uint64_t rays = 0;              // precomputation rays traced (light → caster → receiver)
+  uint64_t boxes = 0;
+  uint64_t bvh_bytes = 0;
+  uint64_t triangles_skipped = 0; // (light, caster) pairs below the activation threshold
+  // Coverage: of independent test rays that reach a receiver, the share landing outside
+  // their triangle's box (paths the path tracer then carries alone). < 0: not measured.
+  double outside_share = -1.0;
+  uint64_t coverage_rays = 0;
+};
+
+class CausticMap {
+ public:
+  CausticMap() = default;
+  CausticMap(CasterSet casters, std::vector<CausticLight> lights, size_t scene_light_count,
+             CausticPrecomputeStats stats);
+
+  const CasterSet& casters() const { return m_casters; }
+  const std::vector<CausticLight>& lights() const { return m_lights; }
+  // The caustic light of scene light `light_index`, or null.
+  const CausticLight* light(size_t light_index) const {
+    const int32_t slot = light_index < m_slot.size() ? m_slot[light_index] : -1;
+    return slot < 0 ? nullptr : &m_lights[static_cast<size_t>(slot)];
+  }
+  bool empty() const { return m_lights.empty(); }
+  const CausticPrecomputeStats& stats() const { return m_stats; }
+
+  // Whether caustic NEE owns the path light_index → caster c → p_v through `lobe`
+  // (refract: true for refraction). p_v's surface must be a receiver: the caller checks.
+  bool owns(size_t light_index, int64_t c, bool refract, glm::vec3 p_v) const {
+    if (c < 0) return false;
+    const CausticLight* cl = light(light_index);
+    if (!cl) return false;
+    const int32_t b = cl->box_of[2 * size_t(c) + (refract ? 1 : 0)];
+    return b >= 0 && cl->bvh.boxes()[static_cast<size_t>(b)].contains(p_v);
+  }
+
+ private:
+  CasterSet m_casters;
+  std::vector<CausticLight> m_lights;
+  std::vector<int32_t> m_slot;  // per scene light: index into m_lights or −1
+  CausticPrecomputeStats m_stats;
+};
+
+}  // namespace glint

@@ -1,0 +1,188 @@
+// src/transport/caustic_nee.cpp — the caustic estimator at a receiver point (Eq. 17 with
+// the stochastic pruning of Eq. 18), caustic_nee.h.
+#include <glint/transport/caustic_nee.h>
+
+#include <cmath>
+
+namespace glint {
+namespace {
+
+// One light point for a receiver's caustic query, and the light term L_l / p_l of Eq. 17
+// at a caster point (docs/method.md §11): I/r² for a point or spot light, the irradiance for
+// a directional light, L_e |n_l·l| / (r² pdf_area) for a point drawn on an area light.
+struct CausticLightPoint {
+  LightEnd end;
+  glm::vec3 n{0.0f};      // area lights: the point's emitting normal
+  float pdf_area = 0.0f;  // area lights: its area density
+  bool ok = false;
+};
+
+CausticLightPoint sample_caustic_light(const Light& light, PathSampler& sampler) {
+  CausticLightPoint out;
+  if (const auto* pl = std::get_if<PointLight>(&light)) {
+    out.end.p = pl->position;
+  } else if (const auto* sl = std::get_if<SpotLight>(&light)) {
+    out.end.p = sl->position;
+  } else if (const auto* dl = std::get_if<DirectionalLight>(&light)) {
+    out.end.at_infinity = true;
+    out.end.dir = -dl->direction;
+  } else if (const auto* al = std::get_if<AreaLight>(&light)) {
+    const std::optional<AreaLightPoint> q = sample_area_light_point(*al, sampler.next2d());
+    if (!q) return out;
+    out.end.p = q->p;
+    out.n = q->n;
+    out.pdf_area = q->pdf_area;
+  } else {
+    return out;
+  }
+  out.ok = true;
+  return out;
+}
+
+// L_l / p_l at the caster point p_s (RGB); *l the unit direction p_s → light, *dist its
+// distance (∞ at infinity).
+glm::vec3 light_term(const Light& light, const CausticLightPoint& lp, glm::vec3 p_s, glm::vec3* l,
+                     float* dist) {
+  if (lp.end.at_infinity) {
+    *l = lp.end.dir;
+    *dist = std::numeric_limits<float>::infinity();
+    return std::get<DirectionalLight>(light).irradiance;
+  }
+  const glm::vec3 d = lp.end.p - p_s;
+  const float d2 = glm::dot(d, d);
+  if (!(d2 > 0.0f)) return glm::vec3(0.0f);
+  *dist = std::sqrt(d2);
+  *l = d / *dist;
+  if (const auto* pl = std::get_if<PointLight>(&light)) return pl->intensity / d2;
+  if (const auto* sl = std::get_if<SpotLight>(&light))
+    return sl->intensity * (sl->falloff(glm::dot(-*l, sl->frame.n)) / d2);
+  const auto& al = std::get<AreaLight>(light);
+  const float cos_l = -glm::dot(*l, lp.n);
+  if (!(cos_l > 0.0f)) return glm::vec3(0.0f);
+  return area_light_L(al, lp.n, -*l) * (cos_l / (d2 * lp.pdf_area));
+}
+
+// The piece chosen by weighted reservoir sampling (one pass, no storage): each candidate
+// replaces the kept one with probability w / W, W the running sum, so the kept one was
+// chosen with probability w / W_total.
+struct ChosenPiece {
+  CasterTriangle piece;
+  uint32_t caster = 0;
+  bool refract = false;
+  float reach = 1.0f;   // Q
+  double weight = 0.0;  // ĉ / Q as used for the choice
+};
+
+}  // namespace
+
+glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const SneeSettings& settings,
+                           const SurfaceInteraction& si, const ShadingBsdf& bsdf,
+                           PathSampler& sampler, uint64_t* rays, CausticQueryStats* stats) {
+  glm::vec3 L(0.0f);
+  if (bsdf.black) return L;
+  const CasterSet& casters = map.casters();
+  const glm::vec3 p_v = si.p;
+  for (const CausticLight& cl : map.lights()) {
+    const Light& light = scene.lights()[cl.light];
+    const CausticLightPoint lp = sample_caustic_light(light, sampler);
+    if (!lp.ok) continue;
+    if (stats) ++stats->queries;
+    ChosenPiece chosen;
+    double total = 0.0;
+    cl.bvh.query(p_v, cl.threshold, [&] { return sampler.next1d(); }, [&](uint32_t box_index, float reach) {
+      const CausticBox& box = cl.bvh.boxes()[box_index];
+      const CasterLobe& lobe = casters.lobe(box.triangle, box.refracted);
+      if (stats) ++stats->candidates;
+      for_each_subtriangle(casters.triangle(box.triangle), p_v, lp.end, settings.subdivision,
+                           settings.max_subdivision, [&](const CasterTriangle& piece) {
+        if (stats) ++stats->pieces;
+        const glm::vec3 pc = (piece.p[0] + piece.p[1] + piece.p[2]) / 3.0f;
+        glm::vec3 l;
+        float dist;
+        const float lt = luminance(light_term(light, lp, pc, &l, &dist));
+        const glm::vec3 to_c = pc - p_v;
+        const float r2 = glm::dot(to_c, to_c);
+        if (!(lt > 0.0f) || !(r2 > 0.0f)) return;
+        const float cos_v = std::abs(glm::dot(to_c, bsdf.frame.n)) / std::sqrt(r2);
+        double w = estimate_caster_transport(piece, lobe, p_v, lp.end) * lt * std::max(cos_v, 1e-3f);
+        // A rough piece can carry light where its linearised estimate is 0 (a corner without
+        // a half vector): it keeps a small positive weight, so the choice never drops it.
+        if (!lobe.is_smooth()) w = std::max(w, 1e-6 * double(lt) * double(piece.area()) / double(r2));
+        if (!(w > 0.0) || !std::isfinite(w)) return;
+        w /= double(reach);
+        total += w;
+        if (double(sampler.next1d()) * total < w) chosen = {piece, box.triangle, box.refracted, reach, w};
+      });
+    });
+    if (!(total > 0.0)) continue;
+    if (stats) ++stats->samples;
+    const double p_choice = chosen.weight / total;
+    const CasterLobe& lobe = casters.lobe(chosen.caster, chosen.refract);
+    const CasterTriangle& piece = chosen.piece;
+    CasterPoint cp;
+    if (lobe.is_smooth()) {
+      if (!solve_caster_point(piece, lobe, p_v, lp.end, &cp)) continue;
+    } else if (!sample_caster_point(piece, lobe, p_v, lp.end, sampler.next2d(), &cp)) {
+      // A degenerate slope triangle: uniform in the piece.
+      const glm::vec2 b = sample_uniform_triangle(sampler.next2d());
+      cp.p = (1.0f - b.x - b.y) * piece.p[0] + b.x * piece.p[1] + b.y * piece.p[2];
+      cp.bary = (1.0f - b.x - b.y) * piece.bary[0] + b.x * piece.bary[1] + b.y * piece.bary[2];
+      cp.pdf_area = 1.0 / double(piece.area());
+    }
+    // The receiver end: f_v |v·n_v|.
+    glm::vec3 wv = cp.p - p_v;
+    const float r_v = glm::length(wv);
+    if (!(r_v > 0.0f)) continue;
+    wv /= r_v;
+    const glm::vec3 f_v = bsdf.eval(si.wo, wv) * std::abs(glm::dot(wv, bsdf.frame.n));
+    if (!(f_v.x > 0.0f || f_v.y > 0.0f || f_v.z > 0.0f)) continue;
+    // The light end, and the lobe the path takes: refraction iff p_v and the light are on
+    // opposite sides of the caster's base plane.
+    glm::vec3 l;
+    float dist = 0.0f;
+    const glm::vec3 Lt = light_term(light, lp, cp.p, &l, &dist);
+    if (!(Lt.x > 0.0f || Lt.y > 0.0f || Lt.z > 0.0f)) continue;
+    const glm::vec3 n_s = piece.frame.n;
+    if ((glm::dot(-wv, n_s) * glm::dot(l, n_s) < 0.0f) != chosen.refract) continue;
+    // Both visibility segments.
+    Ray to_caster;
+    to_caster.o = offset_ray_origin(p_v, si.ng, wv);
+    to_caster.d = wv;
+    to_caster.tmax = r_v * (1.0f - 1e-4f);
+    ++*rays;
+    if (scene.occluded(to_caster)) continue;
+    Ray to_light;
+    to_light.o = offset_ray_origin(cp.p, n_s, l);
+    to_light.d = l;
+    to_light.tmax = std::isfinite(dist) ? dist * (1.0f - 1e-4f) : std::numeric_limits<float>::infinity();
+    ++*rays;
+    if (scene.occluded(to_light)) continue;
+    // The caster end: its BSDF at p_s, the one the path tracer shades it with.
+    Hit hit;
+    hit.mesh_id = casters.mesh_of(chosen.caster);
+    hit.prim_id = casters.prim_of(chosen.caster);
+    hit.t = r_v;
+    hit.u = cp.bary.x;
+    hit.v = cp.bary.y;
+    RayDifferential rd;
+    rd.ray.o = p_v;
+    rd.ray.d = wv;
+    const SurfaceInteraction si_s = scene.interaction(rd, hit);
+    const ShadingBsdf bsdf_s = scene.material_of(hit.mesh_id).at(si_s);
+    if (bsdf_s.black) continue;
+    glm::vec3 X;
+    if (lobe.is_smooth()) {
+      X = cp.value * (chosen.refract ? bsdf_s.transmit_scale : bsdf_s.reflect_scale);
+    } else {
+      const glm::vec3 n = bsdf_s.frame.n;
+      const glm::vec3 tau = bsdf_s.eval(-wv, l) *
+                            (std::abs(glm::dot(wv, n)) * std::abs(glm::dot(l, n)) / (r_v * r_v));
+      X = tau / static_cast<float>(cp.pdf_area);
+    }
+    const glm::vec3 c = f_v * X * Lt / static_cast<float>(p_choice * double(chosen.reach));
+    if (std::isfinite(c.x + c.y + c.z)) L += c;
+  }
+  return L;
+}
+
+}  // namespace glint
