@@ -13,7 +13,9 @@ struct SmoothSolution {
 
 // d_j = h~_j - n~_j at the triangle's vertices. Solves [d1-d0, d2-d0] (b1, b2)ᵀ = -d0.
 // Returns true when the system is regular and the solution lies in the closed triangle
-// (b1, b2 >= 0, b1 + b2 <= 1). The caller's weight is area(Δ) / slope_area — the Jacobian
+// (b1, b2 >= 0, b1 + b2 <= 1) minus the edges it does not own: of two triangles sharing an
+// edge with bit-identical d, exactly one reports a solution on it (the rasterizer rule in
+// src/ndf/smooth_solve.cpp). The caller's weight is area(Δ) / slope_area — the Jacobian
 // |∂p/∂s~| of the affine map from slopes to positions. No iteration.
 bool solve_smooth_triangle(glm::dvec2 d0, glm::dvec2 d1, glm::dvec2 d2, SmoothSolution* out);
 

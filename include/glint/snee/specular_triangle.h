@@ -17,9 +17,12 @@
 //     X ≈ [τ / P](p_c) · area(Δ)/area(Δ~) · ∫_Δ~ P(s) ds      (rough; Eq. 13–14 closed form)
 //     X ≈ [τ / P](p*) · area(Δ)/area(Δ~),  d~(p*) = 0           (smooth; P → δ)
 // with p_c the centroid and [τ/P] = K |n·v||n·l| / (|p_v − p_s|² cos⁴θ_h).
-//   APPROXIMATION (far field): the smooth value is the linearised Jacobian; subdivision
-//   (for_each_subtriangle) bounds its error. The rough estimate only steers sampling: rough
-//   samples are evaluated exactly by the caller, the estimator stays unbiased.
+//   APPROXIMATION (far field): the smooth value is the linearised Jacobian, a secant of the
+//   ray map over the piece: its relative error is first order in the piece's size over its
+//   distance to p_v and the light, ≈ c/N under for_each_subtriangle (c ≈ 0.06 for a flat
+//   mirror, ≈ 0.8 for refraction at a water surface, RMS over receivers). The rough
+//   estimate only steers sampling: rough samples are evaluated exactly by the caller, the
+//   estimator stays unbiased.
 #pragma once
 
 #include <glint/core/frame.h>
@@ -62,9 +65,11 @@ struct LightEnd {
 };
 
 // Δ~: d_j = h~_j − n~_j at the three corners, h_j the lobe's half vector of (v_j, l_j).
-// False when a corner has none: reflection needs v_j and l_j above the base plane,
-// refraction on opposite sides of it (and no total internal reflection), as
-// dielectric_half (render/slope_lobe.h) decides.
+// False when a corner has none: conductor reflection needs v_j and l_j above the base
+// plane; a dielectric's reflection needs them on one side, its refraction on opposite sides
+// (and no total internal reflection), as dielectric_half (render/slope_lobe.h) decides.
+// d_j depends on corner j's position and slope only, so pieces or triangles sharing a
+// corner (same frame) share its d_j bit for bit.
 bool caster_slope_triangle(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
                            const LightEnd& light, glm::dvec2 d[3]);
 
@@ -74,6 +79,8 @@ double caster_transport_over_P(const CasterTriangle& tri, const CasterLobe& lobe
                                glm::vec3 p_v, const LightEnd& light);
 
 // ĉ, the estimate of X (luminance), ≥ 0; 0 when Δ~ does not exist or (smooth) has no solution.
+// Rough: area(Δ)/area(Δ~) ∫_Δ~ P is taken as area(Δ) ⟨P⟩_Δ~ (ggx_triangle_mean_density), so
+// a degenerate Δ~ still gets an estimate.
 double estimate_caster_transport(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
                                  const LightEnd& light);
 
@@ -96,7 +103,12 @@ double pdf_caster_point(const CasterTriangle& tri, const CasterLobe& lobe, glm::
                         const LightEnd& light, glm::vec3 p_s);
 
 // Smooth lobes: the specular point p* (solve_smooth_triangle on Δ~, ndf/smooth_solve.h) and
-// its value X. False when there is none in Δ.
+// its value X. False when there is none in Δ. Shared edges: Δ is closed except for the edges
+// it does not own (the rasterizer rule of solve_smooth_triangle on Δ~), so a solution on an
+// edge or corner shared by casters or pieces (same frame, bit-identical corners) is claimed
+// by exactly one of them: the sum over a mesh counts it once. Where adjacent pieces of a
+// subdivision differ in depth (a T-junction), their linearisations differ along the edge
+// and a thin band of solutions (the far-field error) is claimed by both or by neither.
 bool solve_caster_point(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
                         const LightEnd& light, CasterPoint* out);
 
