@@ -303,8 +303,20 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
   stats.triangles_skipped = skipped.load();
   const uint64_t reached = outside.load() + inside.load();
   stats.outside_share = reached > 0 ? double(outside.load()) / double(reached) : -1.0;
+  WalterBvh walter;
+  if (settings.pruning == SneePruning::Walter && !lights.empty()) {
+    std::vector<WalterLobeInfo> info(casters.size());
+    for (uint32_t c = 0; c < casters.size(); ++c) {
+      const CasterLobe& lobe = casters.lobe(c, false);
+      info[c] = {lobe.dielectric, lobe.eta, std::max(lobe.alpha.x, lobe.alpha.y)};
+    }
+    walter = WalterBvh(casters.triangles(), info);
+    stats.bvh_bytes += walter.bytes();
+  }
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return CausticMap(std::move(casters), std::move(lights), scene.lights().size(), stats);
+  CausticMap map(std::move(casters), std::move(lights), scene.lights().size(), stats);
+  if (walter.size() > 0) map.set_walter(std::move(walter));
+  return map;
 }
 
 CausticMap::CausticMap(CasterSet casters, std::vector<CausticLight> lights, size_t scene_light_count,

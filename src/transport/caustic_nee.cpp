@@ -89,11 +89,11 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     if (stats) ++stats->queries;
     ChosenPiece chosen;
     double total = 0.0;
-    cl.bvh.query(p_v, cl.threshold, [&] { return sampler.next1d(); }, [&](uint32_t box_index, float reach) {
-      const CausticBox& box = cl.bvh.boxes()[box_index];
-      const CasterLobe& lobe = casters.lobe(box.triangle, box.refracted);
+    // One candidate (caster triangle, lobe) reached with probability `reach`: its pieces.
+    auto on_candidate = [&](uint32_t caster, bool refract, float reach) {
+      const CasterLobe& lobe = casters.lobe(caster, refract);
       if (stats) ++stats->candidates;
-      for_each_subtriangle(casters.triangle(box.triangle), p_v, lp.end, settings.subdivision,
+      for_each_subtriangle(casters.triangle(caster), p_v, lp.end, settings.subdivision,
                            settings.max_subdivision, [&](const CasterTriangle& piece) {
         if (stats) ++stats->pieces;
         const glm::vec3 pc = (piece.p[0] + piece.p[1] + piece.p[2]) / 3.0f;
@@ -111,9 +111,21 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
         if (!(w > 0.0) || !std::isfinite(w)) return;
         w /= double(reach);
         total += w;
-        if (double(sampler.next1d()) * total < w) chosen = {piece, box.triangle, box.refracted, reach, w};
+        if (double(sampler.next1d()) * total < w) chosen = {piece, caster, refract, reach, w};
       });
-    });
+    };
+    if (settings.pruning == SneePruning::Walter && map.walter()) {
+      // The baseline: every triangle the cone and spindle tests keep, of those the light's
+      // boxes give caustic NEE (the same paths as the stochastic query, reach 1).
+      map.walter()->query(p_v, lp.end, [&](uint32_t caster, bool refract) {
+        if (map.owns(cl.light, caster, refract, p_v)) on_candidate(caster, refract, 1.0f);
+      });
+    } else {
+      cl.bvh.query(p_v, cl.threshold, [&] { return sampler.next1d(); }, [&](uint32_t box_index, float reach) {
+        const CausticBox& box = cl.bvh.boxes()[box_index];
+        on_candidate(box.triangle, box.refracted, reach);
+      });
+    }
     if (!(total > 0.0)) continue;
     if (stats) ++stats->samples;
     const double p_choice = chosen.weight / total;

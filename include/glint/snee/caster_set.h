@@ -22,6 +22,7 @@ class CasterSet {
   size_t size() const { return m_triangles.size(); }
   bool empty() const { return m_triangles.empty(); }
   const CasterTriangle& triangle(uint32_t c) const { return m_triangles[c]; }
+  const std::vector<CasterTriangle>& triangles() const { return m_triangles; }
   uint32_t mesh_of(uint32_t c) const { return m_meshes[m_mesh_of[c]].mesh_id; }
   uint32_t prim_of(uint32_t c) const { return c - m_meshes[m_mesh_of[c]].first; }
   // The lobe of caster c: reflection, or (dielectrics) refraction.

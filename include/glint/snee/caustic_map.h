@@ -15,6 +15,7 @@
 
 #include <glint/snee/caster_set.h>
 #include <glint/snee/caustic_bvh.h>
+#include <glint/snee/walter_bvh.h>
 #include <glint/scene_io/snee_settings.h>
 
 #include <cstdint>
@@ -56,6 +57,9 @@ class CausticMap {
   }
   bool empty() const { return m_lights.empty(); }
   const CausticPrecomputeStats& stats() const { return m_stats; }
+  // The Walter et al. 2009 hierarchy over the casters (SneePruning::Walter), or null.
+  const WalterBvh* walter() const { return m_walter.size() > 0 ? &m_walter : nullptr; }
+  void set_walter(WalterBvh walter) { m_walter = std::move(walter); }
 
   // Whether caustic NEE owns the path light_index → caster c → p_v through `lobe`
   // (refract: true for refraction). p_v's surface must be a receiver: the caller checks.
@@ -72,6 +76,7 @@ class CausticMap {
   std::vector<CausticLight> m_lights;
   std::vector<int32_t> m_slot;  // per scene light: index into m_lights or −1
   CausticPrecomputeStats m_stats;
+  WalterBvh m_walter;
 };
 
 }  // namespace glint

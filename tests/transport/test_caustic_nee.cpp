@@ -1,0 +1,226 @@
+// tests/transport/test_caustic_nee.cpp — caustic NEE against closed forms (a point light
+// over a mirror, a pool), its partition with the path tracer (ownership weights, PT+SNEE =
+// PT on a rough caster), and what it must not do (a closed glass sphere).
+#include <glint/snee/caustic_precompute.h>
+#include <glint/transport/caustic_nee.h>
+#include <glint/transport/path_tracer.h>
+
+#include "support/estimate.h"
+#include "support/render.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace glint {
+namespace {
+
+using test::load_scene_xml;
+using test::wrap_scene;
+
+std::string num(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", x);
+  return buf;
+}
+
+// A unit-albedo diffuse receiver sheet at height z facing down, half size h.
+std::string ceiling(double z, double h) {
+  return "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"" + num(h) +
+         "\"/><rotate x=\"1\" angle=\"180\"/><translate z=\"" + num(z) +
+         "\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"1\"/></bsdf></shape>\n";
+}
+
+// The receiver point at (x, y) on a horizontal receiver, seen from below (above when from_above).
+SurfaceInteraction receiver_hit(const Scene& scene, glm::vec3 p, bool from_above) {
+  RayDifferential rd;
+  rd.ray.o = p + glm::vec3(0.0f, 0.0f, from_above ? 1e-2f : -1e-2f);
+  rd.ray.d = glm::vec3(0.0f, 0.0f, from_above ? -1.0f : 1.0f);
+  SurfaceInteraction si;
+  EXPECT_TRUE(scene.intersect(rd, &si));
+  return si;
+}
+
+// E at the receiver point from caustic NEE alone: π L / ρ for a unit-albedo Lambertian.
+double caustic_irradiance(const Scene& scene, const CausticMap& map, const SneeSettings& s,
+                          const SurfaceInteraction& si, int samples) {
+  const ShadingBsdf bsdf = scene.material_of(si.mesh_id).at(si);
+  test::MeanEstimator<> acc;
+  uint64_t rays = 0;
+  for (int k = 0; k < samples; ++k) {
+    PathSampler sampler(7, 0, uint64_t(k), SamplerType::Independent, samples);
+    acc.add(double(luminance(caustic_radiance(scene, map, s, si, bsdf, sampler, &rays))) * kPi);
+  }
+  return acc.estimate().mean;
+}
+
+SneeSettings exact_settings() {
+  SneeSettings s;
+  s.prune_fraction = 0.0f;  // no pruning: deterministic for smooth casters and point lights
+  s.subdivision = 20.0f;
+  return s;
+}
+
+// A point light at height a over a perfect mirror (z = 0), a receiver at height b facing
+// down: E = I · |n_v·ω| / d², d = |p_v − p_l'|, p_l' the light mirrored in the plane.
+TEST(CausticNee, PointLightOverMirrorMatchesTheMirroredLight) {
+  const double a = 0.5, b = 1.0, I = 10.0;
+  const std::string xml = wrap_scene(
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"2\"/></transform>"
+      "<bsdf type=\"conductor\"><string name=\"material\" value=\"none\"/></bsdf></shape>\n" +
+      ceiling(b, 4.0) + "<emitter type=\"point\"><point name=\"position\" x=\"0.1\" y=\"0\" z=\"" + num(a) +
+      "\"/><rgb name=\"intensity\" value=\"" + num(I) + "\"/></emitter>\n");
+  const auto scene = load_scene_xml(xml);
+  const SneeSettings s = exact_settings();
+  const CausticMap map = precompute_caustics(*scene, s);
+  ASSERT_EQ(map.lights().size(), 1u);
+  const glm::dvec3 light_mirrored(0.1, 0.0, -a);
+  for (double x : {0.1, 0.35, 0.8, 1.5}) {
+    const glm::vec3 p_v(float(x), 0.2f, float(b));
+    const SurfaceInteraction si = receiver_hit(*scene, p_v, false);
+    const double E = caustic_irradiance(*scene, map, s, si, 4);
+    const glm::dvec3 d = glm::dvec3(si.p) - light_mirrored;
+    const double expected = I * (glm::length(glm::dvec3(0.0, 0.0, b) - glm::dvec3(0.0)) / glm::length(d)) /
+                            glm::dot(d, d);
+    // Inside the mirror's reflection (the reflection point within |x| ≤ 2): the mirrored light.
+    EXPECT_NEAR(E, expected, 2e-3 * expected) << "x = " << x;
+  }
+}
+
+// A point light at height a above water (η = 1.33, z = 0), a floor at depth b below it: on
+// the axis E = I (1 − F₀) / (a + b/η)² (paraxial flux conservation).
+TEST(CausticNee, PoolFloorBelowThePointLight) {
+  const double a = 1.0, b = 0.5, eta = 1.33, I = 5.0;
+  const std::string xml = wrap_scene(
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/></transform>"
+      "<bsdf type=\"dielectric\"><float name=\"int_ior\" value=\"1.33\"/></bsdf></shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"6\"/><translate z=\"" + num(-b) +
+      "\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"1\"/></bsdf></shape>\n"
+      "<emitter type=\"point\"><point name=\"position\" x=\"0\" y=\"0\" z=\"" + num(a) +
+      "\"/><rgb name=\"intensity\" value=\"" + num(I) + "\"/></emitter>\n");
+  const auto scene = load_scene_xml(xml);
+  const SneeSettings s = exact_settings();
+  const CausticMap map = precompute_caustics(*scene, s);
+  const SurfaceInteraction si = receiver_hit(*scene, glm::vec3(0.0f, 0.0f, float(-b)), true);
+  const double E = caustic_irradiance(*scene, map, s, si, 4);
+  const double F0 = std::pow((eta - 1.0) / (eta + 1.0), 2.0);
+  const double expected = I * (1.0 - F0) / std::pow(a + b / eta, 2.0);
+  EXPECT_NEAR(E, expected, 5e-3 * expected);
+}
+
+// A closed glass sphere: a refracted precomputation ray meets the sphere again (a second
+// specular vertex), so caustic NEE has no refraction boxes; the path tracer keeps them.
+TEST(CausticNee, ClosedGlassSphereHasNoRefractionBoxes) {
+  const std::string xml = wrap_scene(
+      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.5\"/><point name=\"center\" x=\"0\" y=\"0\" z=\"1\"/>"
+      "<bsdf type=\"dielectric\"/></shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"4\"/></transform></shape>\n"
+      "<emitter type=\"point\"><point name=\"position\" x=\"0\" y=\"0\" z=\"3\"/></emitter>\n");
+  const auto scene = load_scene_xml(xml);
+  SneeSettings s;
+  s.rays_smooth = 64;
+  const CausticMap map = precompute_caustics(*scene, s);
+  ASSERT_EQ(map.lights().size(), 1u);
+  size_t refracted = 0, reflected = 0;
+  for (const CausticBox& box : map.lights()[0].bvh.boxes()) (box.refracted ? refracted : reflected) += 1;
+  EXPECT_EQ(refracted, 0u);
+  EXPECT_GT(reflected, 0u);  // the outer reflection reaches the floor: a caustic path
+}
+
+// The partition: a path light → caster → p_v that caustic NEE owns has weight 0 for the
+// emitter found after BSDF sampling at the caster; one outside every box keeps the base
+// strategy's weight.
+TEST(CausticNee, OwnedPathsHaveEmissionWeightZero) {
+  const std::string xml = wrap_scene(
+      "<shape type=\"rectangle\"><bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.2\"/>"
+      "<string name=\"material\" value=\"Al\"/></bsdf></shape>\n" +
+      ceiling(1.0, 6.0) +
+      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.05\"/><point name=\"center\" x=\"0\" y=\"0\" z=\"0.6\"/>"
+      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"100\"/></emitter></shape>\n");
+  const auto scene = load_scene_xml(xml);
+  SneeSettings s;
+  s.rays_rough = 256;
+  const CausticMap map = precompute_caustics(*scene, s);
+  ASSERT_FALSE(map.empty());
+  const StandardNee standard;
+  const CausticNee<StandardNee> snee(standard, standard, map, s, -1);
+  const uint32_t ceiling_mesh = 1;
+  const int light = scene->light_of(2);
+  ASSERT_GE(light, 0);
+  const CausticLight* cl = map.light(size_t(light));
+  ASSERT_NE(cl, nullptr);
+  const CausticBox& box = cl->bvh.boxes()[0];
+  PrevVertex prev;
+  prev.is_camera = false;
+  prev.is_delta = false;
+  prev.depth = 2;
+  prev.mesh_id = map.casters().mesh_of(box.triangle);
+  prev.prim_id = map.casters().prim_of(box.triangle);
+  prev.is_transmission = box.refracted;
+  prev.mesh_before = ceiling_mesh;
+  prev.p = glm::vec3(0.0f);
+  prev.pdf = 1.0f;
+  const glm::vec3 inside = 0.5f * (box.lower + box.upper);
+  prev.p_before = inside;
+  EXPECT_EQ(snee.emission_weight(*scene, prev, light, glm::vec3(0, 0, 1), glm::vec3(0, 0, 0.55f), glm::vec3(0, 0, -1)), 0.0f);
+  prev.p_before = box.upper + glm::vec3(10.0f);  // outside every box
+  EXPECT_GT(snee.emission_weight(*scene, prev, light, glm::vec3(0, 0, 1), glm::vec3(0, 0, 0.55f), glm::vec3(0, 0, -1)), 0.0f);
+  prev.p_before = inside;
+  prev.mesh_before = Hit::kInvalidId;  // the camera before the caster: not a caustic path
+  EXPECT_GT(snee.emission_weight(*scene, prev, light, glm::vec3(0, 0, 1), glm::vec3(0, 0, 0.55f), glm::vec3(0, 0, -1)), 0.0f);
+}
+
+// PT + caustic NEE converges to PT on a rough caster (area light: the path tracer samples
+// every path too): block means agree within a few standard errors over independent seeds.
+TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
+  const std::string body =
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><rotate x=\"1\" angle=\"-60\"/></transform>"
+      "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.15\"/><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"4\"/><translate z=\"-1\"/></transform>"
+      "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
+      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.15\"/><point name=\"center\" x=\"0\" y=\"-1.5\" z=\"0.3\"/>"
+      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"30\"/></emitter></shape>\n";
+  const std::string xml = test::scene_xml(body, "0, 4, 2", "0, 0, -0.8", 16, 16, 50, 4);
+  SceneDesc desc = parse_scene_string(xml, GLINT_SOURCE_DIR "/tests/data/scenes", {}, "rough.xml");
+  const auto scene = Scene::load(desc);
+  SneeSettings s;
+  s.rays_rough = 256;
+  const CausticMap map = precompute_caustics(*scene, s);
+  ASSERT_FALSE(map.empty());
+  constexpr int kSeeds = 8, kBlocks = 4;
+  test::MeanEstimator<> diff[kBlocks * kBlocks];
+  double total_pt = 0.0, total_snee = 0.0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    RenderOptions o;
+    o.spp = 64;
+    o.seed = uint64_t(seed) + 1;
+    const Image pt = render(*scene, o).film.develop();
+    o.caustics = &map;
+    o.snee = s;
+    o.seed = uint64_t(seed) + 1001;
+    const Image sn = render(*scene, o).film.develop();
+    double block[2][kBlocks * kBlocks] = {};
+    for (int y = 0; y < pt.height; ++y)
+      for (int x = 0; x < pt.width; ++x) {
+        const int b = (y * kBlocks / pt.height) * kBlocks + x * kBlocks / pt.width;
+        for (int c = 0; c < 3; ++c) {
+          block[0][b] += pt.at(x, y, c);
+          block[1][b] += sn.at(x, y, c);
+        }
+      }
+    for (int b = 0; b < kBlocks * kBlocks; ++b) {
+      diff[b].add(block[1][b] - block[0][b]);
+      total_pt += block[0][b];
+      total_snee += block[1][b];
+    }
+  }
+  for (int b = 0; b < kBlocks * kBlocks; ++b) {
+    const test::Estimate<> e = diff[b].estimate(test::StderrDivisor::NMinus1);
+    EXPECT_LT(std::abs(e.mean), 4.0 * e.stderr_ + 1e-9) << "block " << b;
+  }
+  EXPECT_NEAR(total_snee / total_pt, 1.0, 0.02);
+}
+
+}  // namespace
+}  // namespace glint
