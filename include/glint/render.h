@@ -12,6 +12,7 @@
 #include <glint/render/bsdf_sample.h>
 #include <glint/render/bsdfs.h>
 #include <glint/render/camera.h>
+#include <glint/render/caster_geometry.h>
 #include <glint/render/film.h>
 #include <glint/render/fresnel.h>
 #include <glint/render/glint_bsdf.h>

@@ -13,9 +13,13 @@
 //    perturbed and unperturbed normal are cut (ShadingBsdf::unperturbed_n).
 //  * roughconductor/roughdielectric with GgxDistribution(alpha_u, alpha_v)
 //    .effectively_smooth() become the smooth Conductor/Dielectric (delta lobes).
+//  * casters (Material::is_caster) are resolved in the base frame, not the shading frame:
+//    the front/back test of a twosided caster is against the base normal, and a back that
+//    is not a conductor gets the flipped shading frame as in any twosided.
 #include "core/text.h"
 
 #include <glint/core/error.h>
+#include <glint/render/caster_geometry.h>
 #include <glint/render/fresnel.h>
 #include <glint/render/material.h>
 #include <glint/render/microfacet.h>
@@ -87,6 +91,7 @@ struct Material::Node {
   enum class Kind { Diffuse, Scatter, TwoSided, NormalMap, Glint };
   Kind kind = Kind::Diffuse;
   Bsdf bsdf = Lambert{};        // Scatter: the closed-form BSDF
+  CasterLobeParams caster;      // Scatter: the same BSDF as a caster's lobe
   ColorTexture reflectance;     // Diffuse: reflectance; Scatter: specular_reflectance
   ColorTexture transmittance;   // Scatter: specular_transmittance
   bool transmits = false;       // a dielectric (here or below): not allowed in twosided
@@ -129,6 +134,22 @@ ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const 
   }
   out.bsdf = SlopeTranslatedConductor{slope, static_cast<float>(g.alpha.x), static_cast<float>(g.alpha.y),
                                       g.eta, g.k};
+  return out;
+}
+
+// A Scatter node as a caster's lobe at slope n~ in `frame` (a base frame or its flip).
+ShadingBsdf resolve_caster_lobe(const Node& node, const SurfaceInteraction& si, const Frame& frame,
+                                glm::vec2 slope) {
+  const CasterLobeParams& c = node.caster;
+  ShadingBsdf out;
+  out.frame = frame;
+  if (c.dielectric)
+    out.bsdf = SlopeTranslatedDielectric{slope, c.alpha.x, c.alpha.y, c.eta};
+  else
+    out.bsdf = SlopeTranslatedConductor{slope, c.alpha.x, c.alpha.y, c.conductor_eta, c.conductor_k};
+  out.reflect_scale = node.reflectance.eval(si.uv);
+  out.transmit_scale = node.transmittance.eval(si.uv);
+  out.black = !c.dielectric && !(glm::dot(si.wo, frame.n) > 0.0f);
   return out;
 }
 
@@ -299,9 +320,13 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     node->bsdf = Conductor{ior.eta, ior.k};
     if (t == "roughconductor") {
       const glm::vec2 a = alpha_param(d);
-      if (!GgxDistribution(a.x, a.y).effectively_smooth())
+      if (!GgxDistribution(a.x, a.y).effectively_smooth()) {
         node->bsdf = RoughConductor{a.x, a.y, ior.eta, ior.k};
+        node->caster.alpha = a;
+      }
     }
+    node->caster.conductor_eta = ior.eta;
+    node->caster.conductor_k = ior.k;
   } else if (t == "dielectric" || t == "roughdielectric") {
     node->kind = Node::Kind::Scatter;
     node->transmits = true;
@@ -311,8 +336,13 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     node->bsdf = Dielectric{eta};
     if (t == "roughdielectric") {
       const glm::vec2 a = alpha_param(d);
-      if (!GgxDistribution(a.x, a.y).effectively_smooth()) node->bsdf = RoughDielectric{a.x, a.y, eta};
+      if (!GgxDistribution(a.x, a.y).effectively_smooth()) {
+        node->bsdf = RoughDielectric{a.x, a.y, eta};
+        node->caster.alpha = a;
+      }
     }
+    node->caster.dielectric = true;
+    node->caster.eta = eta;
   } else if (t == "twosided") {
     node->kind = Node::Kind::TwoSided;
     if (d.children.empty() || d.children.size() > 2)
@@ -362,6 +392,59 @@ bool has_glint_node(const Node* node) {
 
 bool Material::has_glints() const { return has_glint_node(m_root.get()); }
 
+namespace {
+
+bool has_delta_node(const Node* node) {
+  if (!node) return false;
+  switch (node->kind) {
+    case Node::Kind::Diffuse: return false;
+    case Node::Kind::Scatter: return bsdf_is_delta(node->bsdf);
+    case Node::Kind::Glint: return !node->glints && !(node->glint.alpha.x > 0.0);
+    case Node::Kind::TwoSided:
+    case Node::Kind::NormalMap: break;
+  }
+  return has_delta_node(node->front.get()) || has_delta_node(node->back.get());
+}
+
+// Scatter at the top, or as the front of a twosided (which holds no dielectrics).
+bool is_caster_node(const Node* node) {
+  if (!node) return false;
+  if (node->kind == Node::Kind::TwoSided) return node->front->kind == Node::Kind::Scatter;
+  return node->kind == Node::Kind::Scatter;
+}
+
+// The base frame and the slope at the hit (Material::at: the stand-in without si.has_base).
+Frame base_frame(const SurfaceInteraction& si, glm::vec2* slope) {
+  if (si.has_base) {
+    *slope = si.base_slope;
+    return si.base;
+  }
+  const Frame f = Frame::from_normal_tangent(glm::dot(si.ng, si.ns) < 0.0f ? -si.ng : si.ng, si.dpdu);
+  *slope = clamped_slope(f, si.ns);
+  return f;
+}
+
+}  // namespace
+
+Material::Material(std::shared_ptr<const Node> root)
+    : m_root(std::move(root)), m_caster(is_caster_node(m_root.get())) {}
+
+bool Material::is_caster() const { return m_caster; }
+
+bool Material::is_receiver() const { return m_root && !m_caster && !has_delta_node(m_root.get()); }
+
+std::optional<CasterLobeParams> Material::caster_params(bool back) const {
+  if (!m_caster) return std::nullopt;
+  const Node& root = *m_root;
+  if (root.kind != Node::Kind::TwoSided) {
+    if (back && !root.caster.dielectric) return std::nullopt;
+    return root.caster;
+  }
+  const Node& side = back ? *root.back : *root.front;
+  if (side.kind != Node::Kind::Scatter) return std::nullopt;
+  return side.caster;
+}
+
 ShadingBsdf Material::at(const SurfaceInteraction& si, glm::vec2 u_glint, const PixelSample* pixel) const {
   const Frame frame = Frame::from_normal_tangent(si.ns, si.dpdu);
   if (!m_root) {
@@ -370,7 +453,17 @@ ShadingBsdf Material::at(const SurfaceInteraction& si, glm::vec2 u_glint, const 
     black.black = true;
     return black;
   }
-  return resolve(*m_root, si, frame, glm::vec3(0.0f), false, u_glint, pixel);
+  if (!m_caster) return resolve(*m_root, si, frame, glm::vec3(0.0f), false, u_glint, pixel);
+  glm::vec2 slope;
+  const Frame base = base_frame(si, &slope);
+  const Node& root = *m_root;
+  if (root.kind != Node::Kind::TwoSided) return resolve_caster_lobe(root, si, base, slope);
+  if (!(glm::dot(si.wo, base.n) < 0.0f)) return resolve_caster_lobe(*root.front, si, base, slope);
+  // The back: the surface's normals −n~ seen in flipped(base) = (s, −t, −n) have the slope
+  // (−n~x, n~y).
+  if (root.back->kind == Node::Kind::Scatter)
+    return resolve_caster_lobe(*root.back, si, flipped(base), glm::vec2(-slope.x, slope.y));
+  return resolve(*root.back, si, flipped(frame), glm::vec3(0.0f), true, u_glint, pixel);
 }
 
 std::shared_ptr<const BitmapTexture> TextureCache::get(const TextureRef& ref) {

@@ -135,6 +135,12 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
     }
     sc.m_mesh_material.push_back(mat);
     sc.m_mesh_light.push_back(-1);
+    std::vector<TriangleSlopeFrame> frames;
+    if (sc.m_materials[mat].is_caster()) {
+      frames.resize(mesh.triangle_count());
+      for (size_t t = 0; t < frames.size(); ++t) frames[t] = triangle_slope_frame(mesh, static_cast<uint32_t>(t));
+    }
+    sc.m_caster_frames.push_back(std::move(frames));
     sc.m_meshes.push_back(std::move(mesh));
   }
   // The meshes are final now: lights may point into the vector.
@@ -203,6 +209,11 @@ SurfaceInteraction Scene::interaction(const RayDifferential& rd, const Hit& hit)
   if (m.has_normals() && !(m.normals[i0] == m.normals[i1] && m.normals[i0] == m.normals[i2]))
     triangle_dnduv(m.normals[i0], m.normals[i1], m.normals[i2], uv0, uv1, uv2, {b1, b2},
                    &si.dndu, &si.dndv);
+  if (const TriangleSlopeFrame* f = caster_frame(hit.mesh_id, hit.prim_id)) {
+    si.has_base = true;
+    si.base = f->frame;
+    si.base_slope = f->slope_at({b1, b2});
+  }
   const float dlen = glm::length(rd.ray.d);
   si.wo = -rd.ray.d / dlen;
   if (rd.has_differentials) si.diff = compute_surface_differentials(rd, si.p, si.ng, si.dpdu, si.dpdv);

@@ -3,6 +3,13 @@
 
 namespace glint {
 
+glm::vec3 specular_normal(glm::vec3 wo, glm::vec3 wi, float eta, glm::vec3 ns) {
+  const glm::vec3 h = wo + eta * wi;
+  const float len = glm::length(h);
+  if (!(len > 1e-6f) || !std::isfinite(len)) return ns;
+  return glm::dot(h, ns) < 0.0f ? -h / len : h / len;
+}
+
 RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteraction& si,
                           const glm::vec3& shading_n, glm::vec3 wi, bool is_delta,
                           bool is_transmission, float eta, float rough_spread,

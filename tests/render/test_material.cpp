@@ -1,16 +1,21 @@
 // tests/render/test_material.cpp — scene BSDFs built into materials: parameters, texture
 // lookups, twosided sides, normal-map frames, scales, errors, white furnace and reciprocity
-// through ShadingBsdf.
+// through ShadingBsdf; casters (their kinds, lobes, back sides, reciprocity and energy).
 #include <glint/core/rng.h>
 #include <glint/image/exr.h>
 #include <glint/io/image.h>
+#include <glint/ndf/slope.h>
+#include <glint/render/caster_geometry.h>
 #include <glint/render/fresnel.h>
 #include <glint/render/material.h>
 #include <glint/scene_io/scene_desc.h>
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "support/directions.h"
 #include "support/estimate.h"
@@ -28,6 +33,10 @@ Material build_last(const std::string& body, const std::string& dir = ".") {
   const SceneDesc s = parse_scene_string(wrap_scene(body), dir, {}, "mat.xml");
   TextureCache cache;
   return build_material(s, static_cast<int>(s.bsdfs.size()) - 1, cache);
+}
+Material build_last(const std::string& body, MaterialResources& resources) {
+  const SceneDesc s = parse_scene_string(wrap_scene(body), ".", {}, "mat.xml");
+  return build_material(s, static_cast<int>(s.bsdfs.size()) - 1, resources);
 }
 
 std::string build_error(const std::string& body, const std::string& dir = ".") {
@@ -126,42 +135,50 @@ TEST(Material, ConductorNamedAndEtaK) {
   expect_vec(specular_weight(sc), fresnel_conductor(1.0f, cu.eta, cu.k) * glm::vec3(0.5f, 0.25f, 1.0f), 1e-5f);
 }
 
+// Conductors and dielectrics on their own are casters: the slope-translated lobes over the
+// base frame (at hit(): ng = ns, slope 0), α from the rough BSDFs, 0 for the smooth ones.
 TEST(Material, RoughParameters) {
   const ShadingBsdf a = build_last(
       "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.3\"/><string name=\"material\" value=\"Al\"/></bsdf>\n")
                             .at(hit(kUp));
-  const auto& rc = std::get<RoughConductor>(a.bsdf);
+  const auto& rc = std::get<SlopeTranslatedConductor>(a.bsdf);
   EXPECT_FLOAT_EQ(rc.alpha_x, 0.3f);
   EXPECT_FLOAT_EQ(rc.alpha_y, 0.3f);
   expect_vec(rc.k, conductor_ior("Al")->k);
-  const RoughConductor uv = std::get<RoughConductor>(
+  const SlopeTranslatedConductor uv = std::get<SlopeTranslatedConductor>(
       build_last("<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.1\"/><float name=\"alpha_v\" value=\"0.4\"/></bsdf>\n")
           .at(hit(kUp))
           .bsdf);
   EXPECT_FLOAT_EQ(uv.alpha_x, 0.1f);
   EXPECT_FLOAT_EQ(uv.alpha_y, 0.4f);
-  EXPECT_FLOAT_EQ(std::get<RoughConductor>(build_last("<bsdf type=\"roughconductor\"/>\n").at(hit(kUp)).bsdf).alpha_x, 0.1f);
-  // alpha 0 is smooth: the delta Conductor.
-  EXPECT_TRUE(std::holds_alternative<Conductor>(
-      build_last("<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0\"/></bsdf>\n").at(hit(kUp)).bsdf));
+  EXPECT_FLOAT_EQ(std::get<SlopeTranslatedConductor>(build_last("<bsdf type=\"roughconductor\"/>\n").at(hit(kUp)).bsdf).alpha_x, 0.1f);
+  // alpha 0 is smooth: the delta limit of the lobe.
+  const ShadingBsdf smooth = build_last("<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0\"/></bsdf>\n").at(hit(kUp));
+  EXPECT_TRUE(std::get<SlopeTranslatedConductor>(smooth.bsdf).is_smooth());
+  EXPECT_TRUE(smooth.is_delta());
   // Dielectrics: eta = int / ext, named IORs, Mitsuba's defaults (bk7 in air).
-  EXPECT_FLOAT_EQ(std::get<Dielectric>(build_last("<bsdf type=\"dielectric\"/>\n").at(hit(kUp)).bsdf).eta,
+  EXPECT_FLOAT_EQ(std::get<SlopeTranslatedDielectric>(build_last("<bsdf type=\"dielectric\"/>\n").at(hit(kUp)).bsdf).eta,
                   static_cast<float>(1.5046 / 1.00028));
-  EXPECT_FLOAT_EQ(std::get<Dielectric>(build_last("<bsdf type=\"dielectric\"><string name=\"int_ior\" value=\"water\"/>"
-                                                  "<float name=\"ext_ior\" value=\"1.0\"/></bsdf>\n")
-                                           .at(hit(kUp))
-                                           .bsdf)
+  EXPECT_FLOAT_EQ(std::get<SlopeTranslatedDielectric>(build_last("<bsdf type=\"dielectric\"><string name=\"int_ior\" value=\"water\"/>"
+                                                                 "<float name=\"ext_ior\" value=\"1.0\"/></bsdf>\n")
+                                                          .at(hit(kUp))
+                                                          .bsdf)
                       .eta,
                   1.333f);
-  const RoughDielectric rd = std::get<RoughDielectric>(
+  const SlopeTranslatedDielectric rd = std::get<SlopeTranslatedDielectric>(
       build_last("<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.2\"/><float name=\"int_ior\" value=\"1.5\"/>"
                  "<float name=\"ext_ior\" value=\"1.25\"/></bsdf>\n")
           .at(hit(kUp))
           .bsdf);
   EXPECT_FLOAT_EQ(rd.alpha_x, 0.2f);
   EXPECT_FLOAT_EQ(rd.eta, 1.2f);
+  EXPECT_TRUE(std::get<SlopeTranslatedDielectric>(build_last("<bsdf type=\"dielectric\"/>\n").at(hit(kUp)).bsdf).is_smooth());
   // A dielectric seen from inside (wo below the normal) still scatters.
   EXPECT_FALSE(build_last("<bsdf type=\"dielectric\"/>\n").at(hit(-kUp)).black);
+  // Under a normal map the rough conductor keeps its shading frame and visible-normal sampling.
+  const std::string dir = test::scratch_dir("material");
+  const Material mapped = build_last(normalmap_xml(normal_exr(dir, kUp), "<bsdf type=\"roughconductor\"/>"), dir);
+  EXPECT_TRUE(std::holds_alternative<RoughConductor>(mapped.at(hit(kUp)).bsdf));
 }
 
 TEST(Material, DielectricReflectAndTransmitScales) {
@@ -187,7 +204,7 @@ TEST(Material, DielectricReflectAndTransmitScales) {
       "<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.3\"/>"
       "<rgb name=\"specular_reflectance\" value=\"0.5\"/><rgb name=\"specular_transmittance\" value=\"0.25\"/></bsdf>\n")
                                 .at(hit(wo));
-  const RoughDielectric& rd = std::get<RoughDielectric>(rough.bsdf);
+  const SlopeTranslatedDielectric& rd = std::get<SlopeTranslatedDielectric>(rough.bsdf);
   const glm::vec3 wr = glm::normalize(glm::vec3(-0.2f, 0.3f, 0.8f)), wt = glm::normalize(glm::vec3(-0.2f, 0.3f, -0.8f));
   expect_vec(rough.eval(wo, wr), rd.eval(wo, wr) * 0.5f, 1e-6f);
   expect_vec(rough.eval(wo, wt), rd.eval(wo, wt) * 0.25f, 1e-6f);
@@ -413,6 +430,272 @@ TEST(Material, ReciprocityNormalMappedRoughConductor) {
     if (fab.x > 0.0f) ++nonzero;
   }
   EXPECT_GT(nonzero, 400);
+}
+
+// ---- casters ---------------------------------------------------------------------------------
+
+TEST(Material, CasterAndReceiverKinds) {
+  struct Case {
+    std::string xml;
+    bool caster, receiver, back;  // back: caster_params(true) exists
+  };
+  const std::string dir = test::scratch_dir("material");
+  const std::string file = normal_exr(dir, glm::normalize(glm::vec3(0.2f, 0.0f, 1.0f)));
+  const std::string diffuse = "<bsdf type=\"diffuse\"/>", mirror = "<bsdf type=\"conductor\"/>";
+  const std::string rough = "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.2\"/></bsdf>";
+  const std::vector<Case> cases = {
+      {mirror, true, false, false},
+      {rough, true, false, false},
+      {"<bsdf type=\"dielectric\"/>", true, false, true},
+      {"<bsdf type=\"roughdielectric\"/>", true, false, true},
+      {"<bsdf type=\"twosided\">" + mirror + "</bsdf>", true, false, true},
+      {"<bsdf type=\"twosided\">" + rough + diffuse + "</bsdf>", true, false, false},
+      {"<bsdf type=\"twosided\">" + diffuse + mirror + "</bsdf>", false, false, false},
+      {normalmap_xml(file, rough), false, true, false},
+      {normalmap_xml(file, mirror), false, false, false},
+      {"<bsdf type=\"twosided\">" + normalmap_xml(file, rough) + "</bsdf>", false, true, false},
+      {diffuse, false, true, false},
+      {"<bsdf type=\"twosided\">" + diffuse + "</bsdf>", false, true, false},
+  };
+  for (const Case& c : cases) {
+    const Material m = build_last(c.xml + "\n", dir);
+    EXPECT_EQ(m.is_caster(), c.caster) << c.xml;
+    EXPECT_EQ(m.is_receiver(), c.receiver) << c.xml;
+    EXPECT_EQ(m.caster_params().has_value(), c.caster) << c.xml;
+    EXPECT_EQ(m.caster_params(true).has_value(), c.back) << c.xml;
+  }
+  EXPECT_TRUE(default_material().is_receiver());
+  EXPECT_FALSE(Material().is_receiver());
+  EXPECT_FALSE(Material().is_caster());
+  // Glint BSDFs are receivers, but a smooth one rendered with glints off (a tilted mirror).
+  for (bool glints : {true, false}) {
+    MaterialResources res(dir);
+    res.glints = glints;
+    const std::string g = "<bsdf type=\"glint\"><string name=\"normalmap\" value=\"flat:64\"/>";
+    const Material smooth = build_last(g + "</bsdf>\n", res);
+    const Material rough_glint = build_last(g + "<float name=\"alpha\" value=\"0.1\"/></bsdf>\n", res);
+    EXPECT_FALSE(smooth.is_caster());
+    EXPECT_EQ(smooth.is_receiver(), glints);
+    EXPECT_TRUE(rough_glint.is_receiver());
+  }
+}
+
+TEST(Material, CasterParams) {
+  const CasterLobeParams a = *build_last(
+      "<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.1\"/><float name=\"alpha_v\" value=\"0.3\"/>"
+      "<string name=\"material\" value=\"Cu\"/></bsdf>\n").caster_params();
+  EXPECT_FALSE(a.dielectric);
+  EXPECT_EQ(a.alpha, glm::vec2(0.1f, 0.3f));
+  expect_vec(a.conductor_eta, conductor_ior("Cu")->eta);
+  expect_vec(a.conductor_k, conductor_ior("Cu")->k);
+  // Effectively smooth roughness is smooth.
+  EXPECT_EQ(build_last("<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"1e-4\"/></bsdf>\n").caster_params()->alpha,
+            glm::vec2(0.0f));
+  const CasterLobeParams d = *build_last(
+      "<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.2\"/><float name=\"int_ior\" value=\"1.5\"/>"
+      "<float name=\"ext_ior\" value=\"1.25\"/></bsdf>\n").caster_params();
+  EXPECT_TRUE(d.dielectric);
+  EXPECT_FLOAT_EQ(d.eta, 1.2f);
+  EXPECT_EQ(d.alpha, glm::vec2(0.2f));
+  // A twosided's sides.
+  const Material two = build_last("<bsdf type=\"twosided\"><bsdf type=\"conductor\"/><bsdf type=\"roughconductor\">"
+                                  "<float name=\"alpha\" value=\"0.4\"/></bsdf></bsdf>\n");
+  EXPECT_EQ(two.caster_params()->alpha, glm::vec2(0.0f));
+  EXPECT_EQ(two.caster_params(true)->alpha, glm::vec2(0.4f));
+}
+
+// A hit on a caster triangle as Scene::interaction makes it: a tilted base frame, a mean
+// slope in it, the shading normal near the slope's facet normal.
+SurfaceInteraction caster_hit(glm::vec3 wo, glm::vec2 slope = glm::vec2(0.25f, -0.15f)) {
+  SurfaceInteraction si;
+  si.has_base = true;
+  si.base = Frame::from_normal_tangent(glm::normalize(glm::vec3(0.2f, -0.3f, 0.9f)), glm::vec3(1.0f, 0.4f, 0.0f));
+  si.base_slope = slope;
+  si.ng = si.base.n;
+  si.ns = si.base.to_world(slope_to_normal(slope));
+  si.dpdu = glm::vec3(1.0f, 0.4f, 0.0f);
+  si.wo = glm::normalize(wo);
+  si.uv = glm::vec2(0.5f);
+  return si;
+}
+glm::vec3 facet_normal(const SurfaceInteraction& si) { return si.base.to_world(slope_to_normal(si.base_slope)); }
+
+void expect_frame(const Frame& a, const Frame& b, float tol = 1e-6f) {
+  expect_vec(a.s, b.s, tol);
+  expect_vec(a.t, b.t, tol);
+  expect_vec(a.n, b.n, tol);
+}
+
+TEST(Material, CasterIsTheSlopeTranslatedLobeInTheBaseFrame) {
+  const Material m = build_last(
+      "<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.2\"/><float name=\"alpha_v\" value=\"0.4\"/>"
+      "<string name=\"material\" value=\"Cu\"/><rgb name=\"specular_reflectance\" value=\"0.5, 0.25, 1\"/></bsdf>\n");
+  const SurfaceInteraction si = caster_hit({0.3f, 0.1f, 1.0f});
+  const ShadingBsdf b = m.at(si);
+  EXPECT_FALSE(b.black);
+  EXPECT_FALSE(b.is_delta());
+  expect_frame(b.frame, si.base);
+  const auto& lobe = std::get<SlopeTranslatedConductor>(b.bsdf);
+  EXPECT_EQ(lobe.slope, si.base_slope);
+  EXPECT_EQ(lobe.alpha_x, 0.2f);
+  EXPECT_EQ(lobe.alpha_y, 0.4f);
+  const SlopeTranslatedConductor ref{si.base_slope, 0.2f, 0.4f, conductor_ior("Cu")->eta, conductor_ior("Cu")->k};
+  const glm::vec3 scale(0.5f, 0.25f, 1.0f);
+  Rng rng(17);
+  int nonzero = 0;
+  for (int i = 0; i < 200; ++i) {
+    const glm::vec3 wi = si.base.to_world(test::dir_from(rng.next_double(), 2.0 * kPi * rng.next_double()));
+    const glm::vec3 lo = si.base.to_local(si.wo), li = si.base.to_local(wi);
+    expect_vec(b.eval(si.wo, wi), ref.eval(lo, li) * scale, 1e-5f);
+    EXPECT_NEAR(b.pdf(si.wo, wi), ref.pdf(lo, li), 1e-5f * std::max(1.0f, ref.pdf(lo, li)));
+    nonzero += ref.eval(lo, li).x > 0.0f;
+    const glm::vec2 u(rng.next_float(), rng.next_float());
+    const auto s = b.sample(si.wo, 0.5f, u);
+    const auto r = ref.sample(lo, 0.5f, u);
+    ASSERT_EQ(s.has_value(), r.has_value());
+    if (!s) continue;
+    expect_vec(s->wi, si.base.to_world(r->wi), 1e-5f);
+    expect_vec(s->f, r->f * scale, 1e-5f * std::max(1.0f, r->f.x));
+  }
+  EXPECT_GT(nonzero, 100);
+  // wo below the base normal is black even where it is above the shading normal.
+  const glm::vec3 grazing = glm::normalize(si.ns - 1.05f * glm::dot(si.ns, si.base.n) * si.base.n);
+  ASSERT_LT(glm::dot(grazing, si.base.n), 0.0f);
+  ASSERT_GT(glm::dot(grazing, si.ns), 0.0f);
+  EXPECT_TRUE(m.at(caster_hit(grazing)).black);
+  // Smooth: a mirror facet of the slope's normal m, weight F (wo·m) / ((wo·n)(m·n)) (slope_lobe.h).
+  const ShadingBsdf mirror = build_last("<bsdf type=\"conductor\"><string name=\"material\" value=\"Au\"/></bsdf>\n").at(si);
+  ASSERT_TRUE(mirror.is_delta());
+  const glm::vec3 mn = facet_normal(si);
+  const auto s = mirror.sample(si.wo, 0.5f, {0.5f, 0.5f});
+  ASSERT_TRUE(s);
+  expect_vec(s->wi, reflect_dir(si.wo, mn), 1e-5f);
+  const float cos_om = glm::dot(si.wo, mn);
+  expect_vec(s->f * glm::dot(s->wi, si.base.n) / s->pdf,
+             fresnel_conductor(cos_om, conductor_ior("Au")->eta, conductor_ior("Au")->k) * cos_om /
+                 (glm::dot(si.wo, si.base.n) * glm::dot(mn, si.base.n)),
+             1e-5f);
+  // A dielectric: both sides, the textures' scales by the side of wi.
+  const ShadingBsdf glass = build_last(
+      "<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.3\"/><float name=\"int_ior\" value=\"1.5\"/>"
+      "<float name=\"ext_ior\" value=\"1\"/><rgb name=\"specular_transmittance\" value=\"0.25\"/></bsdf>\n").at(si);
+  const SlopeTranslatedDielectric gref{si.base_slope, 0.3f, 0.3f, 1.5f};
+  const glm::vec3 wt = si.base.to_world(glm::normalize(glm::vec3(-0.2f, 0.1f, -0.8f)));
+  const glm::vec3 lo = si.base.to_local(si.wo);
+  expect_vec(glass.eval(si.wo, wt), gref.eval(lo, si.base.to_local(wt)) * 0.25f, 1e-6f);
+  EXPECT_GT(glass.eval(si.wo, wt).x, 0.0f);
+  EXPECT_FALSE(build_last("<bsdf type=\"dielectric\"/>\n").at(caster_hit(-si.wo)).black);
+  // Without the base frame (an interaction not made by Scene): ng turned to ns, the slope of ns.
+  SurfaceInteraction plain = si;
+  plain.has_base = false;
+  plain.ng = -si.base.n;
+  const ShadingBsdf stand_in = m.at(plain);
+  expect_vec(stand_in.frame.n, si.base.n, 1e-6f);
+  const glm::vec2 slope = std::get<SlopeTranslatedConductor>(stand_in.bsdf).slope;
+  EXPECT_NEAR(slope.x, si.base_slope.x, 1e-5f);
+  EXPECT_NEAR(slope.y, si.base_slope.y, 1e-5f);
+}
+
+TEST(Material, TwosidedCasterBackIsTheFlippedSurface) {
+  // The back of the surface has the normals −m: the mirror about −(facet normal).
+  const Material two = build_last("<bsdf type=\"twosided\"><bsdf type=\"conductor\"/></bsdf>\n");
+  const glm::vec3 wo = -glm::normalize(glm::vec3(0.3f, 0.1f, 1.0f));
+  for (glm::vec2 slope : {glm::vec2(0.0f), glm::vec2(0.25f, -0.15f)}) {
+    const SurfaceInteraction si = caster_hit(wo, slope);
+    ASSERT_LT(glm::dot(si.wo, si.base.n), 0.0f);
+    const ShadingBsdf back = two.at(si);
+    EXPECT_FALSE(back.black);
+    expect_frame(back.frame, Frame{si.base.s, -si.base.t, -si.base.n});
+    EXPECT_EQ(std::get<SlopeTranslatedConductor>(back.bsdf).slope, glm::vec2(-slope.x, slope.y));
+    const auto s = back.sample(si.wo, 0.5f, {0.5f, 0.5f});
+    ASSERT_TRUE(s);
+    expect_vec(s->wi, reflect_dir(si.wo, -facet_normal(si)), 1e-5f);
+    if (slope == glm::vec2(0.0f)) {
+      expect_vec(s->wi, reflect_dir(si.wo, si.base.n), 1e-6f);  // flat: the plane's mirror
+      EXPECT_NEAR(s->f.x * std::abs(glm::dot(s->wi, back.frame.n)) / s->pdf, 1.0f, 1e-5f);
+    }
+  }
+  // A non-conductor back: the twosided's flipped shading frame.
+  const Material fb = build_last("<bsdf type=\"twosided\"><bsdf type=\"conductor\"/><bsdf type=\"diffuse\"/></bsdf>\n");
+  const SurfaceInteraction si = caster_hit(wo);
+  const ShadingBsdf back = fb.at(si);
+  ASSERT_TRUE(std::holds_alternative<Lambert>(back.bsdf));
+  expect_vec(back.frame.n, -si.ns, 1e-6f);
+  EXPECT_TRUE(std::holds_alternative<SlopeTranslatedConductor>(fb.at(caster_hit(-wo)).bsdf));
+}
+
+// ∫ f |cos θi| dωi by cosine-weighted wi about b.frame.n (weight f π), wi.z > 0 only.
+Albedo albedo_cosine(const ShadingBsdf& b, glm::vec3 wo, int n, uint64_t seed) {
+  Rng rng(seed);
+  test::MeanEstimator<> acc;
+  for (int i = 0; i < n; ++i) {
+    const double r = std::sqrt(rng.next_double()), phi = 2.0 * kPi * rng.next_double();
+    const glm::vec3 wi = b.frame.to_world(test::dir_from(std::sqrt(std::max(0.0, 1.0 - r * r)), phi));
+    acc.add(double(b.eval(wo, wi).x) * kPi);
+  }
+  const test::Estimate<> e = acc.estimate();
+  return {e.mean, e.stderr_};
+}
+
+TEST(Material, CasterReciprocityAndFurnace) {
+  // Reciprocity in world space, front and (twosided) back of a tilted lobe; a dielectric with
+  // the radiance factor, f(a, b) / η_a² = f(b, a) / η_b² (η on each direction's side).
+  const std::vector<std::pair<std::string, float>> materials = {
+      {"<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.2\"/><float name=\"alpha_v\" value=\"0.4\"/>"
+       "<string name=\"material\" value=\"Cu\"/></bsdf>", 0.0f},
+      {"<bsdf type=\"twosided\"><bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.3\"/></bsdf></bsdf>", 0.0f},
+      {"<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.3\"/><float name=\"int_ior\" value=\"1.5\"/>"
+       "<float name=\"ext_ior\" value=\"1\"/></bsdf>", 1.5f},
+  };
+  Rng rng(5);
+  auto sphere = [&] { return test::dir_from(1.0 - 2.0 * rng.next_double(), 2.0 * kPi * rng.next_double()); };
+  for (const auto& [xml, eta] : materials) {
+    const Material m = build_last(xml + "\n");
+    int nonzero = 0;
+    for (int i = 0; i < 4000; ++i) {
+      const glm::vec3 a = sphere(), b = sphere();
+      SurfaceInteraction si = caster_hit(a);
+      if (std::abs(glm::dot(a, si.base.n)) < 1e-2f || std::abs(glm::dot(b, si.base.n)) < 1e-2f) continue;
+      const ShadingBsdf sa = m.at(si);
+      si.wo = b;
+      const ShadingBsdf sb = m.at(si);
+      const auto side = [&](glm::vec3 w) { return eta > 0.0f && glm::dot(w, si.base.n) < 0.0f ? eta * eta : 1.0f; };
+      const glm::vec3 fab = sa.eval(a, b) / side(a), fba = sb.eval(b, a) / side(b);
+      for (int c = 0; c < 3; ++c) ASSERT_NEAR(fab[c], fba[c], 1e-3f * std::max(fab[c], fba[c]) + 1e-5f) << xml << " " << i;
+      if (fab.x > 0.0f) ++nonzero;
+    }
+    EXPECT_GT(nonzero, 400) << xml;
+  }
+  // Energy: a smooth mirror facet of normal m reflects (wo·m)/((wo·n)(m·n)) of the base
+  // plane's irradiance — 1 at slope 0, the facet's projected area otherwise (slope_lobe.h);
+  // a smooth glass facet the same in R + T (T counted as energy, × η²). A narrow rough
+  // mirror lobe: its own sampling agrees with cosine sampling of eval, at most that bound.
+  for (glm::vec3 wo_local : {glm::vec3(0.5f, -0.3f, 0.8f), glm::vec3(-0.6f, 0.4f, 0.5f)}) {
+    SurfaceInteraction si = caster_hit(kUp);
+    si.wo = si.base.to_world(glm::normalize(wo_local));
+    const glm::vec3 m = facet_normal(si);
+    const double bound = double(glm::dot(si.wo, m)) / (double(glm::dot(si.wo, si.base.n)) * glm::dot(m, si.base.n));
+    const ShadingBsdf mirror = build_last("<bsdf type=\"conductor\"/>\n").at(si);
+    const Albedo smooth = albedo(mirror, si.wo, 16, 3);
+    EXPECT_NEAR(smooth.mean, bound, 1e-5 * bound);
+    const ShadingBsdf glass = build_last("<bsdf type=\"dielectric\"><float name=\"int_ior\" value=\"1.5\"/>"
+                                         "<float name=\"ext_ior\" value=\"1\"/></bsdf>\n").at(si);
+    double energy = 0.0;
+    for (float u : {0.0f, 0.99999f}) {
+      const auto s = glass.sample(si.wo, u, {0.5f, 0.5f});
+      ASSERT_TRUE(s);
+      energy += s->f.x * std::abs(glm::dot(s->wi, glass.frame.n)) * (s->is_transmission ? sqr(s->eta) : 1.0f);
+    }
+    EXPECT_NEAR(energy, bound, 1e-4 * bound);
+    const ShadingBsdf rough = build_last("<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.1\"/></bsdf>\n").at(si);
+    const Albedo own = albedo(rough, si.wo, 100000, 7), cosine = albedo_cosine(rough, si.wo, 200000, 8);
+    std::printf("caster furnace wo.n=%.3f: bound %.4f, own %.4f±%.4f, cosine %.4f±%.4f\n",
+                glm::dot(si.wo, si.base.n), bound, own.mean, own.sigma, cosine.mean, cosine.sigma);
+    EXPECT_NEAR(own.mean, cosine.mean, 5.0 * std::hypot(own.sigma, cosine.sigma) + 2e-3);
+    EXPECT_LE(own.mean, bound + 4.0 * own.sigma);
+    EXPECT_GT(own.mean, 0.9 * bound);
+    EXPECT_GT(std::abs(bound - 1.0), 0.05);  // the slope matters here
+  }
 }
 
 }  // namespace

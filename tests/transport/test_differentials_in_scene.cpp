@@ -13,6 +13,7 @@
 #include "support/render.h"
 
 #include <glint/core/math.h>
+#include <glint/ndf/slope.h>
 #include <glint/render/bsdfs.h>
 #include <glint/render/material.h>
 #include <glint/render/ray_differentials.h>
@@ -227,11 +228,13 @@ std::optional<SurfaceInteraction> trace_specular(const Scene& scene, RayDifferen
     if (!bsdf.is_delta()) return std::nullopt;
     const std::optional<BsdfSample> bs = bsdf.sample(si.wo, transmission ? 0.99999f : 0.0f, {0.5f, 0.5f});
     if (!bs || !bs->is_delta || bs->is_transmission != transmission) return std::nullopt;
-    if (!transmission) {  // the mirror direction about the material's frame normal
-      const glm::vec3 wi = reflect_dir(si.wo, bsdf.frame.n);
-      EXPECT_LT(glm::length(wi - bs->wi), 1e-5f);
+    EXPECT_TRUE(si.has_base) << "a caster mesh";
+    if (!transmission) {  // the mirror direction about the caster's facet (slope_lobe.h)
+      const glm::vec3 m = si.base.to_world(slope_to_normal(si.base_slope));
+      EXPECT_LT(glm::length(reflect_dir(si.wo, m) - bs->wi), 1e-5f);
     }
-    rd = spawn_ray(rd, si, bsdf.frame.n, bs->wi, true, bs->is_transmission, bs->eta, 0.1f);
+    const glm::vec3 n = specular_normal(si.wo, bs->wi, bs->eta, si.ns);
+    rd = spawn_ray(rd, si, n, bs->wi, true, bs->is_transmission, bs->eta, 0.1f);
     if (!rd.has_differentials) ADD_FAILURE() << "spawn_ray dropped the differentials";
   }
   SurfaceInteraction si;

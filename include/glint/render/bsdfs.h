@@ -70,7 +70,7 @@ struct RoughDielectric {
 };
 
 // SlopeTranslatedConductor, SlopeTranslatedDielectric (slope_lobe.h): the glint materials'
-// plain-normal-mapping baselines (`--glints off`).
+// plain-normal-mapping baselines (`--glints off`) and the casters' BSDFs.
 using Bsdf = std::variant<Lambert, Conductor, RoughConductor, Dielectric, RoughDielectric,
                           SlopeTranslatedConductor, SlopeTranslatedDielectric>;
 

@@ -37,6 +37,11 @@ struct TriangleSlopeFrame {
 
 inline constexpr float kMinVertexCos = 0.05f;
 
+// The slope of the normal n (world, any length) in `frame`, its cosine to frame.n clamped to
+// ≥ kMinVertexCos with its tangential direction kept (a normal straight below, without one,
+// gets slope 0; a zero or non-finite n too). |slope| ≤ √(1 − kMinVertexCos²)/kMinVertexCos.
+glm::vec2 clamped_slope(const Frame& frame, glm::vec3 n);
+
 // The base frame of triangle `prim` of `mesh` (its uvs or, without, the barycentric
 // parametrisation (0,0), (1,0), (0,1) as Scene::interaction uses). A degenerate triangle
 // gets frame.n = +z and zero slopes.

@@ -1,6 +1,7 @@
 // glint/render/interaction.h — the local geometry at a ray's hit, as materials consume it.
 #pragma once
 
+#include <glint/core/frame.h>
 #include <glint/core/math.h>
 #include <glint/render/ray_differentials.h>
 
@@ -18,6 +19,11 @@ struct SurfaceInteraction {
   glm::vec3 wo{0.0f};       // unit, towards the ray's origin
   float t = 0.0f;           // ray parameter of the hit
   uint32_t mesh_id = 0, prim_id = 0;
+  // Caster meshes (Scene::caster_frame): the triangle's base frame and the mean microfacet
+  // slope n~ at the hit in it, TriangleSlopeFrame::slope_at (render/caster_geometry.h).
+  bool has_base = false;
+  Frame base;
+  glm::vec2 base_slope{0.0f};
   SurfaceDifferentials diff;  // screen-space derivatives (zero without ray differentials)
 };
 

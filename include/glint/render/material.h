@@ -1,6 +1,7 @@
 // glint/render/material.h — a scene BSDF (Mitsuba's diffuse, conductor, roughconductor,
 // dielectric, roughdielectric, twosided, normalmap) resolved at a hit into a world-space
-// BSDF: the closed-form Bsdf variant in a shading frame, with textures looked up.
+// BSDF: the closed-form Bsdf variant in a shading frame, with textures looked up; casters
+// (specular triangle meshes) in the triangle's base frame (render/caster_geometry.h).
 #pragma once
 
 #include <glint/core/frame.h>
@@ -23,7 +24,7 @@ namespace glint {
 // towards the viewer. eval returns f without the cosine (bsdfs.h conventions); pdf is per
 // steradian; sample returns the world-space wi.
 struct ShadingBsdf {
-  Frame frame;                      // z = shading normal (normal-mapped, flipped for the back of a twosided)
+  Frame frame;                      // z = shading normal (normal-mapped, flipped for the back of a twosided; a caster's base normal)
   Bsdf bsdf = Lambert{};
   glm::vec3 reflect_scale{1.0f};    // specular_reflectance (and the like): weights on reflection
   glm::vec3 transmit_scale{1.0f};   // specular_transmittance: weight on transmission
@@ -54,6 +55,15 @@ struct ShadingBsdf {
   bool is_delta() const { return !glint && bsdf_is_delta(bsdf); }
 };
 
+// A caster's lobe without a hit (Material::caster_params): the parameters of
+// SlopeTranslatedConductor / SlopeTranslatedDielectric (slope_lobe.h) but the slope.
+struct CasterLobeParams {
+  glm::vec2 alpha{0.0f};      // GGX roughness along the base frame's s, t; (0, 0): smooth
+  bool dielectric = false;
+  float eta = 1.5f;           // dielectric: η_int / η_ext, the interior below the base normal
+  glm::vec3 conductor_eta{0.0f}, conductor_k{1.0f};  // conductor: complex IOR per RGB
+};
+
 // One scene BSDF, built once; at() is const, allocation-free and thread-safe.
 class Material {
  public:
@@ -61,17 +71,38 @@ class Material {
   // The BSDF at a hit with outgoing direction si.wo. u_glint: two uniforms for a glint
   // material's footprint lattice (GlintBsdf; ignored by the other BSDFs). pixel: the camera
   // sample of a first hit, for a glint material's pixel footprint (glint_bsdf.h).
+  // A caster gets the slope-translated lobe (is_caster) in the base frame si.base at the
+  // slope si.base_slope; an interaction without them (si.has_base false: not made by
+  // Scene) stands in ng turned to the side of ns for the base normal and the slope of ns.
   ShadingBsdf at(const SurfaceInteraction& si, glm::vec2 u_glint = glm::vec2(0.5f),
                  const PixelSample* pixel = nullptr) const;
   // Whether at() can return a glint BSDF (a `glint` node rendered with glints on).
   bool has_glints() const;
 
+  // A caster (render/caster_geometry.h, docs/method.md §11): conductor, roughconductor,
+  // dielectric or roughdielectric at the top level, or a (rough) conductor as the front of
+  // a twosided. At a hit it is SlopeTranslatedConductor / SlopeTranslatedDielectric over
+  // the base frame at the interpolated slope, α from the scene BSDF (0 for the smooth and
+  // the effectively smooth ones), the textures' scales as for the other BSDFs; the back of
+  // a twosided is the lobe in the flipped base frame when the back is a conductor too.
+  // Normal-mapped and glint BSDFs are not casters.
+  bool is_caster() const;
+  // A receiver of caustics: not a caster and no delta lobe anywhere in the tree, so every
+  // hit gives a BSDF with a density (diffuse, normal-mapped rough microfacets, glint BSDFs
+  // but smooth ones with glints off, twosided of those).
+  bool is_receiver() const;
+  // A caster's lobe on the front of the base frame, or (back) on its back: a dielectric's
+  // is the same interface, a twosided's the back child if that is a conductor. nullopt
+  // for a non-caster, the back of a one-sided conductor, a twosided's non-conductor back.
+  std::optional<CasterLobeParams> caster_params(bool back = false) const;
+
   // Building (scene load): see build_material.
   struct Node;  // private representation of the BSDF tree (defined in material.cpp)
-  explicit Material(std::shared_ptr<const Node> root) : m_root(std::move(root)) {}
+  explicit Material(std::shared_ptr<const Node> root);
 
  private:
   std::shared_ptr<const Node> m_root;
+  bool m_caster = false;
 };
 
 // Shares bitmap textures between materials that use the same file with the same options.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <glint/render/camera.h>
+#include <glint/render/caster_geometry.h>
 #include <glint/render/interaction.h>
 #include <glint/render/lights.h>
 #include <glint/render/material.h>
@@ -45,6 +46,12 @@ class Scene {
   const PerspectiveCamera& camera() const { return m_camera; }
   const std::vector<TriangleMesh>& meshes() const { return m_meshes; }
   const Material& material_of(uint32_t mesh_id) const { return m_materials[m_mesh_material[mesh_id]]; }
+  // The base frame of triangle prim_id of a mesh whose material is a caster
+  // (Material::is_caster; computed at load), or nullptr for any other mesh.
+  const TriangleSlopeFrame* caster_frame(uint32_t mesh_id, uint32_t prim_id) const {
+    const std::vector<TriangleSlopeFrame>& f = m_caster_frames[mesh_id];
+    return f.empty() ? nullptr : &f[prim_id];
+  }
   // Whether some material renders glints (Material::has_glints).
   bool has_glint_materials() const {
     return std::any_of(m_materials.begin(), m_materials.end(), [](const Material& m) { return m.has_glints(); });
@@ -69,6 +76,7 @@ class Scene {
   std::vector<Material> m_materials;
   std::vector<int> m_mesh_material;     // per mesh: index into m_materials
   std::vector<int> m_mesh_light;        // per mesh: index into m_lights or −1
+  std::vector<std::vector<TriangleSlopeFrame>> m_caster_frames;  // per mesh: per triangle, casters only
   std::vector<Light> m_lights;          // area lights point into m_meshes
   std::vector<uint32_t> m_infinite_lights;
   bool m_has_area_lights = false;

@@ -1,7 +1,7 @@
 // glint/render/slope_lobe.h — the slope-translated GGX conductor: the closed-form BSDF of
 // the `--glints off` baseline (plain normal mapping that matches what the glint NDF
-// queries integrate). docs/method.md §7: "a translation in slope space, not a lobe in a rotated
-// shading frame".
+// queries integrate) and of casters (specular meshes, render/caster_geometry.h).
+// docs/method.md §7: "a translation in slope space, not a lobe in a rotated shading frame".
 //
 // Frame and conventions: those of bsdfs.h. The local frame is the BASE shading normal
 // (z); wo, wi point away from the surface; eval returns f without the cosine; pdf is a

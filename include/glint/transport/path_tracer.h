@@ -41,6 +41,13 @@ RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteract
                           bool is_transmission, float eta, float rough_spread,
                           glm::vec3 origin_offset = glm::vec3(0.0f));
 
+// The normal a specular sample scattered about, to propagate its differentials: the
+// generalized half vector of wo + eta·wi (Walter et al. 2007 Eq. 16; eta = BsdfSample::eta,
+// 1 for reflection) — a caster's tilted facet, not its base normal (slope_lobe.h) —
+// turned to the side of ns, the normal whose derivatives (SurfaceInteraction::dndu, dndv)
+// go with it; ns itself where the half vector vanishes.
+glm::vec3 specular_normal(glm::vec3 wo, glm::vec3 wi, float eta, glm::vec3 ns);
+
 // Radiance along the camera ray `rd` (world units: W/(m² sr)). *rays is incremented by the
 // number of rays traced (camera + continuation + shadow).
 // pixel: the camera sample behind the first hit, handed to its material (Material::at; a
@@ -114,7 +121,8 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     prev = PrevVertex{si.p, si.wo, bs->pdf, bs->is_delta, false, bs->has_density,
                       bs->is_transmission, depth, si.mesh_id, si.prim_id, prev.p, &bsdf};
     // A sample may leave from another point than si.p (BsdfSample::origin_offset).
-    rd = spawn_ray(rd, si, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
+    const glm::vec3 n = bs->is_delta ? specular_normal(si.wo, bs->wi, bs->eta, si.ns) : bsdf.frame.n;
+    rd = spawn_ray(rd, si, n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,
                    settings.rough_spread, bs->origin_offset);
   }
   return L;
