@@ -431,7 +431,10 @@ Material::Material(std::shared_ptr<const Node> root)
 
 bool Material::is_caster() const { return m_caster; }
 
-bool Material::is_receiver() const { return m_root && !m_caster && !has_delta_node(m_root.get()); }
+// Glint materials (rendered as glints) are not receivers: their light stays with glint NEE.
+bool Material::is_receiver() const {
+  return m_root && !m_caster && !has_delta_node(m_root.get()) && !has_glints();
+}
 
 std::optional<CasterLobeParams> Material::caster_params(bool back) const {
   if (!m_caster) return std::nullopt;

@@ -20,8 +20,8 @@ CasterSet CasterSet::collect(const Scene& scene, const std::vector<bool>& casts)
     e.reflect.alpha = params->alpha;
     e.reflect.dielectric = params->dielectric;
     e.reflect.eta = params->eta;
-    e.reflect.eta_c = params->eta_c;
-    e.reflect.k_c = params->k_c;
+    e.reflect.eta_c = params->conductor_eta;
+    e.reflect.k_c = params->conductor_k;
     e.refract = e.reflect;
     e.refract.refract = true;
     const TriangleMesh& mesh = meshes[id];

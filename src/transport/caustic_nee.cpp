@@ -118,7 +118,9 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
       // The baseline: every triangle the cone and spindle tests keep, of those the light's
       // boxes give caustic NEE (the same paths as the stochastic query, reach 1).
       map.walter()->query(p_v, lp.end, [&](uint32_t caster, bool refract) {
-        if (map.owns(cl.light, caster, refract, p_v)) on_candidate(caster, refract, 1.0f);
+        const CasterTriangle& tri = casters.triangle(caster);
+        const glm::vec3 pc = (tri.p[0] + tri.p[1] + tri.p[2]) / 3.0f;
+        if (map.owns(cl.light, caster, p_v, lp.end.towards(pc))) on_candidate(caster, refract, 1.0f);
       });
     } else {
       cl.bvh.query(p_v, cl.threshold, [&] { return sampler.next1d(); }, [&](uint32_t box_index, float reach) {

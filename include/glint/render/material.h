@@ -89,7 +89,8 @@ class Material {
   bool is_caster() const;
   // A receiver of caustics: not a caster and no delta lobe anywhere in the tree, so every
   // hit gives a BSDF with a density (diffuse, normal-mapped rough microfacets, glint BSDFs
-  // but smooth ones with glints off, twosided of those).
+  // with glints off but smooth ones, twosided of those). Glint materials rendered as glints
+  // are not receivers: their light stays with glint NEE.
   bool is_receiver() const;
   // A caster's lobe on the front of the base frame, or (back) on its back: a dielectric's
   // is the same interface, a twosided's the back child if that is a conductor. nullopt

@@ -6,7 +6,7 @@
 // Ownership (docs/method.md §11, "Partition"): a path light → caster triangle c → receiver
 // point p_v belongs to caustic NEE iff the light has a caustic BVH, p_v lies on a receiver
 // (Material::is_receiver) inside the box of (light, c, lobe), the lobe being refraction iff
-// the light and p_v are on opposite sides of c's base plane. Caustic NEE samples exactly
+// the light and p_v are on opposite sides of c's base plane (conductors: both in front). Caustic NEE samples exactly
 // those paths; the path tracer gives them weight 0 in both of its techniques that make them
 // (next event estimation at the caster point, and the emitter found after BSDF sampling
 // there) and keeps every other path as it was. Both use owns() — the same predicate at the
@@ -61,12 +61,18 @@ class CausticMap {
   const WalterBvh* walter() const { return m_walter.size() > 0 ? &m_walter : nullptr; }
   void set_walter(WalterBvh walter) { m_walter = std::move(walter); }
 
-  // Whether caustic NEE owns the path light_index → caster c → p_v through `lobe`
-  // (refract: true for refraction). p_v's surface must be a receiver: the caller checks.
-  bool owns(size_t light_index, int64_t c, bool refract, glm::vec3 p_v) const {
+  // Whether caustic NEE owns the path light_index → caster c → p_v, l the unit direction
+  // from the caster point towards the light. The lobe is refraction iff p_v and l lie on
+  // opposite sides of c's base plane; a conductor is lit from the front of it only. p_v's
+  // surface must be a receiver: the caller checks.
+  bool owns(size_t light_index, int64_t c, glm::vec3 p_v, glm::vec3 l) const {
     if (c < 0) return false;
     const CausticLight* cl = light(light_index);
     if (!cl) return false;
+    const CasterTriangle& tri = m_casters.triangle(static_cast<uint32_t>(c));
+    const float side_v = glm::dot(p_v - tri.p[0], tri.frame.n), side_l = glm::dot(l, tri.frame.n);
+    const bool refract = side_v * side_l < 0.0f;
+    if (!m_casters.is_dielectric(static_cast<uint32_t>(c)) && !(side_l > 0.0f && side_v > 0.0f)) return false;
     const int32_t b = cl->box_of[2 * size_t(c) + (refract ? 1 : 0)];
     return b >= 0 && cl->bvh.boxes()[static_cast<size_t>(b)].contains(p_v);
   }
