@@ -23,6 +23,7 @@ TriangleMesh build_shape_mesh(const ShapeDesc& s, const SceneLoadOptions& option
     case ShapeType::Ply: {
       TriangleMesh m = load_mesh(s.filename, s.to_world, s.flip_normals);
       if (s.face_normals) m.normals.clear();
+      if (s.smooth_normals && !m.has_normals()) compute_smooth_normals(m);
       return m;
     }
     case ShapeType::Rectangle: return make_rectangle(s.to_world, s.flip_normals);
@@ -31,6 +32,11 @@ TriangleMesh build_shape_mesh(const ShapeDesc& s, const SceneLoadOptions& option
     case ShapeType::Sphere:
       return make_sphere(s.centre, static_cast<float>(s.radius), s.to_world,
                          options.sphere_subdivisions, s.flip_normals);
+    case ShapeType::Cylinder:
+      return make_cylinder(s.p0, s.p1, static_cast<float>(s.radius), s.to_world, options.cylinder_segments,
+                           0, s.flip_normals);
+    case ShapeType::Waves: return make_waves(s.waves, s.to_world, s.flip_normals);
+    case ShapeType::Lathe: return make_lathe(s.lathe, s.to_world, s.flip_normals);
   }
   return {};
 }

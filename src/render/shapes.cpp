@@ -2,10 +2,16 @@
 #include <glint/render/shapes.h>
 
 #include <glint/core/error.h>
+#include <glint/core/frame.h>
 #include <glint/scene_io/mesh_io.h>
 
+#include "render/revolve.h"
+
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace glint {
 namespace {
@@ -128,6 +134,32 @@ TriangleMesh make_disk(const glm::mat4& to_world, int segments, bool flip_normal
   }
   mesh.normals.assign(mesh.positions.size(), glm::vec3(0, 0, 1));
   return finish(std::move(mesh), to_world, flip_normals);
+}
+
+TriangleMesh make_cylinder(glm::vec3 p0, glm::vec3 p1, float radius, const glm::mat4& to_world,
+                           int segments, int rings, bool flip_normals) {
+  if (!(radius > 0.0f) || !std::isfinite(radius))
+    throw Error("cylinder: radius must be positive and finite, got " + std::to_string(radius));
+  const float length = glm::length(p1 - p0);
+  if (!(length > 0.0f) || !std::isfinite(length)) throw Error("cylinder: p0 and p1 must differ");
+  if (segments < 3 || segments > kMaxSegments)
+    throw Error("cylinder: segments must be in [3, " + std::to_string(kMaxSegments) + "], got " +
+                std::to_string(segments));
+  if (rings == 0)
+    rings = int(std::clamp(std::ceil(segments * double(length) / (2.0 * kPi * radius)), 1.0, double(kMaxSegments)));
+  if (rings < 1 || rings > kMaxSegments)
+    throw Error("cylinder: rings must be in [1, " + std::to_string(kMaxSegments) + "], got " +
+                std::to_string(rings));
+  std::vector<ProfileSample> profile(size_t(rings) + 1);
+  for (int i = 0; i <= rings; ++i) {
+    const double z = double(i) / rings;
+    profile[i] = {1.0, z, {1.0, 0.0}, z};
+  }
+  TriangleMesh mesh = revolve(profile, segments, "cylinder");
+  const Frame f = Frame::from_normal((p1 - p0) / length);
+  const glm::mat4 local(glm::vec4(radius * f.s, 0.0f), glm::vec4(radius * f.t, 0.0f),
+                        glm::vec4(length * f.n, 0.0f), glm::vec4(p0, 1.0f));
+  return finish(std::move(mesh), to_world * local, flip_normals);
 }
 
 }  // namespace glint

@@ -10,7 +10,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -166,6 +168,42 @@ void validate_mesh(const TriangleMesh& mesh, const std::string& what) {
       throw Error(what + ": triangle " + std::to_string(i / 3) + " has vertex index " +
                   std::to_string(mesh.indices[i]) + " out of range (" + std::to_string(nv) +
                   " vertices)");
+}
+
+void compute_smooth_normals(TriangleMesh& mesh) {
+  const size_t nv = mesh.positions.size();
+  // Vertices grouped by position: sorted, then equal runs share one group.
+  std::vector<uint32_t> order(nv), group(nv);
+  for (size_t i = 0; i < nv; ++i) order[i] = uint32_t(i);
+  const auto less = [&](uint32_t a, uint32_t b) {
+    const glm::vec3 &p = mesh.positions[a], &q = mesh.positions[b];
+    return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : p.z < q.z;
+  };
+  std::sort(order.begin(), order.end(), less);
+  uint32_t groups = 0;
+  for (size_t k = 0; k < nv; ++k) {
+    if (k > 0 && less(order[k - 1], order[k])) ++groups;
+    group[order[k]] = groups;
+  }
+  std::vector<glm::dvec3> sum(nv > 0 ? groups + 1 : 0, glm::dvec3(0.0));
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const uint32_t v[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+    const glm::dvec3 p[3] = {mesh.positions[v[0]], mesh.positions[v[1]], mesh.positions[v[2]]};
+    const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+    const double len = glm::length(n);
+    if (!(len > 0.0)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 e1 = p[(k + 1) % 3] - p[k], e2 = p[(k + 2) % 3] - p[k];
+      const double angle = std::atan2(glm::length(glm::cross(e1, e2)), glm::dot(e1, e2));
+      sum[group[v[k]]] += angle / len * n;
+    }
+  }
+  mesh.normals.resize(nv);
+  for (size_t i = 0; i < nv; ++i) {
+    const glm::dvec3 n = sum[group[i]];
+    const double len = glm::length(n);
+    mesh.normals[i] = len > 0.0 ? glm::vec3(n / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
 }
 
 void transform_mesh(TriangleMesh& mesh, const glm::mat4& to_world, bool flip_normals) {

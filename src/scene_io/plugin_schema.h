@@ -20,7 +20,7 @@ enum class Kind {
   Point, Vector, Transform,
 };
 
-enum class Range { Any, Positive, NonNegative };
+enum class Range { Any, Positive, NonNegative, AtLeast };
 
 struct ParamSpec {
   const char* name;
@@ -28,6 +28,7 @@ struct ParamSpec {
   Range range = Range::Any;
   bool required = false;
   const char* choices = nullptr;
+  double at_least = 0.0;  // the minimum of Range::AtLeast
 };
 
 struct PluginSpec {

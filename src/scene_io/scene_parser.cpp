@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -462,18 +463,20 @@ class Parser {
     }
   }
 
-  // Positive / NonNegative parameters.
+  // Positive / NonNegative / AtLeast parameters.
   void check_range(const Source& src, pugi::xml_node c, const Plugin& p, const std::string& name,
                    const ParamSpec& spec, const PropertyValue& v) const {
     if (spec.range != Range::Any) {
       double x = 0.0;
       if (auto* dd = std::get_if<double>(&v)) x = *dd;
       else if (auto* ii = std::get_if<int64_t>(&v)) x = static_cast<double>(*ii);
-      const bool ok = spec.range == Range::Positive ? x > 0.0 : x >= 0.0;
+      const double min = spec.range == Range::AtLeast ? spec.at_least : 0.0;
+      const bool ok = spec.range == Range::Positive ? x > 0.0 : x >= min;
       if (!ok) {
         std::ostringstream os;
-        os << "bad value " << x << " for '" << name << "' of " << p.label()
-           << (spec.range == Range::Positive ? " (must be > 0)" : " (must be >= 0)");
+        os << "bad value " << x << " for '" << name << "' of " << p.label();
+        if (spec.range == Range::Positive) os << " (must be > 0)";
+        else os << " (must be >= " << min << ")";
         fail(src, c, os.str());
       }
     }
@@ -752,13 +755,32 @@ class Parser {
     s.line = line(src, node);
     const std::string& t = p.type;
     s.type = t == "obj" ? ShapeType::Obj : t == "ply" ? ShapeType::Ply : t == "rectangle" ? ShapeType::Rectangle
-             : t == "cube" ? ShapeType::Cube : t == "sphere" ? ShapeType::Sphere : ShapeType::Disk;
+             : t == "cube" ? ShapeType::Cube : t == "sphere" ? ShapeType::Sphere : t == "disk" ? ShapeType::Disk
+             : t == "cylinder" ? ShapeType::Cylinder : t == "waves" ? ShapeType::Waves : ShapeType::Lathe;
     s.filename = p.props.get_string("filename", "");
     s.to_world = p.props.get_transform("to_world", glm::mat4(1.0f));
     s.flip_normals = p.props.get_bool("flip_normals", false);
     s.face_normals = p.props.get_bool("face_normals", false);
+    s.smooth_normals = p.props.get_bool("smooth_normals", false);
+    if (s.face_normals && s.smooth_normals)
+      fail(src, node, p.label() + ": give either 'face_normals' or 'smooth_normals'");
     s.centre = p.props.get_vec3("center", glm::vec3(0.0f));
     s.radius = p.props.get_float("radius", 1.0);
+    s.p0 = p.props.get_vec3("p0", s.p0);
+    s.p1 = p.props.get_vec3("p1", s.p1);
+    if (s.type == ShapeType::Cylinder && s.p0 == s.p1)
+      fail(src, node, p.label() + ": 'p0' and 'p1' coincide");
+    WavesDesc& w = s.waves;
+    w.resolution = static_cast<int>(std::min<int64_t>(p.props.get_int("resolution", w.resolution), INT32_MAX));
+    w.wavelength = p.props.get_float("wavelength", w.wavelength);
+    w.slope = p.props.get_float("slope", w.slope);
+    w.count = static_cast<int>(std::min<int64_t>(p.props.get_int("waves", w.count), INT32_MAX));
+    w.seed = p.props.get_int("seed", w.seed);
+    LatheDesc& l = s.lathe;
+    if (const Properties::Entry* e = p.props.find("profile"))
+      l.profile = profile(p, *e, std::get<std::string>(e->value));
+    l.segments = static_cast<int>(std::min<int64_t>(p.props.get_int("segments", l.segments), INT32_MAX));
+    l.subdivisions = static_cast<int>(std::min<int64_t>(p.props.get_int("subdivisions", l.subdivisions), INT32_MAX));
     check_unused(p);
     if (p.nested.size() > 1) fail(src, p.nested[1].first, "a shape takes one bsdf");
     if (!p.nested.empty()) s.bsdf = p.nested[0].second >= 0 ? p.nested[0].second : bsdf(src, p.nested[0].first);
@@ -769,6 +791,29 @@ class Parser {
       s.emitter = e;
     }
     m_scene.shapes.push_back(std::move(s));
+  }
+
+  // A lathe profile: "r z" pairs separated by commas, r >= 0, at least two points, no two
+  // consecutive points equal.
+  std::vector<glm::dvec2> profile(const Plugin& p, const Properties::Entry& e, const std::string& v) const {
+    const std::string where = file_line(e.file, e.line) + ": bad value '" + v + "' for 'profile' of " + p.label();
+    std::vector<glm::dvec2> points;
+    size_t i = 0;
+    while (i <= v.size()) {
+      size_t j = v.find(',', i);
+      if (j == std::string::npos) j = v.size();
+      auto pair = parse_number_list(std::string_view(v).substr(i, j - i));
+      const std::string n = std::to_string(points.size() + 1);
+      if (!pair || pair->size() != 2)
+        throw Error(where + " (point " + n + ": expected 'r z'; points are separated by commas)");
+      if ((*pair)[0] < 0.0) throw Error(where + " (point " + n + ": r must be >= 0)");
+      points.emplace_back((*pair)[0], (*pair)[1]);
+      if (points.size() > 1 && points.back() == points[points.size() - 2])
+        throw Error(where + " (points " + std::to_string(points.size() - 1) + " and " + n + " coincide)");
+      i = j + 1;
+    }
+    if (points.size() < 2) throw Error(where + " (at least 2 points)");
+    return points;
   }
 
   std::map<std::string, std::string> m_defines;

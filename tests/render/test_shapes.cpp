@@ -1,6 +1,6 @@
-// Tessellated shapes: areas against the closed forms (within the stated tessellation error),
-// unit outward normals, winding consistent with the normals, uv conventions, to_world and
-// flip_normals, bad parameters.
+// Tessellated shapes (Mitsuba 3's): areas against the closed forms (within the stated
+// tessellation error), unit outward normals, winding consistent with the normals, uv
+// conventions, to_world and flip_normals, bad parameters.
 #include <glint/core/error.h>
 #include <glint/render/shapes.h>
 
@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -17,8 +18,8 @@ namespace {
 
 using test::error_of;
 
-glm::vec3 corner(const TriangleMesh& m, size_t t, int k) { return m.positions[m.indices[3 * t + k]]; }
-
+using test::check_shape;
+using test::corner;
 using test::geometric_normal;
 using test::total_area;
 
@@ -26,36 +27,6 @@ using test::total_area;
 float uv_orientation(const TriangleMesh& m, size_t t) {
   const glm::vec2 a = m.uvs[m.indices[3 * t]], b = m.uvs[m.indices[3 * t + 1]], c = m.uvs[m.indices[3 * t + 2]];
   return cross2(b - a, c - a);
-}
-
-// Unit normals; every corner's normal within acos(min_cos) of the counter-clockwise
-// geometric normal; uvs in [0,1]; with a centre, normals and faces point away from it
-// (sign = -1: towards it, for flip_normals).
-void check_shape(const TriangleMesh& m, float min_cos, std::optional<glm::vec3> centre = std::nullopt,
-                 float sign = 1.0f) {
-  ASSERT_TRUE(m.has_normals());
-  ASSERT_TRUE(m.has_uvs());
-  ASSERT_EQ(m.normals.size(), m.positions.size());
-  ASSERT_EQ(m.uvs.size(), m.positions.size());
-  for (size_t i = 0; i < m.positions.size(); ++i) {
-    EXPECT_NEAR(glm::length(m.normals[i]), 1.0f, 1e-5f) << "vertex " << i;
-    EXPECT_GE(m.uvs[i].x, 0.0f);
-    EXPECT_LE(m.uvs[i].x, 1.0f);
-    EXPECT_GE(m.uvs[i].y, 0.0f);
-    EXPECT_LE(m.uvs[i].y, 1.0f);
-    if (centre) {
-      EXPECT_GT(sign * glm::dot(m.normals[i], m.positions[i] - *centre), 0.0f) << "vertex " << i;
-    }
-  }
-  for (size_t t = 0; t < m.triangle_count(); ++t) {
-    const glm::vec3 ng = geometric_normal(m, t);
-    ASSERT_GT(glm::length(ng), 0.0f) << "degenerate triangle " << t;
-    for (int k = 0; k < 3; ++k)
-      EXPECT_GT(glm::dot(m.normals[m.indices[3 * t + k]], glm::normalize(ng)), min_cos) << "triangle " << t;
-    if (centre) {
-      EXPECT_GT(sign * glm::dot(ng, corner(m, t, 0) - *centre), 0.0f) << "triangle " << t;
-    }
-  }
 }
 
 // translate(t) · rotate(angle about the unit axis) · scale(s).
@@ -219,6 +190,76 @@ TEST(Shapes, Disk) {
   check_shape(w, 0.9999f);
 }
 
+TEST(Shapes, CylinderAreaWithinTessellationError) {
+  for (int n : {3, 8, 64, 128, 512}) {
+    const TriangleMesh m = make_cylinder(glm::vec3(0), glm::vec3(0, 0, 2), 0.5f, glm::mat4(1), n, 3);
+    EXPECT_EQ(m.triangle_count(), size_t(2 * 3 * n));
+    const double area = total_area(m), exact = 2 * kPi * 0.5 * 2;
+    EXPECT_NEAR(area, exact * n * std::sin(kPi / n) / kPi, 1e-5);  // inscribed polygon
+    const double rel = 1.0 - area / exact, x = sqr(kPi / n);
+    EXPECT_GT(rel, 0.0);
+    EXPECT_LT(rel, x / 6 + 1e-6);  // + float rounding of the positions
+    if (n >= 64) {
+      EXPECT_NEAR(rel, x / 6, 0.01 * x);
+    }
+  }
+}
+
+// Distance of p from the line through p0 along the unit axis, and the radial direction.
+glm::vec3 radial(glm::vec3 p, glm::vec3 p0, glm::vec3 axis) {
+  const glm::vec3 d = p - p0;
+  return d - axis * glm::dot(d, axis);
+}
+
+TEST(Shapes, Cylinder) {
+  // Mitsuba 3's defaults: the axis from the origin along +z, the frame the identity.
+  const TriangleMesh d = make_cylinder();
+  EXPECT_EQ(d.name, "cylinder");
+  check_shape(d, 0.999f);
+  for (size_t i = 0; i < d.positions.size(); ++i) {
+    const glm::vec3 p = d.positions[i];
+    EXPECT_NEAR(glm::length(glm::vec2(p)), 1.0f, 1e-5f);
+    EXPECT_NEAR(d.uvs[i].y, p.z, 1e-6f);  // Mitsuba 3: v along the axis, u = φ / 2π
+    float phi = std::atan2(p.y, p.x);
+    if (phi < 0) phi += 2 * kPiF;
+    const float u = d.uvs[i].x;
+    EXPECT_NEAR(std::min(std::abs(u - phi / (2 * kPiF)), std::abs(std::abs(u - phi / (2 * kPiF)) - 1)), 0.0f, 1e-5f);
+  }
+  for (size_t t = 0; t < d.triangle_count(); ++t) EXPECT_GT(uv_orientation(d, t), 0.0f);
+
+  const glm::vec3 p0(1, -1, 0.5f), p1(0.5f, 2, 1.5f);
+  const float r = 0.4f, len = glm::length(p1 - p0);
+  const glm::vec3 axis = (p1 - p0) / len;
+  const TriangleMesh m = make_cylinder(p0, p1, r);
+  // Rings: enough for quads about as long as wide.
+  const int rings = int(std::ceil(128 * len / (2 * kPi * r)));
+  EXPECT_EQ(m.triangle_count(), size_t(2 * 128 * rings));
+  check_shape(m, 0.999f);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    const glm::vec3 rad = radial(m.positions[i], p0, axis);
+    EXPECT_NEAR(glm::length(rad), r, 1e-5f);
+    EXPECT_NEAR(glm::length(m.normals[i] - rad / r), 0.0f, 1e-5f);  // analytic, outwards
+    const float along = glm::dot(m.positions[i] - p0, axis);
+    EXPECT_NEAR(m.uvs[i].y, along / len, 1e-5f);
+  }
+  for (size_t t = 0; t < m.triangle_count(); ++t)
+    EXPECT_GT(glm::dot(geometric_normal(m, t), radial(corner(m, t, 0), p0, axis)), 0.0f) << "triangle " << t;
+  // An open tube, consistently wound: its boundary is the two end rings.
+  const test::EdgeCount e = test::count_edges(m);
+  EXPECT_EQ(e.repeated, 0u);
+  EXPECT_EQ(e.boundary, 2u * 128u);
+  EXPECT_NEAR(total_area(m), 2 * kPi * r * len, 2 * kPi * r * len * sqr(kPi / 128) / 5);
+
+  // to_world after the axis frame: uniform scale 2 quadruples the area.
+  const TriangleMesh w = make_cylinder(p0, p1, r, kToWorld);
+  EXPECT_NEAR(total_area(w), 4 * total_area(m), 1e-3);
+  check_shape(w, 0.999f);
+  const TriangleMesh f = make_cylinder(p0, p1, r, glm::mat4(1), 128, 0, true);
+  check_shape(f, 0.999f);
+  for (size_t i = 0; i < f.positions.size(); ++i)
+    EXPECT_LT(glm::dot(f.normals[i], radial(f.positions[i], p0, axis)), 0.0f);
+}
+
 TEST(Shapes, FlipNormals) {
   const TriangleMesh sphere = make_sphere(glm::vec3(0), 1.0f, kToWorld, 16, true);
   check_shape(sphere, 0.98f, glm::vec3(kToWorld[3]), -1.0f);
@@ -246,6 +287,12 @@ TEST(Shapes, BadParameters) {
   EXPECT_CONTAINS(error_of([] { make_sphere(glm::vec3(0), -1.0f); }), "radius");
   EXPECT_CONTAINS(error_of([] { make_sphere(glm::vec3(0), 1.0f, glm::mat4(1), 1); }), "subdivisions");
   EXPECT_CONTAINS(error_of([] { make_disk(glm::mat4(1), 2); }), "segments");
+  EXPECT_CONTAINS(error_of([] { make_cylinder(glm::vec3(0), glm::vec3(0, 0, 1), 0.0f); }), "cylinder: radius");
+  EXPECT_CONTAINS(error_of([] { make_cylinder(glm::vec3(1), glm::vec3(1), 1.0f); }), "p0 and p1");
+  EXPECT_CONTAINS(error_of([] { make_cylinder(glm::vec3(0), glm::vec3(0, 0, 1), 1.0f, glm::mat4(1), 2); }),
+                  "cylinder: segments");
+  EXPECT_CONTAINS(error_of([] { make_cylinder(glm::vec3(0), glm::vec3(0, 0, 1), 1.0f, glm::mat4(1), 8, -1); }),
+                  "cylinder: rings");
   EXPECT_CONTAINS(error_of([] { make_cube(glm::mat4(0.0f)); }), "cube: to_world is singular");
   glm::mat4 flat(1.0f);
   flat[2][2] = 0.0f;

@@ -124,6 +124,46 @@ TEST(MeshIo, ObjPositionsOnlyHasNoNormalsOrUvs) {
               0.0f);
 }
 
+TEST(MeshIo, SmoothNormalsOfATetrahedron) {
+  TriangleMesh m = load_mesh(kData + "tetra_positions.obj");
+  compute_smooth_normals(m);
+  ASSERT_EQ(m.normals.size(), m.positions.size());
+  const glm::vec3 centroid(0.25f);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    EXPECT_NEAR(glm::length(m.normals[i]), 1.0f, 1e-6f);
+    EXPECT_GT(glm::dot(m.normals[i], glm::normalize(m.positions[i] - centroid)), 0.5f) << i;
+  }
+  // The corner at the origin: its three faces are the coordinate planes, each at 90°.
+  for (size_t i = 0; i < m.positions.size(); ++i)
+    if (m.positions[i] == glm::vec3(0)) {
+      EXPECT_NEAR(glm::length(m.normals[i] - glm::normalize(glm::vec3(-1))), 0.0f, 1e-6f);
+    }
+}
+
+TEST(MeshIo, SmoothNormalsShareSeamsAndFollowTheWinding) {
+  // Two triangles folded along the shared edge x = 0, given as separate vertices (a uv
+  // seam): the edge's copies get one normal, halfway between the faces'.
+  TriangleMesh m;
+  m.positions = {{0, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, 0, 0}, {1, 0, 1}, {0, 1, 0}};
+  m.indices = {0, 1, 2, 3, 4, 5};
+  compute_smooth_normals(m);
+  EXPECT_EQ(m.normals[0], m.normals[3]);
+  EXPECT_EQ(m.normals[1], m.normals[5]);
+  const glm::vec3 n1(0, 0, 1), n2 = glm::normalize(glm::vec3(-1, 0, 1));
+  EXPECT_NEAR(glm::length(m.normals[2] - n1), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::length(m.normals[4] - n2), 0.0f, 1e-6f);
+  // At the origin both faces have a right angle: the normal is halfway.
+  EXPECT_NEAR(glm::length(m.normals[0] - glm::normalize(n1 + n2)), 0.0f, 1e-6f);
+  // At (0, 1, 0) the angles are 45° and acos(1/√3).
+  const glm::vec3 weighted = glm::normalize(float(kPi / 4) * n1 + std::acos(1 / std::sqrt(3.0f)) * n2);
+  EXPECT_NEAR(glm::length(m.normals[1] - weighted), 0.0f, 1e-6f);
+  // Reversed winding, reversed normals.
+  std::swap(m.indices[1], m.indices[2]);
+  std::swap(m.indices[4], m.indices[5]);
+  compute_smooth_normals(m);
+  EXPECT_NEAR(glm::length(m.normals[2] - glm::vec3(0, 0, -1)), 0.0f, 1e-6f);
+}
+
 TEST(MeshIo, SubMeshesAreMerged) {
   const TriangleMesh m = load_mesh(kData + "two_objects.obj");
   EXPECT_EQ(m.triangle_count(), 3u);
@@ -196,6 +236,16 @@ TEST(MeshIo, Teapot) {
   EXPECT_FALSE(m.has_normals());
   EXPECT_FALSE(m.has_uvs());
   EXPECT_LT(seconds, 1.0);
+
+  // Smooth normals agree with the faces around them, but at the creases of the lid's rim
+  // and knob (1.6% of the corners).
+  TriangleMesh s = m;
+  compute_smooth_normals(s);
+  size_t close = 0;
+  for (size_t t = 0; t < s.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k)
+      close += glm::dot(s.normals[s.indices[3 * t + k]], glm::normalize(geometric_normal(s, t))) > 0.9f;
+  EXPECT_GT(double(close) / (3 * s.triangle_count()), 0.98);
 }
 
 TEST(MeshIo, ToWorldMovesPositionsAndNormals) {

@@ -313,6 +313,94 @@ TEST(SceneParserErrors, BadValues) {
                "err.xml:4", "duplicate parameter 'reflectance'");
 }
 
+TEST(SceneParser, CylinderWavesLathe) {
+  const SceneDesc s = parse_scene_string(wrap_scene(R"(
+<shape type="cylinder" id="c"><point name="p0" value="0, 0, 1"/><point name="p1" x="1" y="2" z="3"/>
+  <float name="radius" value="0.25"/><boolean name="flip_normals" value="true"/></shape>
+<shape type="cylinder" id="c0"/>
+<shape type="waves" id="w"><integer name="resolution" value="950"/><float name="wavelength" value="0.5"/>
+  <float name="slope" value="0.2"/><integer name="waves" value="24"/><integer name="seed" value="3"/></shape>
+<shape type="waves" id="w0"/>
+<shape type="lathe" id="l"><string name="profile" value="0.3 0, 0.5 0.4,0.25  1"/>
+  <integer name="segments" value="64"/><integer name="subdivisions" value="4"/></shape>
+<shape type="obj" id="o"><string name="filename" value="tri.obj"/><boolean name="smooth_normals" value="true"/></shape>
+)"), kDir, {}, "s.xml");
+  const ShapeDesc& c = shape_by_id(s, "c");
+  EXPECT_EQ(c.type, ShapeType::Cylinder);
+  EXPECT_EQ(c.p0, glm::vec3(0, 0, 1));
+  EXPECT_EQ(c.p1, glm::vec3(1, 2, 3));
+  EXPECT_DOUBLE_EQ(c.radius, 0.25);
+  EXPECT_TRUE(c.flip_normals);
+  const ShapeDesc& c0 = shape_by_id(s, "c0");  // Mitsuba 3's defaults
+  EXPECT_EQ(c0.p0, glm::vec3(0, 0, 0));
+  EXPECT_EQ(c0.p1, glm::vec3(0, 0, 1));
+  EXPECT_DOUBLE_EQ(c0.radius, 1.0);
+  const WavesDesc& w = shape_by_id(s, "w").waves;
+  EXPECT_EQ(shape_by_id(s, "w").type, ShapeType::Waves);
+  EXPECT_EQ(w.resolution, 950);
+  EXPECT_DOUBLE_EQ(w.wavelength, 0.5);
+  EXPECT_DOUBLE_EQ(w.slope, 0.2);
+  EXPECT_EQ(w.count, 24);
+  EXPECT_EQ(w.seed, 3);
+  const WavesDesc& w0 = shape_by_id(s, "w0").waves;
+  EXPECT_EQ(w0.resolution, 246);
+  EXPECT_DOUBLE_EQ(w0.wavelength, 0.25);
+  EXPECT_DOUBLE_EQ(w0.slope, 0.1);
+  EXPECT_EQ(w0.count, 16);
+  EXPECT_EQ(w0.seed, 1);
+  const ShapeDesc& l = shape_by_id(s, "l");
+  EXPECT_EQ(l.type, ShapeType::Lathe);
+  EXPECT_EQ(l.lathe.profile, (std::vector<glm::dvec2>{{0.3, 0.0}, {0.5, 0.4}, {0.25, 1.0}}));
+  EXPECT_EQ(l.lathe.segments, 64);
+  EXPECT_EQ(l.lathe.subdivisions, 4);
+  EXPECT_TRUE(shape_by_id(s, "o").smooth_normals);
+  EXPECT_FALSE(shape_by_id(s, "o").face_normals);
+}
+
+TEST(SceneParserErrors, ShapeParameters) {
+  auto shape = [](const std::string& type, const std::string& prop) {
+    return wrap_scene("<shape type=\"" + type + "\">\n" + prop + "\n</shape>\n");
+  };
+  expect_error(shape("cylinder", "<float name=\"radius\" value=\"0\"/>"), "err.xml:3",
+               "bad value 0 for 'radius' of shape 'cylinder' (must be > 0)");
+  expect_error(shape("cylinder", "<point name=\"p0\" value=\"0, 0, 1\"/>"), "err.xml:2",
+               "shape 'cylinder': 'p0' and 'p1' coincide");
+  expect_error(shape("cylinder", "<vector name=\"p1\" value=\"0, 0, 2\"/>"), "err.xml:3", "must be a <point>");
+  expect_error(shape("waves", "<integer name=\"resolution\" value=\"1\"/>"), "err.xml:3",
+               "bad value 1 for 'resolution' of shape 'waves' (must be >= 2)");
+  expect_error(shape("waves", "<float name=\"resolution\" value=\"100.5\"/>"), "err.xml:3", "must be an <integer>");
+  expect_error(shape("waves", "<float name=\"wavelength\" value=\"0\"/>"), "err.xml:3",
+               "bad value 0 for 'wavelength' of shape 'waves' (must be > 0)");
+  expect_error(shape("waves", "<float name=\"slope\" value=\"-0.1\"/>"), "err.xml:3",
+               "bad value -0.1 for 'slope' of shape 'waves' (must be >= 0)");
+  expect_error(shape("waves", "<integer name=\"waves\" value=\"0\"/>"), "err.xml:3",
+               "bad value 0 for 'waves' of shape 'waves' (must be > 0)");
+  expect_error(shape("waves", "<integer name=\"seed\" value=\"-1\"/>"), "err.xml:3",
+               "bad value -1 for 'seed' of shape 'waves' (must be >= 0)");
+  expect_error(shape("waves", "<float name=\"radius\" value=\"1\"/>"), "err.xml:3",
+               "unknown parameter 'radius' of shape 'waves'");
+  expect_error(shape("lathe", ""), "err.xml:2", "shape 'lathe' needs the parameter 'profile'");
+  const std::string bad = "bad value '";
+  expect_error(shape("lathe", "<string name=\"profile\" value=\"0.3 0, 0.5\"/>"), "err.xml:3",
+               bad + "0.3 0, 0.5' for 'profile' of shape 'lathe' (point 2: expected 'r z'");
+  expect_error(shape("lathe", "<string name=\"profile\" value=\"0.3 0 0.5 1\"/>"), "err.xml:3",
+               "(point 1: expected 'r z'; points are separated by commas)");
+  expect_error(shape("lathe", "<string name=\"profile\" value=\"0.3 0, 0.5 1,\"/>"), "err.xml:3",
+               "(point 3: expected 'r z'");
+  expect_error(shape("lathe", "<string name=\"profile\" value=\"0.3 0, -0.5 1\"/>"), "err.xml:3",
+               "(point 2: r must be >= 0)");
+  expect_error(shape("lathe", "<string name=\"profile\" value=\"0.3 0, 0.3 0\"/>"), "err.xml:3",
+               "(points 1 and 2 coincide)");
+  expect_error(shape("lathe", "<string name=\"profile\" value=\"0.3 0\"/>"), "err.xml:3", "(at least 2 points)");
+  expect_error(shape("lathe", "<string name=\"profile\" value=\"0.3 0, 1 1\"/><integer name=\"segments\" value=\"2\"/>"),
+               "err.xml:3", "bad value 2 for 'segments' of shape 'lathe' (must be >= 3)");
+  expect_error(shape("lathe", "<string name=\"profile\" value=\"0.3 0, 1 1\"/><integer name=\"subdivisions\" value=\"0\"/>"),
+               "err.xml:3", "bad value 0 for 'subdivisions' of shape 'lathe' (must be > 0)");
+  expect_error(shape("obj", "<string name=\"filename\" value=\"tri.obj\"/><boolean name=\"face_normals\" value=\"true\"/>"
+                            "<boolean name=\"smooth_normals\" value=\"true\"/>"),
+               "err.xml:2", "give either 'face_normals' or 'smooth_normals'");
+}
+
 TEST(SceneParserErrors, RefsAndIds) {
   expect_error(wrap_scene("<shape type=\"cube\">\n<ref id=\"nope\"/>\n</shape>\n"), "err.xml:3", "unknown id 'nope'");
   expect_error(wrap_scene("<bsdf type=\"diffuse\" id=\"a\"/>\n<bsdf type=\"diffuse\" id=\"a\"/>\n"), "err.xml:3",

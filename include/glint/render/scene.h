@@ -24,6 +24,7 @@ struct SceneLoadOptions {
   std::string map_cache_dir = default_map_cache_dir();  // generated glint maps
   int sphere_subdivisions = 64;  // θ bands of a tessellated `sphere` (area short by ~0.05%)
   int disk_segments = 128;
+  int cylinder_segments = 128;   // around a `cylinder` (rings along it: quads about square)
 };
 
 class Scene {

@@ -9,6 +9,7 @@
 
 #include <glint/core/math.h>
 #include <glint/scene_io/mesh.h>
+#include <glint/scene_io/scene_desc.h>
 
 namespace glint {
 
@@ -41,5 +42,38 @@ TriangleMesh make_sphere(const glm::vec3& centre = glm::vec3(0.0f), float radius
 // Area (N/2)·sin(2π/N) for N segments: short of π by a fraction ≈ (2π/N)²/6.
 TriangleMesh make_disk(const glm::mat4& to_world = glm::mat4(1.0f), int segments = 64,
                        bool flip_normals = false);
+
+// Mitsuba 3's cylinder: the open tube (no caps) of `radius` about the axis from p0 to p1.
+// Object-to-world is to_world · translate(p0) · frame(p1 − p0) · scale(r, r, |p1 − p0|), as
+// in Mitsuba 3 (the frame is Frame::from_normal, Duff et al.'s basis, as Mitsuba's). `segments`
+// (≥ 3) around, `rings` (≥ 1) along; rings = 0 takes enough rings for quads about as long as
+// wide. Analytic normals, pointing away from the axis. uv as Mitsuba 3's: u = φ / 2π, v = the
+// position along the axis in [0, 1] (seam at φ = 0 duplicated); dp/du × dp/dv points
+// outwards. Area N·sin(π/N)/π of 2πrh for N segments: short by a fraction ≈ (π/N)²/6.
+TriangleMesh make_cylinder(glm::vec3 p0 = glm::vec3(0.0f), glm::vec3 p1 = glm::vec3(0.0f, 0.0f, 1.0f),
+                           float radius = 1.0f, const glm::mat4& to_world = glm::mat4(1.0f),
+                           int segments = 128, int rings = 0, bool flip_normals = false);
+
+// glint's water surface: the height field z(x, y) = Σ a_k sin(k_k · (x, y) + φ_k) over
+// [-1,1]², `count` sinusoids with directions uniform in angle, wavelengths 2π/|k_k|
+// log-stratified over the two octaves [wavelength/2, 2·wavelength] and uniform phases, all
+// drawn from PCG32(seed). Every wave has the same steepness a_k·|k_k|, scaled so that the RMS
+// of |∇z| over the square is exactly `slope` (the mean of |∇z|² over [-1,1]² in closed form).
+// A grid of resolution² vertices (2 (resolution − 1)² triangles) on the surface, normals from
+// the analytic gradient, uv as the rectangle's. The surface does not depend on resolution.
+// Lengths are in object units: a uniform to_world scale keeps the slopes, others change them.
+TriangleMesh make_waves(const WavesDesc& waves = {}, const glm::mat4& to_world = glm::mat4(1.0f),
+                        bool flip_normals = false);
+
+// glint's surface of revolution about +z: the profile's (r, z) points joined by a
+// centripetal Catmull–Rom spline (Yuksel et al. 2011; the end segments continue straight to
+// mirrored points), `subdivisions` samples per segment (r clamped at 0), swept in `segments`
+// steps. Open wherever the profile does not reach the axis. The normal is the profile's
+// tangent (dr, dz) turned clockwise, (dz, −dr), swept about the axis: outwards for a profile
+// written from the bottom up (or along a base from the axis outwards); triangles are
+// counter-clockwise seen from that side. A sample on the axis has one vertex per triangle, as
+// the sphere's poles. uv: u = φ / 2π, v = arc length along the sampled profile over its total.
+TriangleMesh make_lathe(const LatheDesc& lathe, const glm::mat4& to_world = glm::mat4(1.0f),
+                        bool flip_normals = false);
 
 }  // namespace glint

@@ -13,7 +13,8 @@ namespace glint {
 //  - Polygons are triangulated; identical vertices are joined; points and lines dropped.
 //    All sub-meshes (OBJ groups/materials) are merged into one mesh.
 //  - Normals and uvs are kept as the file has them. A file without normals gets none
-//    (flat shading with the geometric normal, as Mitsuba does); none are generated.
+//    (flat shading with the geometric normal); none are generated here (Mitsuba 3 computes
+//    smooth ones; see compute_smooth_normals).
 //    If some sub-meshes lack normals (or uvs), the merged mesh drops them for all.
 //  - to_world transforms positions; normals by its inverse transpose, renormalized.
 //    If to_world mirrors (det < 0) the winding is reversed too, so the counter-clockwise
@@ -37,6 +38,12 @@ TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world = glm:
 // match positions, index count is a multiple of 3, indices in range, values finite.
 // Throws glint::Error whose message starts with `what` (e.g. the file name).
 void validate_mesh(const TriangleMesh& mesh, const std::string& what);
+
+// Replaces the mesh's normals by smooth ones: at each vertex the average of the adjacent
+// triangles' normals weighted by their angles there (Thürmer and Wüthrich 1998), vertices
+// at the same position sharing it (so uv seams stay smooth). The normals lie on the side
+// the counter-clockwise winding points to; a vertex of degenerate triangles only gets +z.
+void compute_smooth_normals(TriangleMesh& mesh);
 
 // Applies to_world to a mesh in place (positions; normals by the inverse transpose,
 // renormalized; winding reversed if to_world mirrors), then flip_normals if set.

@@ -130,7 +130,23 @@ struct EmitterDesc {
   int line = 0;
 };
 
-enum class ShapeType { Obj, Ply, Rectangle, Cube, Sphere, Disk };
+enum class ShapeType { Obj, Ply, Rectangle, Cube, Sphere, Disk, Cylinder, Waves, Lathe };
+
+// `waves` (glint): a procedural water surface over [-1,1]² (render/shapes.h, make_waves).
+struct WavesDesc {
+  int resolution = 246;             // vertices per side: 2 (resolution - 1)² triangles
+  double wavelength = 0.25;         // centre of the wavelengths, object units
+  double slope = 0.1;               // RMS of |grad z| over the square
+  int count = 16;                   // number of sinusoids ("waves")
+  int64_t seed = 1;
+};
+
+// `lathe` (glint): a surface of revolution about +z (render/shapes.h, make_lathe).
+struct LatheDesc {
+  std::vector<glm::dvec2> profile;  // (r, z) control points, r >= 0
+  int segments = 128;               // around the axis
+  int subdivisions = 8;             // spline samples per profile segment
+};
 
 struct ShapeDesc {
   ShapeType type = ShapeType::Rectangle;
@@ -139,8 +155,13 @@ struct ShapeDesc {
   glm::mat4 to_world{1.0f};
   bool flip_normals = false;
   bool face_normals = false;        // obj, ply: ignore the file's normals
+  bool smooth_normals = false;      // obj, ply (glint): compute normals when the file has none
   glm::vec3 centre{0.0f};           // sphere
-  double radius = 1.0;              // sphere
+  double radius = 1.0;              // sphere, cylinder
+  glm::vec3 p0{0.0f};               // cylinder: the axis from p0 to p1
+  glm::vec3 p1{0.0f, 0.0f, 1.0f};
+  WavesDesc waves;                  // waves
+  LatheDesc lathe;                  // lathe
   int bsdf = -1;                    // index into SceneDesc::bsdfs; -1: default diffuse
   std::optional<EmitterDesc> emitter;  // area emitter
   std::string file;
