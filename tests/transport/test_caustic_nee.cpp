@@ -62,30 +62,39 @@ SneeSettings exact_settings() {
   return s;
 }
 
-// A point light at height a over a perfect mirror (z = 0), a receiver at height b facing
-// down: E = I · |n_v·ω| / d², d = |p_v − p_l'|, p_l' the light mirrored in the plane.
+// A point light at height a over a perfect mirror (z = 0, 4 × 4), a receiver at height b
+// facing down: E = I · |n_v·ω| / d², d = |p_v − p_l'|, p_l' the light mirrored in the
+// plane; 0 where the reflection point is off the mirror. The far-field error of the smooth
+// solve shrinks as the subdivision N grows.
 TEST(CausticNee, PointLightOverMirrorMatchesTheMirroredLight) {
   const double a = 0.5, b = 1.0, I = 10.0;
   const std::string xml = wrap_scene(
       "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"2\"/></transform>"
       "<bsdf type=\"conductor\"><string name=\"material\" value=\"none\"/></bsdf></shape>\n" +
-      ceiling(b, 4.0) + "<emitter type=\"point\"><point name=\"position\" x=\"0.1\" y=\"0\" z=\"" + num(a) +
+      ceiling(b, 9.0) + "<emitter type=\"point\"><point name=\"position\" x=\"0.1\" y=\"0\" z=\"" + num(a) +
       "\"/><rgb name=\"intensity\" value=\"" + num(I) + "\"/></emitter>\n");
   const auto scene = load_scene_xml(xml);
-  const SneeSettings s = exact_settings();
+  SneeSettings s = exact_settings();
   const CausticMap map = precompute_caustics(*scene, s);
   ASSERT_EQ(map.lights().size(), 1u);
   const glm::dvec3 light_mirrored(0.1, 0.0, -a);
-  for (double x : {0.1, 0.35, 0.8, 1.5}) {
-    const glm::vec3 p_v(float(x), 0.2f, float(b));
-    const SurfaceInteraction si = receiver_hit(*scene, p_v, false);
-    const double E = caustic_irradiance(*scene, map, s, si, 4);
-    const glm::dvec3 d = glm::dvec3(si.p) - light_mirrored;
-    const double expected = I * (glm::length(glm::dvec3(0.0, 0.0, b) - glm::dvec3(0.0)) / glm::length(d)) /
-                            glm::dot(d, d);
-    // Inside the mirror's reflection (the reflection point within |x| ≤ 2): the mirrored light.
-    EXPECT_NEAR(E, expected, 2e-3 * expected) << "x = " << x;
+  double worst[2] = {0.0, 0.0};
+  const float subdivision[2] = {5.0f, 20.0f};
+  for (int k = 0; k < 2; ++k) {
+    s.subdivision = subdivision[k];
+    for (double x : {0.1, 0.35, 0.8, 1.5, 4.0}) {
+      const SurfaceInteraction si = receiver_hit(*scene, glm::vec3(float(x), 0.2f, float(b)), false);
+      const double E = caustic_irradiance(*scene, map, s, si, 4);
+      const glm::dvec3 d = glm::dvec3(si.p) - light_mirrored;
+      const double expected = I * ((a + b) / glm::length(d)) / glm::dot(d, d);  // |n_v·ω| = (a + b)/d
+      worst[k] = std::max(worst[k], std::abs(E / expected - 1.0));
+    }
+    // The reflection point of x = 7 is at 2.4, off the mirror.
+    const SurfaceInteraction off = receiver_hit(*scene, glm::vec3(7.0f, 0.2f, float(b)), false);
+    EXPECT_EQ(caustic_irradiance(*scene, map, s, off, 2), 0.0);
   }
+  EXPECT_LT(worst[1], 1e-2);
+  EXPECT_LT(worst[1], worst[0]);
 }
 
 // A point light at height a above water (η = 1.33, z = 0), a floor at depth b below it: on
@@ -174,14 +183,15 @@ TEST(CausticNee, OwnedPathsHaveEmissionWeightZero) {
 // PT + caustic NEE converges to PT on a rough caster (area light: the path tracer samples
 // every path too): block means agree within a few standard errors over independent seeds.
 TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
+  // A rough silver mirror in z = 0 lit from the side, its caustic on a wall at x = 1.5.
   const std::string body =
-      "<shape type=\"rectangle\"><transform name=\"to_world\"><rotate x=\"1\" angle=\"-60\"/></transform>"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"0.5\"/></transform>"
       "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.15\"/><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n"
-      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"4\"/><translate z=\"-1\"/></transform>"
-      "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
-      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.15\"/><point name=\"center\" x=\"0\" y=\"-1.5\" z=\"0.3\"/>"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"1.5\"/><rotate y=\"1\" angle=\"-90\"/>"
+      "<translate x=\"1.5\" z=\"1\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
+      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.1\"/><point name=\"center\" x=\"-1\" y=\"0\" z=\"1\"/>"
       "<emitter type=\"area\"><rgb name=\"radiance\" value=\"30\"/></emitter></shape>\n";
-  const std::string xml = test::scene_xml(body, "0, 4, 2", "0, 0, -0.8", 16, 16, 50, 4);
+  const std::string xml = test::scene_xml(body, "-1.2, 0.3, 1.3", "1.5, 0, 1.2", 16, 16, 60, 4, "box", "0, 0, 1");
   SceneDesc desc = parse_scene_string(xml, GLINT_SOURCE_DIR "/tests/data/scenes", {}, "rough.xml");
   const auto scene = Scene::load(desc);
   SneeSettings s;
