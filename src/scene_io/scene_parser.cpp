@@ -640,7 +640,7 @@ class Parser {
     snee.enabled = p.props.get_bool("snee", snee.enabled);
     snee.pruning = p.props.get_string("snee_pruning", "stochastic") == "walter" ? SneePruning::Walter
                                                                               : SneePruning::Stochastic;
-    snee.prune_fraction = static_cast<float>(p.props.get_float("snee_threshold", snee.prune_fraction));
+    snee.prune_threshold = static_cast<float>(p.props.get_float("snee_threshold", snee.prune_threshold));
     snee.activation = static_cast<float>(p.props.get_float("snee_activation", snee.activation));
     snee.rays_smooth = static_cast<int>(p.props.get_int("snee_rays", snee.rays_smooth));
     snee.rays_rough = static_cast<int>(p.props.get_int("snee_rays_rough", snee.rays_rough));

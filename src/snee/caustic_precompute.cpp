@@ -9,6 +9,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -281,14 +282,17 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
     cl.light = static_cast<uint32_t>(li);
     cl.box_of.assign(2 * n, -1);
     std::vector<CausticBox> boxes;
-    float max_irradiance = 0.0f;
+    std::vector<float> irradiance;
     for (size_t s = 0; s < slots.size(); ++s) {
       if (!(slots[s].irradiance > 0.0f)) continue;
-      max_irradiance = std::max(max_irradiance, slots[s].irradiance);
       boxes.push_back(slots[s]);
+      irradiance.push_back(slots[s].irradiance);
     }
     if (boxes.empty()) continue;
-    cl.threshold = settings.prune_fraction * max_irradiance;
+    // T: a multiple of the median box irradiance (the brightest boxes are focal points,
+    // orders of magnitude above what a receiver point typically gathers).
+    std::nth_element(irradiance.begin(), irradiance.begin() + irradiance.size() / 2, irradiance.end());
+    cl.threshold = settings.prune_threshold * irradiance[irradiance.size() / 2];
     cl.bvh = CausticBvh(std::move(boxes));
     // The BVH reorders its boxes: map each (caster, lobe) to its box there.
     const std::vector<CausticBox>& built = cl.bvh.boxes();

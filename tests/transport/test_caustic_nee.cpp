@@ -57,7 +57,7 @@ double caustic_irradiance(const Scene& scene, const CausticMap& map, const SneeS
 
 SneeSettings exact_settings() {
   SneeSettings s;
-  s.prune_fraction = 0.0f;  // no pruning: deterministic for smooth casters and point lights
+  s.prune_threshold = 0.0f;  // no pruning: deterministic for smooth casters and point lights
   s.subdivision = 20.0f;
   return s;
 }

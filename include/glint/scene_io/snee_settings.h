@@ -15,9 +15,10 @@ enum class SneePruning { Stochastic, Walter };
 struct SneeSettings {
   bool enabled = true;               // `snee`: false = the plain path tracer for caustics
   SneePruning pruning = SneePruning::Stochastic;
-  // T of Eq. 18 as a fraction of the light's largest box irradiance (`snee_threshold`);
-  // 0: no pruning (every box containing p_v is a candidate).
-  float prune_fraction = 0.01f;
+  // T of Eq. 18 as a multiple of the median irradiance of the light's boxes
+  // (`snee_threshold`); 0: no pruning (every box containing p_v is a candidate). Larger T
+  // prunes more and adds noise ∝ √(T · E) where a box of irradiance E is pruned.
+  float prune_threshold = 0.1f;
   // Selective activation (`snee_activation`): a (light, caster) pair whose plain
   // path-tracing sample value (≈ emitted radiance × the lobe's mean Fresnel weight) is below
   // this is left to the path tracer; delta lights are always kept. 0: every pair.
