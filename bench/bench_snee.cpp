@@ -42,7 +42,7 @@ std::vector<SurfaceInteraction> receiver_points(const Scene& scene, int grid) {
   for (int j = 0; j < grid; ++j)
     for (int i = 0; i < grid; ++i) {
       RayDifferential rd = scene.camera().generate_ray(
-          glm::vec2((i + 0.5f) * float(sensor.width) / float(grid), (j + 0.5f) * float(sensor.height) / float(grid)));
+          glm::vec2((float(i) + 0.5f) * float(sensor.width) / float(grid), (float(j) + 0.5f) * float(sensor.height) / float(grid)));
       for (int bounce = 0; bounce < 4; ++bounce) {
         SurfaceInteraction si;
         if (!scene.intersect(rd, &si)) break;

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# bench/equal_time.sh — equal-time comparison of glints on vs off (plain normal mapping)
-# for one scene, against a high-spp `--glints off` reference. See bench/README.md.
+# bench/equal_time.sh — equal-time comparison of a technique on vs off for one scene:
+# glints (--glints on|off, against a high-spp `--glints off` reference) or caustic NEE
+# (--snee on|off, against a high-spp `--snee on` reference: the plain path tracer cannot
+# converge caustics of small or delta lights). See bench/README.md.
 #
 #   bench/equal_time.sh [options] SCENE.xml
 #
@@ -19,12 +21,14 @@ usage() {
   cat <<EOF
 usage: $PROG [options] SCENE.xml
 
-Equal-time comparison of a scene's glint materials rendered with glints on and off
-(--glints on|off, both with --time T) against a --glints off reference at high spp.
+Equal-time comparison of a technique on and off (both with --time T, which includes the
+caustic precomputation): glints (--glints on|off, against a --glints off reference) or
+caustic NEE (--snee on|off, against a --snee on reference) at high spp.
 
 options:
   -D NAME=VALUE      scene define for all three renders (repeatable)
   --res N            film resolution (adds -D res=N; the scene needs a \$res default)
+  --technique T      glints (default) or snee: the flag the two test renders differ in
   --time T           time budget of each test render, seconds (default: \$TIME or 60)
   --ref-spp N        reference samples per pixel, both halves together (default: \$REF_SPP
                      or 8192)
@@ -49,8 +53,8 @@ environment: GLINT (binary), TIME, REF_SPP, GLINT_MAP_CACHE (default
 $ROOT/normalmaps/cache).
 
 outputs in <outdir>: reference.exr (the halves' mean; reference-a/b.exr, reference.key,
-reference-a/b.log), glints-on.exr,
-glints-off.exr (+ .png, .log), compare.json, crop-<i>.png (ref | glints on | glints off),
+reference-a/b.log), <technique>-on.exr,
+<technique>-off.exr (+ .png, .log), compare.json, crop-<i>.png (ref | on | off),
 overview.png (full frames with the crop rectangles), summary.md, summary.json.
 EOF
 }
@@ -82,6 +86,7 @@ while [[ $# -gt 0 ]]; do
     -D) need_arg "$@"; DEFINES+=("$2"); shift 2 ;;
     -D*) DEFINES+=("${1#-D}"); shift ;;
     --res) need_arg "$@"; RES=$2; shift 2 ;;
+    --technique) need_arg "$@"; TECH=$2; shift 2 ;;
     --time) need_arg "$@"; T=$2; shift 2 ;;
     --ref-spp) need_arg "$@"; REF_SPP_N=$2; shift 2 ;;
     --ref) need_arg "$@"; REF_FILE=$2; shift 2 ;;
@@ -101,6 +106,11 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 
+case ${TECH:=glints} in
+  glints) REF_STATE=off ;;
+  snee) REF_STATE=on ;;
+  *) die "--technique: expected glints or snee, got '$TECH'" ;;
+esac
 [[ -n $SCENE ]] || die "no scene file given (usage: $PROG [options] SCENE.xml; see --help)"
 [[ -f $SCENE ]] || die "scene file not found: $SCENE"
 [[ -x $GLINT_BIN ]] || die "glint binary not found or not executable: $GLINT_BIN (build it, or set GLINT=... / --glint PATH)"
@@ -202,7 +212,7 @@ half_metadata_matches() {
   local d
   d=$(exr_attr "$1" glint:defines | tr ' ' '\n' | sed '/^$/d' | LC_ALL=C sort -u | paste -sd' ' -)
   [[ $(exr_attr "$1" glint:scene) == "$SCENE_ABS" && $d == "$SORTED_DEFINES" &&
-     $(exr_attr "$1" glint:glints) == off && $(exr_attr "$1" glint:spp) == "$HALF_SPP" &&
+     $(exr_attr "$1" glint:$TECH) == "$REF_STATE" && $(exr_attr "$1" glint:spp) == "$HALF_SPP" &&
      $(exr_attr "$1" glint:seed) == "$2" && -z $(exr_attr "$1" glint:interrupted) &&
      -z $(exr_attr "$1" glint:crop) ]]
 }
@@ -210,7 +220,7 @@ SCENE_SHA=$(sha256sum "$SCENE_ABS" | cut -d' ' -f1)
 KEY="scene=$SCENE_ABS
 scene_sha256=$SCENE_SHA
 defines=$SORTED_DEFINES
-glints=off
+$TECH=$REF_STATE
 halves=2
 spp=$HALF_SPP
 seeds=$REF_SEED $((REF_SEED + 1))"
@@ -221,8 +231,8 @@ if [[ -n $REF_FILE ]]; then
   REF=$REF_FILE
   load_info "$REF"
   note "(a) reference: using $REF (given with --ref; not re-rendered, no noise correction)"
-  g=$(exr_attr "$REF" glint:glints); d=$(exr_attr "$REF" glint:defines); s=$(exr_attr "$REF" glint:seed)
-  [[ -z $g || $g == off ]] || note "warning: $REF has glint:glints=$g, not off"
+  g=$(exr_attr "$REF" glint:$TECH); d=$(exr_attr "$REF" glint:defines); s=$(exr_attr "$REF" glint:seed)
+  [[ -z $g || $g == "$REF_STATE" ]] || note "warning: $REF has glint:$TECH=$g, not $REF_STATE"
   if [[ -n $d || -n $SORTED_DEFINES ]]; then
     dd=$(tr ' ' '\n' <<<"$d" | sed '/^$/d' | LC_ALL=C sort -u | paste -sd' ' -)
     [[ $dd == "$SORTED_DEFINES" ]] || note "warning: $REF was rendered with defines '$d', these renders use '$SORTED_DEFINES'"
@@ -250,8 +260,8 @@ else
       for half in a b; do
         seed=$REF_SEED f=$REF_A
         [[ $half == a ]] || { seed=$((REF_SEED + 1)); f=$REF_B; }
-        note "(a) reference, half $half: --glints off at $HALF_SPP spp, seed $seed (the long step)"
-        render "reference half $half" "$f" "${DARGS[@]+"${DARGS[@]}"}" --glints off --spp "$HALF_SPP" --seed "$seed" "${COMMON[@]}"
+        note "(a) reference, half $half: --$TECH $REF_STATE at $HALF_SPP spp, seed $seed (the long step)"
+        render "reference half $half" "$f" "${DARGS[@]+"${DARGS[@]}"}" --"$TECH" "$REF_STATE" --spp "$HALF_SPP" --seed "$seed" "${COMMON[@]}"
         note "(a) reference, half $half: ${R_W}x${R_H}, $R_SPP spp in $R_SECS s"
       done
       printf '%s\n' "$KEY" > "$OUTDIR/reference.key"
@@ -279,13 +289,13 @@ check_crops() {  # W H
 [[ -z $REF_W ]] || check_crops "$REF_W" "$REF_H"
 
 # ---------------------------------------------------------------- (b), (c) equal-time renders
-ON=$OUTDIR/glints-on.exr
-OFF=$OUTDIR/glints-off.exr
-note "(b) glints on, --time $T s"
-render "glints on" "$ON" "${DARGS[@]+"${DARGS[@]}"}" --glints on --time "$T" --seed "$SEED" "${COMMON[@]}"
+ON=$OUTDIR/$TECH-on.exr
+OFF=$OUTDIR/$TECH-off.exr
+note "(b) $TECH on, --time $T s"
+render "$TECH on" "$ON" "${DARGS[@]+"${DARGS[@]}"}" --"$TECH" on --time "$T" --seed "$SEED" "${COMMON[@]}"
 W=$R_W H=$R_H SPP_ON=$R_SPP SECS_ON=$R_SECS MEM_ON=$R_MEM
-note "(c) glints off, --time $T s"
-render "glints off" "$OFF" "${DARGS[@]+"${DARGS[@]}"}" --glints off --time "$T" --seed "$SEED" "${COMMON[@]}"
+note "(c) $TECH off, --time $T s"
+render "$TECH off" "$OFF" "${DARGS[@]+"${DARGS[@]}"}" --"$TECH" off --time "$T" --seed "$SEED" "${COMMON[@]}"
 SPP_OFF=$R_SPP SECS_OFF=$R_SECS MEM_OFF=$R_MEM
 [[ -z $REF_W || ( $REF_W == "$W" && $REF_H == "$H" ) ]] ||
   die "the reference is ${REF_W}x${REF_H}, the test renders ${W}x${H} (different --res / film?)"
@@ -350,7 +360,7 @@ for c in "${CROPS[@]}"; do
     --colorconvert linear sRGB -d uint8 -o "$png"
   CROP_PNGS+=("$png")
   BOXES+=(--box:color=1,0.2,0.2 "$cx,$cy,$((cx + cw - 1)),$((cy + ch - 1))")
-  note "(e) crop $i ($geom, ${ZOOM}x): $png  [reference | glints on | glints off]"
+  note "(e) crop $i ($geom, ${ZOOM}x): $png  [reference | $TECH on | $TECH off]"
 done
 # overview: the three full frames side by side, crop rectangles marked in red
 oview=()
@@ -364,14 +374,14 @@ REF_SPP_SHOWN=$(exr_attr "$REF" glint:spp)
 DEF_SHOWN=${SORTED_DEFINES:-—}
 HEADER="| scene | defines | film | T (s) | spp on | spp off | RMSE on | RMSE off | RMSE off/on | relMSE on | relMSE off | relMSE off/on | RMSE corr. on | RMSE corr. off | off/on | relMSE corr. on | relMSE corr. off | off/on | reference (its noise) |
 |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-ROW="| $STEM | \`$DEF_SHOWN\` | ${W}×${H} | $T | $SPP_ON | $SPP_OFF | $RMSE_ON | $RMSE_OFF | $RMSE_RATIO | $REL_ON | $REL_OFF | $REL_RATIO | $CRMSE_ON | $CRMSE_OFF | $CRMSE_RATIO | $CREL_ON | $CREL_OFF | $CREL_RATIO | ${REF_SPP_SHOWN:-?} spp, glints off ($REF_NOISE) |"
+ROW="| $STEM | \`$DEF_SHOWN\` | ${W}×${H} | $T | $SPP_ON | $SPP_OFF | $RMSE_ON | $RMSE_OFF | $RMSE_RATIO | $REL_ON | $REL_OFF | $REL_RATIO | $CRMSE_ON | $CRMSE_OFF | $CRMSE_RATIO | $CREL_ON | $CREL_OFF | $CREL_RATIO | ${REF_SPP_SHOWN:-?} spp, --$TECH $REF_STATE ($REF_NOISE) |"
 {
   echo "$HEADER"
   echo "$ROW"
   echo
-  echo "Render times (s): glints on $SECS_ON, glints off $SECS_OFF; peak memory (MiB): on $MEM_ON, off $MEM_OFF."
-  echo "Ratios > 1: glints on has the lower error at equal time. \"corr.\": the squared errors less the reference's own noise (its two halves' (A-B)^2/4; image_compare.h), - without halves."
-  echo "Crops (reference | glints on | glints off, exposure $EXPOSURE):"
+  echo "Render times (s): $TECH on $SECS_ON, $TECH off $SECS_OFF; peak memory (MiB): on $MEM_ON, off $MEM_OFF."
+  echo "Ratios > 1: $TECH on has the lower error at equal time. \"corr.\": the squared errors less the reference's own noise (its two halves' (A-B)^2/4; image_compare.h), - without halves."
+  echo "Crops (reference | $TECH on | $TECH off, exposure $EXPOSURE):"
   for p in "${CROP_PNGS[@]}"; do echo "![]($(basename "$p"))"; done
 } > "$OUTDIR/summary.md"
 cat > "$OUTDIR/summary.json" <<EOF

@@ -9,6 +9,7 @@
 #include <glint/scene_io/mesh.h>
 #include <glint/scene_io/mesh_io.h>
 #include <glint/scene_io/scene_desc.h>
+#include <glint/scene_io/snee_settings.h>
 #include <glint/render/bsdf_sample.h>
 #include <glint/render/bsdfs.h>
 #include <glint/render/camera.h>
@@ -28,7 +29,13 @@
 #include <glint/render/shapes.h>
 #include <glint/render/slope_lobe.h>
 #include <glint/render/texture.h>
+#include <glint/snee/caster_set.h>
 #include <glint/snee/caustic_bvh.h>
+#include <glint/snee/caustic_map.h>
+#include <glint/snee/caustic_precompute.h>
+#include <glint/snee/specular_triangle.h>
+#include <glint/snee/walter_bvh.h>
+#include <glint/transport/caustic_nee.h>
 #include <glint/transport/glint_nee.h>
 #include <glint/transport/path_tracer.h>
 #include <glint/transport/renderer.h>

@@ -14,6 +14,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -208,6 +209,8 @@ void run_render(const RenderCliOptions& o) {
     if (!o.quiet && !caustics.casters().empty()) print_caustic_summary(caustics);
     ro.caustics = &caustics;
     ro.snee = desc.integrator.snee;
+    // --time is the whole job's budget: the precomputation is part of it.
+    if (ro.time_limit > 0.0) ro.time_limit = std::max(ro.time_limit - caustics.stats().seconds, 1e-3);
   }
 
   Progress progress("rendering", 1);
@@ -237,7 +240,8 @@ void add_render_command(CLI::App& app) {
                   "Output EXR (a PNG preview is written beside it); default <scene name>.exr");
   cmd->add_option("--spp", opts->spp, "Samples per pixel (default: the scene's sample_count; "
                                       "with --time: the most to take)");
-  cmd->add_option("--time", opts->time, "Render for about this many seconds (equal-time comparisons)");
+  cmd->add_option("--time", opts->time, "Render for about this many seconds, caustic precomputation included "
+                                        "(equal-time comparisons)");
   cmd->add_option("--threads", opts->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--crop", opts->crop, "Render only the window X Y W H of the film")
       ->expected(4)
