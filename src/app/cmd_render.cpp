@@ -163,6 +163,13 @@ void print_caustic_summary(const CausticMap& map) {
   if (s.triangles_skipped > 0)
     std::fprintf(stderr, ", %llu pairs below the activation threshold", static_cast<unsigned long long>(s.triangles_skipped));
   std::fprintf(stderr, "\n");
+  for (const CausticLight& l : map.lights()) {
+    std::vector<float> e;
+    for (const CausticBox& b : l.bvh.boxes()) e.push_back(b.irradiance);
+    std::sort(e.begin(), e.end());
+    std::fprintf(stderr, "glint:   light %u: %zu boxes, irradiance median %.4g, max %.4g W/m², pruning threshold T = %.4g W/m²\n",
+                 l.light, e.size(), double(e[e.size() / 2]), double(e.back()), double(l.threshold));
+  }
 }
 
 void run_render(const RenderCliOptions& o) {

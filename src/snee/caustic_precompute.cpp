@@ -282,17 +282,19 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
     cl.light = static_cast<uint32_t>(li);
     cl.box_of.assign(2 * n, -1);
     std::vector<CausticBox> boxes;
-    std::vector<float> irradiance;
+    double flux = 0.0;
+    CausticBox cover;
     for (size_t s = 0; s < slots.size(); ++s) {
       if (!(slots[s].irradiance > 0.0f)) continue;
       boxes.push_back(slots[s]);
-      irradiance.push_back(slots[s].irradiance);
+      flux += double(slots[s].irradiance) * double(landing_area(slots[s], eps));
+      cover.lower = glm::min(cover.lower, slots[s].lower);
+      cover.upper = glm::max(cover.upper, slots[s].upper);
     }
     if (boxes.empty()) continue;
-    // T: a multiple of the median box irradiance (the brightest boxes are focal points,
-    // orders of magnitude above what a receiver point typically gathers).
-    std::nth_element(irradiance.begin(), irradiance.begin() + irradiance.size() / 2, irradiance.end());
-    cl.threshold = settings.prune_threshold * irradiance[irradiance.size() / 2];
+    // T: a multiple of the light's mean caustic irradiance over the region its boxes cover,
+    // what a receiver point typically gathers; pruning adds a relative variance ≲ T/E there.
+    cl.threshold = static_cast<float>(settings.prune_threshold * flux / double(landing_area(cover, eps)));
     cl.bvh = CausticBvh(std::move(boxes));
     // The BVH reorders its boxes: map each (caster, lobe) to its box there.
     const std::vector<CausticBox>& built = cl.bvh.boxes();

@@ -467,7 +467,8 @@ TEST(Material, CasterAndReceiverKinds) {
   EXPECT_TRUE(default_material().is_receiver());
   EXPECT_FALSE(Material().is_receiver());
   EXPECT_FALSE(Material().is_caster());
-  // Glint BSDFs are receivers, but a smooth one rendered with glints off (a tilted mirror).
+  // Glint BSDFs rendered as glints are not receivers (their light is glint NEE's); with
+  // glints off a rough one is (a rough lobe), a smooth one not (a tilted mirror).
   for (bool glints : {true, false}) {
     MaterialResources res(dir);
     res.glints = glints;
@@ -475,8 +476,8 @@ TEST(Material, CasterAndReceiverKinds) {
     const Material smooth = build_last(g + "</bsdf>\n", res);
     const Material rough_glint = build_last(g + "<float name=\"alpha\" value=\"0.1\"/></bsdf>\n", res);
     EXPECT_FALSE(smooth.is_caster());
-    EXPECT_EQ(smooth.is_receiver(), glints);
-    EXPECT_TRUE(rough_glint.is_receiver());
+    EXPECT_FALSE(smooth.is_receiver());
+    EXPECT_EQ(rough_glint.is_receiver(), !glints);
   }
 }
 

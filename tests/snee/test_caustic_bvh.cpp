@@ -53,10 +53,11 @@ TEST(CausticBvh, ZeroThresholdIsTheBruteForceRangeQuery) {
   EXPECT_GT(total, 1000u);  // the points do hit boxes
 }
 
-TEST(CausticBvh, BoxesAreReachedWithTheProductOfTheNodeProbabilities) {
+TEST(CausticBvh, BoxesAreReachedWithTheirOwnEq18Probability) {
   // Overlapping boxes around one point, a threshold above most irradiances: most nodes on
-  // each path have q < 1. Every box must be reached with frequency Q (binomial, 5 standard
-  // deviations), Q the same every time the box is reached.
+  // each path have q < 1. Every box must be reached with frequency Q = min(1, I / T) — the
+  // conditional decisions q_child / q_parent along its path multiplied (binomial, 5
+  // standard deviations), Q the same every time the box is reached.
   std::vector<CausticBox> boxes = random_boxes(64, 2.0f, 3);
   const glm::vec3 p(0.5f);
   const CausticBvh bvh(boxes);
@@ -77,11 +78,13 @@ TEST(CausticBvh, BoxesAreReachedWithTheProductOfTheNodeProbabilities) {
       continue;
     }
     ++containing;
-    // Q of a box is its nodes' probabilities multiplied: known once it has been reached.
-    if (reached.count(uint32_t(i)) == 0) continue;
+    const float expected_q = std::min(1.0f, bvh.boxes()[i].irradiance / threshold);
+    if (reached.count(uint32_t(i)) == 0) {
+      EXPECT_LT(double(n) * expected_q, 10.0) << "box " << i << " never reached";
+      continue;
+    }
     const auto [count, q] = reached[uint32_t(i)];
-    EXPECT_GT(q, 0.0f);
-    EXPECT_LE(q, std::min(1.0f, bvh.boxes()[i].irradiance / threshold) * 1.000001f);
+    EXPECT_NEAR(q, expected_q, 1e-6f * expected_q);
     if (q < 1.0f) ++boxes_with_q_below_one;
     const double mean = double(n) * q, sd = std::sqrt(double(n) * q * (1.0 - q));
     EXPECT_LE(std::abs(count - mean), 5.0 * sd + 1.0) << "box " << i << " Q " << q;

@@ -15,7 +15,7 @@ enum class SneePruning { Stochastic, Walter };
 struct SneeSettings {
   bool enabled = true;               // `snee`: false = the plain path tracer for caustics
   SneePruning pruning = SneePruning::Stochastic;
-  // T of Eq. 18 as a multiple of the median irradiance of the light's boxes
+  // T of Eq. 18 as a multiple of the light's mean caustic irradiance over the region its boxes cover
   // (`snee_threshold`); 0: no pruning (every box containing p_v is a candidate). Larger T
   // prunes more and adds noise ∝ √(T · E) where a box of irradiance E is pruned.
   float prune_threshold = 0.1f;

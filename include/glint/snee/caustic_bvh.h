@@ -4,14 +4,19 @@
 // reaches and the expected irradiance it brings there; a receiver point p_v asks which boxes
 // contain it, with stochastic pruning of the weak ones (Eq. 18).
 //
-// Stochastic pruning: a node whose bounds contain p is explored with probability
-// q = min(1, I_max / T), I_max the largest irradiance of the boxes below it and T the
-// user's threshold (T = 0: every node, the plain range query); the decisions are made
-// independently per node (one shared random number would make the probability of reaching
-// a box the smallest q on its path, not their product). A box reached has the probability
-// Q = Π q over the nodes on its path, its own leaf included; an estimator that divides what
-// it takes from a box by Q stays unbiased (sum_candidates_estimate's test). Boxes must have
-// irradiance > 0, so that every one is reached with Q > 0.
+// Stochastic pruning (Eq. 18): a node whose bounds contain p is explored with probability
+// q = min(1, I_max / T), I_max the largest irradiance of the boxes below it and T the user's
+// threshold (T = 0: every node, the plain range query). q is the node's MARGINAL
+// probability: a child is explored, given its parent was, with probability q_child /
+// q_parent (≤ 1, as I_max never grows downwards), drawn independently per node (one random
+// number shared along a path would correlate the boxes' choices). A box is therefore
+// reached with probability Q = Π (q_child / q_parent) = min(1, I / T), I its own
+// irradiance, so a candidate's weighted contribution X / Q stays near T or below: the
+// purpose Eq. 18 states. (Deciding each node with its own q unconditionally would make Q
+// the product of the q along the path, which vanishes under a deep tree of boxes dimmer
+// than T.) An estimator that divides what it takes from a box by Q stays unbiased
+// (sum_candidates_estimate's test). Boxes must have irradiance > 0, so that every one is
+// reached with Q > 0.
 #pragma once
 
 #include <glint/core/math.h>
@@ -76,7 +81,7 @@ void CausticBvh::query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandid
   if (m_nodes.empty()) return;
   struct Entry {
     uint32_t node;
-    float reach;  // Π q of the nodes above it
+    float reach;  // the probability that its parent was explored
   };
   Entry stack[kMaxDepth + 1];
   int top = 0;
@@ -87,12 +92,13 @@ void CausticBvh::query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandid
     if (p.x < n.lower.x || p.y < n.lower.y || p.z < n.lower.z || p.x > n.upper.x ||
         p.y > n.upper.y || p.z > n.upper.z)
       continue;
-    // Eq. 18: explored with q = min(1, I_max / T), independently of every other node.
+    // Eq. 18: the node's marginal exploration probability q = min(1, I_max / T), reached
+    // from its parent's q with probability q / q_parent, decided for this node alone.
     float reach = e.reach;
-    if (threshold > 0.0f && n.irradiance_max < threshold) {
+    if (threshold > 0.0f && n.irradiance_max < threshold * reach) {
       const float q = n.irradiance_max / threshold;
-      if (!(uniform() < q)) continue;
-      reach *= q;
+      if (!(uniform() * reach < q)) continue;
+      reach = q;
     }
     if (n.count > 0) {
       on_candidate(n.first, reach);
