@@ -55,7 +55,7 @@ uint32_t CausticBvh::build(uint32_t begin, uint32_t end, int depth) {
     upper = glm::max(upper, b.upper);
     c_lower = glm::min(c_lower, centroid(b));
     c_upper = glm::max(c_upper, centroid(b));
-    irradiance_max = std::max(irradiance_max, b.irradiance);
+    irradiance_max = std::max(irradiance_max, b.prunable ? b.irradiance : std::numeric_limits<float>::infinity());
   }
   m_nodes[index] = Node{lower, upper, irradiance_max, begin, 1};
   if (end - begin == 1) return index;

@@ -255,6 +255,7 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
           box.upper += pad;
           box.triangle = c;
           box.refracted = j == 1;
+          box.prunable = casters.is_rough(c);
           if (box.irradiance > 0.0f && std::isfinite(box.irradiance)) slots[2 * c + j] = box;
         }
         // Coverage: independent rays against the finished boxes.

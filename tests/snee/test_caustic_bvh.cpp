@@ -176,3 +176,38 @@ TEST(CausticBvh, BadBoxesAreRejected) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// A box marked not prunable is reached on every query with Q = 1, whatever T; its prunable
+// neighbours keep their own probabilities.
+TEST(CausticBvh, UnprunableBoxesAreAlwaysReached) {
+  std::vector<CausticBox> boxes(8);
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    boxes[i].lower = glm::vec3(-1.0f);
+    boxes[i].upper = glm::vec3(1.0f + 0.1f * float(i));
+    boxes[i].irradiance = 1e-3f;
+    boxes[i].triangle = uint32_t(i);
+    boxes[i].prunable = i != 3;
+  }
+  const CausticBvh bvh(boxes);
+  Rng rng(9);
+  int reached_unprunable = 0, reached_others = 0;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k)
+    bvh.query(glm::vec3(0.0f), 1.0f, [&] { return rng.next_float(); }, [&](uint32_t i, float reach) {
+      if (bvh.boxes()[i].triangle == 3) {
+        EXPECT_EQ(reach, 1.0f);
+        ++reached_unprunable;
+      } else {
+        EXPECT_NEAR(reach, 1e-3f, 1e-9f);
+        ++reached_others;
+      }
+    });
+  EXPECT_EQ(reached_unprunable, n);
+  EXPECT_LT(reached_others, 60);  // 7 boxes × 2000 × 1e-3 ≈ 14 expected
+}
+
+}  // namespace
+}  // namespace glint

@@ -16,7 +16,7 @@
 // the product of the q along the path, which vanishes under a deep tree of boxes dimmer
 // than T.) An estimator that divides what it takes from a box by Q stays unbiased
 // (sum_candidates_estimate's test). Boxes must have irradiance > 0, so that every one is
-// reached with Q > 0.
+// reached with Q > 0. Boxes marked not prunable are always explored (I_max = ∞ above them).
 #pragma once
 
 #include <glint/core/math.h>
@@ -34,6 +34,11 @@ struct CausticBox {
   float irradiance = 0.0f;  // expected irradiance the box's caustic brings (W/m²), > 0
   uint32_t triangle = 0;    // the caster triangle (the caller's index)
   bool refracted = false;   // the lobe: refraction, else reflection
+  // false: never pruned (reached with Q = 1 whatever T). Caustic NEE keeps smooth casters'
+  // boxes so: their irradiance is a mean over the box, while a receiver point inside it
+  // gets light from that triangle rarely and then much more (a specular point or none), so
+  // pruning them trades few candidates for rare huge weights.
+  bool prunable = true;
 
   bool contains(glm::vec3 p) const {
     return p.x >= lower.x && p.y >= lower.y && p.z >= lower.z && p.x <= upper.x &&
