@@ -2,6 +2,8 @@
 // hierarchy (walter_bvh.h).
 #include <glint/snee/walter_bvh.h>
 
+#include "snee/binned_sah.h"
+
 #include <glint/core/error.h>
 
 #include <algorithm>
@@ -74,11 +76,6 @@ bool refraction_may_hold(const Bounds& b, const KRange* k, int k_count, double c
     if (cones_overlap(h, b.normals)) return true;
   }
   return false;
-}
-
-float half_area(glm::vec3 lower, glm::vec3 upper) {
-  const glm::vec3 d = glm::max(upper - lower, glm::vec3(0.0f));
-  return d.x * d.y + d.y * d.z + d.z * d.x;
 }
 
 // The stored angle: rounded up, so the float holds at least the double.
@@ -256,51 +253,9 @@ uint32_t WalterBvh::build(uint32_t begin, uint32_t end, int depth) {
   auto by_axis = [&](const Prim& a, const Prim& b) { return centroid(a)[axis_k] < centroid(b)[axis_k]; };
   bool split = false;
   if (extent[axis_k] > 0.0f && depth < kSahDepth) {
-    // Binned SAH over the centroids: cost of a split = A_left·N_left + A_right·N_right.
-    struct Bin {
-      glm::vec3 lower{std::numeric_limits<float>::infinity()}, upper{-std::numeric_limits<float>::infinity()};
-      uint32_t count = 0;
-    };
-    std::array<Bin, kBins> bins;
-    auto bin_of = [&](const Prim& p) {
-      const float t = (centroid(p)[axis_k] - c_lower[axis_k]) / extent[axis_k];
-      return std::clamp(int(t * float(kBins)), 0, kBins - 1);
-    };
-    for (uint32_t i = begin; i < end; ++i) {
-      Bin& bin = bins[size_t(bin_of(m_prims[i]))];
-      bin.lower = glm::min(bin.lower, m_prims[i].lower);
-      bin.upper = glm::max(bin.upper, m_prims[i].upper);
-      ++bin.count;
-    }
-    std::array<float, kBins> left_cost{};
-    Bin acc;
-    for (int k = 0; k < kBins - 1; ++k) {
-      acc.lower = glm::min(acc.lower, bins[size_t(k)].lower);
-      acc.upper = glm::max(acc.upper, bins[size_t(k)].upper);
-      acc.count += bins[size_t(k)].count;
-      left_cost[size_t(k)] = half_area(acc.lower, acc.upper) * float(acc.count);
-    }
-    acc = Bin{};
-    float best = std::numeric_limits<float>::infinity();
-    int best_split = -1;
-    for (int k = kBins - 1; k > 0; --k) {
-      acc.lower = glm::min(acc.lower, bins[size_t(k)].lower);
-      acc.upper = glm::max(acc.upper, bins[size_t(k)].upper);
-      acc.count += bins[size_t(k)].count;
-      const uint32_t left_count = (end - begin) - acc.count;
-      if (left_count == 0 || acc.count == 0) continue;
-      const float cost = left_cost[size_t(k - 1)] + half_area(acc.lower, acc.upper) * float(acc.count);
-      if (cost < best) {
-        best = cost;
-        best_split = k;
-      }
-    }
-    if (best_split > 0) {
-      const auto it = std::partition(m_prims.begin() + begin, m_prims.begin() + end,
-                                     [&](const Prim& p) { return bin_of(p) < best_split; });
-      mid = uint32_t(it - m_prims.begin());
-      split = mid > begin && mid < end;
-    }
+    mid = snee_detail::binned_sah_split<kBins>(m_prims, begin, end, axis_k, c_lower, extent,
+                                               [&](const Prim& p) { return centroid(p); });
+    split = mid > begin && mid < end;
   }
   if (!split) {
     mid = begin + (end - begin) / 2;
