@@ -652,6 +652,9 @@ class Parser {
       fail(src, node, "bad value for 'snee_rays'/'snee_rays_rough' (at most 1000000 per triangle)");
     snee.box_margin = static_cast<float>(p.props.get_float("snee_margin", snee.box_margin));
     snee.seed = static_cast<uint64_t>(p.props.get_int("snee_seed", 0));
+    snee.indirect_probability = static_cast<float>(p.props.get_float("snee_indirect", snee.indirect_probability));
+    if (snee.indirect_probability > 1.0f)
+      fail(src, node, "bad value " + std::to_string(snee.indirect_probability) + " for 'snee_indirect' (a probability, 0 < p <= 1)");
     check_unused(p);
   }
 

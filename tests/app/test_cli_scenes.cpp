@@ -55,9 +55,12 @@ TEST_P(CliScenes, RendersFiniteWithGlintsOnAndOff) {
     return m;
   }();
   if (!kind.empty()) args += " -D map=" + kind[1].str() + ":256:seed=1";
+  // A procedural water sheet (the pool) at 32² vertices: the caustic precomputation stays short.
+  if (!default_of(xml, "water_res").empty()) args += " -D water_res=32";
+  // Glints and caustic NEE both on, then both off (the plain path tracer).
   for (const std::string glints : {"on", "off"}) {
     const std::string exr = dir + "/" + glints + ".exr", log = dir + "/" + glints + ".txt";
-    ASSERT_EQ(test::run_cli("render '" + scene + "' " + args + " --glints " + glints + " -q --no-png -o '" +
+    ASSERT_EQ(test::run_cli("render '" + scene + "' " + args + " --glints " + glints + " --snee " + glints + " -q --no-png -o '" +
                             exr + "'", log), 0)
         << GetParam() << " --glints " << glints << ":\n" << test::read_text(log);
     const Image img = read_image(exr);

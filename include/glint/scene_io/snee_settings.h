@@ -23,6 +23,12 @@ struct SneeSettings {
   // path-tracing sample value (≈ emitted radiance × the lobe's mean Fresnel weight) is below
   // this is left to the path tracer; delta lights are always kept. 0: every pair.
   float activation = 0.0f;
+  // The probability of a caustic query at a receiver reached after a non-specular bounce
+  // (`snee_indirect`; 1 at receivers seen from the camera through specular vertices only):
+  // a diffuse bounce blurs the caustics it sees, the query's cost stays. Queries skipped
+  // this way are made up for by weighting the others 1/p (a Russian roulette on the query),
+  // so the expectation is unchanged.
+  float indirect_probability = 0.25f;
   int rays_smooth = 500;             // precomputation rays per smooth caster triangle
   int rays_rough = 2000;             // … per rough one (sampling microfacet normals)
   // Subdivision (paper §4.6): a triangle closer than N × its size to p_v or the light point

@@ -4,7 +4,9 @@
 // the path tracer (docs/method.md §11).
 //
 // At a receiver vertex p_v (Material::is_receiver, at a depth where the path tracer could
-// make the path: d + 2 ≤ max_depth) it adds caustic_radiance (Eq. 17). At a caster vertex
+// make the path: d + 2 ≤ max_depth) it adds caustic_radiance (Eq. 17) — after a
+// non-specular bounce only with probability SneeSettings::indirect_probability, weighted by
+// its inverse. At a caster vertex
 // reached from a receiver it does the base strategy's next event estimation except for the
 // light samples caustic NEE owns (CausticMap::owns at the receiver point before it), and
 // emission_weight gives the emitter found after BSDF sampling at a caster weight 0 when
@@ -56,8 +58,12 @@ class CausticNee {
     glm::vec3 L = c >= 0 && from_receiver(scene, prev) ? direct_at_caster(scene, si, bsdf, prev, c, sampler, rays)
                                                         : m_base.direct(scene, si, bsdf, prev, sampler, rays);
     const int depth = prev.depth + 1;
-    if (scene.material_of(si.mesh_id).is_receiver() && (m_max_depth < 0 || depth + 2 <= m_max_depth))
-      L += caustic_radiance(scene, m_map, m_settings, si, bsdf, sampler, rays);
+    if (scene.material_of(si.mesh_id).is_receiver() && (m_max_depth < 0 || depth + 2 <= m_max_depth)) {
+      // After a non-specular bounce, a query with probability p, weighted 1/p (SneeSettings).
+      const float p = prev.is_delta ? 1.0f : m_settings.indirect_probability;
+      if (p >= 1.0f || sampler.next1d() < p)
+        L += caustic_radiance(scene, m_map, m_settings, si, bsdf, sampler, rays) / p;
+    }
     return L;
   }
 
