@@ -97,6 +97,41 @@ TEST(CausticNee, PointLightOverMirrorMatchesTheMirroredLight) {
   EXPECT_LT(worst[1], worst[0]);
 }
 
+// A point light at the focus of a paraboloid mirror z = r²/(4f): every reflected ray leaves
+// parallel to the axis, and a plane above receives E = I / d², d = f + r²/(4f) the distance
+// from the focus to the mirror point below (dΩ = dA cos α / d² and the beam's cross-section
+// dA cos α). The tessellated mirror (a lathe, smooth normals) converges as it is refined.
+TEST(CausticNee, PointLightAtTheFocusOfAParaboloid) {
+  const double f = 0.5, h = 2.0, I = 4.0;
+  auto render_error = [&](int profile_points, int segments) {
+    std::string profile;
+    for (int i = 0; i < profile_points; ++i) {
+      const double r = 1.0 * i / (profile_points - 1);
+      profile += (i ? ", " : "") + num(r) + " " + num(r * r / (4.0 * f));
+    }
+    const std::string xml = wrap_scene(
+        "<shape type=\"lathe\"><string name=\"profile\" value=\"" + profile + "\"/><integer name=\"segments\" value=\"" +
+        std::to_string(segments) + "\"/><boolean name=\"flip_normals\" value=\"true\"/>"
+        "<bsdf type=\"conductor\"><string name=\"material\" value=\"none\"/></bsdf></shape>\n" +
+        ceiling(h, 3.0) + "<emitter type=\"point\"><point name=\"position\" x=\"0\" y=\"0\" z=\"" + num(f) +
+        "\"/><rgb name=\"intensity\" value=\"" + num(I) + "\"/></emitter>\n");
+    const auto scene = load_scene_xml(xml);
+    const SneeSettings s = exact_settings();
+    const CausticMap map = precompute_caustics(*scene, s);
+    double worst = 0.0;
+    for (double r : {0.25, 0.5, 0.75}) {
+      const SurfaceInteraction si = receiver_hit(*scene, glm::vec3(float(r), 0.1f, float(h)), false);
+      const double rr = glm::length(glm::dvec2(si.p.x, si.p.y));
+      const double d = f + rr * rr / (4.0 * f);
+      worst = std::max(worst, std::abs(caustic_irradiance(*scene, map, s, si, 2) / (I / (d * d)) - 1.0));
+    }
+    return worst;
+  };
+  const double coarse = render_error(6, 32), fine = render_error(24, 128);
+  EXPECT_LT(fine, 0.05);
+  EXPECT_LT(fine, coarse);
+}
+
 // A point light at height a above water (η = 1.33, z = 0), a floor at depth b below it: on
 // the axis E = I (1 − F₀) / (a + b/η)² (paraxial flux conservation).
 TEST(CausticNee, PoolFloorBelowThePointLight) {
