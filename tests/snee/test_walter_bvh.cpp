@@ -223,6 +223,28 @@ std::vector<Scene> reflection_scenes() {
   return {{"flat", flat_mesh(16)}, {"wavy", wavy_mesh(20)}, {"sphere cap", sphere_cap_mesh(12)}};
 }
 
+// A random point of a random triangle, its base normal n and a microfacet normal m there:
+// the mean one, or for rough lobes one inside the clamp disk around it.
+struct PlantedNormal {
+  uint32_t triangle = 0;
+  glm::dvec3 p{0.0}, n{0.0}, m{0.0};
+};
+PlantedNormal plant_normal(const std::vector<CasterTriangle>& tris, float alpha, Rng& rng) {
+  PlantedNormal out;
+  out.triangle = rng.next_u32() % uint32_t(tris.size());
+  const CasterTriangle& tri = tris[out.triangle];
+  const glm::dvec2 b = random_bary(rng);
+  out.p = point_at(tri, b);
+  out.n = glm::dvec3(tri.frame.n);
+  glm::dvec2 slope = slope_at(tri, b);
+  if (alpha > 0.0f) {
+    const double r = 0.999 * kClampRadius95 * alpha * std::sqrt(rng.next_double()), phi = 2.0 * kPi * rng.next_double();
+    slope += r * glm::dvec2(std::cos(phi), std::sin(phi));
+  }
+  out.m = normal_of_slope(tri, slope);
+  return out;
+}
+
 // Planted specular points: a point p of a random triangle, its mean normal m (rough: a
 // microfacet normal inside the clamp disk), p_v above, the light along the mirror direction
 // of v about m, near or at infinity. That triangle must be reported.
@@ -232,16 +254,9 @@ void expect_planted_reflections_reported(const std::vector<CasterTriangle>& tris
   Rng rng(seed);
   int planted = 0;
   while (planted < 400) {
-    const uint32_t i = rng.next_u32() % uint32_t(tris.size());
-    const CasterTriangle& tri = tris[i];
-    const glm::dvec2 b = random_bary(rng);
-    const glm::dvec3 p = point_at(tri, b), n = glm::dvec3(tri.frame.n);
-    glm::dvec2 slope = slope_at(tri, b);
-    if (alpha > 0.0f) {
-      const double r = 0.999 * kClampRadius95 * alpha * std::sqrt(rng.next_double()), phi = 2.0 * kPi * rng.next_double();
-      slope += r * glm::dvec2(std::cos(phi), std::sin(phi));
-    }
-    const glm::dvec3 m = normal_of_slope(tri, slope);
+    const PlantedNormal pn = plant_normal(tris, alpha, rng);
+    const uint32_t i = pn.triangle;
+    const glm::dvec3 p = pn.p, n = pn.n, m = pn.m;
     const glm::dvec3 v = random_unit(rng);
     if (glm::dot(v, n) < 0.05 || glm::dot(v, m) < 0.05) continue;
     const glm::dvec3 l = 2.0 * glm::dot(v, m) * m - v;
@@ -406,16 +421,9 @@ void expect_planted_refractions_reported(const std::vector<CasterTriangle>& tris
   int planted = 0;
   const double min_cos = grazing ? 1e-4 : 0.05;  // of v and l to the base normal
   while (planted < 200) {
-    const uint32_t i = rng.next_u32() % uint32_t(tris.size());
-    const CasterTriangle& tri = tris[i];
-    const glm::dvec2 b = random_bary(rng);
-    const glm::dvec3 p = point_at(tri, b), n = glm::dvec3(tri.frame.n);
-    glm::dvec2 slope = slope_at(tri, b);
-    if (alpha > 0.0f) {
-      const double r = 0.999 * kClampRadius95 * alpha * std::sqrt(rng.next_double()), phi = 2.0 * kPi * rng.next_double();
-      slope += r * glm::dvec2(std::cos(phi), std::sin(phi));
-    }
-    const glm::dvec3 m = normal_of_slope(tri, slope);
+    const PlantedNormal pn = plant_normal(tris, alpha, rng);
+    const uint32_t i = pn.triangle;
+    const glm::dvec3 p = pn.p, n = pn.n, m = pn.m;
     const double side = rng.next_double() < 0.5 ? 1.0 : -1.0;  // p_v above (outside) or below
     const double eta_v = side > 0 ? 1.0 : eta, eta_l = side > 0 ? eta : 1.0;
     glm::dvec3 w = random_unit(rng);
