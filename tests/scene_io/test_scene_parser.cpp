@@ -287,6 +287,15 @@ TEST(SceneParserErrors, BadValues) {
   expect_error(sphere("<boolean name=\"flip_normals\" value=\"yes\"/>"), "err.xml:3", "expected true or false");
   expect_error(sphere("<point name=\"center\" value=\"1, 2\"/>"), "err.xml:3", "expected 3 numbers");
   expect_error(sphere("<vector name=\"center\" value=\"1, 2, 3\"/>"), "err.xml:3", "must be a <point>");
+  // Caustic NEE's integrator parameters.
+  auto path = [](const std::string& prop) { return wrap_scene("<integrator type=\"path\">\n" + prop + "\n</integrator>\n"); };
+  expect_error(path("<float name=\"snee_threshold\" value=\"-1\"/>"), "err.xml:3", "bad value -1 for 'snee_threshold'");
+  expect_error(path("<integer name=\"snee_max_subdivision\" value=\"25\"/>"), "err.xml:2",
+               "bad value 25 for 'snee_max_subdivision' (0 to 20)");
+  expect_error(path("<float name=\"snee_indirect\" value=\"2\"/>"), "err.xml:2", "for 'snee_indirect'");
+  expect_error(path("<integer name=\"snee_rays\" value=\"0\"/>"), "err.xml:3", "bad value 0 for 'snee_rays'");
+  expect_error(path("<string name=\"snee_pruning\" value=\"fast\"/>"), "err.xml:3", "expected one of stochastic|walter");
+  expect_error(sphere("<boolean name=\"caustics\" value=\"maybe\"/>"), "err.xml:3", "expected true or false");
   expect_error(wrap_scene("<sensor type=\"perspective\"><film type=\"hdrfilm\">\n<integer name=\"width\" value=\"0\"/>\n"
                     "</film></sensor>\n"),
                "err.xml:3", "bad value 0 for 'width'");
