@@ -188,6 +188,30 @@ uint64_t stream_seed(uint64_t seed, size_t light, uint32_t c, uint64_t pass) {
                   mix_bits(uint64_t(c) + 0x632be59bd9b4e019ULL));
 }
 
+// The emitter triangles that face some corner of the box [lower, upper] (caustic_map.h).
+void set_facing_triangles(const AreaLight& light, glm::vec3 lower, glm::vec3 upper, CausticLight* cl) {
+  std::vector<float> areas;
+  double total = 0.0;
+  for (uint32_t t = 0; t < light.mesh->triangle_count(); ++t) {
+    const uint32_t* idx = &light.mesh->indices[3 * size_t(t)];
+    const glm::vec3 q0 = light.mesh->positions[idx[0]], q1 = light.mesh->positions[idx[1]],
+                    q2 = light.mesh->positions[idx[2]];
+    const glm::vec3 ng = glm::cross(q1 - q0, q2 - q0);
+    bool faces = false;
+    for (int k = 0; k < 8 && !faces; ++k) {
+      const glm::vec3 corner((k & 1) ? upper.x : lower.x, (k & 2) ? upper.y : lower.y, (k & 4) ? upper.z : lower.z);
+      faces = glm::dot(ng, corner - q0) > 0.0f;
+    }
+    const float area = 0.5f * glm::length(ng);
+    if (!faces || !(area > 0.0f)) continue;
+    areas.push_back(area);
+    cl->facing_index.push_back(t);
+    total += double(area);
+  }
+  cl->facing_area = static_cast<float>(total);
+  if (!areas.empty()) cl->facing_triangles = Distribution1D(areas);
+}
+
 }  // namespace
 
 bool is_caustic_light(const Light& light) {
@@ -206,6 +230,12 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
     return CausticMap(std::move(casters), std::move(lights), scene.lights().size(), stats);
   }
   const float eps = 1e-4f * scene.bounding_sphere().radius;
+  glm::vec3 casters_lower(std::numeric_limits<float>::infinity()), casters_upper(-std::numeric_limits<float>::infinity());
+  for (const CasterTriangle& t : casters.triangles())
+    for (const glm::vec3& p : t.p) {
+      casters_lower = glm::min(casters_lower, p);
+      casters_upper = glm::max(casters_upper, p);
+    }
   std::vector<size_t> caustic_lights;
   for (size_t i = 0; i < scene.lights().size(); ++i)
     if (is_caustic_light(scene.lights()[i])) caustic_lights.push_back(i);
@@ -281,6 +311,7 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
     });
     CausticLight cl;
     cl.light = static_cast<uint32_t>(li);
+    if (const auto* al = std::get_if<AreaLight>(&light)) set_facing_triangles(*al, casters_lower, casters_upper, &cl);
     cl.box_of.assign(2 * n, -1);
     std::vector<CausticBox> boxes;
     double flux = 0.0;
@@ -324,6 +355,25 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
   CausticMap map(std::move(casters), std::move(lights), scene.lights().size(), stats);
   if (walter.size() > 0) map.set_walter(std::move(walter));
   return map;
+}
+
+std::optional<AreaLightPoint> CausticLight::sample_point(const AreaLight& light, glm::vec2 u) const {
+  if (!(facing_area > 0.0f)) return std::nullopt;
+  float pmf = 0.0f, u_tri = 0.0f;
+  const size_t k = facing_triangles.sample_discrete(u.x, &pmf, &u_tri);
+  if (!(pmf > 0.0f)) return std::nullopt;
+  const uint32_t* idx = &light.mesh->indices[3 * size_t(facing_index[k])];
+  const glm::vec3 q0 = light.mesh->positions[idx[0]], q1 = light.mesh->positions[idx[1]],
+                  q2 = light.mesh->positions[idx[2]];
+  const glm::vec3 ng = glm::cross(q1 - q0, q2 - q0);
+  const float len = glm::length(ng);
+  if (!(len > 0.0f)) return std::nullopt;
+  const glm::vec2 b = sample_uniform_triangle({u_tri, u.y});
+  AreaLightPoint q;
+  q.p = (1.0f - b.x - b.y) * q0 + b.x * q1 + b.y * q2;
+  q.n = ng / len;
+  q.pdf_area = 1.0f / facing_area;
+  return q;
 }
 
 CausticMap::CausticMap(CasterSet casters, std::vector<CausticLight> lights, size_t scene_light_count,

@@ -17,7 +17,7 @@ struct CausticLightPoint {
   bool ok = false;
 };
 
-CausticLightPoint sample_caustic_light(const Light& light, PathSampler& sampler) {
+CausticLightPoint sample_caustic_light(const Light& light, const CausticLight& cl, PathSampler& sampler) {
   CausticLightPoint out;
   if (const auto* pl = std::get_if<PointLight>(&light)) {
     out.end.p = pl->position;
@@ -27,7 +27,7 @@ CausticLightPoint sample_caustic_light(const Light& light, PathSampler& sampler)
     out.end.at_infinity = true;
     out.end.dir = -dl->direction;
   } else if (const auto* al = std::get_if<AreaLight>(&light)) {
-    const std::optional<AreaLightPoint> q = sample_area_light_point(*al, sampler.next2d());
+    const std::optional<AreaLightPoint> q = cl.sample_point(*al, sampler.next2d());
     if (!q) return out;
     out.end.p = q->p;
     out.n = q->n;
@@ -84,7 +84,7 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
   const glm::vec3 p_v = si.p;
   for (const CausticLight& cl : map.lights()) {
     const Light& light = scene.lights()[cl.light];
-    const CausticLightPoint lp = sample_caustic_light(light, sampler);
+    const CausticLightPoint lp = sample_caustic_light(light, cl, sampler);
     if (!lp.ok) continue;
     if (stats) ++stats->queries;
     ChosenPiece chosen;

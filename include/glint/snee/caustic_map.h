@@ -19,6 +19,7 @@
 #include <glint/scene_io/snee_settings.h>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace glint {
@@ -28,6 +29,14 @@ struct CausticLight {
   CausticBvh bvh;
   std::vector<int32_t> box_of; // per caster c: [2c] its reflection box, [2c+1] refraction (−1: none)
   float threshold = 0.0f;      // the pruning threshold T of this light (Eq. 18), ≥ 0
+  // Area lights: the emitter triangles that face some point of the casters' bounding box
+  // (the others cannot light a caster: the back of a sphere light, a panel facing away),
+  // chosen ∝ area, and their total area. Light points are drawn from these alone
+  // (sample_point), with area density 1 / facing_area.
+  Distribution1D facing_triangles;
+  std::vector<uint32_t> facing_index;  // the mesh triangle of each entry
+  float facing_area = 0.0f;
+  std::optional<AreaLightPoint> sample_point(const AreaLight& light, glm::vec2 u) const;
 };
 
 struct CausticPrecomputeStats {
