@@ -1,6 +1,6 @@
 // tests/snee/test_specular_triangle.cpp — one caster triangle between a receiver and a light
 // (snee/specular_triangle.h): the smooth value against the closed forms of a flat mirror and
-// a flat water surface (DESIGN checks, paper §3.8), the rough estimate against quadrature of
+// a flat water surface (closed forms, paper §3.8), the rough estimate against quadrature of
 // the exact lobe, the sampler's unbiasedness and χ², the configurations without a half
 // vector, and the subdivision of §4.6.
 #include <glint/core/rng.h>
