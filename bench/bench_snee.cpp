@@ -103,7 +103,6 @@ void BM_Query(benchmark::State& state, const std::string& name, int mode) {
     s.pruning = SneePruning::Walter;
     map = &cs.walter;
   }
-  if (mode == 2) s.prune_threshold = 0.0f;
   // T is fixed at precomputation: a copy of the map's lights with T = 0 for "no pruning".
   CausticMap unpruned;
   if (mode == 2) {

@@ -218,27 +218,32 @@ double envmap_row_solid_angle(int y, int width, int height) {
 
 }  // namespace
 
-// ---- SpotLight::falloff ---------------------------------------------------------------
-// Mitsuba 3 (src/emitters/spot.cpp, falloff_curve): 1 for θ ≤ beam_width, linear ramp
-// (cutoff_angle − θ)/(cutoff_angle − beam_width) for beam_width < θ < cutoff_angle, 0 for
-// θ ≥ cutoff_angle. Mitsuba documents it as "a spot light with a linear falloff".
+std::optional<AreaLightPoint> area_light_triangle_point(const AreaLight& l, size_t t, glm::vec2 u,
+                                                       float pdf_area) {
+  const auto [p0, p1, p2] = triangle(*l.mesh, t);
+  const glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
+  const float ng_len = glm::length(ng);
+  if (!(ng_len > 0.0f)) return std::nullopt;
+  const glm::vec2 b = sample_uniform_triangle(u);
+  AreaLightPoint q;
+  q.p = (1.0f - b.x - b.y) * p0 + b.x * p1 + b.y * p2;
+  q.n = ng / ng_len;
+  q.pdf_area = pdf_area;
+  return q;
+}
+
 std::optional<AreaLightPoint> sample_area_light_point(const AreaLight& l, glm::vec2 u) {
   if (!l.mesh || !(l.total_area > 0.0f)) return std::nullopt;
   float pmf = 0.0f, u_tri = 0.0f;
   const size_t t = l.triangle_areas.sample_discrete(u.x, &pmf, &u_tri);
   if (!(pmf > 0.0f)) return std::nullopt;
-  const auto [p0, p1, p2] = triangle(*l.mesh, t);
-  const glm::vec3 ng = glm::cross(p1 - p0, p2 - p0);
-  const float ng_len = glm::length(ng);
-  if (!(ng_len > 0.0f)) return std::nullopt;
-  const glm::vec2 b = sample_uniform_triangle({u_tri, u.y});
-  AreaLightPoint q;
-  q.p = (1.0f - b.x - b.y) * p0 + b.x * p1 + b.y * p2;
-  q.n = ng / ng_len;
-  q.pdf_area = 1.0f / l.total_area;
-  return q;
+  return area_light_triangle_point(l, t, {u_tri, u.y}, 1.0f / l.total_area);
 }
 
+// ---- SpotLight::falloff ---------------------------------------------------------------
+// Mitsuba 3 (src/emitters/spot.cpp, falloff_curve): 1 for θ ≤ beam_width, linear ramp
+// (cutoff_angle − θ)/(cutoff_angle − beam_width) for beam_width < θ < cutoff_angle, 0 for
+// θ ≥ cutoff_angle. Mitsuba documents it as "a spot light with a linear falloff".
 float SpotLight::falloff(float cos_theta) const {
   const float theta = std::acos(std::clamp(cos_theta, -1.0f, 1.0f));
   if (theta >= cutoff_angle) return 0.0f;

@@ -426,15 +426,13 @@ Frame base_frame(const SurfaceInteraction& si, glm::vec2* slope) {
 
 }  // namespace
 
+// Glint materials (rendered as glints) are not receivers: their light stays with glint NEE.
 Material::Material(std::shared_ptr<const Node> root)
-    : m_root(std::move(root)), m_caster(is_caster_node(m_root.get())) {}
+    : m_root(std::move(root)), m_caster(is_caster_node(m_root.get())),
+      m_receiver(m_root && !m_caster && !has_delta_node(m_root.get()) && !has_glint_node(m_root.get())) {}
 
 bool Material::is_caster() const { return m_caster; }
-
-// Glint materials (rendered as glints) are not receivers: their light stays with glint NEE.
-bool Material::is_receiver() const {
-  return m_root && !m_caster && !has_delta_node(m_root.get()) && !has_glints();
-}
+bool Material::is_receiver() const { return m_receiver; }
 
 std::optional<CasterLobeParams> Material::caster_params(bool back) const {
   if (!m_caster) return std::nullopt;

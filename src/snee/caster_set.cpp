@@ -28,7 +28,7 @@ CasterSet CasterSet::collect(const Scene& scene, const std::vector<bool>& casts)
     set.m_first_of_mesh[id] = e.first;
     const auto entry = static_cast<uint32_t>(set.m_meshes.size());
     for (uint32_t t = 0; t < mesh.triangle_count(); ++t) {
-      const TriangleSlopeFrame f = triangle_slope_frame(mesh, t);
+      const TriangleSlopeFrame& f = *scene.caster_frame(id, t);  // computed at scene load
       CasterTriangle tri;
       for (int j = 0; j < 3; ++j) {
         tri.p[j] = mesh.positions[mesh.indices[3 * t + j]];

@@ -5,6 +5,7 @@
 #include <glint/core/rng.h>
 #include <glint/ndf/slope.h>
 #include <glint/render/fresnel.h>
+#include <glint/snee/caustic_light.h>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -29,36 +30,13 @@ struct RaySource {
 
 RaySource sample_source(const Light& light, glm::vec3 p_s, Rng& rng) {
   RaySource r;
-  if (const auto* pl = std::get_if<PointLight>(&light)) {
-    const glm::vec3 d = pl->position - p_s;
-    r.dist = glm::length(d);
-    if (!(r.dist > 0.0f)) return r;
-    r.l = d / r.dist;
-    r.E = pl->intensity / (r.dist * r.dist);
-  } else if (const auto* sl = std::get_if<SpotLight>(&light)) {
-    const glm::vec3 d = sl->position - p_s;
-    r.dist = glm::length(d);
-    if (!(r.dist > 0.0f)) return r;
-    r.l = d / r.dist;
-    r.E = sl->intensity * sl->falloff(glm::dot(-r.l, sl->frame.n)) / (r.dist * r.dist);
-  } else if (const auto* dl = std::get_if<DirectionalLight>(&light)) {
-    r.l = -dl->direction;
-    r.dist = std::numeric_limits<float>::infinity();
-    r.E = dl->irradiance;
-  } else if (const auto* al = std::get_if<AreaLight>(&light)) {
-    const std::optional<AreaLightPoint> q =
-        sample_area_light_point(*al, glm::vec2(rng.next_float(), rng.next_float()));
-    if (!q) return r;
-    const glm::vec3 d = q->p - p_s;
-    r.dist = glm::length(d);
-    if (!(r.dist > 0.0f)) return r;
-    r.l = d / r.dist;
-    const glm::vec3 Le = area_light_L(*al, q->n, -r.l);
-    r.radiance = Le;
-    r.E = Le * (std::abs(glm::dot(q->n, r.l)) / (q->pdf_area * r.dist * r.dist));
-  } else {
-    return r;
-  }
+  std::optional<AreaLightPoint> area_point;
+  const auto* al = std::get_if<AreaLight>(&light);
+  if (al) area_point = sample_area_light_point(*al, glm::vec2(rng.next_float(), rng.next_float()));
+  const CausticLightPoint lp = caustic_light_point(light, area_point);
+  if (!lp.ok) return r;
+  r.E = caustic_light_term(light, lp, p_s, &r.l, &r.dist);
+  if (al) r.radiance = area_light_L(*al, lp.n, -r.l);
   r.ok = r.E.x > 0.0f || r.E.y > 0.0f || r.E.z > 0.0f;
   return r;
 }
@@ -66,8 +44,7 @@ RaySource sample_source(const Light& light, glm::vec3 p_s, Rng& rng) {
 // The direction leaving the caster along `refract` at microfacet m (local, m.z > 0) for light
 // arriving from the local direction l; the lobe's weight (Fresnel) in *weight. False when the
 // lobe has no such direction (total internal reflection, the wrong side).
-bool scatter(const CasterLobe& lobe, glm::vec3 l, glm::vec3 m, glm::vec3 eta_c, glm::vec3 k_c,
-             glm::vec3* out, float* weight) {
+bool scatter(const CasterLobe& lobe, glm::vec3 l, glm::vec3 m, glm::vec3* out, float* weight) {
   if (l.z < 0.0f) {
     if (!lobe.dielectric) return false;  // a conductor is lit from the front only
     m = -m;
@@ -78,7 +55,7 @@ bool scatter(const CasterLobe& lobe, glm::vec3 l, glm::vec3 m, glm::vec3 eta_c, 
     *out = 2.0f * c * m - l;
     if (out->z * l.z <= 0.0f) return false;
     *weight = lobe.dielectric ? fresnel_dielectric(l.z > 0.0f ? c : -c, lobe.eta)
-                              : luminance(fresnel_conductor(c, eta_c, k_c));
+                              : luminance(fresnel_conductor(c, lobe.eta_c, lobe.k_c));
     return *weight > 0.0f;
   }
   const float eta = l.z > 0.0f ? lobe.eta : 1.0f / lobe.eta;  // η_t / η_i
@@ -145,7 +122,7 @@ class RayTracer {
       const CasterLobe& lobe = m_casters.lobe(c, k == 1);
       glm::vec3 v;
       float w = 0.0f;
-      if (!scatter(lobe, l, m, lobe.eta_c, lobe.k_c, &v, &w)) continue;
+      if (!scatter(lobe, l, m, &v, &w)) continue;
       TracedRay& t = out[k];
       t.scattered = true;
       t.weight = w;
@@ -357,23 +334,12 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
   return map;
 }
 
-std::optional<AreaLightPoint> CausticLight::sample_point(const AreaLight& light, glm::vec2 u) const {
+std::optional<AreaLightPoint> CausticLight::sample_point(const AreaLight& emitter, glm::vec2 u) const {
   if (!(facing_area > 0.0f)) return std::nullopt;
   float pmf = 0.0f, u_tri = 0.0f;
   const size_t k = facing_triangles.sample_discrete(u.x, &pmf, &u_tri);
   if (!(pmf > 0.0f)) return std::nullopt;
-  const uint32_t* idx = &light.mesh->indices[3 * size_t(facing_index[k])];
-  const glm::vec3 q0 = light.mesh->positions[idx[0]], q1 = light.mesh->positions[idx[1]],
-                  q2 = light.mesh->positions[idx[2]];
-  const glm::vec3 ng = glm::cross(q1 - q0, q2 - q0);
-  const float len = glm::length(ng);
-  if (!(len > 0.0f)) return std::nullopt;
-  const glm::vec2 b = sample_uniform_triangle({u_tri, u.y});
-  AreaLightPoint q;
-  q.p = (1.0f - b.x - b.y) * q0 + b.x * q1 + b.y * q2;
-  q.n = ng / len;
-  q.pdf_area = 1.0f / facing_area;
-  return q;
+  return area_light_triangle_point(emitter, facing_index[k], {u_tri, u.y}, 1.0f / facing_area);
 }
 
 CausticMap::CausticMap(CasterSet casters, std::vector<CausticLight> lights, size_t scene_light_count,

@@ -2,65 +2,12 @@
 // the stochastic pruning of Eq. 18), caustic_nee.h.
 #include <glint/transport/caustic_nee.h>
 
+#include <glint/snee/caustic_light.h>
+
 #include <cmath>
 
 namespace glint {
 namespace {
-
-// One light point for a receiver's caustic query, and the light term L_l / p_l of Eq. 17
-// at a caster point (docs/method.md §11): I/r² for a point or spot light, the irradiance for
-// a directional light, L_e |n_l·l| / (r² pdf_area) for a point drawn on an area light.
-struct CausticLightPoint {
-  LightEnd end;
-  glm::vec3 n{0.0f};      // area lights: the point's emitting normal
-  float pdf_area = 0.0f;  // area lights: its area density
-  bool ok = false;
-};
-
-CausticLightPoint sample_caustic_light(const Light& light, const CausticLight& cl, PathSampler& sampler) {
-  CausticLightPoint out;
-  if (const auto* pl = std::get_if<PointLight>(&light)) {
-    out.end.p = pl->position;
-  } else if (const auto* sl = std::get_if<SpotLight>(&light)) {
-    out.end.p = sl->position;
-  } else if (const auto* dl = std::get_if<DirectionalLight>(&light)) {
-    out.end.at_infinity = true;
-    out.end.dir = -dl->direction;
-  } else if (const auto* al = std::get_if<AreaLight>(&light)) {
-    const std::optional<AreaLightPoint> q = cl.sample_point(*al, sampler.next2d());
-    if (!q) return out;
-    out.end.p = q->p;
-    out.n = q->n;
-    out.pdf_area = q->pdf_area;
-  } else {
-    return out;
-  }
-  out.ok = true;
-  return out;
-}
-
-// L_l / p_l at the caster point p_s (RGB); *l the unit direction p_s → light, *dist its
-// distance (∞ at infinity).
-glm::vec3 light_term(const Light& light, const CausticLightPoint& lp, glm::vec3 p_s, glm::vec3* l,
-                     float* dist) {
-  if (lp.end.at_infinity) {
-    *l = lp.end.dir;
-    *dist = std::numeric_limits<float>::infinity();
-    return std::get<DirectionalLight>(light).irradiance;
-  }
-  const glm::vec3 d = lp.end.p - p_s;
-  const float d2 = glm::dot(d, d);
-  if (!(d2 > 0.0f)) return glm::vec3(0.0f);
-  *dist = std::sqrt(d2);
-  *l = d / *dist;
-  if (const auto* pl = std::get_if<PointLight>(&light)) return pl->intensity / d2;
-  if (const auto* sl = std::get_if<SpotLight>(&light))
-    return sl->intensity * (sl->falloff(glm::dot(-*l, sl->frame.n)) / d2);
-  const auto& al = std::get<AreaLight>(light);
-  const float cos_l = -glm::dot(*l, lp.n);
-  if (!(cos_l > 0.0f)) return glm::vec3(0.0f);
-  return area_light_L(al, lp.n, -*l) * (cos_l / (d2 * lp.pdf_area));
-}
 
 // The piece chosen by weighted reservoir sampling (one pass, no storage): each candidate
 // replaces the kept one with probability w / W, W the running sum, so the kept one was
@@ -84,7 +31,9 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
   const glm::vec3 p_v = si.p;
   for (const CausticLight& cl : map.lights()) {
     const Light& light = scene.lights()[cl.light];
-    const CausticLightPoint lp = sample_caustic_light(light, cl, sampler);
+    std::optional<AreaLightPoint> area_point;
+    if (const auto* al = std::get_if<AreaLight>(&light)) area_point = cl.sample_point(*al, sampler.next2d());
+    const CausticLightPoint lp = caustic_light_point(light, area_point);
     if (!lp.ok) continue;
     if (stats) ++stats->queries;
     ChosenPiece chosen;
@@ -99,7 +48,7 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
         const glm::vec3 pc = (piece.p[0] + piece.p[1] + piece.p[2]) / 3.0f;
         glm::vec3 l;
         float dist;
-        const float lt = luminance(light_term(light, lp, pc, &l, &dist));
+        const float lt = luminance(caustic_light_term(light, lp, pc, &l, &dist));
         const glm::vec3 to_c = pc - p_v;
         const float r2 = glm::dot(to_c, to_c);
         if (!(lt > 0.0f) || !(r2 > 0.0f)) return;
@@ -154,7 +103,7 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     // opposite sides of the caster's base plane.
     glm::vec3 l;
     float dist = 0.0f;
-    const glm::vec3 Lt = light_term(light, lp, cp.p, &l, &dist);
+    const glm::vec3 Lt = caustic_light_term(light, lp, cp.p, &l, &dist);
     if (!(Lt.x > 0.0f || Lt.y > 0.0f || Lt.z > 0.0f)) continue;
     const glm::vec3 n_s = piece.frame.n;
     if ((glm::dot(-wv, n_s) * glm::dot(l, n_s) < 0.0f) != chosen.refract) continue;

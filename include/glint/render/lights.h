@@ -109,6 +109,10 @@ struct AreaLightPoint {
   float pdf_area = 0.0f;
 };
 std::optional<AreaLightPoint> sample_area_light_point(const AreaLight& light, glm::vec2 u);
+// A uniform point of the light's triangle t (u: two uniforms), its normal, and the area
+// density the caller's choice of t gives it; nullopt for a degenerate triangle.
+std::optional<AreaLightPoint> area_light_triangle_point(const AreaLight& light, size_t t, glm::vec2 u,
+                                                       float pdf_area);
 
 // Parallel light arriving from −direction (direction = the direction light travels).
 struct DirectionalLight {

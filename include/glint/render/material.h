@@ -104,6 +104,7 @@ class Material {
  private:
   std::shared_ptr<const Node> m_root;
   bool m_caster = false;
+  bool m_receiver = false;  // is_receiver, decided once (caustic NEE asks it per vertex and ray)
 };
 
 // Shares bitmap textures between materials that use the same file with the same options.

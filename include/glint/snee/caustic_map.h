@@ -36,7 +36,7 @@ struct CausticLight {
   Distribution1D facing_triangles;
   std::vector<uint32_t> facing_index;  // the mesh triangle of each entry
   float facing_area = 0.0f;
-  std::optional<AreaLightPoint> sample_point(const AreaLight& light, glm::vec2 u) const;
+  std::optional<AreaLightPoint> sample_point(const AreaLight& emitter, glm::vec2 u) const;
 };
 
 struct CausticPrecomputeStats {
