@@ -288,6 +288,8 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
     });
     CausticLight cl;
     cl.light = static_cast<uint32_t>(li);
+    cl.casters_lower = casters_lower;
+    cl.casters_upper = casters_upper;
     if (const auto* al = std::get_if<AreaLight>(&light)) set_facing_triangles(*al, casters_lower, casters_upper, &cl);
     cl.box_of.assign(2 * n, -1);
     std::vector<CausticBox> boxes;
@@ -340,6 +342,17 @@ std::optional<AreaLightPoint> CausticLight::sample_point(const AreaLight& emitte
   const size_t k = facing_triangles.sample_discrete(u.x, &pmf, &u_tri);
   if (!(pmf > 0.0f)) return std::nullopt;
   return area_light_triangle_point(emitter, facing_index[k], {u_tri, u.y}, 1.0f / facing_area);
+}
+
+float CausticLight::point_pdf(glm::vec3 p, glm::vec3 n) const {
+  if (!(facing_area > 0.0f)) return 0.0f;
+  // The test set_facing_triangles made, on the plane of the triangle through p.
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 corner((k & 1) ? casters_upper.x : casters_lower.x, (k & 2) ? casters_upper.y : casters_lower.y,
+                           (k & 4) ? casters_upper.z : casters_lower.z);
+    if (glm::dot(n, corner - p) > 0.0f) return 1.0f / facing_area;
+  }
+  return 0.0f;
 }
 
 CausticMap::CausticMap(CasterSet casters, std::vector<CausticLight> lights, size_t scene_light_count,

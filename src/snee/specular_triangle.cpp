@@ -12,6 +12,9 @@
 #include <glint/render/slope_lobe.h>
 #include <glint/snee/specular_triangle.h>
 
+#include <algorithm>
+#include <limits>
+
 namespace glint {
 namespace {
 
@@ -216,6 +219,80 @@ bool solve_caster_point(const CasterTriangle& tri, const CasterLobe& lobe, glm::
   return true;
 }
 
+namespace {
+
+// The exact specular ray map of caster_light_jacobian, in tri's base frame: the ray from p_v
+// along d meets the plane at x, is reflected or refracted about the normal whose slope is
+// interpolated at x, and leaves along *out. False without a continuation.
+bool specular_ray_map(const CasterTriangle& tri, const CasterLobe& lobe, glm::dvec3 p_v, glm::dvec3 d,
+                      glm::dvec3* x, glm::dvec3* out) {
+  const glm::dvec3 p0 = to_local(tri.frame, corner(tri, 0));
+  if (!(std::abs(d.z) > 1e-12)) return false;
+  const double t = (p0.z - p_v.z) / d.z;
+  if (!(t > 0.0)) return false;
+  *x = p_v + t * d;
+  // Barycentrics of x in the plane (local x, y), extrapolated outside the triangle.
+  const glm::dvec2 a0(p0), a1(to_local(tri.frame, corner(tri, 1))), a2(to_local(tri.frame, corner(tri, 2)));
+  const glm::dvec2 e1 = a1 - a0, e2 = a2 - a0, q = glm::dvec2(*x) - a0;
+  const double det = cross2(e1, e2);
+  if (!(std::abs(det) > 0.0)) return false;
+  const double b1 = cross2(q, e2) / det, b2 = cross2(e1, q) / det;
+  const glm::dvec2 slope = (1.0 - b1 - b2) * glm::dvec2(tri.slope[0]) + b1 * glm::dvec2(tri.slope[1]) +
+                           b2 * glm::dvec2(tri.slope[2]);
+  glm::dvec3 m = slope_to_normal(slope);
+  const glm::dvec3 v = -d;  // towards p_v
+  if (!lobe.refract) {
+    *out = 2.0 * glm::dot(v, m) * m - v;
+    return true;
+  }
+  // Snell at m: v on the side of the base normal is outside (η_ext = 1), below it inside (η).
+  const double mu = v.z > 0.0 ? 1.0 / double(lobe.eta) : double(lobe.eta);  // η_v / η_l
+  if (glm::dot(v, m) < 0.0) m = -m;
+  const double cos_i = glm::dot(v, m);
+  const double sin2_t = mu * mu * (1.0 - cos_i * cos_i);
+  if (sin2_t >= 1.0) return false;  // total internal reflection
+  *out = -mu * v + (mu * cos_i - std::sqrt(1.0 - sin2_t)) * m;
+  return true;
+}
+
+}  // namespace
+
+double caster_light_jacobian(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v, glm::vec3 p_s,
+                             const LightEnd& light, glm::vec3 n_l) {
+  const glm::dvec3 v = to_local(tri.frame, glm::dvec3(p_v));
+  const glm::dvec3 w0 = to_local(tri.frame, glm::dvec3(p_s)) - v;
+  if (!(glm::dot(w0, w0) > 0.0)) return 0.0;
+  const glm::dvec3 w = glm::normalize(w0);
+  const glm::dvec3 lp = to_local(tri.frame, glm::dvec3(light.p)), ln = to_local(tri.frame, glm::dvec3(n_l));
+  // The light end of the path leaving along dir: its point on the light's tangent plane, or
+  // (at infinity) its direction.
+  auto end = [&](glm::dvec3 dir, glm::dvec3* e) {
+    glm::dvec3 x, o;
+    if (!specular_ray_map(tri, lobe, v, dir, &x, &o)) return false;
+    if (light.at_infinity) {
+      *e = o;
+      return true;
+    }
+    const double on = glm::dot(o, ln);
+    if (!(std::abs(on) > 1e-12)) return false;
+    const double s = glm::dot(lp - x, ln) / on;
+    if (!(s > 0.0)) return false;
+    *e = x + s * o;
+    return true;
+  };
+  // An orthonormal pair (a, b) ⟂ w; perturbations of ε radians.
+  const glm::dvec3 a = glm::normalize(std::abs(w.x) < 0.9 ? glm::cross(w, glm::dvec3(1, 0, 0))
+                                                          : glm::cross(w, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 b = glm::cross(w, a);
+  constexpr double eps = 1e-6;
+  glm::dvec3 ea_p, ea_m, eb_p, eb_m;
+  if (!end(glm::normalize(w + eps * a), &ea_p) || !end(glm::normalize(w - eps * a), &ea_m) ||
+      !end(glm::normalize(w + eps * b), &eb_p) || !end(glm::normalize(w - eps * b), &eb_m))
+    return 0.0;
+  const glm::dvec3 axis = light.at_infinity ? glm::normalize(ea_p + ea_m + eb_p + eb_m) : ln;
+  return std::abs(glm::dot(glm::cross(ea_p - ea_m, eb_p - eb_m), axis)) / (4.0 * eps * eps);
+}
+
 bool caster_piece_is_near(const CasterTriangle& piece, glm::vec3 p_v, const LightEnd& light,
                           float N) {
   const double reach = double(N) * double(piece.size());
@@ -225,6 +302,32 @@ bool caster_piece_is_near(const CasterTriangle& piece, glm::vec3 p_v, const Ligh
     return glm::length(x - closest_point(x, a, b, c)) < reach;
   };
   return near(p_v) || (!light.at_infinity && near(light.p));
+}
+
+bool smooth_piece_may_solve(const CasterTriangle& piece, const CasterLobe& lobe, glm::vec3 p_v,
+                            const LightEnd& light) {
+  glm::dvec2 d[3];
+  if (!caster_slope_triangle(piece, lobe, p_v, light, d)) return true;  // a corner without a half vector
+  const glm::dvec3 a = corner(piece, 0), b = corner(piece, 1), c = corner(piece, 2);
+  auto distance_to = [&](glm::vec3 q) { return glm::length(glm::dvec3(q) - closest_point(glm::dvec3(q), a, b, c)); };
+  double dist = distance_to(p_v);
+  if (!light.at_infinity) dist = std::min(dist, distance_to(light.p));
+  if (!(dist > 0.0)) return true;
+  double edge = 0.0;
+  for (int j = 0; j < 3; ++j) edge = std::max(edge, glm::length(d[(j + 1) % 3] - d[j]));
+  const double margin = (0.1 + 2.0 * double(piece.size()) / dist) * edge;
+  // The distance from 0 to Δ~: 0 inside (all edge functions of one sign), else to the nearest edge.
+  const double orient = cross2(d[1] - d[0], d[2] - d[0]);
+  bool inside = orient != 0.0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < 3; ++j) {
+    const glm::dvec2 p = d[j], e = d[(j + 1) % 3] - d[j];
+    if (cross2(e, -p) * orient < 0.0) inside = false;
+    const double ee = glm::dot(e, e);
+    const double t = ee > 0.0 ? std::clamp(glm::dot(-p, e) / ee, 0.0, 1.0) : 0.0;
+    nearest = std::min(nearest, glm::length(p + t * e));
+  }
+  return inside || nearest <= margin;
 }
 
 void split_caster_triangle(const CasterTriangle& tri, CasterTriangle child[4]) {

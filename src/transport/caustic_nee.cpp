@@ -42,9 +42,11 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     auto on_candidate = [&](uint32_t caster, bool refract, float reach) {
       const CasterLobe& lobe = casters.lobe(caster, refract);
       if (stats) ++stats->candidates;
-      for_each_subtriangle(casters.triangle(caster), p_v, lp.end, settings.subdivision,
-                           settings.max_subdivision, [&](const CasterTriangle& piece) {
+      const bool smooth = lobe.is_smooth();
+      auto on_piece = [&](const CasterTriangle& piece) {
         if (stats) ++stats->pieces;
+        const double estimate = estimate_caster_transport(piece, lobe, p_v, lp.end);
+        if (smooth && !(estimate > 0.0)) return;  // no specular point in the piece
         const glm::vec3 pc = (piece.p[0] + piece.p[1] + piece.p[2]) / 3.0f;
         glm::vec3 l;
         float dist;
@@ -53,7 +55,7 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
         const float r2 = glm::dot(to_c, to_c);
         if (!(lt > 0.0f) || !(r2 > 0.0f)) return;
         const float cos_v = std::abs(glm::dot(to_c, bsdf.frame.n)) / std::sqrt(r2);
-        double w = estimate_caster_transport(piece, lobe, p_v, lp.end) * lt * std::max(cos_v, 1e-3f);
+        double w = estimate * lt * std::max(cos_v, 1e-3f);
         // A rough piece can carry light where its linearised estimate is 0 (a corner without
         // a half vector): it keeps a small positive weight, so the choice never drops it.
         if (!lobe.is_smooth()) w = std::max(w, 1e-6 * double(lt) * double(piece.area()) / double(r2));
@@ -61,7 +63,13 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
         w /= double(reach);
         total += w;
         if (double(sampler.next1d()) * total < w) chosen = {piece, caster, refract, reach, w};
-      });
+      };
+      const CasterTriangle& tri = casters.triangle(caster);
+      if (smooth)
+        for_each_subtriangle(tri, p_v, lp.end, settings.subdivision, settings.max_subdivision, on_piece,
+                             [&](const CasterTriangle& piece) { return smooth_piece_may_solve(piece, lobe, p_v, lp.end); });
+      else
+        for_each_subtriangle(tri, p_v, lp.end, settings.subdivision, settings.max_subdivision, on_piece);
     };
     if (settings.pruning == SneePruning::Walter && map.walter()) {
       // The baseline: every triangle the cone and spindle tests keep, of those the light's
@@ -142,7 +150,13 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
                             (std::abs(glm::dot(wv, n)) * std::abs(glm::dot(l, n)) / (r_v * r_v));
       X = tau / static_cast<float>(cp.pdf_area);
     }
-    const glm::vec3 c = f_v * X * Lt / static_cast<float>(p_choice * double(chosen.reach));
+    // A smooth caster lit by an area light: the path is shared with BSDF sampling at p_v.
+    const float w = lobe.is_smooth() && area_point
+                        ? caustic_smooth_weight(casters.triangle(chosen.caster), lobe, p_v, cp.p, lp.end.p, lp.n,
+                                                lp.pdf_area, bsdf.pdf(si.wo, wv))
+                        : 1.0f;
+    if (!(w > 0.0f)) continue;
+    const glm::vec3 c = f_v * X * Lt * (w / static_cast<float>(p_choice * double(chosen.reach)));
     if (std::isfinite(c.x + c.y + c.z)) L += c;
   }
   return L;

@@ -4,6 +4,7 @@
 // the exact lobe, the sampler's unbiasedness and χ², the configurations without a half
 // vector, and the subdivision of §4.6.
 #include <glint/core/rng.h>
+#include <glint/ndf/slope.h>
 #include <glint/render/fresnel.h>
 #include <glint/snee/specular_triangle.h>
 
@@ -704,6 +705,154 @@ TEST(SpecularTriangle, SubdivisionStopsAtTheDepthLimit) {
   EXPECT_NEAR(area, area_of(tri), 1e-5 * area_of(tri));
   EXPECT_EQ(pieces.size(), pieces_of(tri, p_v, light, 2.0f, 20).size());
   EXPECT_EQ(pieces_of(tri, p_v, light, 2.0f, 0).size(), 1u);
+}
+
+}  // namespace
+}  // namespace glint
+
+// ---- The light Jacobian |dA_l/dω_v| (MIS of smooth casters) -------------------------------------
+
+namespace glint {
+namespace {
+
+// Étendue: η_v² dA_v⊥ dω_v = η_l² dA_l⊥ dω_l along the path, so through a flat interface
+// |dA_l/dω_v| = (η_v/η_l)² / (cos_l · E_perp), E_perp = |dω_l/dA_v⊥| the exact irradiance
+// per unit intensity of tests/support/flat_interface.h; for the mirror R²/cos_l.
+TEST(SpecularTriangle, LightJacobianThroughFlatInterfaces) {
+  const glm::vec3 n_l = glm::normalize(glm::vec3(0.3f, -0.2f, -1.0f));  // the light's tangent plane
+  const struct {
+    glm::vec3 p_l, p_v;
+    bool refract;
+  } cases[] = {{{0.0f, 0.0f, 1.0f}, {0.4f, 0.1f, 0.6f}, false},
+               {{-0.5f, 0.3f, 0.4f}, {1.5f, 0.8f, 0.7f}, false},
+               {{0.0f, 0.0f, 1.0f}, {0.4f, 0.1f, -0.6f}, true},
+               {{-0.5f, 0.3f, 0.4f}, {1.5f, 0.8f, -0.7f}, true},
+               {{0.2f, 0.1f, -0.5f}, {-0.6f, 0.7f, 0.9f}, true}};
+  for (const auto& c : cases) {
+    test::FlatInterfacePath path;
+    double eta_ratio2 = 1.0;  // (η_v / η_l)²
+    CasterLobe lobe = conductor("Ag");
+    if (!c.refract) {
+      path = test::flat_mirror_path(glm::dvec3(c.p_l), glm::dvec3(c.p_v));
+    } else {
+      lobe = dielectric(kWater, true);
+      const bool from_air = c.p_l.z > 0.0f;
+      ASSERT_TRUE(test::flat_refraction_path(glm::dvec3(c.p_l), glm::dvec3(c.p_v), from_air ? 1.0 : kWater,
+                                             from_air ? kWater : 1.0, &path));
+      eta_ratio2 = from_air ? sqr(double(kWater)) : 1.0 / sqr(double(kWater));
+    }
+    const glm::dvec3 to_l = glm::normalize(glm::dvec3(c.p_l) - path.p_s);
+    const glm::vec3 n = c.p_l.z > 0.0f ? n_l : -n_l;  // facing the caster
+    const double cos_l = std::abs(glm::dot(to_l, glm::dvec3(n)));
+    const double J = caster_light_jacobian(large_flat_triangle(), lobe, c.p_v, glm::vec3(path.p_s),
+                                           point_light(c.p_l), n);
+    const double ref = eta_ratio2 / (cos_l * path.E_perp);
+    std::printf("[ jacobian ] %s p_v (%5.2f %5.2f %5.2f): %.6e, reference %.6e\n", c.refract ? "refraction" : "mirror    ",
+                c.p_v.x, c.p_v.y, c.p_v.z, J, ref);
+    EXPECT_LT(test::rel_err(J, ref), 1e-5);
+  }
+  // A light at infinity: a flat mirror keeps the solid angle.
+  LightEnd sun;
+  sun.at_infinity = true;
+  sun.dir = glm::normalize(glm::vec3(0.3f, 0.1f, 1.0f));
+  const double J = caster_light_jacobian(large_flat_triangle(), conductor("Ag"), {0.4f, 0.1f, 0.6f},
+                                         {0.1f, 0.0f, 0.0f}, sun, glm::vec3(0.0f));
+  EXPECT_LT(test::rel_err(J, 1.0), 1e-6);
+}
+
+// On a curved triangle the Jacobian and the smooth value describe one path from its two ends:
+// caustic NEE's value X (per unit light term I/d_l²) and the path tracer's throughput W of
+// the Dirac lobe are related by X cos_l / d_l² · |dA_l/dω_v| = W (the conductor's Fresnel,
+// the dielectric's F, or (1 − F)(η_v/η_l)² through refraction). The triangle is small, so
+// the linearised X is exact to its first-order far-field error, size/distance ≈ 1e-4.
+TEST(SpecularTriangle, LightJacobianAgreesWithTheSmoothValue) {
+  CasterTriangle tri = flat_triangle({-0.5e-4f, -0.4e-4f, 0.0f}, {0.6e-4f, -0.2e-4f, 0.0f}, {-0.1e-4f, 0.6e-4f, 0.0f},
+                                     {0.02f, -0.01f}, {-0.03f, 0.02f}, {0.01f, 0.03f});
+  const glm::vec2 b(0.3f, 0.35f);  // where the path meets the triangle
+  const glm::vec3 p_s = (1.0f - b.x - b.y) * tri.p[0] + b.x * tri.p[1] + b.y * tri.p[2];
+  const glm::vec2 slope = (1.0f - b.x - b.y) * tri.slope[0] + b.x * tri.slope[1] + b.y * tri.slope[2];
+  const glm::dvec3 m = slope_to_normal(glm::dvec2(slope));
+  const glm::vec3 p_l(-0.4f, 0.3f, 1.2f);
+  const glm::dvec3 l = glm::normalize(glm::dvec3(p_l) - glm::dvec3(p_s));
+  const glm::vec3 n_l = glm::normalize(glm::vec3(0.2f, -0.1f, -1.0f));
+  const double cos_l = std::abs(glm::dot(l, glm::dvec3(n_l))), d_l2 = glm::dot(glm::dvec3(p_l - p_s), glm::dvec3(p_l - p_s));
+  struct Case {
+    const char* name;
+    CasterLobe lobe;
+    glm::dvec3 v;  // unit, p_s towards p_v
+    glm::dvec3 W;
+  };
+  std::vector<Case> cases;
+  const double cos_m = glm::dot(l, m);
+  const glm::dvec3 r = 2.0 * cos_m * m - l;
+  const CasterLobe ag = conductor("Ag");
+  cases.push_back({"conductor", ag, r, glm::dvec3(fresnel_conductor(float(cos_m), ag.eta_c, ag.k_c))});
+  const double F = fresnel_dielectric(float(cos_m), kWater);
+  cases.push_back({"dielectric reflection", dielectric(kWater, false), r, glm::dvec3(F)});
+  // Refraction into the water below: Snell at m.
+  const double mu = 1.0 / double(kWater), sin2_t = mu * mu * (1.0 - cos_m * cos_m);
+  const glm::dvec3 t = -mu * l + (mu * cos_m - std::sqrt(1.0 - sin2_t)) * m;
+  cases.push_back({"refraction", dielectric(kWater, true), t, glm::dvec3((1.0 - F) * sqr(double(kWater)))});
+  for (Case& c : cases) {
+    // The Dirac lobe's foreshortening of the facet m against the base plane (SlopeTranslated*).
+    c.W *= std::abs(glm::dot(c.v, m)) / (std::abs(c.v.z) * m.z);
+    const glm::vec3 p_v = p_s + glm::vec3(1.3 * c.v);
+    CasterPoint cp;
+    ASSERT_TRUE(solve_caster_point(tri, c.lobe, p_v, point_light(p_l), &cp)) << c.name;
+    EXPECT_LT(glm::length(cp.p - p_s), 1e-6f) << c.name;
+    const double J = caster_light_jacobian(tri, c.lobe, p_v, cp.p, point_light(p_l), n_l);
+    const glm::dvec3 lhs = glm::dvec3(cp.value) * (cos_l / d_l2 * J);
+    std::printf("[ jacobian ] curved %-22s X cos_l/d² J = %.5f (W = %.5f)\n", c.name, lhs.y, c.W.y);
+    for (int k = 0; k < 3; ++k) EXPECT_LT(test::rel_err(lhs[k], c.W[k]), 1e-3) << c.name << " channel " << k;
+  }
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+// smooth_piece_may_solve only drops pieces none of whose sub-pieces has a solution: over
+// random curved triangles with p_v and the light near enough to subdivide them, the culled
+// subdivision finds every solution the full one finds, with the same values, in fewer pieces.
+TEST(SpecularTriangle, SmoothCullKeepsEverySolution) {
+  Rng rng(11);
+  auto u = [&](float a, float b) { return a + (b - a) * rng.next_float(); };
+  int solutions = 0;
+  size_t pieces_full = 0, pieces_culled = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const float k = u(0.02f, 0.3f);  // slope spread: curvature
+    const CasterTriangle tri = flat_triangle({u(-1.0f, -0.3f), u(-1.0f, -0.3f), 0.0f}, {u(0.3f, 1.0f), u(-0.8f, 0.0f), 0.0f},
+                                             {u(-0.3f, 0.3f), u(0.4f, 1.0f), 0.0f}, {u(-k, k), u(-k, k)},
+                                             {u(-k, k), u(-k, k)}, {u(-k, k), u(-k, k)});
+    const bool refract = trial % 3 == 2;
+    const CasterLobe lobe = trial % 3 == 0 ? conductor("Ag") : dielectric(kWater, refract);
+    const glm::vec3 p_l(u(-1.5f, 1.5f), u(-1.5f, 1.5f), u(0.2f, 2.0f));
+    const glm::vec3 p_v(u(-1.5f, 1.5f), u(-1.5f, 1.5f), refract ? -u(0.05f, 1.5f) : u(0.05f, 1.5f));
+    for (const LightEnd& light : {point_light(p_l), LightEnd{{}, glm::normalize(p_l), true}}) {
+      glm::dvec3 full(0.0), culled(0.0);
+      int n_full = 0, n_culled = 0;
+      auto sum_into = [&](glm::dvec3* sum, int* n, size_t* pieces) {
+        return [&, sum, n, pieces](const CasterTriangle& piece) {
+          ++*pieces;
+          CasterPoint cp;
+          if (!solve_caster_point(piece, lobe, p_v, light, &cp)) return;
+          ++*n;
+          *sum += glm::dvec3(cp.value);
+        };
+      };
+      for_each_subtriangle(tri, p_v, light, 10.0f, 20, sum_into(&full, &n_full, &pieces_full));
+      for_each_subtriangle(tri, p_v, light, 10.0f, 20, sum_into(&culled, &n_culled, &pieces_culled),
+                           [&](const CasterTriangle& piece) { return smooth_piece_may_solve(piece, lobe, p_v, light); });
+      ASSERT_EQ(n_culled, n_full) << "trial " << trial;
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(culled[c], full[c]) << "trial " << trial;
+      solutions += n_full;
+    }
+  }
+  std::printf("[ cull     ] %d solutions kept; %zu pieces culled to %zu\n", solutions, pieces_full, pieces_culled);
+  EXPECT_GT(solutions, 200);
+  EXPECT_LT(pieces_culled, pieces_full / 2);
 }
 
 }  // namespace

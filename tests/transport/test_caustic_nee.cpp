@@ -269,3 +269,133 @@ TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// PT + caustic NEE against PT on the scene's image: 4 × 4 block sums of `seeds` independent
+// renders agree within 4 standard errors, and the total within energy_tol. The path tracer
+// takes spp_pt samples (caustic paths from a small light are rare and heavy-tailed for it:
+// with too few, its typical mean falls short and its spread is underestimated).
+void expect_snee_agrees_with_pt(const Scene& scene, const CausticMap& map, const SneeSettings& s, int seeds,
+                                int spp_pt, int spp_snee, double energy_tol) {
+  constexpr int kBlocks = 4;
+  test::MeanEstimator<> diff[kBlocks * kBlocks];
+  double total_pt = 0.0, total_snee = 0.0;
+  for (int seed = 0; seed < seeds; ++seed) {
+    RenderOptions o;
+    o.spp = spp_pt;
+    o.seed = uint64_t(seed) + 1;
+    const Image pt = render(scene, o).film.develop();
+    o.spp = spp_snee;
+    o.caustics = &map;
+    o.snee = s;
+    o.seed = uint64_t(seed) + 1001;
+    const Image sn = render(scene, o).film.develop();
+    double block[2][kBlocks * kBlocks] = {};
+    for (int y = 0; y < pt.height; ++y)
+      for (int x = 0; x < pt.width; ++x) {
+        const int b = (y * kBlocks / pt.height) * kBlocks + x * kBlocks / pt.width;
+        for (int c = 0; c < 3; ++c) {
+          block[0][b] += pt.at(x, y, c);
+          block[1][b] += sn.at(x, y, c);
+        }
+      }
+    for (int b = 0; b < kBlocks * kBlocks; ++b) {
+      diff[b].add(block[1][b] - block[0][b]);
+      total_pt += block[0][b];
+      total_snee += block[1][b];
+    }
+  }
+  for (int b = 0; b < kBlocks * kBlocks; ++b) {
+    const test::Estimate<> e = diff[b].estimate(test::StderrDivisor::NMinus1);
+    EXPECT_LT(std::abs(e.mean), 4.0 * e.stderr_ + 1e-9) << "block " << b;
+  }
+  std::printf("[ snee+pt  ] total energy PT+SNEE / PT = %.4f\n", total_snee / total_pt);
+  EXPECT_NEAR(total_snee / total_pt, 1.0, energy_tol);
+}
+
+// A smooth curved mirror (a `waves` surface, with caustic folds) under a sphere light: the
+// paths through it are shared by caustic NEE and BSDF sampling at the wall (snee/caustic_mis.h)
+// and PT + caustic NEE still converges to PT. Its smooth values are linearised (a bias of
+// order 1/N, small at N = 20), so the energy is checked to 2%.
+TEST(CausticNee, SmoothCasterUnderAnAreaLightAgreesWithThePathTracer) {
+  // A small light (caustic NEE's share w ≈ 1 but at the folds) and a large near one (w ≈ 0.5–0.9).
+  const struct {
+    const char *radius, *y;
+  } lights[] = {{"0.2", "0"}, {"0.5", "-0.9"}};
+  for (const auto& [radius, y] : lights) {
+    const std::string body =
+        "<shape type=\"waves\"><integer name=\"resolution\" value=\"24\"/><float name=\"slope\" value=\"0.12\"/>"
+        "<float name=\"wavelength\" value=\"0.6\"/><transform name=\"to_world\"><scale value=\"0.5\"/></transform>"
+        "<bsdf type=\"conductor\"><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n"
+        "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"1.5\"/><rotate y=\"1\" angle=\"-90\"/>"
+        "<translate x=\"1.5\" z=\"1\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
+        "<shape type=\"sphere\"><float name=\"radius\" value=\"" + std::string(radius) +
+        "\"/><point name=\"center\" x=\"-1\" y=\"" + std::string(y) + "\" z=\"1\"/>"
+        "<emitter type=\"area\"><rgb name=\"radiance\" value=\"10\"/></emitter></shape>\n";
+    const std::string xml = test::scene_xml(body, "-1.2, 0.3, 1.3", "1.5, 0, 1.2", 16, 16, 60, 4, "box", "0, 0, 1");
+    const auto scene = test::load_scene_xml(xml);
+    SneeSettings s;
+    s.subdivision = 20.0f;
+    const CausticMap map = precompute_caustics(*scene, s);
+    ASSERT_FALSE(map.empty());
+    std::printf("[ snee+pt  ] sphere light of radius %s\n", radius);
+    expect_snee_agrees_with_pt(*scene, map, s, 16, 512, 64, 0.02);
+  }
+}
+
+// The weights of an owned smooth path: caustic NEE keeps w, BSDF sampling 1 − w, with w
+// strictly between 0 and 1 for a receiver that samples the path, 0 at BSDF sampling when it
+// does not (then caustic NEE keeps all: w = 1 by caustic_smooth_weight for pdf 0).
+TEST(CausticNee, OwnedSmoothPathsAreSharedWithBsdfSampling) {
+  const std::string xml = wrap_scene(
+      "<shape type=\"rectangle\"><bsdf type=\"conductor\"><string name=\"material\" value=\"Al\"/></bsdf></shape>\n" +
+      ceiling(1.0, 6.0) +
+      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.05\"/><point name=\"center\" x=\"0\" y=\"0\" z=\"0.6\"/>"
+      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"100\"/></emitter></shape>\n");
+  const auto scene = load_scene_xml(xml);
+  const SneeSettings s;
+  const CausticMap map = precompute_caustics(*scene, s);
+  ASSERT_FALSE(map.empty());
+  const StandardNee standard;
+  const CausticNee<StandardNee> snee(standard, standard, map, s, -1);
+  const int light = scene->light_of(2);
+  ASSERT_GE(light, 0);
+  // The path (0.1, 0, 1) on the ceiling → the mirror → the light's lowest point (0, 0, 0.55).
+  const glm::vec3 p_v(0.1f, 0.0f, 1.0f), p_l(0.0f, 0.0f, 0.55f), n_l(0.0f, 0.0f, -1.0f);
+  const float t = p_v.z / (p_v.z + p_l.z);  // the image source: the path meets z = 0 at p_s
+  const glm::vec3 p_s = p_v + t * (glm::vec3(p_l.x, p_l.y, -p_l.z) - p_v);
+  const int64_t c = map.casters().index_of(0, 0) >= 0 && map.owns(size_t(light), map.casters().index_of(0, 0), p_v,
+                                                                      glm::normalize(p_l - p_s))
+                        ? map.casters().index_of(0, 0)
+                        : map.casters().index_of(0, 1);
+  ASSERT_TRUE(map.owns(size_t(light), c, p_v, glm::normalize(p_l - p_s)));
+  PrevVertex prev;
+  prev.is_camera = false;
+  prev.is_delta = true;
+  prev.depth = 2;
+  prev.mesh_id = map.casters().mesh_of(uint32_t(c));
+  prev.prim_id = map.casters().prim_of(uint32_t(c));
+  prev.mesh_before = 1;
+  prev.p = p_s;
+  prev.p_before = p_v;
+  const glm::vec3 dir = glm::normalize(p_l - p_s);
+  // A Lambertian ceiling samples the direction towards p_s with cos θ / π.
+  prev.pdf_before = std::abs(glm::normalize(p_s - p_v).z) / kPi;
+  const float w_bsdf = snee.emission_weight(*scene, prev, light, dir, p_l, n_l);
+  const CausticLight* cl = map.light(size_t(light));
+  const float w_snee = caustic_smooth_weight(map.casters().triangle(uint32_t(c)), map.casters().lobe(uint32_t(c), false),
+                                             p_v, p_s, p_l, n_l, cl->point_pdf(p_l, n_l), prev.pdf_before);
+  std::printf("[ weights  ] smooth owned path: caustic NEE %.4f, BSDF sampling %.4f\n", w_snee, w_bsdf);
+  EXPECT_GT(w_bsdf, 0.0f);
+  EXPECT_GT(w_snee, 0.0f);
+  EXPECT_NEAR(w_snee + w_bsdf, 1.0f, 1e-6f);
+  // The light's back half does not face the casters: caustic NEE never draws a point there.
+  EXPECT_EQ(cl->point_pdf(glm::vec3(0.0f, 0.0f, 0.65f), glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
+  prev.pdf_before = 0.0f;
+  EXPECT_EQ(snee.emission_weight(*scene, prev, light, dir, p_l, n_l), 0.0f);
+}
+
+}  // namespace
+}  // namespace glint

@@ -36,7 +36,11 @@ struct CausticLight {
   Distribution1D facing_triangles;
   std::vector<uint32_t> facing_index;  // the mesh triangle of each entry
   float facing_area = 0.0f;
+  glm::vec3 casters_lower{0.0f}, casters_upper{0.0f};  // the casters' bounding box
   std::optional<AreaLightPoint> sample_point(const AreaLight& emitter, glm::vec2 u) const;
+  // The area density sample_point draws the emitter point p (unit geometric normal n, the
+  // triangle's winding) with: 1 / facing_area on a facing triangle, else 0.
+  float point_pdf(glm::vec3 p, glm::vec3 n) const;
 };
 
 struct CausticPrecomputeStats {
@@ -75,15 +79,20 @@ class CausticMap {
   // opposite sides of c's base plane; a conductor is lit from the front of it only. p_v's
   // surface must be a receiver: the caller checks.
   bool owns(size_t light_index, int64_t c, glm::vec3 p_v, glm::vec3 l) const {
-    if (c < 0) return false;
+    return owning_lobe(light_index, c, p_v, l) >= 0;
+  }
+  // The lobe of an owned path: 1 refraction, 0 reflection; −1 when caustic NEE does not own it.
+  int owning_lobe(size_t light_index, int64_t c, glm::vec3 p_v, glm::vec3 l) const {
+    if (c < 0) return -1;
     const CausticLight* cl = light(light_index);
-    if (!cl) return false;
+    if (!cl) return -1;
     const CasterTriangle& tri = m_casters.triangle(static_cast<uint32_t>(c));
     const float side_v = glm::dot(p_v - tri.p[0], tri.frame.n), side_l = glm::dot(l, tri.frame.n);
     const bool refract = side_v * side_l < 0.0f;
-    if (!m_casters.is_dielectric(static_cast<uint32_t>(c)) && !(side_l > 0.0f && side_v > 0.0f)) return false;
+    if (!m_casters.is_dielectric(static_cast<uint32_t>(c)) && !(side_l > 0.0f && side_v > 0.0f)) return -1;
     const int32_t b = cl->box_of[2 * size_t(c) + (refract ? 1 : 0)];
-    return b >= 0 && cl->bvh.boxes()[static_cast<size_t>(b)].contains(p_v);
+    if (b < 0 || !cl->bvh.boxes()[static_cast<size_t>(b)].contains(p_v)) return -1;
+    return refract ? 1 : 0;
   }
 
  private:

@@ -112,6 +112,19 @@ double pdf_caster_point(const CasterTriangle& tri, const CasterLobe& lobe, glm::
 bool solve_caster_point(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
                         const LightEnd& light, CasterPoint* out);
 
+// The density conversion between the direction ω_v a path leaves the receiver point p_v with
+// and its light end, along the exact specular path through the triangle's normal field
+// (slopes interpolated linearly over the plane of tri, extended beyond its edges):
+//     finite light end (light.p, its surface normal n_l):  |dA_l / dω_v|
+//     light at infinity:                                   |dω_l / dω_v|
+// at ω_v = unit(p_s − p_v), by central differences of the ray map ω_v ↦ light end (in
+// double; relative error ~1e-8 away from folds). It is 0 at a caustic fold (where the path
+// tracer's density of the light end diverges) and 0 when the path has no light end (total
+// internal reflection, a ray parallel to a plane). Used by the MIS weight of smooth casters
+// (snee/caustic_mis.h): a deterministic function of the path, the same for both techniques.
+double caster_light_jacobian(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v, glm::vec3 p_s,
+                             const LightEnd& light, glm::vec3 n_l);
+
 // Subdivision (paper §4.6): calls f(piece) for the pieces of tri, splitting a piece into
 // four (edge midpoints; slopes interpolated linearly) while p_v or the light point is closer
 // to it than N × its size, down to max_depth levels. The pieces tile tri exactly.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <utility>
 
 namespace glint {
 
@@ -19,9 +20,26 @@ bool caster_piece_is_near(const CasterTriangle& piece, glm::vec3 p_v, const Ligh
 // bit for bit. Children 0–2 hold the corners 0–2 of tri, child 3 the midpoint triangle.
 void split_caster_triangle(const CasterTriangle& tri, CasterTriangle child[4]);
 
+// Whether a piece the subdivision would split can hold a smooth solution in one of its
+// pieces: false when 0 lies farther from its slope triangle Δ~ than the linearisation's
+// error over it can move the solutions (a margin of (0.1 + 2 size/distance) × Δ~'s longest
+// edge: the exact map d~(p_s) departs from its secant by a fraction ~size/distance of its
+// spread, the distance being the piece's to p_v or the light). for_each_subtriangle then
+// drops the piece with its descendants, none of which would solve: a cull, not an estimate.
+bool smooth_piece_may_solve(const CasterTriangle& piece, const CasterLobe& lobe, glm::vec3 p_v,
+                            const LightEnd& light);
+
 template <class F>
 void for_each_subtriangle(const CasterTriangle& tri, glm::vec3 p_v, const LightEnd& light,
                           float N, int max_depth, F&& f) {
+  for_each_subtriangle(tri, p_v, light, N, max_depth, std::forward<F>(f), [](const CasterTriangle&) { return true; });
+}
+
+// The same, dropping each piece that would be split and for which keep(piece) is false
+// (smooth lobes: smooth_piece_may_solve).
+template <class F, class Keep>
+void for_each_subtriangle(const CasterTriangle& tri, glm::vec3 p_v, const LightEnd& light,
+                          float N, int max_depth, F&& f, Keep&& keep) {
   max_depth = std::clamp(max_depth, 0, kMaxSubdivisionDepth);
   struct Item {
     CasterTriangle tri;
@@ -35,6 +53,7 @@ void for_each_subtriangle(const CasterTriangle& tri, glm::vec3 p_v, const LightE
   while (top > 0) {
     const Item item = stack[--top];
     if (item.depth < max_depth && caster_piece_is_near(item.tri, p_v, light, N)) {
+      if (!keep(item.tri)) continue;
       CasterTriangle child[4];
       split_caster_triangle(item.tri, child);
       for (int k = 3; k >= 0; --k) stack[top++] = Item{child[k], item.depth + 1};

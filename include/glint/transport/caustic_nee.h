@@ -10,12 +10,15 @@
 // reached from a receiver it does the base strategy's next event estimation except for the
 // light samples caustic NEE owns (CausticMap::owns at the receiver point before it), and
 // emission_weight gives the emitter found after BSDF sampling at a caster weight 0 when
-// caustic NEE owns that path. Every other vertex and path is the base strategy's. The weights
-// of each path therefore still sum to 1: 1 in caustic NEE and 0 in both path-tracing
-// techniques for owned paths, the base strategy's own weights for the rest.
+// caustic NEE owns that path — or, through a smooth caster from an area light, the balance
+// heuristic's share 1 − w (snee/caustic_mis.h), caustic NEE keeping w. Every other vertex and
+// path is the base strategy's. The weights of each path therefore still sum to 1: w in caustic
+// NEE, 1 − w and 0 in the two path-tracing techniques for owned paths (w = 1 but for smooth
+// casters under area lights), the base strategy's own weights for the rest.
 #pragma once
 
 #include <glint/snee/caustic_map.h>
+#include <glint/snee/caustic_mis.h>
 #include <glint/scene_io/snee_settings.h>
 #include <glint/transport/standard_nee.h>
 #include <glint/transport/strategy.h>
@@ -73,7 +76,9 @@ class CausticNee {
     if (!prev.is_camera && prev.depth >= 2 && prev.mesh_before != Hit::kInvalidId &&
         scene.material_of(prev.mesh_before).is_receiver()) {
       const int64_t c = m_map.casters().index_of(prev.mesh_id, prev.prim_id);
-      if (m_map.owns(static_cast<size_t>(light_index), c, prev.p_before, dir)) return 0.0f;
+      const int lobe = m_map.owning_lobe(static_cast<size_t>(light_index), c, prev.p_before, dir);
+      if (lobe >= 0) return owned_emission_weight(scene, prev, static_cast<size_t>(light_index),
+                                                  static_cast<uint32_t>(c), lobe == 1, p_light, n_light);
     }
     return m_base.emission_weight(scene, prev, light_index, dir, p_light, n_light);
   }
@@ -81,6 +86,17 @@ class CausticNee {
  private:
   static bool from_receiver(const Scene& scene, const PrevVertex& prev) {
     return !prev.is_camera && scene.material_of(prev.mesh_id).is_receiver();
+  }
+  // An owned path's weight in BSDF sampling: 0, except through a smooth caster from an area
+  // light, shared with caustic NEE by caustic_smooth_weight (snee/caustic_mis.h); the caster
+  // vertex is a Dirac one, where the base strategy's weight is 1.
+  float owned_emission_weight(const Scene& scene, const PrevVertex& prev, size_t light_index, uint32_t c,
+                              bool refract, glm::vec3 p_light, glm::vec3 n_light) const {
+    const CasterLobe& lobe = m_map.casters().lobe(c, refract);
+    const CausticLight* cl = m_map.light(light_index);
+    if (!lobe.is_smooth() || !cl || !std::holds_alternative<AreaLight>(scene.lights()[light_index])) return 0.0f;
+    return 1.0f - caustic_smooth_weight(m_map.casters().triangle(c), lobe, prev.p_before, prev.p, p_light, n_light,
+                                        cl->point_pdf(p_light, n_light), prev.pdf_before);
   }
   // StandardNee::direct without the light samples caustic NEE owns.
   glm::vec3 direct_at_caster(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,

@@ -120,7 +120,8 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     }
     prev = PrevVertex{si.p, si.wo, bs->pdf, bs->is_delta, false, bs->has_density,
                       bs->is_transmission, depth, si.mesh_id, si.prim_id, prev.p,
-                      prev.is_camera ? Hit::kInvalidId : prev.mesh_id, &bsdf};
+                      prev.is_camera ? Hit::kInvalidId : prev.mesh_id,
+                      prev.is_camera || prev.is_delta || !prev.has_density ? 0.0f : prev.pdf, &bsdf};
     // A sample may leave from another point than si.p (BsdfSample::origin_offset).
     const glm::vec3 n = bs->is_delta ? specular_normal(si.wo, bs->wi, bs->eta, si.ns) : bsdf.frame.n;
     rd = spawn_ray(rd, si, n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,

@@ -41,6 +41,9 @@ struct PrevVertex {
   // … → p_before → p → emitter as one of its own (a caustic through the triangle at p).
   glm::vec3 p_before{0.0f};
   uint32_t mesh_before = 0xffffffffu;  // the surface p_before lies on (Hit::kInvalidId: the camera)
+  // The solid-angle density p_before drew the direction towards p with (0 where it is not a
+  // density: the camera, a Dirac lobe, a BSDF without one — PrevVertex::has_density).
+  float pdf_before = 0.0f;
   // The vertex's BSDF (null for the camera): trace_path keeps it alive while the ray it
   // sampled is traced and its emission weighted.
   const ShadingBsdf* bsdf = nullptr;
