@@ -1,6 +1,7 @@
 // tests/transport/test_caustic_nee.cpp — caustic NEE against closed forms (a point light
 // over a mirror, a pool), its partition with the path tracer (ownership weights, PT+SNEE =
-// PT on a rough caster), and what it must not do (a closed glass sphere).
+// PT on a rough caster; more in test_caustic_partition.cpp), and what it must not do (a
+// closed glass sphere).
 #include <glint/snee/caustic_precompute.h>
 #include <glint/transport/caustic_nee.h>
 #include <glint/transport/path_tracer.h>
@@ -10,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace glint {
@@ -216,7 +219,12 @@ TEST(CausticNee, OwnedPathsHaveEmissionWeightZero) {
 }
 
 // PT + caustic NEE converges to PT on a rough caster (area light: the path tracer samples
-// every path too): block means agree within a few standard errors over independent seeds.
+// every path too). 16 independent seeds of each: the 4 × 4-pixel block means agree by a
+// z-test on their seed-to-seed standard errors, and so does the total energy, within
+// 0.5% as well. The caustic paths caustic NEE takes over carry about a sixth of the
+// image's energy; the path tracer, cheap per sample and the noisier on them, gets 32× the
+// samples. Each total's standard error is ≈ 0.06–0.12%, their difference's ≈ 0.1–0.15%, so
+// 0.5% is ≳ 3.5σ (a 3% bias in caustic NEE's rough estimate fails both checks).
 TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
   // A rough silver mirror in z = 0 lit from the side, its caustic on a wall at x = 1.5.
   const std::string body =
@@ -233,14 +241,16 @@ TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
   s.rays_rough = 256;
   const CausticMap map = precompute_caustics(*scene, s);
   ASSERT_FALSE(map.empty());
-  constexpr int kSeeds = 8, kBlocks = 4;
-  test::MeanEstimator<> diff[kBlocks * kBlocks];
-  double total_pt = 0.0, total_snee = 0.0;
+  constexpr int kSeeds = 16, kBlocks = 4;
+  constexpr int64_t kSppPt = 1024, kSppSnee = 32;
+  // [0] PT, [1] PT + caustic NEE: per seed, the RGB sums of each block and of the image.
+  test::MeanEstimator<> blocks[2][kBlocks * kBlocks], totals[2];
   for (int seed = 0; seed < kSeeds; ++seed) {
     RenderOptions o;
-    o.spp = 64;
+    o.spp = kSppPt;
     o.seed = uint64_t(seed) + 1;
     const Image pt = render(*scene, o).film.develop();
+    o.spp = kSppSnee;
     o.caustics = &map;
     o.snee = s;
     o.seed = uint64_t(seed) + 1001;
@@ -254,17 +264,36 @@ TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
           block[1][b] += sn.at(x, y, c);
         }
       }
-    for (int b = 0; b < kBlocks * kBlocks; ++b) {
-      diff[b].add(block[1][b] - block[0][b]);
-      total_pt += block[0][b];
-      total_snee += block[1][b];
+    for (int k = 0; k < 2; ++k) {
+      double total = 0.0;
+      for (int b = 0; b < kBlocks * kBlocks; ++b) {
+        blocks[k][b].add(block[k][b]);
+        total += block[k][b];
+      }
+      totals[k].add(total);
     }
   }
+  // z of PT + caustic NEE against PT, each mean's standard error over the seeds.
+  auto z_of = [](const test::MeanEstimator<>& pt, const test::MeanEstimator<>& sn) {
+    const test::Estimate<> a = pt.estimate(test::StderrDivisor::NMinus1), b = sn.estimate(test::StderrDivisor::NMinus1);
+    return (b.mean - a.mean) / std::sqrt(a.stderr_ * a.stderr_ + b.stderr_ * b.stderr_);
+  };
+  double max_z = 0.0, mean_z2 = 0.0;
   for (int b = 0; b < kBlocks * kBlocks; ++b) {
-    const test::Estimate<> e = diff[b].estimate(test::StderrDivisor::NMinus1);
-    EXPECT_LT(std::abs(e.mean), 4.0 * e.stderr_ + 1e-9) << "block " << b;
+    const double z = z_of(blocks[0][b], blocks[1][b]);
+    EXPECT_LT(std::abs(z), 4.5) << "block " << b;  // t with 15 degrees of freedom: p ≈ 4e-4
+    max_z = std::max(max_z, std::abs(z));
+    mean_z2 += z * z / (kBlocks * kBlocks);
   }
-  EXPECT_NEAR(total_snee / total_pt, 1.0, 0.02);
+  const test::Estimate<> pt = totals[0].estimate(test::StderrDivisor::NMinus1),
+                         sn = totals[1].estimate(test::StderrDivisor::NMinus1);
+  const double z_total = z_of(totals[0], totals[1]);
+  std::printf("blocks: max |z| %.2f, mean z² %.2f; total PT %.6g ± %.3f%%, PT + SNEE %.6g ± %.3f%%, "
+              "ratio %.5f (z %.2f)\n", max_z, mean_z2, pt.mean, 100.0 * pt.stderr_ / pt.mean, sn.mean,
+              100.0 * sn.stderr_ / sn.mean, sn.mean / pt.mean, z_total);
+  EXPECT_LT(mean_z2, 2.5);
+  EXPECT_LT(std::abs(z_total), 4.0);
+  EXPECT_NEAR(sn.mean / pt.mean, 1.0, 0.005);
 }
 
 }  // namespace
