@@ -297,8 +297,14 @@ bool caster_piece_is_near(const CasterTriangle& piece, glm::vec3 p_v, const Ligh
                           float N) {
   const double reach = double(N) * double(piece.size());
   const glm::dvec3 a = corner(piece, 0), b = corner(piece, 1), c = corner(piece, 2);
+  // |q − centroid| − (the largest corner distance from it) bounds the distance to the
+  // piece from below: most pieces are ruled out without the closest point.
+  const glm::dvec3 centroid = (a + b + c) / 3.0;
+  const double radius = std::sqrt(std::max({glm::dot(a - centroid, a - centroid), glm::dot(b - centroid, b - centroid),
+                                            glm::dot(c - centroid, c - centroid)}));
   auto near = [&](glm::vec3 q) {
     const glm::dvec3 x(q);
+    if (glm::length(x - centroid) - radius >= reach * (1.0 + 1e-9)) return false;
     return glm::length(x - closest_point(x, a, b, c)) < reach;
   };
   return near(p_v) || (!light.at_infinity && near(light.p));

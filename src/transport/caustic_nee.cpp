@@ -115,6 +115,8 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     if (!(Lt.x > 0.0f || Lt.y > 0.0f || Lt.z > 0.0f)) continue;
     const glm::vec3 n_s = piece.frame.n;
     if ((glm::dot(-wv, n_s) * glm::dot(l, n_s) < 0.0f) != chosen.refract) continue;
+    // Only the paths it owns (a two-sided conductor lit from behind is the path tracer's).
+    if (!map.owns(cl.light, chosen.caster, p_v, l)) continue;
     // Both visibility segments.
     Ray to_caster;
     to_caster.o = offset_ray_origin(p_v, si.ng, wv);

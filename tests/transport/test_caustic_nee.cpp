@@ -218,43 +218,26 @@ TEST(CausticNee, OwnedPathsHaveEmissionWeightZero) {
   EXPECT_GT(snee.emission_weight(*scene, prev, light, glm::vec3(0, 0, 1), glm::vec3(0, 0, 0.55f), glm::vec3(0, 0, -1)), 0.0f);
 }
 
-// PT + caustic NEE converges to PT on a rough caster (area light: the path tracer samples
-// every path too). 16 independent seeds of each: the 4 × 4-pixel block means agree by a
-// z-test on their seed-to-seed standard errors, and so does the total energy, within
-// 0.5% as well. The caustic paths caustic NEE takes over carry about a sixth of the
-// image's energy; the path tracer, cheap per sample and the noisier on them, gets 32× the
-// samples. Each total's standard error is ≈ 0.06–0.12%, their difference's ≈ 0.1–0.15%, so
-// 0.5% is ≳ 3.5σ (a 3% bias in caustic NEE's rough estimate fails both checks).
-TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
-  // A rough silver mirror in z = 0 lit from the side, its caustic on a wall at x = 1.5.
-  const std::string body =
-      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"0.5\"/></transform>"
-      "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.15\"/><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n"
-      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"1.5\"/><rotate y=\"1\" angle=\"-90\"/>"
-      "<translate x=\"1.5\" z=\"1\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
-      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.1\"/><point name=\"center\" x=\"-1\" y=\"0\" z=\"1\"/>"
-      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"30\"/></emitter></shape>\n";
-  const std::string xml = test::scene_xml(body, "-1.2, 0.3, 1.3", "1.5, 0, 1.2", 16, 16, 60, 4, "box", "0, 0, 1");
-  SceneDesc desc = parse_scene_string(xml, GLINT_SOURCE_DIR "/tests/data/scenes", {}, "rough.xml");
-  const auto scene = Scene::load(desc);
-  SneeSettings s;
-  s.rays_rough = 256;
-  const CausticMap map = precompute_caustics(*scene, s);
-  ASSERT_FALSE(map.empty());
-  constexpr int kSeeds = 16, kBlocks = 4;
-  constexpr int64_t kSppPt = 1024, kSppSnee = 32;
+// PT + caustic NEE against PT on the scene's image over `seeds` independent renders of each:
+// 4 × 4 block sums and the total agree (z-tests, each mean's standard error over the seeds),
+// the total within energy_tol. The path tracer takes spp_pt samples, many more than caustic
+// NEE's spp_snee: caustic paths from a small light are rare and heavy-tailed for it, and
+// with too few its typical mean falls short and its spread is underestimated.
+void expect_snee_agrees_with_pt(const Scene& scene, const CausticMap& map, const SneeSettings& s, int seeds,
+                                int spp_pt, int spp_snee, double energy_tol) {
+  constexpr int kBlocks = 4;
   // [0] PT, [1] PT + caustic NEE: per seed, the RGB sums of each block and of the image.
   test::MeanEstimator<> blocks[2][kBlocks * kBlocks], totals[2];
-  for (int seed = 0; seed < kSeeds; ++seed) {
+  for (int seed = 0; seed < seeds; ++seed) {
     RenderOptions o;
-    o.spp = kSppPt;
+    o.spp = spp_pt;
     o.seed = uint64_t(seed) + 1;
-    const Image pt = render(*scene, o).film.develop();
-    o.spp = kSppSnee;
+    const Image pt = render(scene, o).film.develop();
+    o.spp = spp_snee;
     o.caustics = &map;
     o.snee = s;
     o.seed = uint64_t(seed) + 1001;
-    const Image sn = render(*scene, o).film.develop();
+    const Image sn = render(scene, o).film.develop();
     double block[2][kBlocks * kBlocks] = {};
     for (int y = 0; y < pt.height; ++y)
       for (int x = 0; x < pt.width; ++x) {
@@ -281,7 +264,7 @@ TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
   double max_z = 0.0, mean_z2 = 0.0;
   for (int b = 0; b < kBlocks * kBlocks; ++b) {
     const double z = z_of(blocks[0][b], blocks[1][b]);
-    EXPECT_LT(std::abs(z), 4.5) << "block " << b;  // t with 15 degrees of freedom: p ≈ 4e-4
+    EXPECT_LT(std::abs(z), 4.5) << "block " << b;  // t with 15 degrees of freedom (16 seeds): p ≈ 4e-4
     max_z = std::max(max_z, std::abs(z));
     mean_z2 += z * z / (kBlocks * kBlocks);
   }
@@ -293,7 +276,33 @@ TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
               100.0 * sn.stderr_ / sn.mean, sn.mean / pt.mean, z_total);
   EXPECT_LT(mean_z2, 2.5);
   EXPECT_LT(std::abs(z_total), 4.0);
-  EXPECT_NEAR(sn.mean / pt.mean, 1.0, 0.005);
+  EXPECT_NEAR(sn.mean / pt.mean, 1.0, energy_tol);
+}
+
+// PT + caustic NEE converges to PT on a rough caster (area light: the path tracer samples
+// every path too). 16 independent seeds of each: the 4 × 4-pixel block means agree by a
+// z-test on their seed-to-seed standard errors, and so does the total energy, within
+// 0.5% as well. The caustic paths caustic NEE takes over carry about a sixth of the
+// image's energy; the path tracer, cheap per sample and the noisier on them, gets 32× the
+// samples. Each total's standard error is ≈ 0.06–0.12%, their difference's ≈ 0.1–0.15%, so
+// 0.5% is ≳ 3.5σ (a 3% bias in caustic NEE's rough estimate fails both checks).
+TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
+  // A rough silver mirror in z = 0 lit from the side, its caustic on a wall at x = 1.5.
+  const std::string body =
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"0.5\"/></transform>"
+      "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.15\"/><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"1.5\"/><rotate y=\"1\" angle=\"-90\"/>"
+      "<translate x=\"1.5\" z=\"1\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
+      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.1\"/><point name=\"center\" x=\"-1\" y=\"0\" z=\"1\"/>"
+      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"30\"/></emitter></shape>\n";
+  const std::string xml = test::scene_xml(body, "-1.2, 0.3, 1.3", "1.5, 0, 1.2", 16, 16, 60, 4, "box", "0, 0, 1");
+  SceneDesc desc = parse_scene_string(xml, GLINT_SOURCE_DIR "/tests/data/scenes", {}, "rough.xml");
+  const auto scene = Scene::load(desc);
+  SneeSettings s;
+  s.rays_rough = 256;
+  const CausticMap map = precompute_caustics(*scene, s);
+  ASSERT_FALSE(map.empty());
+  expect_snee_agrees_with_pt(*scene, map, s, 16, 1024, 32, 0.005);
 }
 
 }  // namespace
@@ -301,48 +310,6 @@ TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
 
 namespace glint {
 namespace {
-
-// PT + caustic NEE against PT on the scene's image: 4 × 4 block sums of `seeds` independent
-// renders agree within 4 standard errors, and the total within energy_tol. The path tracer
-// takes spp_pt samples (caustic paths from a small light are rare and heavy-tailed for it:
-// with too few, its typical mean falls short and its spread is underestimated).
-void expect_snee_agrees_with_pt(const Scene& scene, const CausticMap& map, const SneeSettings& s, int seeds,
-                                int spp_pt, int spp_snee, double energy_tol) {
-  constexpr int kBlocks = 4;
-  test::MeanEstimator<> diff[kBlocks * kBlocks];
-  double total_pt = 0.0, total_snee = 0.0;
-  for (int seed = 0; seed < seeds; ++seed) {
-    RenderOptions o;
-    o.spp = spp_pt;
-    o.seed = uint64_t(seed) + 1;
-    const Image pt = render(scene, o).film.develop();
-    o.spp = spp_snee;
-    o.caustics = &map;
-    o.snee = s;
-    o.seed = uint64_t(seed) + 1001;
-    const Image sn = render(scene, o).film.develop();
-    double block[2][kBlocks * kBlocks] = {};
-    for (int y = 0; y < pt.height; ++y)
-      for (int x = 0; x < pt.width; ++x) {
-        const int b = (y * kBlocks / pt.height) * kBlocks + x * kBlocks / pt.width;
-        for (int c = 0; c < 3; ++c) {
-          block[0][b] += pt.at(x, y, c);
-          block[1][b] += sn.at(x, y, c);
-        }
-      }
-    for (int b = 0; b < kBlocks * kBlocks; ++b) {
-      diff[b].add(block[1][b] - block[0][b]);
-      total_pt += block[0][b];
-      total_snee += block[1][b];
-    }
-  }
-  for (int b = 0; b < kBlocks * kBlocks; ++b) {
-    const test::Estimate<> e = diff[b].estimate(test::StderrDivisor::NMinus1);
-    EXPECT_LT(std::abs(e.mean), 4.0 * e.stderr_ + 1e-9) << "block " << b;
-  }
-  std::printf("[ snee+pt  ] total energy PT+SNEE / PT = %.4f\n", total_snee / total_pt);
-  EXPECT_NEAR(total_snee / total_pt, 1.0, energy_tol);
-}
 
 // A smooth curved mirror (a `waves` surface, with caustic folds) under a sphere light: the
 // paths through it are shared by caustic NEE and BSDF sampling at the wall (snee/caustic_mis.h)
@@ -424,6 +391,52 @@ TEST(CausticNee, OwnedSmoothPathsAreSharedWithBsdfSampling) {
   EXPECT_EQ(cl->point_pdf(glm::vec3(0.0f, 0.0f, 0.65f), glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
   prev.pdf_before = 0.0f;
   EXPECT_EQ(snee.emission_weight(*scene, prev, light, dir, p_l, n_l), 0.0f);
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+// A two-sided rough mirror lit from the side by a sphere light that straddles its plane: a
+// receiver point below the plane but inside the padded reflection box is reached only by
+// light from behind the mirror, which a conductor's caustic NEE does not own (CausticMap::owns,
+// front only). Caustic NEE must give it nothing — the path tracer keeps those paths — while
+// a point above the plane gets light.
+TEST(CausticNee, TwoSidedConductorLitFromBehindIsThePathTracers) {
+  const std::string xml = test::wrap_scene(
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"0.5\"/></transform>"
+      "<bsdf type=\"twosided\"><bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.2\"/>"
+      "<string name=\"material\" value=\"Al\"/></bsdf></bsdf></shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><rotate y=\"1\" angle=\"-90\"/><translate x=\"1\"/></transform>"
+      "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
+      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.3\"/><point name=\"center\" x=\"-0.9\" y=\"0\" z=\"0\"/>"
+      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"10\"/></emitter></shape>\n");
+  const auto scene = load_scene_xml(xml);
+  SneeSettings s;
+  s.rays_rough = 2000;
+  const CausticMap map = precompute_caustics(*scene, s);
+  ASSERT_FALSE(map.empty());
+  float z_low = 0.0f;
+  for (const CausticBox& b : map.lights()[0].bvh.boxes()) z_low = std::min(z_low, b.lower.z);
+  ASSERT_LT(z_low, -0.01f);  // the padding reaches below the plane
+  for (const float z : {0.5f * z_low, 0.05f}) {
+    RayDifferential rd;
+    rd.ray.o = glm::vec3(0.5f, 0.0f, z);
+    rd.ray.d = glm::vec3(1.0f, 0.0f, 0.0f);
+    SurfaceInteraction si;
+    ASSERT_TRUE(scene->intersect(rd, &si));
+    const ShadingBsdf bsdf = scene->material_of(si.mesh_id).at(si);
+    double sum = 0.0;
+    uint64_t rays = 0;
+    for (int k = 0; k < 4000; ++k) {
+      PathSampler sampler(7, 0, uint64_t(k), SamplerType::Independent, 1);
+      sum += double(luminance(caustic_radiance(*scene, map, s, si, bsdf, sampler, &rays)));
+    }
+    if (z < 0.0f) EXPECT_EQ(sum, 0.0) << "below the mirror";
+    else EXPECT_GT(sum, 0.0) << "above the mirror";
+  }
 }
 
 }  // namespace
