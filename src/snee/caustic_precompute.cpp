@@ -25,6 +25,7 @@ struct RaySource {
   float dist = 0.0f;        // p_s to the light point (∞ for directional)
   glm::vec3 E{0.0f};        // irradiance at p_s on a surface facing the light (W/m²)
   glm::vec3 radiance{0.0f}; // area lights: emitted radiance (selective activation)
+  glm::vec3 point{0.0f};    // the light point (not at infinity)
   bool ok = false;
 };
 
@@ -36,6 +37,7 @@ RaySource sample_source(const Light& light, glm::vec3 p_s, Rng& rng) {
   const CausticLightPoint lp = caustic_light_point(light, area_point);
   if (!lp.ok) return r;
   r.E = caustic_light_term(light, lp, p_s, &r.l, &r.dist);
+  r.point = lp.end.p;
   if (al) r.radiance = area_light_L(*al, lp.n, -r.l);
   r.ok = r.E.x > 0.0f || r.E.y > 0.0f || r.E.z > 0.0f;
   return r;
@@ -79,6 +81,7 @@ struct LobeBox {
 struct TracedRay {
   bool receiver = false;
   glm::vec3 hit{0.0f};
+  glm::vec3 light_point{0.0f};
   float flux = 0.0f;
   float weight = 0.0f;
   float radiance = 0.0f;
@@ -138,6 +141,7 @@ class RayTracer {
       if (m_scene.light_of(hit.mesh_id) >= 0) continue;  // an emitter is no receiver
       t.receiver = true;
       t.hit = ray.o + hit.t * dir;
+      t.light_point = src.point;
       t.flux = flux * w;
     }
   }
@@ -225,13 +229,20 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
     const bool delta = is_delta_light(light);
     const RayTracer tracer(scene, casters, light);
     std::vector<CausticBox> slots(2 * n);  // per caster and lobe; irradiance 0: none
+    const bool shifted = std::holds_alternative<AreaLight>(light);  // light_shifted_box.h
+    std::vector<LightShiftedBox> slot_shift(shifted ? 2 * n : 0);
     tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(n), 64), [&](const tbb::blocked_range<uint32_t>& r) {
       uint64_t local_rays = 0, local_cov = 0, local_out = 0, local_in = 0, local_skipped = 0;
+      std::vector<glm::vec3> light_points[2], hits[2];  // per lobe, reused across triangles
       for (uint32_t c = r.begin(); c != r.end(); ++c) {
         const int count = casters.is_rough(c) ? settings.rays_rough : settings.rays_smooth;
         Rng rng(stream_seed(settings.seed, li, c, 0), c);
         LobeBox lb[2];
         TracedRay traced[2];
+        for (int j = 0; j < 2; ++j) {
+          light_points[j].clear();
+          hits[j].clear();
+        }
         for (int k = 0; k < count; ++k) {
           tracer.trace(c, rng, traced, &local_rays);
           for (int j = 0; j < 2; ++j) {
@@ -245,6 +256,10 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
             lb[j].flux += t.flux;
             lb[j].box.lower = glm::min(lb[j].box.lower, t.hit);
             lb[j].box.upper = glm::max(lb[j].box.upper, t.hit);
+            if (shifted) {
+              light_points[j].push_back(t.light_point);
+              hits[j].push_back(t.hit);
+            }
           }
         }
         for (int j = 0; j < 2; ++j) {
@@ -263,7 +278,11 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
           box.triangle = c;
           box.refracted = j == 1;
           box.prunable = casters.is_rough(c);
-          if (box.irradiance > 0.0f && std::isfinite(box.irradiance)) slots[2 * c + j] = box;
+          if (!(box.irradiance > 0.0f && std::isfinite(box.irradiance))) continue;
+          slots[2 * c + j] = box;
+          if (shifted)
+            slot_shift[2 * c + j] = fit_light_shifted_box(light_points[j].data(), hits[j].data(), hits[j].size(),
+                                                          settings.box_margin, eps);
         }
         // Coverage: independent rays against the finished boxes.
         const int test = std::max(8, count / 8);
@@ -273,8 +292,11 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
           for (int j = 0; j < 2; ++j) {
             if (!traced[j].receiver) continue;
             const CausticBox& box = slots[2 * c + j];
-            if (box.irradiance > 0.0f && box.contains(traced[j].hit)) ++local_in;
-            else ++local_out;
+            if (box.irradiance > 0.0f && box.contains(traced[j].hit) &&
+                (!shifted || slot_shift[2 * c + j].contains(traced[j].hit, traced[j].light_point)))
+              ++local_in;
+            else
+              ++local_out;
           }
         }
       }
@@ -311,8 +333,13 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
     const std::vector<CausticBox>& built = cl.bvh.boxes();
     for (size_t b = 0; b < built.size(); ++b)
       cl.box_of[2 * size_t(built[b].triangle) + (built[b].refracted ? 1 : 0)] = static_cast<int32_t>(b);
+    if (shifted) {
+      cl.shifted.resize(built.size());
+      for (size_t b = 0; b < built.size(); ++b)
+        cl.shifted[b] = slot_shift[2 * size_t(built[b].triangle) + (built[b].refracted ? 1 : 0)];
+    }
     stats.boxes += built.size();
-    stats.bvh_bytes += cl.bvh.bytes() + cl.box_of.size() * sizeof(int32_t);
+    stats.bvh_bytes += cl.bvh.bytes() + cl.box_of.size() * sizeof(int32_t) + cl.shifted.size() * sizeof(LightShiftedBox);
     lights.push_back(std::move(cl));
   }
   stats.rays = rays.load();

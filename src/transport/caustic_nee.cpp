@@ -77,10 +77,12 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
       map.walter()->query(p_v, lp.end, [&](uint32_t caster, bool refract) {
         const CasterTriangle& tri = casters.triangle(caster);
         const glm::vec3 pc = (tri.p[0] + tri.p[1] + tri.p[2]) / 3.0f;
-        if (map.owns(cl.light, caster, p_v, lp.end.towards(pc))) on_candidate(caster, refract, 1.0f);
+        if (map.owns(cl.light, caster, p_v, lp.end.towards(pc), lp.end.p)) on_candidate(caster, refract, 1.0f);
       });
     } else {
       cl.bvh.query(p_v, cl.threshold, [&] { return sampler.next1d(); }, [&](uint32_t box_index, float reach) {
+        // The box holds p_v for some point of the light; this light point's footprint?
+        if (!cl.box_reaches(box_index, p_v, lp.end.p)) return;
         const CausticBox& box = cl.bvh.boxes()[box_index];
         on_candidate(box.triangle, box.refracted, reach);
       });
@@ -116,7 +118,7 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     const glm::vec3 n_s = piece.frame.n;
     if ((glm::dot(-wv, n_s) * glm::dot(l, n_s) < 0.0f) != chosen.refract) continue;
     // Only the paths it owns (a two-sided conductor lit from behind is the path tracer's).
-    if (!map.owns(cl.light, chosen.caster, p_v, l)) continue;
+    if (!map.owns(cl.light, chosen.caster, p_v, l, lp.end.p)) continue;
     // Both visibility segments.
     Ray to_caster;
     to_caster.o = offset_ray_origin(p_v, si.ng, wv);

@@ -363,10 +363,10 @@ TEST(CausticNee, OwnedSmoothPathsAreSharedWithBsdfSampling) {
   const float t = p_v.z / (p_v.z + p_l.z);  // the image source: the path meets z = 0 at p_s
   const glm::vec3 p_s = p_v + t * (glm::vec3(p_l.x, p_l.y, -p_l.z) - p_v);
   const int64_t c = map.casters().index_of(0, 0) >= 0 && map.owns(size_t(light), map.casters().index_of(0, 0), p_v,
-                                                                      glm::normalize(p_l - p_s))
+                                                                      glm::normalize(p_l - p_s), p_l)
                         ? map.casters().index_of(0, 0)
                         : map.casters().index_of(0, 1);
-  ASSERT_TRUE(map.owns(size_t(light), c, p_v, glm::normalize(p_l - p_s)));
+  ASSERT_TRUE(map.owns(size_t(light), c, p_v, glm::normalize(p_l - p_s), p_l));
   PrevVertex prev;
   prev.is_camera = false;
   prev.is_delta = true;

@@ -67,7 +67,7 @@ class PtOwnedOnly {
     if (c < 0 || prev.is_camera || prev.depth != 1 || !is_receiver(scene, prev.mesh_id)) return glm::vec3(0.0f);
     return StandardNee::sum_over_lights(scene, prev, sampler, [&](size_t index, float pmf, glm::vec2 u2) {
       const std::optional<LightSample> ls = m_standard.sample_light(scene, index, pmf, si, u2);
-      if (!ls || bsdf.black || !m_map.owns(index, c, prev.p, ls->wi)) return glm::vec3(0.0f);
+      if (!ls || bsdf.black || !m_map.owns(index, c, prev.p, ls->wi, si.p + ls->wi * ls->dist)) return glm::vec3(0.0f);
       return m_standard.shade(scene, si, bsdf, *ls, pmf, bsdf.eval(si.wo, ls->wi), true,
                               [&] { return bsdf.pdf(si.wo, ls->wi); }, rays);
     });
@@ -76,7 +76,7 @@ class PtOwnedOnly {
                         glm::vec3 p_light, glm::vec3 n_light) const {
     if (prev.is_camera || prev.depth != 2 || !is_receiver(scene, prev.mesh_before)) return 0.0f;
     const int64_t c = m_map.casters().index_of(prev.mesh_id, prev.prim_id);
-    if (!m_map.owns(size_t(light_index), c, prev.p_before, dir)) return 0.0f;
+    if (!m_map.owns(size_t(light_index), c, prev.p_before, dir, p_light)) return 0.0f;
     return m_standard.emission_weight(scene, prev, light_index, dir, p_light, n_light);
   }
 
@@ -360,7 +360,7 @@ class CasterVertexWeights : public ::testing::TestWithParam<int> {
     ASSERT_FALSE(bsdf.black);
     caster = map.casters().index_of(si.mesh_id, si.prim_id);
     ASSERT_GE(caster, 0);
-    ASSERT_TRUE(map.owns(light_a, caster, p_v, glm::normalize(c.a - si.p)));
+    ASSERT_TRUE(map.owns(light_a, caster, p_v, glm::normalize(c.a - si.p), c.a));
     // The receiver vertex the path reached the caster from: a first hit.
     from_receiver.p = p_v;
     from_receiver.wo = glm::vec3(0.0f, 0.0f, c.p_v.z > c.p_s.z ? -1.0f : 1.0f);  // unused at the caster
@@ -443,7 +443,7 @@ TEST_P(CasterVertexWeights, NeeAtTheCasterOfNonOwnedPathsIsTheBase) {
   const CausticNee<StandardNee> snee(standard, standard, map, settings, -1);
   PrevVertex outside = from_receiver;
   outside.p = outside_every_box();
-  ASSERT_FALSE(map.owns(light_a, caster, outside.p, glm::normalize(c.a - si.p)));
+  ASSERT_FALSE(map.owns(light_a, caster, outside.p, glm::normalize(c.a - si.p), c.a));
   PrevVertex camera = from_receiver;
   camera.is_camera = true;
   camera.is_delta = true;

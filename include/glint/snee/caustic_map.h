@@ -10,11 +10,13 @@
 // those paths; the path tracer gives them weight 0 in both of its techniques that make them
 // (next event estimation at the caster point, and the emitter found after BSDF sampling
 // there) and keeps every other path as it was. Both use owns() — the same predicate at the
-// same vertices.
+// same vertices. For area lights the box test is refined by the light point the path leaves
+// from (light_shifted_box.h).
 #pragma once
 
 #include <glint/snee/caster_set.h>
 #include <glint/snee/caustic_bvh.h>
+#include <glint/snee/light_shifted_box.h>
 #include <glint/snee/walter_bvh.h>
 #include <glint/scene_io/snee_settings.h>
 
@@ -37,6 +39,13 @@ struct CausticLight {
   std::vector<uint32_t> facing_index;  // the mesh triangle of each entry
   float facing_area = 0.0f;
   glm::vec3 casters_lower{0.0f}, casters_upper{0.0f};  // the casters' bounding box
+  // Area lights: per box (bvh.boxes() order) its footprint's motion with the light point
+  // (light_shifted_box.h); empty for lights of one point or direction.
+  std::vector<LightShiftedBox> shifted;
+  // Whether box b can light p_v from the light point p_l (boxes of other lights: always).
+  bool box_reaches(size_t b, glm::vec3 p_v, glm::vec3 p_l) const {
+    return shifted.empty() || shifted[b].contains(p_v, p_l);
+  }
   std::optional<AreaLightPoint> sample_point(const AreaLight& emitter, glm::vec2 u) const;
   // The area density sample_point draws the emitter point p (unit geometric normal n, the
   // triangle's winding) with: 1 / facing_area on a facing triangle, else 0.
@@ -75,14 +84,15 @@ class CausticMap {
   void set_walter(WalterBvh walter) { m_walter = std::move(walter); }
 
   // Whether caustic NEE owns the path light_index → caster c → p_v, l the unit direction
-  // from the caster point towards the light. The lobe is refraction iff p_v and l lie on
+  // from the caster point towards the light, p_l the light point (area lights: it must pass
+  // the box's light-shifted test, CausticLight::box_reaches; others: unused). The lobe is refraction iff p_v and l lie on
   // opposite sides of c's base plane; a conductor is lit from the front of it only. p_v's
   // surface must be a receiver: the caller checks.
-  bool owns(size_t light_index, int64_t c, glm::vec3 p_v, glm::vec3 l) const {
-    return owning_lobe(light_index, c, p_v, l) >= 0;
+  bool owns(size_t light_index, int64_t c, glm::vec3 p_v, glm::vec3 l, glm::vec3 p_l) const {
+    return owning_lobe(light_index, c, p_v, l, p_l) >= 0;
   }
   // The lobe of an owned path: 1 refraction, 0 reflection; −1 when caustic NEE does not own it.
-  int owning_lobe(size_t light_index, int64_t c, glm::vec3 p_v, glm::vec3 l) const {
+  int owning_lobe(size_t light_index, int64_t c, glm::vec3 p_v, glm::vec3 l, glm::vec3 p_l) const {
     if (c < 0) return -1;
     const CausticLight* cl = light(light_index);
     if (!cl) return -1;
@@ -92,6 +102,7 @@ class CausticMap {
     if (!m_casters.is_dielectric(static_cast<uint32_t>(c)) && !(side_l > 0.0f && side_v > 0.0f)) return -1;
     const int32_t b = cl->box_of[2 * size_t(c) + (refract ? 1 : 0)];
     if (b < 0 || !cl->bvh.boxes()[static_cast<size_t>(b)].contains(p_v)) return -1;
+    if (!cl->box_reaches(static_cast<size_t>(b), p_v, p_l)) return -1;
     return refract ? 1 : 0;
   }
 

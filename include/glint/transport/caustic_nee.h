@@ -76,7 +76,7 @@ class CausticNee {
     if (!prev.is_camera && prev.depth >= 2 && prev.mesh_before != Hit::kInvalidId &&
         scene.material_of(prev.mesh_before).is_receiver()) {
       const int64_t c = m_map.casters().index_of(prev.mesh_id, prev.prim_id);
-      const int lobe = m_map.owning_lobe(static_cast<size_t>(light_index), c, prev.p_before, dir);
+      const int lobe = m_map.owning_lobe(static_cast<size_t>(light_index), c, prev.p_before, dir, p_light);
       if (lobe >= 0) return owned_emission_weight(scene, prev, static_cast<size_t>(light_index),
                                                   static_cast<uint32_t>(c), lobe == 1, p_light, n_light);
     }
@@ -104,7 +104,7 @@ class CausticNee {
     return StandardNee::sum_over_lights(scene, prev, sampler, [&](size_t index, float pmf, glm::vec2 u2) {
       const std::optional<LightSample> ls = m_standard.sample_light(scene, index, pmf, si, u2);
       if (!ls || bsdf.black) return glm::vec3(0.0f);
-      if (m_map.owns(index, c, prev.p, ls->wi)) return glm::vec3(0.0f);
+      if (m_map.owns(index, c, prev.p, ls->wi, si.p + ls->wi * ls->dist)) return glm::vec3(0.0f);
       return m_standard.shade(scene, si, bsdf, *ls, pmf, bsdf.eval(si.wo, ls->wi), true,
                               [&] { return bsdf.pdf(si.wo, ls->wi); }, rays);
     });
