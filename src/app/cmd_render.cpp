@@ -169,6 +169,9 @@ void print_caustic_summary(const CausticMap& map) {
     std::sort(e.begin(), e.end());
     std::fprintf(stderr, "glint:   light %u: %zu boxes, irradiance median %.4g, max %.4g W/m², pruning threshold T = %.4g W/m²\n",
                  l.light, e.size(), double(e[e.size() / 2]), double(e.back()), double(l.threshold));
+    if (!l.envmap.empty())
+      std::fprintf(stderr, "glint:   light %u (envmap): %zu bright cells, %.4g sr, %.1f%% of its power\n", l.light,
+                   l.envmap.cell_count(), l.envmap.solid_angle(), 100.0 * l.envmap.power_share());
   }
 }
 

@@ -384,6 +384,14 @@ EnvmapLight make_envmap_light(Image image, const glm::mat4& to_world, float scal
   return l;
 }
 
+glm::vec2 envmap_world_to_uv(const glm::mat3& to_world, glm::vec3 d, float* sin_theta) {
+  return envmap_uv(glm::transpose(to_world) * d, sin_theta);
+}
+
+glm::vec3 envmap_uv_to_world(const glm::mat3& to_world, glm::vec2 uv) {
+  return glm::normalize(to_world * envmap_direction(uv));
+}
+
 // ---- sampling & evaluation ---------------------------------------------------------------
 
 std::optional<LightSample> light_sample_li(const Light& light, const LightSampleContext& ctx,

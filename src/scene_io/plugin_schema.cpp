@@ -33,7 +33,7 @@ const std::vector<PluginSpec>& plugin_table() {
         {"snee_rays", K::Int, R::Positive}, {"snee_rays_rough", K::Int, R::Positive},
         {"snee_subdivision", K::Float, R::Positive}, {"snee_max_subdivision", K::Int, R::NonNegative},
         {"snee_margin", K::Float, R::NonNegative}, {"snee_seed", K::Int, R::NonNegative},
-        {"snee_indirect", K::Float, R::Positive}}},
+        {"snee_indirect", K::Float, R::Positive}, {"snee_env_fraction", K::Float, R::NonNegative}}},
       {"shape", "obj",
        {{"filename", K::Path, R::Any, true}, {"to_world", K::Transform}, {"flip_normals", K::Bool}, {"caustics", K::Bool},
         {"face_normals", K::Bool}, {"smooth_normals", K::Bool}}},

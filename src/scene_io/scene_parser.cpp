@@ -655,6 +655,9 @@ class Parser {
     snee.indirect_probability = static_cast<float>(p.props.get_float("snee_indirect", snee.indirect_probability));
     if (snee.indirect_probability > 1.0f)
       fail(src, node, "bad value " + std::to_string(snee.indirect_probability) + " for 'snee_indirect' (a probability, 0 < p <= 1)");
+    snee.env_fraction = static_cast<float>(p.props.get_float("snee_env_fraction", snee.env_fraction));
+    if (snee.env_fraction > 1.0f)
+      fail(src, node, "bad value " + std::to_string(snee.env_fraction) + " for 'snee_env_fraction' (0 to 1)");
     check_unused(p);
   }
 

@@ -31,7 +31,9 @@ glm::vec3 caustic_light_term(const Light& light, const CausticLightPoint& lp, gl
   if (lp.end.at_infinity) {
     *l = lp.end.dir;
     *dist = std::numeric_limits<float>::infinity();
-    return std::get<DirectionalLight>(light).irradiance;
+    if (const auto* dl = std::get_if<DirectionalLight>(&light)) return dl->irradiance;
+    if (!(lp.pdf_dir > 0.0f)) return glm::vec3(0.0f);
+    return light_Le(light, lp.end.dir) / lp.pdf_dir;  // an environment map's direction
   }
   const glm::vec3 d = lp.end.p - p_s;
   const float d2 = glm::dot(d, d);

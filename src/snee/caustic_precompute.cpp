@@ -22,21 +22,24 @@ namespace {
 // point p_s it reaches (the flux per unit area facing it, before the caster's cosine).
 struct RaySource {
   glm::vec3 l{0.0f};        // unit, p_s towards the light
-  float dist = 0.0f;        // p_s to the light point (∞ for directional)
+  float dist = 0.0f;        // p_s to the light point (∞ at infinity)
   glm::vec3 E{0.0f};        // irradiance at p_s on a surface facing the light (W/m²)
-  glm::vec3 radiance{0.0f}; // area lights: emitted radiance (selective activation)
+  glm::vec3 radiance{0.0f}; // area lights, envmaps: emitted radiance (selective activation)
   bool ok = false;
 };
 
-RaySource sample_source(const Light& light, glm::vec3 p_s, Rng& rng) {
+// envmap: an environment map's bright set (its rays come from there alone), else null.
+RaySource sample_source(const Light& light, const EnvmapBrightSet* envmap, glm::vec3 p_s, Rng& rng) {
   RaySource r;
   std::optional<AreaLightPoint> area_point;
   const auto* al = std::get_if<AreaLight>(&light);
   if (al) area_point = sample_area_light_point(*al, glm::vec2(rng.next_float(), rng.next_float()));
-  const CausticLightPoint lp = caustic_light_point(light, area_point);
+  const CausticLightPoint lp = envmap ? envmap->light_point(glm::vec2(rng.next_float(), rng.next_float()))
+                                      : caustic_light_point(light, area_point);
   if (!lp.ok) return r;
   r.E = caustic_light_term(light, lp, p_s, &r.l, &r.dist);
   if (al) r.radiance = area_light_L(*al, lp.n, -r.l);
+  if (envmap) r.radiance = light_Le(light, r.l);
   r.ok = r.E.x > 0.0f || r.E.y > 0.0f || r.E.z > 0.0f;
   return r;
 }
@@ -88,8 +91,8 @@ struct TracedRay {
 // One ray of triangle c's lobe: light → uniform point → microfacet → first hit.
 class RayTracer {
  public:
-  RayTracer(const Scene& scene, const CasterSet& casters, const Light& light)
-      : m_scene(scene), m_casters(casters), m_light(light) {}
+  RayTracer(const Scene& scene, const CasterSet& casters, const Light& light, const EnvmapBrightSet* envmap)
+      : m_scene(scene), m_casters(casters), m_light(light), m_envmap(envmap) {}
 
   // Traces both lobes (the reflection always, the refraction for dielectrics) of one ray.
   void trace(uint32_t c, Rng& rng, TracedRay out[2], uint64_t* rays) const {
@@ -97,7 +100,7 @@ class RayTracer {
     const CasterTriangle& tri = m_casters.triangle(c);
     const glm::vec2 b = sample_uniform_triangle(glm::vec2(rng.next_float(), rng.next_float()));
     const glm::vec3 p_s = tri.p[0] + b.x * (tri.p[1] - tri.p[0]) + b.y * (tri.p[2] - tri.p[0]);
-    const RaySource src = sample_source(m_light, p_s, rng);
+    const RaySource src = sample_source(m_light, m_envmap, p_s, rng);
     if (!src.ok) return;
     const glm::vec3 n = tri.frame.n;
     const float cos_s = std::abs(glm::dot(n, src.l));
@@ -146,6 +149,7 @@ class RayTracer {
   const Scene& m_scene;
   const CasterSet& m_casters;
   const Light& m_light;
+  const EnvmapBrightSet* m_envmap;
 };
 
 bool is_delta_light(const Light& light) {
@@ -193,7 +197,8 @@ void set_facing_triangles(const AreaLight& light, glm::vec3 lower, glm::vec3 upp
 
 bool is_caustic_light(const Light& light) {
   return std::holds_alternative<PointLight>(light) || std::holds_alternative<SpotLight>(light) ||
-         std::holds_alternative<DirectionalLight>(light) || std::holds_alternative<AreaLight>(light);
+         std::holds_alternative<DirectionalLight>(light) || std::holds_alternative<AreaLight>(light) ||
+         std::holds_alternative<EnvmapLight>(light);
 }
 
 CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
@@ -223,7 +228,13 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
   for (size_t li : caustic_lights) {
     const Light& light = scene.lights()[li];
     const bool delta = is_delta_light(light);
-    const RayTracer tracer(scene, casters, light);
+    // An environment map lights caustics from its bright set alone (caustic_envmap.h).
+    EnvmapBrightSet envmap;
+    if (const auto* el = std::get_if<EnvmapLight>(&light)) {
+      envmap = EnvmapBrightSet(*el, settings.env_fraction);
+      if (envmap.empty()) continue;
+    }
+    const RayTracer tracer(scene, casters, light, envmap.empty() ? nullptr : &envmap);
     std::vector<CausticBox> slots(2 * n);  // per caster and lobe; irradiance 0: none
     tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(n), 64), [&](const tbb::blocked_range<uint32_t>& r) {
       uint64_t local_rays = 0, local_cov = 0, local_out = 0, local_in = 0, local_skipped = 0;
@@ -289,6 +300,7 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
     CausticLight cl;
     cl.light = static_cast<uint32_t>(li);
     if (const auto* al = std::get_if<AreaLight>(&light)) set_facing_triangles(*al, casters_lower, casters_upper, &cl);
+    cl.envmap = std::move(envmap);
     cl.box_of.assign(2 * n, -1);
     std::vector<CausticBox> boxes;
     double flux = 0.0;

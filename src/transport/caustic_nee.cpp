@@ -33,7 +33,8 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     const Light& light = scene.lights()[cl.light];
     std::optional<AreaLightPoint> area_point;
     if (const auto* al = std::get_if<AreaLight>(&light)) area_point = cl.sample_point(*al, sampler.next2d());
-    const CausticLightPoint lp = caustic_light_point(light, area_point);
+    const CausticLightPoint lp =
+        cl.envmap.empty() ? caustic_light_point(light, area_point) : cl.envmap.light_point(sampler.next2d());
     if (!lp.ok) continue;
     if (stats) ++stats->queries;
     ChosenPiece chosen;

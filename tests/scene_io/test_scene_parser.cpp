@@ -293,6 +293,8 @@ TEST(SceneParserErrors, BadValues) {
   expect_error(path("<integer name=\"snee_max_subdivision\" value=\"25\"/>"), "err.xml:2",
                "bad value 25 for 'snee_max_subdivision' (0 to 20)");
   expect_error(path("<float name=\"snee_indirect\" value=\"2\"/>"), "err.xml:2", "for 'snee_indirect'");
+  expect_error(path("<float name=\"snee_env_fraction\" value=\"1.5\"/>"), "err.xml:2", "for 'snee_env_fraction' (0 to 1)");
+  expect_error(path("<float name=\"snee_env_fraction\" value=\"-0.1\"/>"), "err.xml:3", "for 'snee_env_fraction'");
   expect_error(path("<integer name=\"snee_rays\" value=\"0\"/>"), "err.xml:3", "bad value 0 for 'snee_rays'");
   expect_error(path("<string name=\"snee_pruning\" value=\"fast\"/>"), "err.xml:3", "expected one of stochastic|walter");
   expect_error(sphere("<boolean name=\"caustics\" value=\"maybe\"/>"), "err.xml:3", "expected true or false");

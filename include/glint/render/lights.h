@@ -138,6 +138,11 @@ struct EnvmapLight {
 // rotation (times a uniform scale, which is removed). Channels beyond RGB are dropped.
 EnvmapLight make_envmap_light(Image image, const glm::mat4& to_world, float scale,
                               const std::string& what);
+// The lat-long coordinates (u, v) ∈ [0,1)² of the unit world direction d of an environment
+// map with rotation to_world (the convention above; light_Le and light_pdf_li look d up at
+// exactly these), *sin_theta its sin θ; and the unit world direction of (u, v).
+glm::vec2 envmap_world_to_uv(const glm::mat3& to_world, glm::vec3 d, float* sin_theta);
+glm::vec3 envmap_uv_to_world(const glm::mat3& to_world, glm::vec2 uv);
 
 using Light = std::variant<PointLight, SpotLight, AreaLight, DirectionalLight, ConstantLight,
                            EnvmapLight>;

@@ -29,6 +29,12 @@ struct SneeSettings {
   // this way are made up for by weighting the others 1/p (a Russian roulette on the query),
   // so the expectation is unchanged.
   float indirect_probability = 0.25f;
+  // Environment maps (`snee_env_fraction`): a texel whose luminance is at least this
+  // fraction of the map's brightest is bright; the bright texels' directions (with the ring
+  // of cells their bilinear reconstruction reaches) are caustic NEE's light, the rest of the
+  // sphere stays with the path tracer (snee/caustic_envmap.h). In [0, 1]; 0: every direction
+  // with radiance.
+  float env_fraction = 0.01f;
   int rays_smooth = 500;             // precomputation rays per smooth caster triangle
   int rays_rough = 2000;             // … per rough one (sampling microfacet normals)
   // Subdivision (paper §4.6): a triangle closer than N × its size to p_v or the light point

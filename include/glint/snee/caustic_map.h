@@ -6,7 +6,9 @@
 // Ownership (docs/method.md §11, "Partition"): a path light → caster triangle c → receiver
 // point p_v belongs to caustic NEE iff the light has a caustic BVH, p_v lies on a receiver
 // (Material::is_receiver) inside the box of (light, c, lobe), the lobe being refraction iff
-// the light and p_v are on opposite sides of c's base plane (conductors: both in front). Caustic NEE samples exactly
+// the light and p_v are on opposite sides of c's base plane (conductors: both in front), and —
+// for an environment map — the direction towards the light lies in its bright set
+// (caustic_envmap.h). Caustic NEE samples exactly
 // those paths; the path tracer gives them weight 0 in both of its techniques that make them
 // (next event estimation at the caster point, and the emitter found after BSDF sampling
 // there) and keeps every other path as it was. Both use owns() — the same predicate at the
@@ -15,6 +17,7 @@
 
 #include <glint/snee/caster_set.h>
 #include <glint/snee/caustic_bvh.h>
+#include <glint/snee/caustic_envmap.h>
 #include <glint/snee/walter_bvh.h>
 #include <glint/scene_io/snee_settings.h>
 
@@ -37,6 +40,8 @@ struct CausticLight {
   std::vector<uint32_t> facing_index;  // the mesh triangle of each entry
   float facing_area = 0.0f;
   std::optional<AreaLightPoint> sample_point(const AreaLight& emitter, glm::vec2 u) const;
+  // Environment maps: the bright directions, caustic NEE's share of the map (empty otherwise).
+  EnvmapBrightSet envmap;
 };
 
 struct CausticPrecomputeStats {
@@ -78,6 +83,7 @@ class CausticMap {
     if (c < 0) return false;
     const CausticLight* cl = light(light_index);
     if (!cl) return false;
+    if (!cl->envmap.empty() && !cl->envmap.contains(l)) return false;  // a dim envmap direction
     const CasterTriangle& tri = m_casters.triangle(static_cast<uint32_t>(c));
     const float side_v = glm::dot(p_v - tri.p[0], tri.frame.n), side_l = glm::dot(l, tri.frame.n);
     const bool refract = side_v * side_l < 0.0f;

@@ -39,6 +39,7 @@ struct CausticQueryStats {
 // reservoir sampling, one point sampled in it, both visibility segments traced, weighted by
 //     f_v |v·n_v| · τ(p_s) · L_l / (p_s · p_Δ · Q)                               (Eq. 17)
 // (smooth casters: τ/p_s is the linearised value X). Without the path throughput.
+// An environment map's light point is a direction of its bright set (snee/caustic_envmap.h).
 glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const SneeSettings& settings,
                            const SurfaceInteraction& si, const ShadingBsdf& bsdf,
                            PathSampler& sampler, uint64_t* rays, CausticQueryStats* stats = nullptr);
