@@ -5,8 +5,9 @@
      and the walls. The sun is a sphere of 1° angular radius (-D sun=sphere, the default,
      which the path tracer reaches from under the water, as fireflies) or a directional
      emitter of the same irradiance (-D sun=directional: a delta light the path tracer cannot
-     reach through the water, so only the sky lights what lies under it); pool/sun-*.xml. A weak
-     constant sky. -D water_res=950 gives the 1.8M-triangle water. -->
+     reach through the water, so only the sky lights what lies under it) or the sun of
+     textures/sky.exr with its sky (-D sun=envmap: caustic NEE takes the sun's texels);
+     pool/sun-*.xml. A weak constant sky. -D water_res=950 gives the 1.8M-triangle water. -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
     <default name="res" value="320"/>

@@ -129,9 +129,11 @@ TEST(CausticEnvmap, SampledDirectionsFollowTheDensity) {
   }
 }
 
-// The sun blob's scene: a rough silver mirror (1 × 1, y = 0) on a diffuse floor; the sun at
-// 30° elevation towards +x reflects up and to −x onto a diffuse ceiling (y = 1, x < −0.5,
-// facing down) that sees neither the sun nor the sky directly; the camera looks up at it.
+// The sun blob's scene: a rough silver mirror (1 × 1, y = 0) on a diffuse floor; the sun,
+// 28° high towards +x, reflects up and towards −x onto a diffuse ceiling (y = 1, x < −0.5,
+// facing down), which sees the sun and the sky only through the mirror (directly: the floor
+// and the map's dim ground); the camera looks up at it. The sky is bright enough that its
+// light through the mirror (the path tracer's) is a few per cent of the image.
 struct SunScene {
   std::unique_ptr<Scene> scene;
   size_t envmap = 0;  // its light index

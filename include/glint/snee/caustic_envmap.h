@@ -9,9 +9,10 @@
 // texel lights the directions of the 3×3 cells around its own: the bright set is the bright
 // texels' cells dilated by one cell (x wraps, y clamps), less the cells whose radiance is 0.
 //
-// Directions are drawn over the bright set only: a cell with probability ∝ ∫_cell L dω (the
-// bilinear reconstruction's integral over the cell in (u, v) — weights 1/8, 6/8, 1/8 per
-// axis — times the cell's solid angle), then uniformly in solid angle within it; the density
+// Directions are drawn over the bright set only: a cell with probability ∝ ∫_cell L dω (taken
+// as the bilinear reconstruction's mean over the cell in (u, v) — texels x−1, x, x+1 weigh
+// 1/8, 6/8, 1/8 per axis — times the cell's solid angle), then uniformly in solid angle
+// within it; the density
 // p_ω is P(cell)/Ω(cell), constant over a cell, 0 outside the set. contains(), pdf() and
 // sample() decide membership through the same cell_of(), so the directions caustic NEE
 // samples are exactly the ones CausticMap::owns gives it.
