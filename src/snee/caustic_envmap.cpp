@@ -47,7 +47,7 @@ EnvmapBrightSet::EnvmapBrightSet(const EnvmapLight& light, float fraction) {
   // per axis the texels x−1, x, x+1 weigh 1/8, 6/8, 1/8 (clamping rows reproduces the
   // lookup's constant half-cells at the poles).
   constexpr double kWeight[3] = {0.125, 0.75, 0.125};
-  double total = 0.0, bright = 0.0;
+  double total = 0.0;
   std::vector<float> values;
   for (int y = 0; y < h; ++y) {
     const double omega = cell_solid_angle(y, w, h);
@@ -61,19 +61,38 @@ EnvmapBrightSet::EnvmapBrightSet(const EnvmapLight& light, float fraction) {
       const double value = mean * omega;
       total += value;
       const size_t cell = size_t(y) * size_t(w) + size_t(x);
-      if (!marked[cell] || !(value > 0.0)) continue;
+      if (!marked[cell] || !(static_cast<float>(value) > 0.0f)) continue;
       m_cells.push_back(static_cast<uint32_t>(cell));
       values.push_back(static_cast<float>(value));
-      bright += value;
-      m_solid_angle += omega;
     }
   }
+  // The densities; a cell whose probability rounds to 0 would be owned and never sampled:
+  // it goes back to the path tracer (the others' probabilities only grow: one more pass).
+  while (!m_cells.empty()) {
+    m_choice = Distribution1D(values);
+    m_density.resize(m_cells.size());
+    size_t kept = 0;
+    for (size_t k = 0; k < m_cells.size(); ++k) {
+      const double density =
+          double(m_choice.pmf(k)) / cell_solid_angle(int(m_cells[k] / uint32_t(w)), w, h);
+      if (!(static_cast<float>(density) > 0.0f) || !std::isfinite(static_cast<float>(density))) continue;
+      m_cells[kept] = m_cells[k];
+      values[kept] = values[k];
+      m_density[kept] = static_cast<float>(density);
+      ++kept;
+    }
+    if (kept == m_cells.size()) break;
+    m_cells.resize(kept);
+    values.resize(kept);
+    m_density.resize(kept);
+  }
   if (m_cells.empty()) return;
+  double bright = 0.0;
+  for (size_t k = 0; k < m_cells.size(); ++k) {
+    bright += double(values[k]);
+    m_solid_angle += cell_solid_angle(int(m_cells[k] / uint32_t(w)), w, h);
+  }
   m_power_share = total > 0.0 ? bright / total : 0.0;
-  m_choice = Distribution1D(values);
-  m_density.resize(m_cells.size());
-  for (size_t k = 0; k < m_cells.size(); ++k)
-    m_density[k] = static_cast<float>(double(m_choice.pmf(k)) / cell_solid_angle(int(m_cells[k] / uint32_t(w)), w, h));
 }
 
 uint32_t EnvmapBrightSet::cell_of(glm::vec3 d) const {

@@ -72,6 +72,18 @@ TEST(CausticEnvmap, BrightSetIsTheBrightTexelsAndTheirBilinearRing) {
   // The fraction decides: the sky (0.2 of a 400 sun) joins below 5e-4.
   EXPECT_EQ(EnvmapBrightSet(env, 1e-4f).cell_count(), size_t(w) * size_t(h));
   EXPECT_EQ(EnvmapBrightSet(env, 1.0f).cell_count(), 9u);
+
+  // Every direction with radiance at fraction 0, but a cell whose probability rounds to 0
+  // (1e-50 of the sun's) is left to the path tracer rather than owned and never drawn.
+  Image faint = sky_image(w, h, 0.0f, 0.0f, 1e30f, 20, 20, 5, 5);
+  faint.at(6, 10, 1) = 1e-20f;
+  const EnvmapLight env2 = make_envmap_light(faint, tilted(), 1.0f, "t");
+  const EnvmapBrightSet all(env2, 0.0f);
+  EXPECT_EQ(all.cell_count(), 9u);
+  const glm::vec3 d_faint = texel_direction(env2.to_world, w, h, 6.5f, 10.5f);
+  EXPECT_GT(luminance(light_Le(Light(env2), d_faint)), 0.0f);
+  EXPECT_FALSE(all.contains(d_faint));
+  EXPECT_TRUE(all.contains(texel_direction(env2.to_world, w, h, 20.5f, 5.5f)));
 }
 
 // The density integrates to 1 over the sphere, sample() returns pdf() of its direction, and

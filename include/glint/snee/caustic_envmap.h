@@ -12,10 +12,9 @@
 // Directions are drawn over the bright set only: a cell with probability ∝ ∫_cell L dω (taken
 // as the bilinear reconstruction's mean over the cell in (u, v) — texels x−1, x, x+1 weigh
 // 1/8, 6/8, 1/8 per axis — times the cell's solid angle), then uniformly in solid angle
-// within it; the density
-// p_ω is P(cell)/Ω(cell), constant over a cell, 0 outside the set. contains(), pdf() and
-// sample() decide membership through the same cell_of(), so the directions caustic NEE
-// samples are exactly the ones CausticMap::owns gives it.
+// within it; the density p_ω is P(cell)/Ω(cell), constant over a cell, 0 outside the set.
+// contains(), pdf() and sample() decide membership through the same cell_of(), so the
+// directions caustic NEE samples are exactly the ones CausticMap::owns gives it.
 #pragma once
 
 #include <glint/core/sampling.h>

@@ -26,8 +26,8 @@ CausticLightPoint caustic_light_point(const Light& light, const std::optional<Ar
 
 // L_l / p_l at the caster point p_s (RGB): I/r² for a point light (spot: times its falloff),
 // the irradiance for a directional light, L_e |n_l·l| / (r² pdf_area) for an area light's
-// point (0 from its back), L_env(l) / pdf_dir for an environment map's direction. *l: the unit direction p_s → light, *dist: its distance (∞ at
-// infinity).
+// point (0 from its back), L_env(l) / pdf_dir for an environment map's direction. *l: the
+// unit direction p_s → light, *dist: its distance (∞ at infinity).
 glm::vec3 caustic_light_term(const Light& light, const CausticLightPoint& lp, glm::vec3 p_s, glm::vec3* l,
                              float* dist);
 
