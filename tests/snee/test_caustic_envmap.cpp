@@ -9,6 +9,7 @@
 #include "support/chi2.h"
 #include "support/estimate.h"
 #include "support/render.h"
+#include "support/snee_agreement.h"
 #include "support/scratch.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -260,48 +261,8 @@ TEST(CausticEnvmap, RoughMirrorUnderASunAgreesWithThePathTracer) {
   const SneeSettings settings = sun_settings();
   const CausticMap map = precompute_caustics(*s.scene, settings);
   ASSERT_NE(map.light(s.envmap), nullptr);
-  constexpr int kSeeds = 8, kBlocks = 4;
-  test::MeanEstimator<> diff[kBlocks * kBlocks], total_diff;
-  double total_pt = 0.0, total_snee = 0.0;
-  for (int seed = 0; seed < kSeeds; ++seed) {
-    // The path tracer's caustic through the mirror is the noisier (and 30× cheaper) estimate.
-    RenderOptions o;
-    o.spp = 2048;
-    o.seed = uint64_t(seed) + 1;
-    const Image pt = render(*s.scene, o).film.develop();
-    o.spp = 128;
-    o.caustics = &map;
-    o.snee = settings;
-    o.seed = uint64_t(seed) + 1001;
-    const Image sn = render(*s.scene, o).film.develop();
-    double block[2][kBlocks * kBlocks] = {};
-    for (int y = 0; y < pt.height; ++y)
-      for (int x = 0; x < pt.width; ++x) {
-        const int b = (y * kBlocks / pt.height) * kBlocks + x * kBlocks / pt.width;
-        for (int c = 0; c < 3; ++c) {
-          block[0][b] += pt.at(x, y, c);
-          block[1][b] += sn.at(x, y, c);
-        }
-      }
-    double seed_diff = 0.0;
-    for (int b = 0; b < kBlocks * kBlocks; ++b) {
-      diff[b].add(block[1][b] - block[0][b]);
-      seed_diff += block[1][b] - block[0][b];
-      total_pt += block[0][b];
-      total_snee += block[1][b];
-    }
-    total_diff.add(seed_diff);
-  }
-  const test::Estimate<> total = total_diff.estimate(test::StderrDivisor::NMinus1);
-  std::printf("envmap sun: PT + caustic NEE − PT = %.4g ± %.4g of %.4g per image\n", total.mean, total.stderr_,
-              total_pt / kSeeds);
-  EXPECT_LT(std::abs(total.mean), 4.0 * total.stderr_);
-  for (int b = 0; b < kBlocks * kBlocks; ++b) {
-    const test::Estimate<> e = diff[b].estimate(test::StderrDivisor::NMinus1);
-    EXPECT_LT(std::abs(e.mean), 4.0 * e.stderr_ + 1e-9) << "block " << b;
-  }
-  std::printf("envmap sun: PT + caustic NEE / PT = %.4f\n", total_snee / total_pt);
-  EXPECT_NEAR(total_snee / total_pt, 1.0, 0.01);
+  // The path tracer's caustic through the mirror is the noisier (and 30× cheaper) estimate.
+  const double total_pt = test::expect_snee_agrees_with_pt(*s.scene, map, settings, 8, 2048, 128, 0.01);
 
   // Caustic NEE alone at ceiling points under the camera against the whole image's mean.
   test::MeanEstimator<> snee_part;
@@ -319,7 +280,7 @@ TEST(CausticEnvmap, RoughMirrorUnderASunAgreesWithThePathTracer) {
       snee_part.add(double(L.x + L.y + L.z));
     }
   }
-  const double pixel_mean = total_pt / kSeeds / double(16 * 16);
+  const double pixel_mean = total_pt / double(16 * 16);
   std::printf("envmap sun: caustic NEE's radiance %.4g against the image's mean %.4g\n", snee_part.estimate().mean,
               pixel_mean);
   EXPECT_GT(snee_part.estimate().mean, 0.2 * pixel_mean);

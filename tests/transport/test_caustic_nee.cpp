@@ -8,6 +8,7 @@
 
 #include "support/estimate.h"
 #include "support/render.h"
+#include "support/snee_agreement.h"
 
 #include <gtest/gtest.h>
 
@@ -218,65 +219,13 @@ TEST(CausticNee, OwnedPathsHaveEmissionWeightZero) {
   EXPECT_GT(snee.emission_weight(*scene, prev, light, glm::vec3(0, 0, 1), glm::vec3(0, 0, 0.55f), glm::vec3(0, 0, -1)), 0.0f);
 }
 
-// PT + caustic NEE against PT on the scene's image over `seeds` independent renders of each:
-// 4 × 4 block sums and the total agree (z-tests, each mean's standard error over the seeds),
-// the total within energy_tol. The path tracer takes spp_pt samples, many more than caustic
-// NEE's spp_snee: caustic paths from a small light are rare and heavy-tailed for it, and
-// with too few its typical mean falls short and its spread is underestimated.
-void expect_snee_agrees_with_pt(const Scene& scene, const CausticMap& map, const SneeSettings& s, int seeds,
-                                int spp_pt, int spp_snee, double energy_tol) {
-  constexpr int kBlocks = 4;
-  // [0] PT, [1] PT + caustic NEE: per seed, the RGB sums of each block and of the image.
-  test::MeanEstimator<> blocks[2][kBlocks * kBlocks], totals[2];
-  for (int seed = 0; seed < seeds; ++seed) {
-    RenderOptions o;
-    o.spp = spp_pt;
-    o.seed = uint64_t(seed) + 1;
-    const Image pt = render(scene, o).film.develop();
-    o.spp = spp_snee;
-    o.caustics = &map;
-    o.snee = s;
-    o.seed = uint64_t(seed) + 1001;
-    const Image sn = render(scene, o).film.develop();
-    double block[2][kBlocks * kBlocks] = {};
-    for (int y = 0; y < pt.height; ++y)
-      for (int x = 0; x < pt.width; ++x) {
-        const int b = (y * kBlocks / pt.height) * kBlocks + x * kBlocks / pt.width;
-        for (int c = 0; c < 3; ++c) {
-          block[0][b] += pt.at(x, y, c);
-          block[1][b] += sn.at(x, y, c);
-        }
-      }
-    for (int k = 0; k < 2; ++k) {
-      double total = 0.0;
-      for (int b = 0; b < kBlocks * kBlocks; ++b) {
-        blocks[k][b].add(block[k][b]);
-        total += block[k][b];
-      }
-      totals[k].add(total);
-    }
-  }
-  // z of PT + caustic NEE against PT, each mean's standard error over the seeds.
-  auto z_of = [](const test::MeanEstimator<>& pt, const test::MeanEstimator<>& sn) {
-    const test::Estimate<> a = pt.estimate(test::StderrDivisor::NMinus1), b = sn.estimate(test::StderrDivisor::NMinus1);
-    return (b.mean - a.mean) / std::sqrt(a.stderr_ * a.stderr_ + b.stderr_ * b.stderr_);
-  };
-  double max_z = 0.0, mean_z2 = 0.0;
-  for (int b = 0; b < kBlocks * kBlocks; ++b) {
-    const double z = z_of(blocks[0][b], blocks[1][b]);
-    EXPECT_LT(std::abs(z), 4.5) << "block " << b;  // t with 15 degrees of freedom (16 seeds): p ≈ 4e-4
-    max_z = std::max(max_z, std::abs(z));
-    mean_z2 += z * z / (kBlocks * kBlocks);
-  }
-  const test::Estimate<> pt = totals[0].estimate(test::StderrDivisor::NMinus1),
-                         sn = totals[1].estimate(test::StderrDivisor::NMinus1);
-  const double z_total = z_of(totals[0], totals[1]);
-  std::printf("blocks: max |z| %.2f, mean z² %.2f; total PT %.6g ± %.3f%%, PT + SNEE %.6g ± %.3f%%, "
-              "ratio %.5f (z %.2f)\n", max_z, mean_z2, pt.mean, 100.0 * pt.stderr_ / pt.mean, sn.mean,
-              100.0 * sn.stderr_ / sn.mean, sn.mean / pt.mean, z_total);
-  EXPECT_LT(mean_z2, 2.5);
-  EXPECT_LT(std::abs(z_total), 4.0);
-  EXPECT_NEAR(sn.mean / pt.mean, 1.0, energy_tol);
+// The receiver of the caster tests: a diffuse wall (albedo 0.8) at x = 1.5 facing −x, and a
+// sphere light of the given radius and radiance at (−1, y, 1).
+std::string wall_and_sphere_light(const std::string& radius, const std::string& y, const std::string& radiance) {
+  return "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"1.5\"/><rotate y=\"1\" angle=\"-90\"/>"
+         "<translate x=\"1.5\" z=\"1\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
+         "<shape type=\"sphere\"><float name=\"radius\" value=\"" + radius + "\"/><point name=\"center\" x=\"-1\" y=\"" + y +
+         "\" z=\"1\"/><emitter type=\"area\"><rgb name=\"radiance\" value=\"" + radiance + "\"/></emitter></shape>\n";
 }
 
 // PT + caustic NEE converges to PT on a rough caster (area light: the path tracer samples
@@ -290,11 +239,8 @@ TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
   // A rough silver mirror in z = 0 lit from the side, its caustic on a wall at x = 1.5.
   const std::string body =
       "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"0.5\"/></transform>"
-      "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.15\"/><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n"
-      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"1.5\"/><rotate y=\"1\" angle=\"-90\"/>"
-      "<translate x=\"1.5\" z=\"1\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
-      "<shape type=\"sphere\"><float name=\"radius\" value=\"0.1\"/><point name=\"center\" x=\"-1\" y=\"0\" z=\"1\"/>"
-      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"30\"/></emitter></shape>\n";
+      "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.15\"/><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n" +
+      wall_and_sphere_light("0.1", "0", "30");
   const std::string xml = test::scene_xml(body, "-1.2, 0.3, 1.3", "1.5, 0, 1.2", 16, 16, 60, 4, "box", "0, 0, 1");
   SceneDesc desc = parse_scene_string(xml, GLINT_SOURCE_DIR "/tests/data/scenes", {}, "rough.xml");
   const auto scene = Scene::load(desc);
@@ -302,7 +248,7 @@ TEST(CausticNee, RoughCasterAgreesWithThePathTracer) {
   s.rays_rough = 256;
   const CausticMap map = precompute_caustics(*scene, s);
   ASSERT_FALSE(map.empty());
-  expect_snee_agrees_with_pt(*scene, map, s, 16, 1024, 32, 0.005);
+  test::expect_snee_agrees_with_pt(*scene, map, s, 16, 1024, 32, 0.005);
 }
 
 }  // namespace
@@ -324,12 +270,8 @@ TEST(CausticNee, SmoothCasterUnderAnAreaLightAgreesWithThePathTracer) {
     const std::string body =
         "<shape type=\"waves\"><integer name=\"resolution\" value=\"24\"/><float name=\"slope\" value=\"0.12\"/>"
         "<float name=\"wavelength\" value=\"0.6\"/><transform name=\"to_world\"><scale value=\"0.5\"/></transform>"
-        "<bsdf type=\"conductor\"><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n"
-        "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"1.5\"/><rotate y=\"1\" angle=\"-90\"/>"
-        "<translate x=\"1.5\" z=\"1\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n"
-        "<shape type=\"sphere\"><float name=\"radius\" value=\"" + std::string(radius) +
-        "\"/><point name=\"center\" x=\"-1\" y=\"" + std::string(y) + "\" z=\"1\"/>"
-        "<emitter type=\"area\"><rgb name=\"radiance\" value=\"10\"/></emitter></shape>\n";
+        "<bsdf type=\"conductor\"><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n" +
+        wall_and_sphere_light(radius, y, "10");
     const std::string xml = test::scene_xml(body, "-1.2, 0.3, 1.3", "1.5, 0, 1.2", 16, 16, 60, 4, "box", "0, 0, 1");
     const auto scene = test::load_scene_xml(xml);
     SneeSettings s;
@@ -337,7 +279,7 @@ TEST(CausticNee, SmoothCasterUnderAnAreaLightAgreesWithThePathTracer) {
     const CausticMap map = precompute_caustics(*scene, s);
     ASSERT_FALSE(map.empty());
     std::printf("[ snee+pt  ] sphere light of radius %s\n", radius);
-    expect_snee_agrees_with_pt(*scene, map, s, 16, 512, 64, 0.02);
+    test::expect_snee_agrees_with_pt(*scene, map, s, 16, 512, 64, 0.02);
   }
 }
 
@@ -437,6 +379,52 @@ TEST(CausticNee, TwoSidedConductorLitFromBehindIsThePathTracers) {
     if (z < 0.0f) EXPECT_EQ(sum, 0.0) << "below the mirror";
     else EXPECT_GT(sum, 0.0) << "above the mirror";
   }
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+// Queries after a diffuse bounce are made with probability snee_indirect and weighted by its
+// inverse (a Russian roulette on the technique): the image's expectation must not depend on
+// it. A rough mirror throws its caustic on a wall; the camera sees a ceiling lit by that wall
+// (receivers after a diffuse bounce) and by the mirror directly.
+TEST(CausticNee, IndirectQueryProbabilityKeepsTheMean) {
+  const std::string body =
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"0.5\"/></transform>"
+      "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.15\"/><string name=\"material\" value=\"Ag\"/></bsdf></shape>\n"
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"2\"/><rotate x=\"1\" angle=\"180\"/>"
+      "<translate z=\"2.2\"/></transform><bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8\"/></bsdf></shape>\n" +
+      wall_and_sphere_light("0.1", "0", "30");
+  const std::string xml = test::scene_xml(body, "0.2, 0, 0.3", "0.4, 0, 2.2", 16, 16, 70, 5, "box", "1, 0, 0");
+  const auto scene = test::load_scene_xml(xml);
+  SneeSettings s;
+  s.rays_rough = 256;
+  const CausticMap map = precompute_caustics(*scene, s);
+  ASSERT_FALSE(map.empty());
+  test::MeanEstimator<> totals[2];
+  for (int seed = 0; seed < 8; ++seed)
+    for (int k = 0; k < 2; ++k) {
+      RenderOptions o;
+      o.spp = 16;
+      o.seed = uint64_t(seed) + 1 + 1000 * uint64_t(k);
+      o.caustics = &map;
+      o.snee = s;
+      o.snee.indirect_probability = k == 0 ? 1.0f : 0.25f;
+      const Image im = render(*scene, o).film.develop();
+      double total = 0.0;
+      for (float v : im.pixels) total += double(v);
+      totals[k].add(total);
+    }
+  const test::Estimate<> a = totals[0].estimate(test::StderrDivisor::NMinus1),
+                         b = totals[1].estimate(test::StderrDivisor::NMinus1);
+  const double z = (b.mean - a.mean) / std::sqrt(a.stderr_ * a.stderr_ + b.stderr_ * b.stderr_);
+  std::printf("[ indirect ] p = 1: %.5g ± %.2f%%, p = 0.25: %.5g ± %.2f%% (z %.2f)\n", a.mean,
+              100.0 * a.stderr_ / a.mean, b.mean, 100.0 * b.stderr_ / b.mean, z);
+  EXPECT_LT(std::abs(z), 4.0);
+  EXPECT_NEAR(b.mean / a.mean, 1.0, 0.02);
 }
 
 }  // namespace
