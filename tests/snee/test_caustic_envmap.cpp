@@ -227,17 +227,8 @@ TEST(CausticEnvmap, DimDirectionsStayWithThePathTracer) {
 
   const StandardNee standard;
   const CausticNee<StandardNee> snee(standard, standard, map, settings, -1);
-  PrevVertex prev;
-  prev.is_camera = false;
-  prev.is_delta = false;
-  prev.depth = 2;
-  prev.mesh_id = map.casters().mesh_of(box.triangle);
-  prev.prim_id = map.casters().prim_of(box.triangle);
-  prev.mesh_before = 2;  // the ceiling
+  const PrevVertex prev = test::caster_vertex(map, box, 2 /* the ceiling */, glm::vec3(0.0f), p_v);
   ASSERT_TRUE(s.scene->material_of(prev.mesh_before).is_receiver());
-  prev.p = glm::vec3(0.0f);
-  prev.p_before = p_v;
-  prev.pdf = 1.0f;
   const int li = static_cast<int>(s.envmap);
   EXPECT_EQ(snee.emission_weight(*s.scene, prev, li, sun, glm::vec3(0.0f), glm::vec3(0.0f)), 0.0f);
   for (const glm::vec3& d : {outside, sky})

@@ -1,9 +1,11 @@
-// tests/support/snee_agreement.h — PT + caustic NEE against PT on a whole image: the check
-// that caustic NEE's partition with the path tracer keeps the expectation.
+// tests/support/snee_agreement.h — PT + caustic NEE against PT on a whole image (the check
+// that caustic NEE's partition with the path tracer keeps the expectation), and the caster
+// vertex of a path through a box, for the partition's weights.
 #pragma once
 
 #include <glint/snee/caustic_map.h>
 #include <glint/transport/renderer.h>
+#include <glint/transport/strategy.h>
 
 #include "support/estimate.h"
 
@@ -74,6 +76,24 @@ inline double expect_snee_agrees_with_pt(const Scene& scene, const CausticMap& m
   EXPECT_LT(std::abs(z_total), 4.0);
   EXPECT_NEAR(sn.mean / pt.mean, 1.0, energy_tol);
   return pt.mean;
+}
+
+// The vertex a BSDF sample left caster point p_s of box's triangle from, reached from
+// p_before on mesh `receiver_mesh` (a non-delta sample of density 1).
+inline PrevVertex caster_vertex(const CausticMap& map, const CausticBox& box, uint32_t receiver_mesh, glm::vec3 p_s,
+                                glm::vec3 p_before) {
+  PrevVertex prev;
+  prev.is_camera = false;
+  prev.is_delta = false;
+  prev.depth = 2;
+  prev.mesh_id = map.casters().mesh_of(box.triangle);
+  prev.prim_id = map.casters().prim_of(box.triangle);
+  prev.is_transmission = box.refracted;
+  prev.mesh_before = receiver_mesh;
+  prev.p = p_s;
+  prev.p_before = p_before;
+  prev.pdf = 1.0f;
+  return prev;
 }
 
 }  // namespace glint::test

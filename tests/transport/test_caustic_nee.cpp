@@ -199,18 +199,8 @@ TEST(CausticNee, OwnedPathsHaveEmissionWeightZero) {
   const CausticLight* cl = map.light(size_t(light));
   ASSERT_NE(cl, nullptr);
   const CausticBox& box = cl->bvh.boxes()[0];
-  PrevVertex prev;
-  prev.is_camera = false;
-  prev.is_delta = false;
-  prev.depth = 2;
-  prev.mesh_id = map.casters().mesh_of(box.triangle);
-  prev.prim_id = map.casters().prim_of(box.triangle);
-  prev.is_transmission = box.refracted;
-  prev.mesh_before = ceiling_mesh;
-  prev.p = glm::vec3(0.0f);
-  prev.pdf = 1.0f;
   const glm::vec3 inside = 0.5f * (box.lower + box.upper);
-  prev.p_before = inside;
+  PrevVertex prev = test::caster_vertex(map, box, ceiling_mesh, glm::vec3(0.0f), inside);
   EXPECT_EQ(snee.emission_weight(*scene, prev, light, glm::vec3(0, 0, 1), glm::vec3(0, 0, 0.55f), glm::vec3(0, 0, -1)), 0.0f);
   prev.p_before = box.upper + glm::vec3(10.0f);  // outside every box
   EXPECT_GT(snee.emission_weight(*scene, prev, light, glm::vec3(0, 0, 1), glm::vec3(0, 0, 0.55f), glm::vec3(0, 0, -1)), 0.0f);
