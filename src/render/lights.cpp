@@ -210,13 +210,20 @@ std::optional<LightSample> sample_envmap(const EnvmapLight& l, glm::vec2 u) {
   return s;
 }
 
-// Pixel solid angle of row y in a W × H lat-long map: (2π/W)(cos θ_top − cos θ_bottom).
+}  // namespace
+
 double envmap_row_solid_angle(int y, int width, int height) {
   const double t0 = kPi * y / height, t1 = kPi * (y + 1) / height;
   return 2.0 * kPi / width * (std::cos(t0) - std::cos(t1));
 }
 
-}  // namespace
+std::vector<float> image_luminance(const Image& rgb) {
+  std::vector<float> lum(size_t(rgb.width) * size_t(rgb.height));
+  for (int y = 0; y < rgb.height; ++y)
+    for (int x = 0; x < rgb.width; ++x)
+      lum[size_t(y) * size_t(rgb.width) + size_t(x)] = luminance({rgb.at(x, y, 0), rgb.at(x, y, 1), rgb.at(x, y, 2)});
+  return lum;
+}
 
 std::optional<AreaLightPoint> area_light_triangle_point(const AreaLight& l, size_t t, glm::vec2 u,
                                                        float pdf_area) {
@@ -336,14 +343,9 @@ Image scaled_envmap_rgb(const Image& image, float scale, const std::string& name
 // bright pixel into black neighbours, so the estimator stays unbiased.
 std::vector<float> envmap_sampling_density(const Image& rgb) {
   const int w = rgb.width, h = rgb.height;
-  std::vector<float> lum(size_t(w) * size_t(h));
+  std::vector<float> lum = image_luminance(rgb);
   double lum_sum = 0.0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const float v = luminance({rgb.at(x, y, 0), rgb.at(x, y, 1), rgb.at(x, y, 2)});
-      lum[size_t(y) * size_t(w) + size_t(x)] = v;
-      lum_sum += v;
-    }
+  for (const float v : lum) lum_sum += v;
   const float floor_value =
       std::max(1e-3f * static_cast<float>(lum_sum / (double(w) * double(h))),
                std::numeric_limits<float>::min());

@@ -6,15 +6,6 @@
 #include <cmath>
 
 namespace glint {
-namespace {
-
-// Solid angle of a cell of row y in a W × H lat-long map: (2π/W)(cos θ_top − cos θ_bottom).
-double cell_solid_angle(int y, int width, int height) {
-  const double t0 = kPi * y / height, t1 = kPi * (y + 1) / height;
-  return 2.0 * kPi / width * (std::cos(t0) - std::cos(t1));
-}
-
-}  // namespace
 
 EnvmapBrightSet::EnvmapBrightSet(const EnvmapLight& light, float fraction) {
   const Image& img = light.image;
@@ -23,14 +14,9 @@ EnvmapBrightSet::EnvmapBrightSet(const EnvmapLight& light, float fraction) {
   m_width = w;
   m_height = h;
   m_to_world = light.to_world;
-  std::vector<float> lum(size_t(w) * size_t(h));
+  const std::vector<float> lum = image_luminance(img);
   float max_lum = 0.0f;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const float v = luminance({img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)});
-      lum[size_t(y) * size_t(w) + size_t(x)] = v;
-      max_lum = std::max(max_lum, v);
-    }
+  for (const float v : lum) max_lum = std::max(max_lum, v);
   if (!(max_lum > 0.0f)) return;
   const float threshold = std::clamp(fraction, 0.0f, 1.0f) * max_lum;
   // The bright texels' cells and their ring (bilinear support): x wraps, y clamps.
@@ -50,7 +36,7 @@ EnvmapBrightSet::EnvmapBrightSet(const EnvmapLight& light, float fraction) {
   double total = 0.0;
   std::vector<float> values;
   for (int y = 0; y < h; ++y) {
-    const double omega = cell_solid_angle(y, w, h);
+    const double omega = envmap_row_solid_angle(y, w, h);
     for (int x = 0; x < w; ++x) {
       double mean = 0.0;
       for (int dy = -1; dy <= 1; ++dy) {
@@ -74,7 +60,7 @@ EnvmapBrightSet::EnvmapBrightSet(const EnvmapLight& light, float fraction) {
     size_t kept = 0;
     for (size_t k = 0; k < m_cells.size(); ++k) {
       const double density =
-          double(m_choice.pmf(k)) / cell_solid_angle(int(m_cells[k] / uint32_t(w)), w, h);
+          double(m_choice.pmf(k)) / envmap_row_solid_angle(int(m_cells[k] / uint32_t(w)), w, h);
       if (!(static_cast<float>(density) > 0.0f) || !std::isfinite(static_cast<float>(density))) continue;
       m_cells[kept] = m_cells[k];
       values[kept] = values[k];
@@ -90,7 +76,7 @@ EnvmapBrightSet::EnvmapBrightSet(const EnvmapLight& light, float fraction) {
   double bright = 0.0;
   for (size_t k = 0; k < m_cells.size(); ++k) {
     bright += double(values[k]);
-    m_solid_angle += cell_solid_angle(int(m_cells[k] / uint32_t(w)), w, h);
+    m_solid_angle += envmap_row_solid_angle(int(m_cells[k] / uint32_t(w)), w, h);
   }
   m_power_share = total > 0.0 ? bright / total : 0.0;
 }

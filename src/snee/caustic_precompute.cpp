@@ -173,6 +173,16 @@ uint64_t stream_seed(uint64_t seed, size_t light, uint32_t c, uint64_t pass) {
                   mix_bits(uint64_t(c) + 0x632be59bd9b4e019ULL));
 }
 
+// Whether the plane through p with normal n (any length) faces some corner of the box
+// [lower, upper]: an emitter triangle in it can light a point of the box.
+bool plane_faces_box(glm::vec3 p, glm::vec3 n, glm::vec3 lower, glm::vec3 upper) {
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 corner((k & 1) ? upper.x : lower.x, (k & 2) ? upper.y : lower.y, (k & 4) ? upper.z : lower.z);
+    if (glm::dot(n, corner - p) > 0.0f) return true;
+  }
+  return false;
+}
+
 // The emitter triangles that face some corner of the box [lower, upper] (caustic_map.h).
 void set_facing_triangles(const AreaLight& light, glm::vec3 lower, glm::vec3 upper, CausticLight* cl) {
   std::vector<float> areas;
@@ -182,13 +192,8 @@ void set_facing_triangles(const AreaLight& light, glm::vec3 lower, glm::vec3 upp
     const glm::vec3 q0 = light.mesh->positions[idx[0]], q1 = light.mesh->positions[idx[1]],
                     q2 = light.mesh->positions[idx[2]];
     const glm::vec3 ng = glm::cross(q1 - q0, q2 - q0);
-    bool faces = false;
-    for (int k = 0; k < 8 && !faces; ++k) {
-      const glm::vec3 corner((k & 1) ? upper.x : lower.x, (k & 2) ? upper.y : lower.y, (k & 4) ? upper.z : lower.z);
-      faces = glm::dot(ng, corner - q0) > 0.0f;
-    }
     const float area = 0.5f * glm::length(ng);
-    if (!faces || !(area > 0.0f)) continue;
+    if (!plane_faces_box(q0, ng, lower, upper) || !(area > 0.0f)) continue;
     areas.push_back(area);
     cl->facing_index.push_back(t);
     total += double(area);
@@ -386,12 +391,7 @@ std::optional<AreaLightPoint> CausticLight::sample_point(const AreaLight& emitte
 float CausticLight::point_pdf(glm::vec3 p, glm::vec3 n) const {
   if (!(facing_area > 0.0f)) return 0.0f;
   // The test set_facing_triangles made, on the plane of the triangle through p.
-  for (int k = 0; k < 8; ++k) {
-    const glm::vec3 corner((k & 1) ? casters_upper.x : casters_lower.x, (k & 2) ? casters_upper.y : casters_lower.y,
-                           (k & 4) ? casters_upper.z : casters_lower.z);
-    if (glm::dot(n, corner - p) > 0.0f) return 1.0f / facing_area;
-  }
-  return 0.0f;
+  return plane_faces_box(p, n, casters_lower, casters_upper) ? 1.0f / facing_area : 0.0f;
 }
 
 CausticMap::CausticMap(CasterSet casters, std::vector<CausticLight> lights, size_t scene_light_count,

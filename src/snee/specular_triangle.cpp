@@ -90,15 +90,27 @@ glm::vec2 parent_bary_at(const CasterTriangle& tri, glm::dvec2 b) {
 // Barycentrics (b1, b2) of p_s in the piece, in the plane of frame.s, frame.t. False when p_s
 // is outside by more than the rounding of a float point of the piece; inside, clamped to the
 // closed triangle.
-bool bary_of(const CasterTriangle& tri, glm::dvec3 p_s, glm::dvec2* b) {
+// (b1, b2) of the point p0 + q in the plane of frame.s, frame.t (q in those axes), extended
+// beyond the triangle's edges. False for a degenerate triangle.
+bool plane_barycentrics(const CasterTriangle& tri, glm::dvec2 q, double* b1, double* b2) {
   const glm::dvec3 s(tri.frame.s), t(tri.frame.t);
   const glm::dvec3 p0 = corner(tri, 0);
-  const glm::dvec3 e1 = corner(tri, 1) - p0, e2 = corner(tri, 2) - p0, w = p_s - p0;
+  const glm::dvec3 e1 = corner(tri, 1) - p0, e2 = corner(tri, 2) - p0;
   const glm::dvec2 a1(glm::dot(e1, s), glm::dot(e1, t)), a2(glm::dot(e2, s), glm::dot(e2, t));
-  const glm::dvec2 q(glm::dot(w, s), glm::dot(w, t));
   const double det = cross2(a1, a2);
   if (!(std::abs(det) > 0.0)) return false;
-  double b1 = cross2(q, a2) / det, b2 = cross2(a1, q) / det, b0 = 1.0 - b1 - b2;
+  *b1 = cross2(q, a2) / det;
+  *b2 = cross2(a1, q) / det;
+  return true;
+}
+
+bool bary_of(const CasterTriangle& tri, glm::dvec3 p_s, glm::dvec2* b) {
+  const glm::dvec3 w = p_s - corner(tri, 0);
+  double b1, b2;
+  if (!plane_barycentrics(tri, glm::dvec2(glm::dot(w, glm::dvec3(tri.frame.s)), glm::dot(w, glm::dvec3(tri.frame.t))),
+                          &b1, &b2))
+    return false;
+  double b0 = 1.0 - b1 - b2;
   double scale = 0.0;
   for (int j = 0; j < 3; ++j)
     scale = std::max({scale, std::abs(double(tri.p[j].x)), std::abs(double(tri.p[j].y)),
@@ -231,12 +243,9 @@ bool specular_ray_map(const CasterTriangle& tri, const CasterLobe& lobe, glm::dv
   const double t = (p0.z - p_v.z) / d.z;
   if (!(t > 0.0)) return false;
   *x = p_v + t * d;
-  // Barycentrics of x in the plane (local x, y), extrapolated outside the triangle.
-  const glm::dvec2 a0(p0), a1(to_local(tri.frame, corner(tri, 1))), a2(to_local(tri.frame, corner(tri, 2)));
-  const glm::dvec2 e1 = a1 - a0, e2 = a2 - a0, q = glm::dvec2(*x) - a0;
-  const double det = cross2(e1, e2);
-  if (!(std::abs(det) > 0.0)) return false;
-  const double b1 = cross2(q, e2) / det, b2 = cross2(e1, q) / det;
+  // Barycentrics of x in the plane (local x, y are frame.s, frame.t), extrapolated outside.
+  double b1, b2;
+  if (!plane_barycentrics(tri, glm::dvec2(*x) - glm::dvec2(p0), &b1, &b2)) return false;
   const glm::dvec2 slope = (1.0 - b1 - b2) * glm::dvec2(tri.slope[0]) + b1 * glm::dvec2(tri.slope[1]) +
                            b2 * glm::dvec2(tri.slope[2]);
   glm::dvec3 m = slope_to_normal(slope);

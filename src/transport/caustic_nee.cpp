@@ -110,16 +110,21 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     wv /= r_v;
     const glm::vec3 f_v = bsdf.eval(si.wo, wv) * std::abs(glm::dot(wv, bsdf.frame.n));
     if (!(f_v.x > 0.0f || f_v.y > 0.0f || f_v.z > 0.0f)) continue;
-    // The light end, and the lobe the path takes: refraction iff p_v and the light are on
-    // opposite sides of the caster's base plane.
+    // The light end.
     glm::vec3 l;
     float dist = 0.0f;
     const glm::vec3 Lt = caustic_light_term(light, lp, cp.p, &l, &dist);
     if (!(Lt.x > 0.0f || Lt.y > 0.0f || Lt.z > 0.0f)) continue;
+    // Only the paths it owns, through the chosen lobe: refraction iff p_v and the light lie on
+    // opposite sides of the base plane; a conductor lit from behind is the path tracer's.
+    if (map.owning_lobe(cl.light, chosen.caster, p_v, l, lp.end.p) != (chosen.refract ? 1 : 0)) continue;
+    // A smooth caster lit by an area light: the path is shared with BSDF sampling at p_v.
+    const float w = lobe.is_smooth() && area_point
+                        ? caustic_smooth_weight(casters.triangle(chosen.caster), lobe, p_v, cp.p, lp.end.p, lp.n,
+                                                lp.pdf_area, bsdf.pdf(si.wo, wv))
+                        : 1.0f;
+    if (!(w > 0.0f)) continue;
     const glm::vec3 n_s = piece.frame.n;
-    if ((glm::dot(-wv, n_s) * glm::dot(l, n_s) < 0.0f) != chosen.refract) continue;
-    // Only the paths it owns (a two-sided conductor lit from behind is the path tracer's).
-    if (!map.owns(cl.light, chosen.caster, p_v, l, lp.end.p)) continue;
     // Both visibility segments.
     Ray to_caster;
     to_caster.o = offset_ray_origin(p_v, si.ng, wv);
@@ -155,12 +160,6 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
                             (std::abs(glm::dot(wv, n)) * std::abs(glm::dot(l, n)) / (r_v * r_v));
       X = tau / static_cast<float>(cp.pdf_area);
     }
-    // A smooth caster lit by an area light: the path is shared with BSDF sampling at p_v.
-    const float w = lobe.is_smooth() && area_point
-                        ? caustic_smooth_weight(casters.triangle(chosen.caster), lobe, p_v, cp.p, lp.end.p, lp.n,
-                                                lp.pdf_area, bsdf.pdf(si.wo, wv))
-                        : 1.0f;
-    if (!(w > 0.0f)) continue;
     const glm::vec3 c = f_v * X * Lt * (w / static_cast<float>(p_choice * double(chosen.reach)));
     if (std::isfinite(c.x + c.y + c.z)) L += c;
   }

@@ -38,6 +38,7 @@
 #include <optional>
 #include <variant>
 #include <vector>
+#include <vector>
 
 namespace glint {
 
@@ -143,6 +144,11 @@ EnvmapLight make_envmap_light(Image image, const glm::mat4& to_world, float scal
 // exactly these), *sin_theta its sin θ; and the unit world direction of (u, v).
 glm::vec2 envmap_world_to_uv(const glm::mat3& to_world, glm::vec3 d, float* sin_theta);
 glm::vec3 envmap_uv_to_world(const glm::mat3& to_world, glm::vec2 uv);
+// The solid angle of a pixel of row y in a width × height lat-long map:
+// (2π/width)(cos θ_top − cos θ_bottom).
+double envmap_row_solid_angle(int y, int width, int height);
+// The luminance of each pixel of an RGB image, row by row.
+std::vector<float> image_luminance(const Image& rgb);
 
 using Light = std::variant<PointLight, SpotLight, AreaLight, DirectionalLight, ConstantLight,
                            EnvmapLight>;
