@@ -10,7 +10,8 @@
 //                         share of test rays outside their box, %)
 //   query/<scene>/<pruning> — caustic_radiance at receiver points (the first receiver each
 //                         camera ray reaches through delta bounces), one thread; counters:
-//                         candidates, pieces (after subdivision) and samples per query
+//                         BVH nodes tested (stochastic pruning), candidates,
+//                         pieces (after subdivision) and samples per query
 #include <glint/core/rng.h>
 #include <glint/render/scene.h>
 #include <glint/snee/caustic_precompute.h>
@@ -127,6 +128,7 @@ void BM_Query(benchmark::State& state, const std::string& name, int mode) {
     ++k;
   }
   const double q = double(std::max<uint64_t>(stats.queries, 1));
+  state.counters["nodes"] = double(stats.nodes) / q;
   state.counters["candidates"] = double(stats.candidates) / q;
   state.counters["pieces"] = double(stats.pieces) / q;
   state.counters["samples"] = double(stats.samples) / q;

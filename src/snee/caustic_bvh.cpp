@@ -25,7 +25,7 @@ void check_box(const CausticBox& b, size_t index) {
 
 // Below this depth the split falls back to halving by count, so that the depth stays
 // under CausticBvh::kMaxDepth whatever the boxes.
-constexpr int kSahDepth = 40;
+constexpr int kSahDepth = 31;
 constexpr int kBins = 12;
 
 }  // namespace
@@ -35,7 +35,23 @@ CausticBvh::CausticBvh(std::vector<CausticBox> boxes) : m_boxes(std::move(boxes)
   if (m_boxes.size() >= (size_t(1) << 31)) throw Error("caustic BVH: too many boxes");
   if (m_boxes.empty()) return;
   m_nodes.reserve(2 * m_boxes.size() - 1);
-  build(0, uint32_t(m_boxes.size()), 1);
+  // The boxes that are never pruned in a subtree of their own: mixed with prunable ones they
+  // would make every node above those unprunable (I_max = ∞), and the pruning would skip
+  // nothing but leaves.
+  const auto first_prunable = std::stable_partition(m_boxes.begin(), m_boxes.end(),
+                                                    [](const CausticBox& b) { return !b.prunable; });
+  const uint32_t split = uint32_t(first_prunable - m_boxes.begin());
+  if (split == 0 || split == m_boxes.size()) {
+    build(0, uint32_t(m_boxes.size()), 1);
+    return;
+  }
+  m_nodes.push_back({});
+  build(0, split, 2);
+  const uint32_t right = build(split, uint32_t(m_boxes.size()), 2);
+  const Node& l = m_nodes[1];
+  const Node& r = m_nodes[right];
+  m_nodes[0] = Node{glm::min(l.lower, r.lower), glm::max(l.upper, r.upper),
+                    std::max(l.irradiance_max, r.irradiance_max), right, 0};
 }
 
 // Nodes in depth-first order: an inner node's left child follows it.

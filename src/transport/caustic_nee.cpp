@@ -86,7 +86,7 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
         if (!cl.box_reaches(box_index, p_v, lp.end.p)) return;
         const CausticBox& box = cl.bvh.boxes()[box_index];
         on_candidate(box.triangle, box.refracted, reach);
-      });
+      }, stats ? &stats->nodes : nullptr);
     }
     if (!(total > 0.0)) continue;
     if (stats) ++stats->samples;

@@ -209,5 +209,37 @@ TEST(CausticBvh, UnprunableBoxesAreAlwaysReached) {
   EXPECT_LT(reached_others, 60);  // 7 boxes × 2000 × 1e-3 ≈ 14 expected
 }
 
+// Unprunable boxes interleaved in space with many dim prunable ones (a smooth caster's boxes
+// over a rough caster's): the prunable ones are still pruned high in the tree, so a query
+// with a large T tests few nodes beyond the unprunable boxes' own path, and every box keeps
+// its probability.
+TEST(CausticBvh, UnprunableBoxesDoNotKeepTheOthersFromBeingPruned) {
+  std::vector<CausticBox> boxes;
+  Rng place(3);
+  for (uint32_t i = 0; i < 4096; ++i) {
+    CausticBox b;
+    const glm::vec3 c(place.next_float(), place.next_float(), place.next_float());
+    b.lower = c - 0.6f;  // every box holds the centre of the unit cube
+    b.upper = c + 0.6f;
+    b.irradiance = 1e-4f;
+    b.triangle = i;
+    b.prunable = i % 64 != 0;  // 64 unprunable boxes among them
+    boxes.push_back(b);
+  }
+  const CausticBvh bvh(boxes);
+  Rng rng(5);
+  uint64_t nodes = 0;
+  int unprunable = 0, others = 0;
+  const int n = 400;
+  for (int k = 0; k < n; ++k)
+    bvh.query(glm::vec3(0.5f), 1.0f, [&] { return rng.next_float(); }, [&](uint32_t i, float) {
+      (bvh.boxes()[i].prunable ? others : unprunable)++;
+    }, &nodes);
+  EXPECT_EQ(unprunable, 64 * n);
+  EXPECT_LT(others, 4032 * n * 1e-4 * 3 + 10);  // ≈ 0.4 per query expected
+  // The unprunable boxes' subtree: 127 nodes; the prunable subtree is entered at its root.
+  EXPECT_LT(double(nodes) / n, 140.0);
+}
+
 }  // namespace
 }  // namespace glint

@@ -57,9 +57,11 @@ class CausticBvh {
   // Calls on_candidate(box_index, Q) for every box that contains p and that the stochastic
   // pruning reaches, Q its reach probability (see the header comment). threshold: T ≥ 0.
   // uniform(): a uniform number in [0, 1), drawn once per node with q < 1.
-  // Allocation-free; the traversal stack holds kMaxDepth entries.
+  // Allocation-free; the traversal stack holds kMaxDepth entries. nodes_visited, when given,
+  // is increased by the number of nodes whose bounds were tested.
   template <class Uniform, class OnCandidate>
-  void query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandidate&& on_candidate) const;
+  void query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandidate&& on_candidate,
+             uint64_t* nodes_visited = nullptr) const;
 
   const std::vector<CausticBox>& boxes() const { return m_boxes; }
   size_t node_count() const { return m_nodes.size(); }
@@ -82,8 +84,10 @@ class CausticBvh {
 };
 
 template <class Uniform, class OnCandidate>
-void CausticBvh::query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandidate&& on_candidate) const {
+void CausticBvh::query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandidate&& on_candidate,
+                       uint64_t* nodes_visited) const {
   if (m_nodes.empty()) return;
+  uint64_t visited = 0;
   struct Entry {
     uint32_t node;
     float reach;  // the probability that its parent was explored
@@ -94,6 +98,7 @@ void CausticBvh::query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandid
   while (top > 0) {
     const Entry e = stack[--top];
     const Node& n = m_nodes[e.node];
+    ++visited;
     if (p.x < n.lower.x || p.y < n.lower.y || p.z < n.lower.z || p.x > n.upper.x ||
         p.y > n.upper.y || p.z > n.upper.z)
       continue;
@@ -112,6 +117,7 @@ void CausticBvh::query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandid
     stack[top++] = {n.first, reach};
     stack[top++] = {e.node + 1, reach};
   }
+  if (nodes_visited) *nodes_visited += visited;
 }
 
 }  // namespace glint

@@ -30,6 +30,7 @@ namespace glint {
 // Per-query counts (benchmarks).
 struct CausticQueryStats {
   uint64_t queries = 0;       // (receiver point, caustic light) pairs
+  uint64_t nodes = 0;         // BVH nodes whose bounds were tested
   uint64_t candidates = 0;    // boxes the pruned range query reached
   uint64_t pieces = 0;        // (sub-)triangles estimated
   uint64_t samples = 0;       // points sampled (one per query with a candidate)
