@@ -187,6 +187,32 @@ double estimate_caster_transport(const CasterTriangle& tri, const CasterLobe& lo
   return std::max(0.0, glm::dot(kLuminance, transport_over_P(lobe, g)) * area_of(tri) * mean_P);
 }
 
+double rough_caster_proxy(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
+                          const LightEnd& light) {
+  const glm::dvec3 p_c = (corner(tri, 0) + corner(tri, 1) + corner(tri, 2)) / 3.0;
+  PathGeometry g;
+  glm::dvec2 d[3];
+  if (lobe.is_smooth() || !path_geometry(tri.frame, lobe, p_c, glm::dvec3(p_v), light, &g) ||
+      !caster_slope_triangle(tri, lobe, p_v, light, d))
+    return estimate_caster_transport(tri, lobe, p_v, light);
+  // d~_c: the centroid's half-vector slope minus the corners' mean slope; r: how far Δ~
+  // reaches from it. P's mean over Δ~ is taken as P at r/2 nearer the peak than d~_c (the
+  // nearer half of Δ~ dominates the mean in the lobe's tail), capped by the peak of a lobe
+  // widened to α'² = α² + r²/2 (a triangle's second moment about its centroid, ≈ r²/4,
+  // matched to the lobe's curvature at its peak: Δ~ spread over many α holds the peak's
+  // mass over its whole area).
+  const glm::dvec2 n_c = (glm::dvec2(tri.slope[0]) + glm::dvec2(tri.slope[1]) + glm::dvec2(tri.slope[2])) / 3.0;
+  const glm::dvec2 d_c = normal_to_slope(g.hv.h) - n_c;
+  double r2 = 0.0;
+  for (int j = 0; j < 3; ++j) r2 = std::max(r2, glm::dot(d[j] - d_c, d[j] - d_c));
+  const glm::dvec2 a = lobe_alpha(lobe);
+  const double dist = glm::length(d_c);
+  const glm::dvec2 nearest = dist > 0.0 ? d_c * (std::max(dist - 0.5 * std::sqrt(r2), 0.0) / dist) : d_c;
+  const glm::dvec2 widened(std::sqrt(a.x * a.x + 0.5 * r2), std::sqrt(a.y * a.y + 0.5 * r2));
+  const double mean_P = std::min(pdf_ggx_slope(nearest, a), pdf_ggx_slope(glm::dvec2(0.0), widened));
+  return std::max(0.0, glm::dot(kLuminance, transport_over_P(lobe, g)) * area_of(tri) * mean_P);
+}
+
 bool sample_caster_point(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
                          const LightEnd& light, glm::vec2 u, CasterPoint* out) {
   if (lobe.is_smooth()) return false;

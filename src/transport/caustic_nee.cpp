@@ -16,6 +16,7 @@ struct ChosenPiece {
   CasterTriangle piece;
   uint32_t caster = 0;
   bool refract = false;
+  bool whole = false;   // a rough caster triangle chosen by its proxy: its piece still to choose
   float reach = 1.0f;   // Q
   double weight = 0.0;  // ĉ / Q as used for the choice
 };
@@ -39,38 +40,49 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     if (stats) ++stats->queries;
     ChosenPiece chosen;
     double total = 0.0;
-    // One candidate (caster triangle, lobe) reached with probability `reach`: its pieces.
+    // The choice weight of a piece (or of a whole rough triangle) whose transport estimate is
+    // `estimate`: with the light term at its centroid and the receiver's cosine. A rough
+    // piece can carry light where its estimate is 0 (a corner without a half vector): it
+    // keeps a small positive weight, so the choice never drops it.
+    auto choice_weight = [&](const CasterTriangle& piece, bool smooth, double estimate) {
+      const glm::vec3 pc = (piece.p[0] + piece.p[1] + piece.p[2]) / 3.0f;
+      glm::vec3 l;
+      float dist;
+      const float lt = luminance(caustic_light_term(light, lp, pc, &l, &dist));
+      const glm::vec3 to_c = pc - p_v;
+      const float r2 = glm::dot(to_c, to_c);
+      if (!(lt > 0.0f) || !(r2 > 0.0f)) return 0.0;
+      const float cos_v = std::abs(glm::dot(to_c, bsdf.frame.n)) / std::sqrt(r2);
+      double w = estimate * lt * std::max(cos_v, 1e-3f);
+      if (!smooth) w = std::max(w, 1e-6 * double(lt) * double(piece.area()) / double(r2));
+      return w > 0.0 && std::isfinite(w) ? w : 0.0;
+    };
+    auto offer = [&](const CasterTriangle& piece, uint32_t caster, bool refract, bool whole, float reach, double w) {
+      if (!(w > 0.0)) return;
+      w /= double(reach);
+      total += w;
+      if (double(sampler.next1d()) * total < w) chosen = {piece, caster, refract, whole, reach, w};
+    };
+    // One candidate (caster triangle, lobe) reached with probability `reach`. Smooth: each
+    // piece of its subdivision with its solve. Rough: the whole triangle by its proxy
+    // (rough_caster_proxy); the chosen one's pieces are estimated below.
     auto on_candidate = [&](uint32_t caster, bool refract, float reach) {
       const CasterLobe& lobe = casters.lobe(caster, refract);
       if (stats) ++stats->candidates;
-      const bool smooth = lobe.is_smooth();
-      auto on_piece = [&](const CasterTriangle& piece) {
-        if (stats) ++stats->pieces;
-        const double estimate = estimate_caster_transport(piece, lobe, p_v, lp.end);
-        if (smooth && !(estimate > 0.0)) return;  // no specular point in the piece
-        const glm::vec3 pc = (piece.p[0] + piece.p[1] + piece.p[2]) / 3.0f;
-        glm::vec3 l;
-        float dist;
-        const float lt = luminance(caustic_light_term(light, lp, pc, &l, &dist));
-        const glm::vec3 to_c = pc - p_v;
-        const float r2 = glm::dot(to_c, to_c);
-        if (!(lt > 0.0f) || !(r2 > 0.0f)) return;
-        const float cos_v = std::abs(glm::dot(to_c, bsdf.frame.n)) / std::sqrt(r2);
-        double w = estimate * lt * std::max(cos_v, 1e-3f);
-        // A rough piece can carry light where its linearised estimate is 0 (a corner without
-        // a half vector): it keeps a small positive weight, so the choice never drops it.
-        if (!lobe.is_smooth()) w = std::max(w, 1e-6 * double(lt) * double(piece.area()) / double(r2));
-        if (!(w > 0.0) || !std::isfinite(w)) return;
-        w /= double(reach);
-        total += w;
-        if (double(sampler.next1d()) * total < w) chosen = {piece, caster, refract, reach, w};
-      };
       const CasterTriangle& tri = casters.triangle(caster);
-      if (smooth)
-        for_each_subtriangle(tri, p_v, lp.end, settings.subdivision, settings.max_subdivision, on_piece,
-                             [&](const CasterTriangle& piece) { return smooth_piece_may_solve(piece, lobe, p_v, lp.end); });
-      else
-        for_each_subtriangle(tri, p_v, lp.end, settings.subdivision, settings.max_subdivision, on_piece);
+      if (!lobe.is_smooth()) {
+        if (stats) ++stats->pieces;
+        offer(tri, caster, refract, true, reach, choice_weight(tri, false, rough_caster_proxy(tri, lobe, p_v, lp.end)));
+        return;
+      }
+      for_each_subtriangle(tri, p_v, lp.end, settings.subdivision, settings.max_subdivision,
+                           [&](const CasterTriangle& piece) {
+                             if (stats) ++stats->pieces;
+                             const double estimate = estimate_caster_transport(piece, lobe, p_v, lp.end);
+                             if (!(estimate > 0.0)) return;  // no specular point in the piece
+                             offer(piece, caster, refract, false, reach, choice_weight(piece, true, estimate));
+                           },
+                           [&](const CasterTriangle& piece) { return smooth_piece_may_solve(piece, lobe, p_v, lp.end); });
     };
     if (settings.pruning == SneePruning::Walter && map.walter()) {
       // The baseline: every triangle the cone and spindle tests keep, of those the light's
@@ -89,9 +101,27 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
       }, stats ? &stats->nodes : nullptr);
     }
     if (!(total > 0.0)) continue;
-    if (stats) ++stats->samples;
-    const double p_choice = chosen.weight / total;
+    double p_choice = chosen.weight / total;
     const CasterLobe& lobe = casters.lobe(chosen.caster, chosen.refract);
+    if (chosen.whole && settings.max_subdivision > 0 &&
+        caster_piece_is_near(chosen.piece, p_v, lp.end, settings.subdivision)) {
+      // The chosen rough triangle's piece (§4.6), ∝ its estimate: p_Δ = p_triangle · p_piece.
+      const CasterTriangle tri = chosen.piece;
+      double piece_total = 0.0, piece_weight = 0.0;
+      for_each_subtriangle(tri, p_v, lp.end, settings.subdivision, settings.max_subdivision, [&](const CasterTriangle& piece) {
+        if (stats) ++stats->pieces;
+        const double w = choice_weight(piece, false, estimate_caster_transport(piece, lobe, p_v, lp.end));
+        if (!(w > 0.0)) return;
+        piece_total += w;
+        if (double(sampler.next1d()) * piece_total < w) {
+          chosen.piece = piece;
+          piece_weight = w;
+        }
+      });
+      if (!(piece_total > 0.0)) continue;
+      p_choice *= piece_weight / piece_total;
+    }
+    if (stats) ++stats->samples;
     const CasterTriangle& piece = chosen.piece;
     CasterPoint cp;
     if (lobe.is_smooth()) {

@@ -404,6 +404,33 @@ TEST(SpecularTriangle, RoughEstimateOfSmallDistantTriangles) {
   }
 }
 
+TEST(SpecularTriangle, RoughProxyFollowsTheEstimate) {
+  // The proxy that chooses among rough candidates: on small distant triangles within a factor
+  // 2 below and 3 above the closed-form estimate, on the highlight and in its tail; on a
+  // large triangle whose slope triangle spans many α, within a factor 3 of it too.
+  for (float alpha : {0.05f, 0.3f}) {
+    for (const RoughCase& c : rough_cases(alpha)) {
+      for (float shift : {0.0f, 0.15f}) {
+        const CasterTriangle tri = small_triangle(specular_point(c) + glm::vec3(shift, -0.5f * shift, 0.0f));
+        const double est = estimate_caster_transport(tri, c.lobe, c.p_v, point_light(c.p_l));
+        const double proxy = rough_caster_proxy(tri, c.lobe, c.p_v, point_light(c.p_l));
+        std::printf("[ proxy ] %-22s α = %.2f shift %.2f: proxy/estimate = %.3f\n", c.name, alpha, shift, proxy / est);
+        EXPECT_GT(proxy, est / 2.0) << c.name << " α = " << alpha << " shift " << shift;
+        EXPECT_LT(proxy, est * 3.0) << c.name << " α = " << alpha << " shift " << shift;
+      }
+    }
+  }
+  const CasterTriangle big = flat_triangle({-0.5f, -0.5f, 0.0f}, {0.6f, -0.4f, 0.0f}, {0.0f, 0.55f, 0.0f},
+                                           {0.1f, -0.05f}, {-0.1f, 0.1f}, {0.05f, 0.1f});
+  const glm::vec3 p_v(0.1f, 0.1f, 1.0f), p_l(-0.2f, 0.3f, 2.0f);
+  const CasterLobe lobe = conductor("Cu", 0.02f);
+  const double est = estimate_caster_transport(big, lobe, p_v, point_light(p_l));
+  const double proxy = rough_caster_proxy(big, lobe, p_v, point_light(p_l));
+  std::printf("[ proxy ] large triangle α = 0.02: proxy/estimate = %.3f\n", proxy / est);
+  EXPECT_GT(proxy, est / 3.0);
+  EXPECT_LT(proxy, est * 3.0);
+}
+
 TEST(SpecularTriangle, RoughEstimateConvergesUnderSubdivision) {
   // A triangle of ~2 with the receiver 0.3 above it: the summed estimates of the pieces
   // approach the quadrature as N grows.

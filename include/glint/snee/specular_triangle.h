@@ -84,6 +84,16 @@ double caster_transport_over_P(const CasterTriangle& tri, const CasterLobe& lobe
 double estimate_caster_transport(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
                                  const LightEnd& light);
 
+// A cheap stand-in for estimate_caster_transport on a rough lobe, for choosing among many
+// candidate triangles (the chosen one is then estimated exactly, piece by piece): the
+// centroid's [τ/P] · area(Δ) times an approximation of P's mean over Δ~ without the closed
+// form's arctangents — P at half Δ~'s reach nearer the peak than d~_c, capped by the peak of a
+// lobe widened by that reach (d~_c the centroid's slope offset). APPROXIMATION: within
+// 0.6–2.5× of the estimate in the tests; it only steers the choice, which stays unbiased.
+// Falls back to estimate_caster_transport where a corner or the centroid has no half vector.
+double rough_caster_proxy(const CasterTriangle& tri, const CasterLobe& lobe, glm::vec3 p_v,
+                          const LightEnd& light);
+
 // A point of the triangle.
 struct CasterPoint {
   glm::vec3 p{0.0f};

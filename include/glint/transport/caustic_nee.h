@@ -38,9 +38,11 @@ struct CausticQueryStats {
 
 // The light arriving at the receiver point si through one caster triangle, for every light
 // with caustic boxes: one light point, the range query of its BVH at si.p with stochastic
-// pruning (each box reached with probability Q), each reached triangle subdivided (§4.6) and
-// estimated (ĉ, snee/specular_triangle.h), one piece picked with p_Δ ∝ ĉ/Q by weighted
-// reservoir sampling, one point sampled in it, both visibility segments traced, weighted by
+// pruning (each box reached with probability Q); each reached smooth triangle subdivided
+// (§4.6) and its pieces estimated (ĉ, snee/specular_triangle.h), each rough one weighted by
+// rough_caster_proxy; one picked with p ∝ weight/Q by weighted reservoir sampling (a rough
+// triangle then subdivided and one piece picked ∝ ĉ: p_Δ the product), one point sampled in
+// it, both visibility segments traced, weighted by
 //     f_v |v·n_v| · τ(p_s) · L_l / (p_s · p_Δ · Q)                               (Eq. 17)
 // (smooth casters: τ/p_s is the linearised value X). Without the path throughput.
 // An environment map's light point is a direction of its bright set (snee/caustic_envmap.h).
