@@ -242,7 +242,7 @@ std::optional<AreaLightPoint> area_light_triangle_point(const AreaLight& l, size
 std::optional<AreaLightPoint> sample_area_light_point(const AreaLight& l, glm::vec2 u) {
   if (!l.mesh || !(l.total_area > 0.0f)) return std::nullopt;
   float pmf = 0.0f, u_tri = 0.0f;
-  const size_t t = l.triangle_areas.sample_discrete(u.x, &pmf, &u_tri);
+  const size_t t = l.triangle_areas.sample(u.x, &pmf, &u_tri);
   if (!(pmf > 0.0f)) return std::nullopt;
   return area_light_triangle_point(l, t, {u_tri, u.y}, 1.0f / l.total_area);
 }
@@ -283,7 +283,7 @@ AreaLight make_area_light(const TriangleMesh* mesh, uint32_t mesh_id, glm::vec3 
   l.mesh = mesh;
   l.mesh_id = mesh_id;
   l.radiance = radiance;
-  l.triangle_areas = Distribution1D(areas);
+  l.triangle_areas = AliasTable(areas);
   l.total_area = static_cast<float>(total);
   return l;
 }

@@ -199,7 +199,7 @@ void set_facing_triangles(const AreaLight& light, glm::vec3 lower, glm::vec3 upp
     total += double(area);
   }
   cl->facing_area = static_cast<float>(total);
-  if (!areas.empty()) cl->facing_triangles = Distribution1D(areas);
+  if (!areas.empty()) cl->facing_triangles = AliasTable(areas);
 }
 
 }  // namespace
@@ -383,7 +383,7 @@ CausticMap precompute_caustics(const Scene& scene, const SneeSettings& settings,
 std::optional<AreaLightPoint> CausticLight::sample_point(const AreaLight& emitter, glm::vec2 u) const {
   if (!(facing_area > 0.0f)) return std::nullopt;
   float pmf = 0.0f, u_tri = 0.0f;
-  const size_t k = facing_triangles.sample_discrete(u.x, &pmf, &u_tri);
+  const size_t k = facing_triangles.sample(u.x, &pmf, &u_tri);
   if (!(pmf > 0.0f)) return std::nullopt;
   return area_light_triangle_point(emitter, facing_index[k], {u_tri, u.y}, 1.0f / facing_area);
 }

@@ -28,6 +28,7 @@
 
 #include <glint/core/frame.h>
 #include <glint/core/math.h>
+#include <glint/core/alias_table.h>
 #include <glint/core/sampling.h>
 #include <glint/io/image.h>
 #include <glint/scene_io/mesh.h>
@@ -37,7 +38,6 @@
 #include <limits>
 #include <optional>
 #include <variant>
-#include <vector>
 #include <vector>
 
 namespace glint {
@@ -88,7 +88,7 @@ struct AreaLight {
   const TriangleMesh* mesh = nullptr;  // world-space; owned by the Scene, outlives the light
   uint32_t mesh_id = Hit::kInvalidId;  // the mesh's id in the Accel
   glm::vec3 radiance{1.0f};
-  Distribution1D triangle_areas;       // built by make_area_light
+  AliasTable triangle_areas;           // built by make_area_light
   float total_area = 0.0f;
   bool sphere = false;
   glm::vec3 sphere_centre{0.0f};

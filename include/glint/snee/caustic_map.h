@@ -16,6 +16,7 @@
 // from (light_shifted_box.h).
 #pragma once
 
+#include <glint/core/alias_table.h>
 #include <glint/snee/caster_set.h>
 #include <glint/snee/caustic_bvh.h>
 #include <glint/snee/light_shifted_box.h>
@@ -38,7 +39,7 @@ struct CausticLight {
   // (the others cannot light a caster: the back of a sphere light, a panel facing away),
   // chosen ∝ area, and their total area. Light points are drawn from these alone
   // (sample_point), with area density 1 / facing_area.
-  Distribution1D facing_triangles;
+  AliasTable facing_triangles;
   std::vector<uint32_t> facing_index;  // the mesh triangle of each entry
   float facing_area = 0.0f;
   glm::vec3 casters_lower{0.0f}, casters_upper{0.0f};  // the casters' bounding box
