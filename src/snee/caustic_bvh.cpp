@@ -43,10 +43,11 @@ CausticBvh::CausticBvh(std::vector<CausticBox> boxes) : m_boxes(std::move(boxes)
   const uint32_t split = uint32_t(first_prunable - m_boxes.begin());
   if (split == 0 || split == m_boxes.size()) {
     build(0, uint32_t(m_boxes.size()), 1);
+    if (split > 0) m_unprunable_root = 0;
     return;
   }
   m_nodes.push_back({});
-  build(0, split, 2);
+  m_unprunable_root = build(0, split, 2);
   const uint32_t right = build(split, uint32_t(m_boxes.size()), 2);
   const Node& l = m_nodes[1];
   const Node& r = m_nodes[right];

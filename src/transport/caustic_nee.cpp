@@ -21,6 +21,83 @@ struct ChosenPiece {
   double weight = 0.0;  // ĉ / Q as used for the choice
 };
 
+// Caster sampling (snee/caustic_mis.h) at p_v for the area light of cl: one smooth candidate
+// triangle chosen ∝ its solid angle, a uniform point p_s in it, the caster's specular bounce
+// along the candidate's lobe, the light hit; weighted by the balance heuristic against caustic
+// NEE and BSDF sampling. Its density in ω_v is (Ω_i/Ω) r_v² / (A_i |cos θ_s|). *omega gets Ω,
+// the candidates' solid angle, which the other techniques' weights need too.
+glm::vec3 caster_sampled_radiance(const Scene& scene, const CausticMap& map, const CausticLight& cl,
+                                  const AreaLight& light, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
+                                  PathSampler& sampler, uint64_t* rays, double* omega) {
+  const glm::vec3 p_v = si.p;
+  uint32_t caster = 0;
+  bool refract = false;
+  double caster_omega = 0.0, seen = 0.0;
+  *omega = map.for_each_caster_sampling_candidate(cl, p_v, [&](uint32_t c, bool r, double o) {
+    seen += o;
+    if (double(sampler.next1d()) * seen < o) {
+      caster = c;
+      refract = r;
+      caster_omega = o;
+    }
+  });
+  const glm::vec2 u = sampler.next2d();
+  if (!(*omega > 0.0) || !(caster_omega > 0.0)) return glm::vec3(0.0f);
+  const CasterSet& casters = map.casters();
+  const CasterTriangle& tri = casters.triangle(caster);
+  const glm::vec2 b = sample_uniform_triangle(u);
+  const glm::vec3 p_s = (1.0f - b.x - b.y) * tri.p[0] + b.x * tri.p[1] + b.y * tri.p[2];
+  glm::vec3 wv = p_s - p_v;
+  const float r_v = glm::length(wv);
+  if (!(r_v > 0.0f)) return glm::vec3(0.0f);
+  wv /= r_v;
+  const float cos_s = std::abs(glm::dot(wv, tri.frame.n));
+  const glm::vec3 f_v = bsdf.eval(si.wo, wv) * std::abs(glm::dot(wv, bsdf.frame.n));
+  if (!(cos_s > 0.0f) || !(f_v.x > 0.0f || f_v.y > 0.0f || f_v.z > 0.0f)) return glm::vec3(0.0f);
+  // The caster's BSDF at p_s, as the path tracer shades it, along the candidate's lobe: its
+  // throughput f |cos θ| (the lobe is chosen, not sampled).
+  Hit hit;
+  hit.mesh_id = casters.mesh_of(caster);
+  hit.prim_id = casters.prim_of(caster);
+  hit.t = r_v;
+  const glm::vec2 bary = (1.0f - b.x - b.y) * tri.bary[0] + b.x * tri.bary[1] + b.y * tri.bary[2];
+  hit.u = bary.x;
+  hit.v = bary.y;
+  RayDifferential rd;
+  rd.ray.o = p_v;
+  rd.ray.d = wv;
+  const SurfaceInteraction si_s = scene.interaction(rd, hit);
+  const ShadingBsdf bsdf_s = scene.material_of(hit.mesh_id).at(si_s);
+  if (bsdf_s.black) return glm::vec3(0.0f);
+  const std::optional<BsdfSample> bs = bsdf_s.sample(si_s.wo, refract ? 0x1.fffffep-1f : 0.0f, glm::vec2(0.5f));
+  if (!bs || !bs->is_delta || bs->is_transmission != refract) return glm::vec3(0.0f);
+  const glm::vec3 W = bs->f * std::abs(glm::dot(bs->wi, bsdf_s.frame.n));
+  // Both segments: p_v → p_s unblocked, and the bounce must reach this light first.
+  Ray to_caster;
+  to_caster.o = offset_ray_origin(p_v, si.ng, wv);
+  to_caster.d = wv;
+  to_caster.tmax = r_v * (1.0f - 1e-4f);
+  ++*rays;
+  if (scene.occluded(to_caster)) return glm::vec3(0.0f);
+  RayDifferential to_light;
+  to_light.ray.o = offset_ray_origin(si_s.p, si_s.ng, bs->wi);
+  to_light.ray.d = bs->wi;
+  SurfaceInteraction si_l;
+  ++*rays;
+  if (!scene.intersect(to_light, &si_l) || scene.light_of(si_l.mesh_id) != int(cl.light)) return glm::vec3(0.0f);
+  const glm::vec3 Le = area_light_L(light, si_l.ng, si_l.wo);
+  if (!(Le.x > 0.0f || Le.y > 0.0f || Le.z > 0.0f)) return glm::vec3(0.0f);
+  // Only the paths caustic NEE owns, through this lobe.
+  if (map.owning_lobe(cl.light, caster, p_v, bs->wi, si_l.p) != (refract ? 1 : 0)) return glm::vec3(0.0f);
+  const CausticSmoothWeights w =
+      caustic_smooth_weights(tri, casters.lobe(caster, refract), p_v, p_s, si_l.p, si_l.ng, cl.point_pdf(si_l.p, si_l.ng),
+                             bsdf.pdf(si.wo, wv), float(caster_sampling_pdf(tri, p_v, p_s, *omega)));
+  const double pdf = caster_omega / *omega * double(r_v) * double(r_v) / (double(tri.area()) * double(cos_s));
+  if (!(w.caster > 0.0f) || !(pdf > 0.0)) return glm::vec3(0.0f);
+  const glm::vec3 c = f_v * W * Le * static_cast<float>(double(w.caster) / pdf);
+  return std::isfinite(c.x + c.y + c.z) ? c : glm::vec3(0.0f);
+}
+
 }  // namespace
 
 glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const SneeSettings& settings,
@@ -32,6 +109,10 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
   const glm::vec3 p_v = si.p;
   for (const CausticLight& cl : map.lights()) {
     const Light& light = scene.lights()[cl.light];
+    // Smooth casters under an area light: caster sampling, and Ω for the weights.
+    double omega = 0.0;
+    if (const auto* al = std::get_if<AreaLight>(&light))
+      L += caster_sampled_radiance(scene, map, cl, *al, si, bsdf, sampler, rays, &omega);
     std::optional<AreaLightPoint> area_point;
     if (const auto* al = std::get_if<AreaLight>(&light)) area_point = cl.sample_point(*al, sampler.next2d());
     const CausticLightPoint lp =
@@ -150,8 +231,10 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     if (map.owning_lobe(cl.light, chosen.caster, p_v, l, lp.end.p) != (chosen.refract ? 1 : 0)) continue;
     // A smooth caster lit by an area light: the path is shared with BSDF sampling at p_v.
     const float w = lobe.is_smooth() && area_point
-                        ? caustic_smooth_weight(casters.triangle(chosen.caster), lobe, p_v, cp.p, lp.end.p, lp.n,
-                                                lp.pdf_area, bsdf.pdf(si.wo, wv))
+                        ? caustic_smooth_weights(casters.triangle(chosen.caster), lobe, p_v, cp.p, lp.end.p, lp.n,
+                                                 lp.pdf_area, bsdf.pdf(si.wo, wv),
+                                                 float(caster_sampling_pdf(casters.triangle(chosen.caster), p_v, cp.p, omega)))
+                              .snee
                         : 1.0f;
     if (!(w > 0.0f)) continue;
     const glm::vec3 n_s = piece.frame.n;

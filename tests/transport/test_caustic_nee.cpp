@@ -249,8 +249,10 @@ namespace {
 
 // A smooth curved mirror (a `waves` surface, with caustic folds) under a sphere light: the
 // paths through it are shared by caustic NEE and BSDF sampling at the wall (snee/caustic_mis.h)
-// and PT + caustic NEE still converges to PT. Its smooth values are linearised (a bias of
-// order 1/N, small at N = 20), so the energy is checked to 2%.
+// and PT + caustic NEE still converges to PT. Its smooth values are linearised (the far-field
+// secant of the ray map: PT + caustic NEE comes out ~0.9% low under the small light, whatever
+// N), so the energy is checked to 2%. The path tracer takes 2048 samples: its fold fireflies
+// are heavy-tailed, and at 512 its block means fall short and their spread is underestimated.
 TEST(CausticNee, SmoothCasterUnderAnAreaLightAgreesWithThePathTracer) {
   // A small light (caustic NEE's share w ≈ 1 but at the folds) and a large near one (w ≈ 0.5–0.9).
   const struct {
@@ -269,13 +271,13 @@ TEST(CausticNee, SmoothCasterUnderAnAreaLightAgreesWithThePathTracer) {
     const CausticMap map = precompute_caustics(*scene, s);
     ASSERT_FALSE(map.empty());
     std::printf("[ snee+pt  ] sphere light of radius %s\n", radius);
-    test::expect_snee_agrees_with_pt(*scene, map, s, 16, 512, 64, 0.02);
+    test::expect_snee_agrees_with_pt(*scene, map, s, 16, 2048, 64, 0.02);
   }
 }
 
-// The weights of an owned smooth path: caustic NEE keeps w, BSDF sampling 1 − w, with w
-// strictly between 0 and 1 for a receiver that samples the path, 0 at BSDF sampling when it
-// does not (then caustic NEE keeps all: w = 1 by caustic_smooth_weight for pdf 0).
+// The weights of an owned smooth path: caustic NEE, caster sampling and BSDF sampling each
+// strictly between 0 and 1 and summing to 1 for a receiver that samples the path; 0 at BSDF
+// sampling when it does not.
 TEST(CausticNee, OwnedSmoothPathsAreSharedWithBsdfSampling) {
   const std::string xml = wrap_scene(
       "<shape type=\"rectangle\"><bsdf type=\"conductor\"><string name=\"material\" value=\"Al\"/></bsdf></shape>\n" +
@@ -313,12 +315,19 @@ TEST(CausticNee, OwnedSmoothPathsAreSharedWithBsdfSampling) {
   prev.pdf_before = std::abs(glm::normalize(p_s - p_v).z) / kPi;
   const float w_bsdf = snee.emission_weight(*scene, prev, light, dir, p_l, n_l);
   const CausticLight* cl = map.light(size_t(light));
-  const float w_snee = caustic_smooth_weight(map.casters().triangle(uint32_t(c)), map.casters().lobe(uint32_t(c), false),
-                                             p_v, p_s, p_l, n_l, cl->point_pdf(p_l, n_l), prev.pdf_before);
-  std::printf("[ weights  ] smooth owned path: caustic NEE %.4f, BSDF sampling %.4f\n", w_snee, w_bsdf);
+  const double omega = map.caster_sampling_solid_angle(*cl, p_v);
+  ASSERT_GT(omega, 0.0);
+  const CausticSmoothWeights w =
+      caustic_smooth_weights(map.casters().triangle(uint32_t(c)), map.casters().lobe(uint32_t(c), false), p_v, p_s, p_l,
+                             n_l, cl->point_pdf(p_l, n_l), prev.pdf_before,
+                             float(caster_sampling_pdf(map.casters().triangle(uint32_t(c)), p_v, p_s, omega)));
+  std::printf("[ weights  ] smooth owned path: caustic NEE %.4f, caster sampling %.4f, BSDF sampling %.4f\n", w.snee,
+              w.caster, w_bsdf);
+  EXPECT_EQ(w_bsdf, w.bsdf);
   EXPECT_GT(w_bsdf, 0.0f);
-  EXPECT_GT(w_snee, 0.0f);
-  EXPECT_NEAR(w_snee + w_bsdf, 1.0f, 1e-6f);
+  EXPECT_GT(w.snee, 0.0f);
+  EXPECT_GT(w.caster, 0.0f);
+  EXPECT_NEAR(w.snee + w.caster + w_bsdf, 1.0f, 1e-6f);
   // The light's back half does not face the casters: caustic NEE never draws a point there.
   EXPECT_EQ(cl->point_pdf(glm::vec3(0.0f, 0.0f, 0.65f), glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
   prev.pdf_before = 0.0f;

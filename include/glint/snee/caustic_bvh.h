@@ -63,6 +63,11 @@ class CausticBvh {
   void query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandidate&& on_candidate,
              uint64_t* nodes_visited = nullptr) const;
 
+  // Calls f(box_index) for every box marked not prunable that contains p (the plain range
+  // query of their subtree; allocation-free).
+  template <class F>
+  void for_each_unprunable(glm::vec3 p, F&& f) const;
+
   const std::vector<CausticBox>& boxes() const { return m_boxes; }
   size_t node_count() const { return m_nodes.size(); }
   size_t bytes() const { return m_nodes.size() * sizeof(Node) + m_boxes.size() * sizeof(CausticBox); }
@@ -81,7 +86,29 @@ class CausticBvh {
   std::vector<CausticBox> m_boxes;
   std::vector<Node> m_nodes;
   int m_depth = 0;
+  int64_t m_unprunable_root = -1;  // the subtree of the boxes never pruned (−1: none)
 };
+
+template <class F>
+void CausticBvh::for_each_unprunable(glm::vec3 p, F&& f) const {
+  if (m_unprunable_root < 0) return;
+  uint32_t stack[kMaxDepth + 1];
+  int top = 0;
+  stack[top++] = uint32_t(m_unprunable_root);
+  while (top > 0) {
+    const uint32_t index = stack[--top];
+    const Node& n = m_nodes[index];
+    if (p.x < n.lower.x || p.y < n.lower.y || p.z < n.lower.z || p.x > n.upper.x ||
+        p.y > n.upper.y || p.z > n.upper.z)
+      continue;
+    if (n.count > 0) {
+      if (m_boxes[n.first].contains(p)) f(n.first);
+      continue;
+    }
+    stack[top++] = n.first;
+    stack[top++] = index + 1;
+  }
+}
 
 template <class Uniform, class OnCandidate>
 void CausticBvh::query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandidate&& on_candidate,

@@ -18,6 +18,7 @@
 
 #include <glint/core/alias_table.h>
 #include <glint/snee/caster_set.h>
+#include <glint/snee/caustic_mis.h>
 #include <glint/snee/caustic_bvh.h>
 #include <glint/snee/light_shifted_box.h>
 #include <glint/snee/caustic_envmap.h>
@@ -97,6 +98,26 @@ class CausticMap {
   bool owns(size_t light_index, int64_t c, glm::vec3 p_v, glm::vec3 l, glm::vec3 p_l) const {
     return owning_lobe(light_index, c, p_v, l, p_l) >= 0;
   }
+  // Caster sampling's candidates at p_v for the caustic light cl (snee/caustic_mis.h): each
+  // never-pruned (smooth) box holding p_v, f(caster, refracted, solid angle); returns the sum
+  // of the solid angles, Ω (0 when cl is not an area light's).
+  template <class F>
+  double for_each_caster_sampling_candidate(const CausticLight& cl, glm::vec3 p_v, F&& f) const {
+    if (cl.facing_area <= 0.0f) return 0.0;
+    double total = 0.0;
+    cl.bvh.for_each_unprunable(p_v, [&](uint32_t b) {
+      const CausticBox& box = cl.bvh.boxes()[b];
+      const double omega = caster_solid_angle(m_casters.triangle(box.triangle), p_v);
+      if (!(omega > 0.0)) return;
+      total += omega;
+      f(box.triangle, box.refracted, omega);
+    });
+    return total;
+  }
+  double caster_sampling_solid_angle(const CausticLight& cl, glm::vec3 p_v) const {
+    return for_each_caster_sampling_candidate(cl, p_v, [](uint32_t, bool, double) {});
+  }
+
   // The lobe of an owned path: 1 refraction, 0 reflection; −1 when caustic NEE does not own it.
   int owning_lobe(size_t light_index, int64_t c, glm::vec3 p_v, glm::vec3 l, glm::vec3 p_l) const {
     if (c < 0) return -1;

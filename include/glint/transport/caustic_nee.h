@@ -11,10 +11,12 @@
 // light samples caustic NEE owns (CausticMap::owns at the receiver point before it), and
 // emission_weight gives the emitter found after BSDF sampling at a caster weight 0 when
 // caustic NEE owns that path — or, through a smooth caster from an area light, the balance
-// heuristic's share 1 − w (snee/caustic_mis.h), caustic NEE keeping w. Every other vertex and
-// path is the base strategy's. The weights of each path therefore still sum to 1: w in caustic
-// NEE, 1 − w and 0 in the two path-tracing techniques for owned paths (w = 1 but for smooth
-// casters under area lights), the base strategy's own weights for the rest.
+// heuristic's share w_bsdf (snee/caustic_mis.h), caustic NEE keeping w_snee and its caster
+// sampling (a second technique at the receiver, caustic_radiance) w_caster. Every other vertex
+// and path is the base strategy's. The weights of each path therefore still sum to 1: w_snee +
+// w_caster in caustic NEE, w_bsdf and 0 in the two path-tracing techniques for owned paths
+// (w_snee = 1 but for smooth casters under area lights), the base strategy's own weights for
+// the rest.
 #pragma once
 
 #include <glint/snee/caustic_map.h>
@@ -44,8 +46,10 @@ struct CausticQueryStats {
 // triangle then subdivided and one piece picked ∝ ĉ: p_Δ the product), one point sampled in
 // it, both visibility segments traced, weighted by
 //     f_v |v·n_v| · τ(p_s) · L_l / (p_s · p_Δ · Q)                               (Eq. 17)
-// (smooth casters: τ/p_s is the linearised value X). Without the path throughput.
-// An environment map's light point is a direction of its bright set (snee/caustic_envmap.h).
+// (smooth casters: τ/p_s is the linearised value X). Under an area light the smooth casters
+// whose boxes hold p_v are also sampled by their solid angle (caster sampling,
+// snee/caustic_mis.h), and both samples are MIS-weighted with BSDF sampling at p_v. Without
+// the path throughput. An environment map's light point is a direction of its bright set (snee/caustic_envmap.h).
 glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const SneeSettings& settings,
                            const SurfaceInteraction& si, const ShadingBsdf& bsdf,
                            PathSampler& sampler, uint64_t* rays, CausticQueryStats* stats = nullptr);
@@ -92,15 +96,18 @@ class CausticNee {
     return !prev.is_camera && scene.material_of(prev.mesh_id).is_receiver();
   }
   // An owned path's weight in BSDF sampling: 0, except through a smooth caster from an area
-  // light, shared with caustic NEE by caustic_smooth_weight (snee/caustic_mis.h); the caster
-  // vertex is a Dirac one, where the base strategy's weight is 1.
+  // light, shared with caustic NEE and caster sampling by caustic_smooth_weights
+  // (snee/caustic_mis.h); the caster vertex is a Dirac one, where the base strategy's weight is 1.
   float owned_emission_weight(const Scene& scene, const PrevVertex& prev, size_t light_index, uint32_t c,
                               bool refract, glm::vec3 p_light, glm::vec3 n_light) const {
     const CasterLobe& lobe = m_map.casters().lobe(c, refract);
     const CausticLight* cl = m_map.light(light_index);
     if (!lobe.is_smooth() || !cl || !std::holds_alternative<AreaLight>(scene.lights()[light_index])) return 0.0f;
-    return 1.0f - caustic_smooth_weight(m_map.casters().triangle(c), lobe, prev.p_before, prev.p, p_light, n_light,
-                                        cl->point_pdf(p_light, n_light), prev.pdf_before);
+    const double omega = m_map.caster_sampling_solid_angle(*cl, prev.p_before);
+    return caustic_smooth_weights(m_map.casters().triangle(c), lobe, prev.p_before, prev.p, p_light, n_light,
+                                  cl->point_pdf(p_light, n_light), prev.pdf_before,
+                                  float(caster_sampling_pdf(m_map.casters().triangle(c), prev.p_before, prev.p, omega)))
+        .bsdf;
   }
   // StandardNee::direct without the light samples caustic NEE owns.
   glm::vec3 direct_at_caster(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
