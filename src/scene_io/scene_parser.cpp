@@ -587,7 +587,9 @@ class Parser {
         if (sampler) fail(src, c, "only one <sampler> per sensor");
         sampler = true;
         Plugin q = read_plugin(src, c, "sampler", {});
-        s.sampler = q.type == "stratified" ? SamplerType::Stratified : SamplerType::Independent;
+        s.sampler = q.type == "stratified"                              ? SamplerType::Stratified
+                    : q.type == "ldsampler" || q.type == "paddedsobol" ? SamplerType::LowDiscrepancy
+                                                                       : SamplerType::Independent;
         s.sample_count = q.props.get_int("sample_count", 4);
         s.seed = q.props.get_int("seed", 0);
         s.jitter = q.props.get_bool("jitter", true);

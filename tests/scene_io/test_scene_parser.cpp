@@ -165,6 +165,16 @@ TEST(SceneParser, Defaults) {
 )"), kDir, {});
   EXPECT_EQ(t.sensor.rfilter, FilterType::Tent);
   EXPECT_DOUBLE_EQ(t.sensor.rfilter_radius, 1.5);
+  for (const char* name : {"ldsampler", "paddedsobol"}) {
+    const SceneDesc l = parse_scene_string(wrap_scene(std::string("<sensor type=\"perspective\"><sampler type=\"") + name +
+                                                      "\"><integer name=\"sample_count\" value=\"32\"/></sampler></sensor>\n"),
+                                           kDir, {});
+    EXPECT_EQ(l.sensor.sampler, SamplerType::LowDiscrepancy) << name;
+    EXPECT_EQ(l.sensor.sample_count, 32) << name;
+  }
+  expect_error(wrap_scene("<sensor type=\"perspective\"><sampler type=\"ldsampler\">\n<boolean name=\"jitter\" value=\"false\"/>"
+                          "</sampler></sensor>\n"),
+               "err.xml:3", "unknown parameter 'jitter' of sampler 'ldsampler'");
   expect_error(wrap_scene("<sensor type=\"perspective\">\n<float name=\"fov\" value=\"180\"/>\n</sensor>\n"),
                "err.xml:2", "for 'fov' (must be < 180)");
 }

@@ -23,10 +23,10 @@ double channel_mean(const Image& img, int x0, int y0, int x1, int y1, int c) {
 
 // A convex diffuse object under constant radiance 1 reflects exactly its albedo, a glass
 // one transmits everything (lossless): white furnaces through the whole integrator.
-std::string furnace_scene(const std::string& bsdf) {
+std::string furnace_scene(const std::string& bsdf, const std::string& sampler = "independent") {
   return scene_xml("<emitter type=\"constant\"><rgb name=\"radiance\" value=\"1\"/></emitter>\n"
                    "<shape type=\"sphere\"><float name=\"radius\" value=\"1\"/>" + bsdf + "</shape>\n",
-                   "0, 0, 4", "0, 0, 0", 16, 16, 12.0, -1);
+                   "0, 0, 4", "0, 0, 0", 16, 16, 12.0, -1, "box", "0, 1, 0", sampler);
 }
 
 TEST(PathTracerFurnace, DiffuseSphereReflectsItsAlbedo) {
@@ -37,6 +37,23 @@ TEST(PathTracerFurnace, DiffuseSphereReflectsItsAlbedo) {
   EXPECT_NEAR(channel_mean(img, 0, 0, 16, 16, 0), 0.8, 0.006);
   EXPECT_NEAR(channel_mean(img, 0, 0, 16, 16, 1), 0.5, 0.004);
   EXPECT_NEAR(channel_mean(img, 0, 0, 16, 16, 2), 0.2, 0.002);
+}
+
+// The low-discrepancy sampler (every dimension pair of a path from scrambled Sobol points)
+// keeps the furnaces exact: diffuse (multiple bounces, Russian roulette) and glass (Dirac
+// chains of every length).
+TEST(PathTracerFurnace, LowDiscrepancySamplerKeepsTheFurnaces) {
+  const auto diffuse = load_scene_xml(furnace_scene(
+      "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.8, 0.5, 0.2\"/></bsdf>", "ldsampler"));
+  const Image d = render_image(*diffuse, 256);
+  EXPECT_NEAR(channel_mean(d, 0, 0, 16, 16, 0), 0.8, 0.006);
+  EXPECT_NEAR(channel_mean(d, 0, 0, 16, 16, 1), 0.5, 0.004);
+  EXPECT_NEAR(channel_mean(d, 0, 0, 16, 16, 2), 0.2, 0.002);
+  const auto glass = load_scene_xml(furnace_scene(
+      "<bsdf type=\"dielectric\"><float name=\"int_ior\" value=\"1.5\"/><float name=\"ext_ior\" value=\"1\"/></bsdf>",
+      "ldsampler"));
+  const Image g = render_image(*glass, 128);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(channel_mean(g, 0, 0, 16, 16, c), 1.0, 0.01);
 }
 
 TEST(PathTracerFurnace, GlassSphereIsLossless) {
@@ -76,11 +93,11 @@ TEST(PathTracerFurnace, RoughMirrorLosesOnlyTheSingleScatteringDeficit) {
 // hits (box filter: the pixel average differs at second order in the pixel size).
 constexpr float kRho = 0.5f;
 
-std::string plane_scene(const std::string& lights, int res) {
+std::string plane_scene(const std::string& lights, int res, const std::string& sampler = "stratified") {
   return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"20\"/>"
                    "<rotate x=\"1\" angle=\"-90\"/></transform><bsdf type=\"diffuse\">"
                    "<rgb name=\"reflectance\" value=\"0.5\"/></bsdf></shape>\n" + lights,
-                   "3, 3, 0.5", "0, 0, 0", res, res, 30.0, 2, "box", "0, 1, 0", "stratified");
+                   "3, 3, 0.5", "0, 0, 0", res, res, 30.0, 2, "box", "0, 1, 0", sampler);
 }
 
 template <class Expected>
@@ -157,6 +174,22 @@ TEST(PathTracerDirect, SpotLightOnDiffusePlane) {
   }, 0.02, 0.004);
   EXPECT_GT(inside, 64 * 20) << "the beam must cover part of the image";
   EXPECT_GT(outside, 64 * 20) << "and leave part of it dark";
+}
+
+TEST(PathTracerDirect, SphereLightOnDiffusePlaneWithTheLowDiscrepancySampler) {
+  const glm::vec3 c(0.3f, 1.2f, 2.5f);
+  const float R = 0.25f, Le = 10.0f;
+  const auto scene = load_scene_xml(plane_scene(
+      "<shape type=\"sphere\"><point name=\"center\" x=\"0.3\" y=\"1.2\" z=\"2.5\"/>"
+      "<float name=\"radius\" value=\"0.25\"/><emitter type=\"area\"><rgb name=\"radiance\" "
+      "value=\"10\"/></emitter></shape>", 24, "ldsampler"));
+  ASSERT_EQ(scene->desc().sensor.sampler, SamplerType::LowDiscrepancy);
+  const Image img = render_image(*scene, 128);
+  expect_plane_radiance(*scene, img, [&](glm::vec3 p) {
+    const glm::vec3 d = c - p;
+    const double r2 = glm::dot(d, d);
+    return kRho * Le * R * R * (d.y / std::sqrt(r2)) / r2;
+  }, 0.05, 0.004);
 }
 
 TEST(PathTracerDirect, SphereLightOnDiffusePlane) {

@@ -86,5 +86,78 @@ TEST(PathSampler, FirstHitPointsAreEvenWithinAPixel) {
   }
 }
 
+// ---- LowDiscrepancy (ldsampler / paddedsobol) ------------------------------------------------
+
+// Dimension pair `pair` (the pair-th next2d call; pixel2d is one) of sample s of a pixel.
+glm::vec2 ld_pair(uint64_t seed, uint64_t pixel, uint64_t s, int pair) {
+  PathSampler q(seed, pixel, s, SamplerType::LowDiscrepancy, 64);
+  glm::vec2 u(0.0f);
+  for (int k = 0; k <= pair; ++k) u = k == 0 ? q.pixel2d() : q.next2d();
+  return u;
+}
+
+// Over a pixel's first 2^k samples every dimension pair is a (0, 2)-net: each elementary
+// interval of area 2^−k (2^a × 2^b cells, a + b = k) holds exactly one point; and each 1D
+// dimension puts one point in each of 2^k strata.
+TEST(PathSampler, LowDiscrepancyPairsAreNetsOverAPixel) {
+  for (uint64_t pixel : {uint64_t(3), uint64_t(77777)})
+    for (int pair : {0, 1, 5}) {
+      constexpr int k = 6, n = 1 << k;
+      std::vector<glm::vec2> pts;
+      for (uint64_t s = 0; s < uint64_t(n); ++s) pts.push_back(ld_pair(9, pixel, s, pair));
+      for (int a = 0; a <= k; ++a) {
+        const int b = k - a;
+        std::vector<int> count(size_t(n), 0);
+        for (glm::vec2 u : pts) {
+          ASSERT_TRUE(u.x >= 0.0f && u.x < 1.0f && u.y >= 0.0f && u.y < 1.0f);
+          ++count[size_t(int(u.y * float(1 << b)) * (1 << a) + int(u.x * float(1 << a)))];
+        }
+        EXPECT_EQ(*std::max_element(count.begin(), count.end()), 1)
+            << "pixel " << pixel << ", pair " << pair << ", cells " << (1 << a) << " × " << (1 << b);
+      }
+    }
+  for (int dim : {0, 3}) {
+    std::vector<int> count(64, 0);
+    for (uint64_t s = 0; s < 64; ++s) {
+      PathSampler q(9, 12, s, SamplerType::LowDiscrepancy, 64);
+      float u = 0.0f;
+      for (int d = 0; d <= dim; ++d) u = q.next1d();
+      ++count[size_t(u * 64.0f)];
+    }
+    EXPECT_EQ(*std::max_element(count.begin(), count.end()), 1) << "1D dimension " << dim;
+  }
+}
+
+// Across pixels the pairs are uniform (χ² over 16 × 16 cells) for several sample indices, the
+// same triple gives the same numbers, and two pairs of one sample are uncorrelated (the
+// padding).
+TEST(PathSampler, LowDiscrepancyIsUniformDeterministicAndPadded) {
+  constexpr int kPixels = 32000;
+  for (uint64_t s : {uint64_t(0), uint64_t(5), uint64_t(300)})
+    for (int pair : {0, 2}) {
+      std::vector<int> count(256, 0);
+      for (uint64_t pixel = 0; pixel < kPixels; ++pixel) {
+        const glm::vec2 u = ld_pair(4, pixel, s, pair);
+        ++count[size_t(int(u.y * 16.0f) * 16 + int(u.x * 16.0f))];
+      }
+      const double expected = double(kPixels) / 256.0;
+      double chi2 = 0.0;
+      for (int c : count) chi2 += (c - expected) * (c - expected) / expected;
+      EXPECT_LT(chi2, 255.0 + 5.0 * std::sqrt(2.0 * 255.0)) << "sample " << s << ", pair " << pair;
+    }
+  EXPECT_EQ(ld_pair(4, 10, 3, 2), ld_pair(4, 10, 3, 2));
+  EXPECT_NE(ld_pair(4, 10, 3, 2), ld_pair(4, 11, 3, 2));
+  EXPECT_NE(ld_pair(4, 10, 3, 2), ld_pair(5, 10, 3, 2));
+  double sxy = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0;
+  int n = 0;
+  for (uint64_t pixel = 0; pixel < 200; ++pixel)
+    for (uint64_t s = 0; s < 64; ++s) {
+      const double x = ld_pair(4, pixel, s, 0).x, y = ld_pair(4, pixel, s, 1).x;
+      sx += x, sy += y, sxy += x * y, sxx += x * x, syy += y * y, ++n;
+    }
+  const double corr = (sxy / n - sx / n * sy / n) / std::sqrt((sxx / n - sx * sx / n / n) * (syy / n - sy * sy / n / n));
+  EXPECT_LT(std::abs(corr), 0.03);
+}
+
 }  // namespace
 }  // namespace glint

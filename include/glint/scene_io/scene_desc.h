@@ -74,7 +74,10 @@ class Properties {
 
 enum class FovAxis { X, Y, Diagonal, Smaller, Larger };
 enum class FilterType { Box, Gaussian, Tent };
-enum class SamplerType { Independent, Stratified };
+// Independent: PCG32 streams; Stratified: also the film position over a k × k grid;
+// LowDiscrepancy: every dimension pair from Owen-scrambled Sobol points, padded
+// (transport/owen_sobol.h) — Mitsuba's `ldsampler`, pbrt-v4's `paddedsobol`.
+enum class SamplerType { Independent, Stratified, LowDiscrepancy };
 
 struct SensorDesc {
   double fov = 39.5978;             // degrees, along fov_axis (Mitsuba's 50 mm default)

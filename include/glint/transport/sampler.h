@@ -1,11 +1,13 @@
 // glint/transport/sampler.h — the random numbers of one camera sample. Every (seed, pixel,
-// sample index) triple has its own PCG32 stream, so a pixel's value does not depend on
-// which thread renders it, in which order, or how the samples are split into passes.
+// sample index) triple has its own PCG32 stream (or, for the low-discrepancy type, its own
+// points of the pixel's scrambled sequences), so a pixel's value does not depend on which
+// thread renders it, in which order, or how the samples are split into passes.
 #pragma once
 
 #include <glint/core/math.h>
 #include <glint/core/rng.h>
 #include <glint/scene_io/scene_desc.h>
+#include <glint/transport/owen_sobol.h>
 
 #include <cmath>
 #include <cstdint>
@@ -28,7 +30,10 @@ class PathSampler {
   PathSampler(uint64_t seed, uint64_t pixel_index, uint64_t sample_index, SamplerType type,
               int64_t sample_count)
       : m_rng(mix_bits(seed ^ mix_bits(sample_index ^ mix_bits(pixel_index))), pixel_index),
-        m_sample_index(sample_index) {
+        m_sample_index(sample_index),
+        m_low_discrepancy(type == SamplerType::LowDiscrepancy),
+        m_index32(uint32_t(sample_index)),
+        m_pixel_seed(mix_bits(seed * 0x9e3779b97f4a7c15ULL ^ mix_bits(pixel_index + 0x2545f4914f6cdd1dULL))) {
     const uint64_t shift_bits = mix_bits(mix_bits(seed + 0x632be59bd9b4e019ULL) ^ pixel_index);
     m_lattice_shift = unit_pair(shift_bits);
     m_light_shift = unit_pair(mix_bits(shift_bits ^ 0x5851f42d4c957f2dULL));
@@ -62,8 +67,21 @@ class PathSampler {
   // sampling" (R4 first-hit points).
   glm::vec2 lattice2d() const { return roberts_pair(m_lattice_shift, 0.8566748838545029, 0.733891856627126); }
   glm::vec2 light2d() const { return roberts_pair(m_light_shift, 0.6287067210378086, 0.53859725722361); }
-  float next1d() { return m_rng.next_float(); }
-  glm::vec2 next2d() { return {m_rng.next_float(), m_rng.next_float()}; }
+  // `LowDiscrepancy`: each call takes the next dimension (a pair for next2d) of the pixel's
+  // Owen-scrambled Sobol sequence, its sample order shuffled per dimension (owen_sobol.h):
+  // over a pixel's first 2^k samples every pair is a (0, 2)-net; every number is uniform.
+  float next1d() {
+    if (!m_low_discrepancy) return m_rng.next_float();
+    const uint32_t seed = next_dimension_seed();
+    return fixed_point_to_unit(owen_scramble(sobol_dimension0(owen_scramble(m_index32, seed)), seed ^ 0x68bc21ebu));
+  }
+  glm::vec2 next2d() {
+    if (!m_low_discrepancy) return {m_rng.next_float(), m_rng.next_float()};
+    const uint32_t seed = next_dimension_seed();
+    const uint32_t i = owen_scramble(m_index32, seed);
+    return {fixed_point_to_unit(owen_scramble(sobol_dimension0(i), seed ^ 0x68bc21ebu)),
+            fixed_point_to_unit(owen_scramble(sobol_dimension1(i), seed ^ 0x02e5be93u))};
+  }
   // The pixel-filter sample (stratified when requested).
   glm::vec2 pixel2d() {
     const glm::vec2 u = next2d();
@@ -90,8 +108,14 @@ class PathSampler {
     }
     return a;
   }
+  // One seed per (seed, pixel, dimension), the same for all of the pixel's samples.
+  uint32_t next_dimension_seed() { return uint32_t(mix_bits(m_pixel_seed + m_dimension++) >> 32); }
   Rng m_rng;
   uint64_t m_sample_index;
+  bool m_low_discrepancy = false;
+  uint32_t m_index32 = 0;       // the sample index modulo 2^32
+  uint64_t m_pixel_seed = 0;
+  uint64_t m_dimension = 0;
   glm::dvec2 m_lattice_shift{0.0}, m_light_shift{0.0};
   bool m_stratified = false;
   glm::vec2 m_stratum{0.0f};
