@@ -176,14 +176,17 @@ TEST(PathTracerDirect, SpotLightOnDiffusePlane) {
   EXPECT_GT(outside, 64 * 20) << "and leave part of it dark";
 }
 
-TEST(PathTracerDirect, SphereLightOnDiffusePlaneWithTheLowDiscrepancySampler) {
+// A sphere light fully above the horizon: E = π L (R/d)² cosθ (exact), so the plane's
+// radiance is ρ L R² cosθ / d². Cone sampling makes it nearly noise free.
+// Placed outside the camera's view (40° off its axis, the half field of view is 15°).
+void expect_sphere_light_on_plane(const std::string& sampler, SamplerType type) {
   const glm::vec3 c(0.3f, 1.2f, 2.5f);
   const float R = 0.25f, Le = 10.0f;
   const auto scene = load_scene_xml(plane_scene(
       "<shape type=\"sphere\"><point name=\"center\" x=\"0.3\" y=\"1.2\" z=\"2.5\"/>"
       "<float name=\"radius\" value=\"0.25\"/><emitter type=\"area\"><rgb name=\"radiance\" "
-      "value=\"10\"/></emitter></shape>", 24, "ldsampler"));
-  ASSERT_EQ(scene->desc().sensor.sampler, SamplerType::LowDiscrepancy);
+      "value=\"10\"/></emitter></shape>", 24, sampler));
+  ASSERT_EQ(scene->desc().sensor.sampler, type);
   const Image img = render_image(*scene, 128);
   expect_plane_radiance(*scene, img, [&](glm::vec3 p) {
     const glm::vec3 d = c - p;
@@ -192,22 +195,10 @@ TEST(PathTracerDirect, SphereLightOnDiffusePlaneWithTheLowDiscrepancySampler) {
   }, 0.05, 0.004);
 }
 
-TEST(PathTracerDirect, SphereLightOnDiffusePlane) {
-  // A sphere light fully above the horizon: E = π L (R/d)² cosθ (exact), so the plane's
-  // radiance is ρ L R² cosθ / d². Cone sampling makes it nearly noise free.
-  // Placed outside the camera's view (40° off its axis, the half field of view is 15°).
-  const glm::vec3 c(0.3f, 1.2f, 2.5f);
-  const float R = 0.25f, Le = 10.0f;
-  const auto scene = load_scene_xml(plane_scene(
-      "<shape type=\"sphere\"><point name=\"center\" x=\"0.3\" y=\"1.2\" z=\"2.5\"/>"
-      "<float name=\"radius\" value=\"0.25\"/><emitter type=\"area\"><rgb name=\"radiance\" "
-      "value=\"10\"/></emitter></shape>", 24));
-  const Image img = render_image(*scene, 128);
-  expect_plane_radiance(*scene, img, [&](glm::vec3 p) {
-    const glm::vec3 d = c - p;
-    const double r2 = glm::dot(d, d);
-    return kRho * Le * R * R * (d.y / std::sqrt(r2)) / r2;
-  }, 0.05, 0.004);
+TEST(PathTracerDirect, SphereLightOnDiffusePlane) { expect_sphere_light_on_plane("stratified", SamplerType::Stratified); }
+
+TEST(PathTracerDirect, SphereLightOnDiffusePlaneWithTheLowDiscrepancySampler) {
+  expect_sphere_light_on_plane("ldsampler", SamplerType::LowDiscrepancy);
 }
 
 // ---- MIS agreement ---------------------------------------------------------------------
