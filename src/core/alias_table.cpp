@@ -1,13 +1,11 @@
 // src/core/alias_table.cpp — Vose's construction of the alias table (core/alias_table.h).
 #include <glint/core/alias_table.h>
+#include <glint/core/math.h>
 
 #include <algorithm>
 #include <cmath>
 
 namespace glint {
-namespace {
-constexpr float kOneMinusEps = 0x1.fffffep-1f;
-}
 
 AliasTable::AliasTable(const std::vector<float>& weights) : m_bins(weights.size()) {
   const size_t n = weights.size();
@@ -39,16 +37,11 @@ AliasTable::AliasTable(const std::vector<float>& weights) : m_bins(weights.size(
   // probability 0 left here would be sampled: give its column to its alias instead.
   for (uint32_t i : small) m_bins[i].keep = m_bins[i].pmf > 0.0f ? 1.0f : 0.0f;
   for (uint32_t i : large) m_bins[i].keep = 1.0f;
-  for (size_t i = 0; i < n; ++i) {
-    if (m_bins[i].keep > 0.0f || m_bins[m_bins[i].alias].pmf > 0.0f) continue;
-    // A zero bin without an alias of positive probability (only after rounding): the first
-    // bin with probability takes its column.
-    for (size_t j = 0; j < n; ++j)
-      if (m_bins[j].pmf > 0.0f) {
-        m_bins[i].alias = uint32_t(j);
-        break;
-      }
-  }
+  // A zero bin left without an alias of positive probability (only after rounding): the first
+  // bin with probability takes its column.
+  const auto first = std::find_if(m_bins.begin(), m_bins.end(), [](const Bin& b) { return b.pmf > 0.0f; });
+  for (Bin& b : m_bins)
+    if (b.keep <= 0.0f && m_bins[b.alias].pmf <= 0.0f) b.alias = uint32_t(first - m_bins.begin());
 }
 
 size_t AliasTable::sample(float u, float* pmf_out, float* u_remapped) const {
@@ -59,9 +52,9 @@ size_t AliasTable::sample(float u, float* pmf_out, float* u_remapped) const {
     return 0;
   }
   // u picks a column, what is left of it where in the column.
-  const double x = double(std::clamp(u, 0.0f, kOneMinusEps)) * double(n);
+  const double x = double(std::clamp(u, 0.0f, kOneMinusEpsilon)) * double(n);
   const size_t column = std::min(size_t(x), n - 1);
-  const float f = float(x - double(column));
+  const float f = std::min(float(x - double(column)), kOneMinusEpsilon);  // not rounded up to 1
   const Bin& b = m_bins[column];
   size_t i;
   float r;
@@ -73,7 +66,7 @@ size_t AliasTable::sample(float u, float* pmf_out, float* u_remapped) const {
     r = (f - b.keep) / (1.0f - b.keep);
   }
   if (pmf_out) *pmf_out = m_bins[i].pmf;
-  if (u_remapped) *u_remapped = std::min(std::max(r, 0.0f), kOneMinusEps);
+  if (u_remapped) *u_remapped = std::min(std::max(r, 0.0f), kOneMinusEpsilon);
   return i;
 }
 

@@ -11,8 +11,6 @@ namespace glint {
 namespace {
 
 constexpr float kTwoPiF = 2.0f * kPiF;
-// The largest float below 1: keeps u and remapped values inside [0, 1).
-constexpr float kOneMinusEps = 0x1.fffffep-1f;
 
 float safe_sqrt(float x) { return std::sqrt(std::max(0.0f, x)); }
 
@@ -118,13 +116,13 @@ size_t Distribution1D::sample_discrete(float u, float* pmf_out, float* u_remappe
   }
   // u < 1 = cdf[n], so the last i with cdf[i] ≤ u has cdf[i + 1] > u ≥ cdf[i]: a bin of
   // positive probability, never a zero bin (they have cdf[i] = cdf[i + 1]).
-  u = std::clamp(u, 0.0f, kOneMinusEps);
+  u = std::clamp(u, 0.0f, kOneMinusEpsilon);
   const auto it = std::upper_bound(m_cdf.begin(), m_cdf.end(), u);
   size_t i = static_cast<size_t>(it - m_cdf.begin());
   i = std::clamp<size_t>(i, 1, n) - 1;
   const float p = m_cdf[i + 1] - m_cdf[i];
   if (pmf_out) *pmf_out = p;
-  if (u_remapped) *u_remapped = p > 0.0f ? std::min((u - m_cdf[i]) / p, kOneMinusEps) : 0.0f;
+  if (u_remapped) *u_remapped = p > 0.0f ? std::min((u - m_cdf[i]) / p, kOneMinusEpsilon) : 0.0f;
   return i;
 }
 
@@ -137,7 +135,7 @@ float Distribution1D::sample_continuous(float u, float* pdf_out, size_t* bin) co
   if (pdf_out) *pdf_out = p * static_cast<float>(n);
   if (n == 0) return 0.0f;
   const float nf = static_cast<float>(n);
-  float x = std::min((static_cast<float>(i) + du) / nf, kOneMinusEps);
+  float x = std::min((static_cast<float>(i) + du) / nf, kOneMinusEpsilon);
   // Rounding of (i + du)/n may cross a bin edge; step back into bin i so that
   // pdf_continuous(x) (which bins by ⌊x n⌋) agrees — at most a few ulps.
   while (x > 0.0f && static_cast<size_t>(x * nf) > i) x = std::nextafter(x, 0.0f);

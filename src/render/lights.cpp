@@ -156,7 +156,7 @@ glm::vec2 envmap_uv(glm::vec3 d, float* sin_theta) {
   const float theta = std::atan2(st, d.y);
   glm::vec2 uv(phi / kTwoPiF, theta / kPiF);
   uv.x = uv.x < 1.0f ? uv.x : 0.0f;  // φ = 2π wraps to 0
-  uv.y = std::min(uv.y, 0x1.fffffep-1f);
+  uv.y = std::min(uv.y, kOneMinusEpsilon);
   return uv;
 }
 

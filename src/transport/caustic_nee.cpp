@@ -21,6 +21,33 @@ struct ChosenPiece {
   double weight = 0.0;  // ĉ / Q as used for the choice
 };
 
+// The caster end of a path from p_v along unit wv, at distance r_v: the surface point of
+// caster triangle c at parent barycentrics `bary`, as the path tracer's hit there makes it.
+SurfaceInteraction caster_interaction(const Scene& scene, const CasterSet& casters, uint32_t c, glm::vec2 bary,
+                                      glm::vec3 p_v, glm::vec3 wv, float r_v) {
+  Hit hit;
+  hit.mesh_id = casters.mesh_of(c);
+  hit.prim_id = casters.prim_of(c);
+  hit.t = r_v;
+  hit.u = bary.x;
+  hit.v = bary.y;
+  RayDifferential rd;
+  rd.ray.o = p_v;
+  rd.ray.d = wv;
+  return scene.interaction(rd, hit);
+}
+
+// Whether the segment from the receiver point (geometric normal ng) along unit wv to the caster
+// point r_v away is unblocked (one shadow ray, counted in *rays).
+bool caster_visible(const Scene& scene, glm::vec3 p_v, glm::vec3 ng, glm::vec3 wv, float r_v, uint64_t* rays) {
+  Ray to_caster;
+  to_caster.o = offset_ray_origin(p_v, ng, wv);
+  to_caster.d = wv;
+  to_caster.tmax = r_v * (1.0f - 1e-4f);
+  ++*rays;
+  return !scene.occluded(to_caster);
+}
+
 // Caster sampling (snee/caustic_mis.h) at p_v for the area light of cl: one smooth candidate
 // triangle chosen ∝ its solid angle, a uniform point p_s in it, the caster's specular bounce
 // along the candidate's lobe, the light hit; weighted by the balance heuristic against caustic
@@ -31,18 +58,18 @@ glm::vec3 caster_sampled_radiance(const Scene& scene, const CausticMap& map, con
                                   PathSampler& sampler, uint64_t* rays, double* omega) {
   const glm::vec3 p_v = si.p;
   uint32_t caster = 0;
-  bool refract = false;
-  double caster_omega = 0.0, seen = 0.0;
+  bool refract = false, chosen = false;
+  double seen = 0.0;
   *omega = map.for_each_caster_sampling_candidate(cl, p_v, [&](uint32_t c, bool r, double o) {
     seen += o;
     if (double(sampler.next1d()) * seen < o) {
       caster = c;
       refract = r;
-      caster_omega = o;
+      chosen = true;
     }
   });
   const glm::vec2 u = sampler.next2d();
-  if (!(*omega > 0.0) || !(caster_omega > 0.0)) return glm::vec3(0.0f);
+  if (!chosen) return glm::vec3(0.0f);
   const CasterSet& casters = map.casters();
   const CasterTriangle& tri = casters.triangle(caster);
   const glm::vec2 b = sample_uniform_triangle(u);
@@ -51,34 +78,21 @@ glm::vec3 caster_sampled_radiance(const Scene& scene, const CausticMap& map, con
   const float r_v = glm::length(wv);
   if (!(r_v > 0.0f)) return glm::vec3(0.0f);
   wv /= r_v;
-  const float cos_s = std::abs(glm::dot(wv, tri.frame.n));
+  // Its density in ω_v, which the weights take too.
+  const double pdf = caster_sampling_pdf(tri, p_v, p_s, *omega);
   const glm::vec3 f_v = bsdf.eval(si.wo, wv) * std::abs(glm::dot(wv, bsdf.frame.n));
-  if (!(cos_s > 0.0f) || !(f_v.x > 0.0f || f_v.y > 0.0f || f_v.z > 0.0f)) return glm::vec3(0.0f);
+  if (!(pdf > 0.0) || !(f_v.x > 0.0f || f_v.y > 0.0f || f_v.z > 0.0f)) return glm::vec3(0.0f);
   // The caster's BSDF at p_s, as the path tracer shades it, along the candidate's lobe: its
   // throughput f |cos θ| (the lobe is chosen, not sampled).
-  Hit hit;
-  hit.mesh_id = casters.mesh_of(caster);
-  hit.prim_id = casters.prim_of(caster);
-  hit.t = r_v;
   const glm::vec2 bary = (1.0f - b.x - b.y) * tri.bary[0] + b.x * tri.bary[1] + b.y * tri.bary[2];
-  hit.u = bary.x;
-  hit.v = bary.y;
-  RayDifferential rd;
-  rd.ray.o = p_v;
-  rd.ray.d = wv;
-  const SurfaceInteraction si_s = scene.interaction(rd, hit);
-  const ShadingBsdf bsdf_s = scene.material_of(hit.mesh_id).at(si_s);
+  const SurfaceInteraction si_s = caster_interaction(scene, casters, caster, bary, p_v, wv, r_v);
+  const ShadingBsdf bsdf_s = scene.material_of(si_s.mesh_id).at(si_s);
   if (bsdf_s.black) return glm::vec3(0.0f);
-  const std::optional<BsdfSample> bs = bsdf_s.sample(si_s.wo, refract ? 0x1.fffffep-1f : 0.0f, glm::vec2(0.5f));
+  const std::optional<BsdfSample> bs = bsdf_s.sample(si_s.wo, refract ? kOneMinusEpsilon : 0.0f, glm::vec2(0.5f));
   if (!bs || !bs->is_delta || bs->is_transmission != refract) return glm::vec3(0.0f);
   const glm::vec3 W = bs->f * std::abs(glm::dot(bs->wi, bsdf_s.frame.n));
   // Both segments: p_v → p_s unblocked, and the bounce must reach this light first.
-  Ray to_caster;
-  to_caster.o = offset_ray_origin(p_v, si.ng, wv);
-  to_caster.d = wv;
-  to_caster.tmax = r_v * (1.0f - 1e-4f);
-  ++*rays;
-  if (scene.occluded(to_caster)) return glm::vec3(0.0f);
+  if (!caster_visible(scene, p_v, si.ng, wv, r_v, rays)) return glm::vec3(0.0f);
   RayDifferential to_light;
   to_light.ray.o = offset_ray_origin(si_s.p, si_s.ng, bs->wi);
   to_light.ray.d = bs->wi;
@@ -91,9 +105,8 @@ glm::vec3 caster_sampled_radiance(const Scene& scene, const CausticMap& map, con
   if (map.owning_lobe(cl.light, caster, p_v, bs->wi, si_l.p) != (refract ? 1 : 0)) return glm::vec3(0.0f);
   const CausticSmoothWeights w =
       caustic_smooth_weights(tri, casters.lobe(caster, refract), p_v, p_s, si_l.p, si_l.ng, cl.point_pdf(si_l.p, si_l.ng),
-                             bsdf.pdf(si.wo, wv), float(caster_sampling_pdf(tri, p_v, p_s, *omega)));
-  const double pdf = caster_omega / *omega * double(r_v) * double(r_v) / (double(tri.area()) * double(cos_s));
-  if (!(w.caster > 0.0f) || !(pdf > 0.0)) return glm::vec3(0.0f);
+                             bsdf.pdf(si.wo, wv), float(pdf));
+  if (!(w.caster > 0.0f)) return glm::vec3(0.0f);
   const glm::vec3 c = f_v * W * Le * static_cast<float>(double(w.caster) / pdf);
   return std::isfinite(c.x + c.y + c.z) ? c : glm::vec3(0.0f);
 }
@@ -111,10 +124,11 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     const Light& light = scene.lights()[cl.light];
     // Smooth casters under an area light: caster sampling, and Ω for the weights.
     double omega = 0.0;
-    if (const auto* al = std::get_if<AreaLight>(&light))
-      L += caster_sampled_radiance(scene, map, cl, *al, si, bsdf, sampler, rays, &omega);
     std::optional<AreaLightPoint> area_point;
-    if (const auto* al = std::get_if<AreaLight>(&light)) area_point = cl.sample_point(*al, sampler.next2d());
+    if (const auto* al = std::get_if<AreaLight>(&light)) {
+      L += caster_sampled_radiance(scene, map, cl, *al, si, bsdf, sampler, rays, &omega);
+      area_point = cl.sample_point(*al, sampler.next2d());
+    }
     const CausticLightPoint lp =
         cl.envmap.empty() ? caustic_light_point(light, area_point) : cl.envmap.light_point(sampler.next2d());
     if (!lp.ok) continue;
@@ -239,12 +253,7 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     if (!(w > 0.0f)) continue;
     const glm::vec3 n_s = piece.frame.n;
     // Both visibility segments.
-    Ray to_caster;
-    to_caster.o = offset_ray_origin(p_v, si.ng, wv);
-    to_caster.d = wv;
-    to_caster.tmax = r_v * (1.0f - 1e-4f);
-    ++*rays;
-    if (scene.occluded(to_caster)) continue;
+    if (!caster_visible(scene, p_v, si.ng, wv, r_v, rays)) continue;
     Ray to_light;
     to_light.o = offset_ray_origin(cp.p, n_s, l);
     to_light.d = l;
@@ -252,17 +261,8 @@ glm::vec3 caustic_radiance(const Scene& scene, const CausticMap& map, const Snee
     ++*rays;
     if (scene.occluded(to_light)) continue;
     // The caster end: its BSDF at p_s, the one the path tracer shades it with.
-    Hit hit;
-    hit.mesh_id = casters.mesh_of(chosen.caster);
-    hit.prim_id = casters.prim_of(chosen.caster);
-    hit.t = r_v;
-    hit.u = cp.bary.x;
-    hit.v = cp.bary.y;
-    RayDifferential rd;
-    rd.ray.o = p_v;
-    rd.ray.d = wv;
-    const SurfaceInteraction si_s = scene.interaction(rd, hit);
-    const ShadingBsdf bsdf_s = scene.material_of(hit.mesh_id).at(si_s);
+    const SurfaceInteraction si_s = caster_interaction(scene, casters, chosen.caster, cp.bary, p_v, wv, r_v);
+    const ShadingBsdf bsdf_s = scene.material_of(si_s.mesh_id).at(si_s);
     if (bsdf_s.black) continue;
     glm::vec3 X;
     if (lobe.is_smooth()) {

@@ -19,6 +19,8 @@ namespace glint {
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kInvPi = 0.31830988618379067154;
 inline constexpr float kPiF = 3.14159265358979323846f;
+// The largest float below 1: where uniforms in [0, 1) are clamped.
+inline constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
 
 template <class T>
 constexpr T sqr(T x) { return x * x; }

@@ -78,9 +78,13 @@ class CausticBvh {
   struct Node {
     glm::vec3 lower, upper;
     float irradiance_max;
-    // Leaf: first = box index, count = 1. Inner: first = right child (the left child is
-    // the next node), count = 0.
+    // Leaf: first = box index, count = 1 (its bounds are the box's). Inner: first = right
+    // child (the left child is the next node), count = 0.
     uint32_t first, count;
+    bool contains(glm::vec3 p) const {
+      return p.x >= lower.x && p.y >= lower.y && p.z >= lower.z && p.x <= upper.x && p.y <= upper.y &&
+             p.z <= upper.z;
+    }
   };
   uint32_t build(uint32_t begin, uint32_t end, int depth);
   std::vector<CausticBox> m_boxes;
@@ -98,11 +102,9 @@ void CausticBvh::for_each_unprunable(glm::vec3 p, F&& f) const {
   while (top > 0) {
     const uint32_t index = stack[--top];
     const Node& n = m_nodes[index];
-    if (p.x < n.lower.x || p.y < n.lower.y || p.z < n.lower.z || p.x > n.upper.x ||
-        p.y > n.upper.y || p.z > n.upper.z)
-      continue;
+    if (!n.contains(p)) continue;
     if (n.count > 0) {
-      if (m_boxes[n.first].contains(p)) f(n.first);
+      f(n.first);
       continue;
     }
     stack[top++] = n.first;
@@ -126,9 +128,7 @@ void CausticBvh::query(glm::vec3 p, float threshold, Uniform&& uniform, OnCandid
     const Entry e = stack[--top];
     const Node& n = m_nodes[e.node];
     ++visited;
-    if (p.x < n.lower.x || p.y < n.lower.y || p.z < n.lower.z || p.x > n.upper.x ||
-        p.y > n.upper.y || p.z > n.upper.z)
-      continue;
+    if (!n.contains(p)) continue;
     // Eq. 18: the node's marginal exploration probability q = min(1, I_max / T), reached
     // from its parent's q with probability q / q_parent, decided for this node alone.
     float reach = e.reach;

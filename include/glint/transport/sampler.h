@@ -33,7 +33,9 @@ class PathSampler {
         m_sample_index(sample_index),
         m_low_discrepancy(type == SamplerType::LowDiscrepancy),
         m_index32(uint32_t(sample_index)),
-        m_pixel_seed(mix_bits(seed * 0x9e3779b97f4a7c15ULL ^ mix_bits(pixel_index + 0x2545f4914f6cdd1dULL))) {
+        m_pixel_seed(m_low_discrepancy
+                         ? mix_bits(seed * 0x9e3779b97f4a7c15ULL ^ mix_bits(pixel_index + 0x2545f4914f6cdd1dULL))
+                         : 0) {
     const uint64_t shift_bits = mix_bits(mix_bits(seed + 0x632be59bd9b4e019ULL) ^ pixel_index);
     m_lattice_shift = unit_pair(shift_bits);
     m_light_shift = unit_pair(mix_bits(shift_bits ^ 0x5851f42d4c957f2dULL));
@@ -86,7 +88,7 @@ class PathSampler {
   glm::vec2 pixel2d() {
     const glm::vec2 u = next2d();
     if (!m_stratified) return u;
-    return glm::min((m_stratum + u) * m_inv_k, glm::vec2(0x1.fffffep-1f));
+    return glm::min((m_stratum + u) * m_inv_k, glm::vec2(kOneMinusEpsilon));
   }
 
  private:
@@ -98,7 +100,7 @@ class PathSampler {
   glm::vec2 roberts_pair(glm::dvec2 shift, double a, double b) const {
     const double n = double(m_sample_index % (uint64_t(1) << 40));
     const double x = shift.x + a * n, y = shift.y + b * n;
-    return glm::min(glm::vec2(float(x - std::floor(x)), float(y - std::floor(y))), glm::vec2(0x1.fffffep-1f));
+    return glm::min(glm::vec2(float(x - std::floor(x)), float(y - std::floor(y))), glm::vec2(kOneMinusEpsilon));
   }
   static uint64_t gcd(uint64_t a, uint64_t b) {
     while (b != 0) {
