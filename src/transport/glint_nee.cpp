@@ -13,18 +13,15 @@ glm::vec3 GlintNee::direct(const Scene& scene, const SurfaceInteraction& si, con
   });
 }
 
-glm::vec3 GlintNee::shade_glint(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
-                                const PrevVertex& prev, const LightSample& ls, float pmf,
-                                PathSampler& sampler, uint64_t* rays) const {
-  const GlintBsdf& glint = *bsdf.glint;
+GlintNee::LightTerm GlintNee::light_term(const SurfaceInteraction& si, const GlintBsdf& glint,
+                                         const PrevVertex& prev, const LightSample& ls,
+                                         glm::dvec3 residual_u) const {
   const DirectMode mode = m_standard.mode();
-  const glm::vec2 r2 = sampler.next2d();
-  const glm::dvec3 residual_u(sampler.next1d(), r2.x, r2.y);
   const bool infinite = !std::isfinite(ls.dist) && !ls.is_delta;
+  LightTerm t;
   // Smooth glints leave infinite emitters to BSDF sampling (glint_nee.h).
-  if (mode == DirectMode::Mis && glint.is_smooth() && infinite) return glm::vec3(0.0f);
-  glm::vec3 f;
-  float pdf_mis = -1.0f;  // < 0: ask bsdf.pdf
+  t.none = mode == DirectMode::Mis && glint.is_smooth() && infinite;
+  if (t.none) return t;
   if (ls.is_delta || mode != DirectMode::Mis || glint.light_alone(infinite) || glint.samples_pixel()) {
     // The filtered BSDF with h~ linearized over the footprint (Eq. 24): the light is a point
     // (or a direction) that the footprint sees under varying half vectors. With a pixel
@@ -32,19 +29,40 @@ glm::vec3 GlintNee::shade_glint(const Scene& scene, const SurfaceInteraction& si
     // either side (wi through the surface: refraction, the generalized half vector).
     const DirectionSource from_prev{prev.p, false};
     const DirectionSource from_light{si.p + ls.wi * ls.dist, !std::isfinite(ls.dist)};
-    f = glint.eval_linearized(si.wo, ls.wi, from_prev, from_light, residual_u).f * glint.linearized_weight();
-    if (glint.samples_pixel() && infinite) pdf_mis = glint.pdf_mis_infinite(si.wo, ls.wi);
+    t.f = glint.eval_linearized(si.wo, ls.wi, from_prev, from_light, residual_u).f * glint.linearized_weight();
+    if (glint.samples_pixel() && infinite) t.pdf_mis = glint.pdf_mis_infinite(si.wo, ls.wi);
   } else {
     // Combined with BSDF sampling by MIS: the integrand BSDF sampling estimates (h fixed
     // over the footprint; weights that partition two different integrands would be
     // biased), filtered by the hit's own footprint and so weighted by w(x).
     const GlintEval e = glint.eval(si.wo, ls.wi, residual_u);
-    f = e.f * glint.fixed_h_weight();
-    pdf_mis = std::isfinite(ls.dist) ? e.pdf_mis : glint.pdf_mis_infinite(si.wo, ls.wi);
+    t.f = e.f * glint.fixed_h_weight();
+    t.pdf_mis = std::isfinite(ls.dist) ? e.pdf_mis : glint.pdf_mis_infinite(si.wo, ls.wi);
   }
-  const bool combine = !glint.light_alone(!std::isfinite(ls.dist));
-  return m_standard.shade(scene, si, bsdf, ls, pmf, f, combine,
-                          [&] { return pdf_mis >= 0.0f ? pdf_mis : bsdf.pdf(si.wo, ls.wi); }, rays);
+  t.combine = !glint.light_alone(!std::isfinite(ls.dist));
+  return t;
+}
+
+glm::vec3 GlintNee::shade_glint(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
+                                const PrevVertex& prev, const LightSample& ls, float pmf,
+                                PathSampler& sampler, uint64_t* rays) const {
+  const glm::vec2 r2 = sampler.next2d();
+  const glm::dvec3 residual_u(sampler.next1d(), r2.x, r2.y);
+  const LightTerm t = light_term(si, *bsdf.glint, prev, ls, residual_u);
+  if (t.none) return glm::vec3(0.0f);
+  return m_standard.shade(scene, si, bsdf, ls, pmf, t.f, t.combine,
+                          [&] { return t.mis_density(bsdf, si.wo, ls.wi); }, rays);
+}
+
+float GlintNee::light_weight(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
+                             const PrevVertex& prev, int light_index, const LightSample& ls) const {
+  if (!bsdf.glint) return m_standard.light_weight(scene, si, bsdf, prev, light_index, ls);
+  // The weight does not depend on the residual's uniforms (glint_bsdf.h: MIS densities use
+  // P̄'s deterministic part).
+  const LightTerm t = light_term(si, *bsdf.glint, prev, ls, glm::dvec3(0.5));
+  if (t.none) return 0.0f;
+  return m_standard.combined_weight(ls, StandardNee::selection_pmf(scene, static_cast<size_t>(light_index)), t.combine,
+                                    [&] { return t.mis_density(bsdf, si.wo, ls.wi); });
 }
 
 float GlintNee::emission_weight(const Scene& scene, const PrevVertex& prev, int light_index,

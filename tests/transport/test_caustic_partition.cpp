@@ -46,6 +46,11 @@ class SneeAlone {
   float emission_weight(const Scene&, const PrevVertex&, int, glm::vec3, glm::vec3, glm::vec3) const {
     return 0.0f;
   }
+  // No light sampling of its own.
+  float light_weight(const Scene&, const SurfaceInteraction&, const ShadingBsdf&, const PrevVertex&, int,
+                     const LightSample&) const {
+    return 0.0f;
+  }
 
  private:
   const CausticMap& m_map;
@@ -78,6 +83,14 @@ class PtOwnedOnly {
     const int64_t c = m_map.casters().index_of(prev.mesh_id, prev.prim_id);
     if (!m_map.owns(size_t(light_index), c, prev.p_before, dir, p_light)) return 0.0f;
     return m_standard.emission_weight(scene, prev, light_index, dir, p_light, n_light);
+  }
+  float light_weight(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf, const PrevVertex& prev,
+                     int light_index, const LightSample& ls) const {
+    const int64_t c = m_map.casters().index_of(si.mesh_id, si.prim_id);
+    if (c < 0 || prev.is_camera || prev.depth != 1 || !is_receiver(scene, prev.mesh_id) ||
+        !m_map.owns(size_t(light_index), c, prev.p, ls.wi, si.p + ls.wi * ls.dist))
+      return 0.0f;
+    return m_standard.light_weight(scene, si, bsdf, prev, light_index, ls);
   }
 
  private:

@@ -87,6 +87,36 @@ TEST(PathTracerFurnace, RoughMirrorLosesOnlyTheSingleScatteringDeficit) {
   EXPECT_GT(m, 0.95);
 }
 
+// A closed emitting enclosure: a cube, its inside faces diffuse (albedo ρ) and emitting Le.
+// Every direction from every point meets the enclosure, so L = Le + ρ L everywhere:
+// L = Le / (1 − ρ). At ρ = 0.9 two thirds of that comes from paths deeper than the
+// default Russian-roulette depth, so the roulette's survival weight, NEE on an emitter that
+// is also the receiver, and the MIS of both against BSDF-sampled emission are all in it.
+// Each pixel (box filter) is an independent estimate of the same value: the test resolves a
+// bias of 1% at more than 5 standard errors.
+void expect_enclosure_radiance(const std::string& sampler) {
+  const auto scene = load_scene_xml(scene_xml(
+      "<shape type=\"cube\"><boolean name=\"flip_normals\" value=\"true\"/>"
+      "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.9, 0.7, 0.3\"/></bsdf>"
+      "<emitter type=\"area\"><rgb name=\"radiance\" value=\"1\"/></emitter></shape>\n",
+      "0.1, 0.2, -0.3", "1, 0.4, 0.5", 32, 32, 70.0, -1, "box", "0, 1, 0", sampler));
+  const Image img = render_image(*scene, 256);
+  const double rho[3] = {0.9, 0.7, 0.3};
+  for (int c = 0; c < 3; ++c) {
+    MeanEstimator<> pixels;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) pixels.add(img.at(x, y, c));
+    const Estimate<> e = pixels.estimate(StderrDivisor::NMinus1);
+    const double expected = 1.0 / (1.0 - rho[c]);
+    EXPECT_NEAR(e.mean, expected, 4.0 * e.stderr_) << sampler << ", channel " << c << ": " << e.mean
+                                                   << " ± " << e.stderr_ << ", expected " << expected;
+    EXPECT_LT(5.0 * e.stderr_, 0.01 * expected) << sampler << ", channel " << c << ": too noisy";
+  }
+}
+
+TEST(PathTracerFurnace, EmittingEnclosureHoldsLeOverOneMinusAlbedo) { expect_enclosure_radiance("independent"); }
+TEST(PathTracerFurnace, EmittingEnclosureWithTheLowDiscrepancySampler) { expect_enclosure_radiance("ldsampler"); }
+
 // ---- direct light on a diffuse plane --------------------------------------------------
 // The camera looks down at the plane y = 0 (albedo ρ) from the side; direct lighting only
 // (max_depth 2). Each pixel's expected radiance is evaluated at the point its centre ray

@@ -91,6 +91,17 @@ class CausticNee {
     return m_base.emission_weight(scene, prev, light_index, dir, p_light, n_light);
   }
 
+  float light_weight(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
+                     const PrevVertex& prev, int light_index, const LightSample& ls) const {
+    const int64_t c = m_map.casters().index_of(si.mesh_id, si.prim_id);
+    if (c >= 0 && from_receiver(scene, prev)) {
+      // direct_at_caster: the samples caustic NEE owns are its own.
+      if (m_map.owns(static_cast<size_t>(light_index), c, prev.p, ls.wi, si.p + ls.wi * ls.dist)) return 0.0f;
+      return m_standard.light_weight(scene, si, bsdf, prev, light_index, ls);
+    }
+    return m_base.light_weight(scene, si, bsdf, prev, light_index, ls);
+  }
+
  private:
   static bool from_receiver(const Scene& scene, const PrevVertex& prev) {
     return !prev.is_camera && scene.material_of(prev.mesh_id).is_receiver();

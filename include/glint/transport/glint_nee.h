@@ -29,8 +29,23 @@ class GlintNee {
                    const PrevVertex& prev, PathSampler& sampler, uint64_t* rays) const;
   float emission_weight(const Scene& scene, const PrevVertex& prev, int light_index,
                         glm::vec3 dir, glm::vec3 p_light, glm::vec3 n_light) const;
+  float light_weight(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
+                     const PrevVertex& prev, int light_index, const LightSample& ls) const;
 
  private:
+  // What a light sample at a glint vertex is shaded with: f (no cosine, weights w(x)
+  // included), whether it is combined with BSDF sampling by MIS and the density BSDF
+  // sampling's weight takes (< 0: bsdf.pdf); none: the sample is left to BSDF sampling.
+  struct LightTerm {
+    glm::vec3 f{0.0f};
+    bool combine = false, none = false;
+    float pdf_mis = -1.0f;
+    float mis_density(const ShadingBsdf& bsdf, glm::vec3 wo, glm::vec3 wi) const {
+      return pdf_mis >= 0.0f ? pdf_mis : bsdf.pdf(wo, wi);
+    }
+  };
+  LightTerm light_term(const SurfaceInteraction& si, const GlintBsdf& glint, const PrevVertex& prev,
+                       const LightSample& ls, glm::dvec3 residual_u) const;
   // One light sample at a glint vertex: f from the filtered BSDF, then StandardNee::shade.
   glm::vec3 shade_glint(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
                         const PrevVertex& prev, const LightSample& ls, float pmf,

@@ -118,10 +118,7 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
       if (sampler.next1d() >= q) break;
       beta /= q;
     }
-    prev = PrevVertex{si.p, si.wo, bs->pdf, bs->is_delta, false, bs->has_density,
-                      bs->is_transmission, depth, si.mesh_id, si.prim_id, prev.p,
-                      prev.is_camera ? Hit::kInvalidId : prev.mesh_id,
-                      prev.is_camera || prev.is_delta || !prev.has_density ? 0.0f : prev.pdf, &bsdf};
+    prev = PrevVertex::after_sample(si, *bs, depth, prev, &bsdf);
     // A sample may leave from another point than si.p (BsdfSample::origin_offset).
     const glm::vec3 n = bs->is_delta ? specular_normal(si.wo, bs->wi, bs->eta, si.ns) : bsdf.frame.n;
     rd = spawn_ray(rd, si, n, bs->wi, bs->is_delta, bs->is_transmission, bs->eta,

@@ -37,6 +37,12 @@ class StandardNee {
                    const PrevVertex& prev, PathSampler& sampler, uint64_t* rays) const;
   float emission_weight(const Scene& scene, const PrevVertex& prev, int light_index,
                         glm::vec3 dir, glm::vec3 p_light, glm::vec3 n_light) const;
+  // The MIS weight direct() gives the visible sample ls of light `light_index` at si.
+  float light_weight(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf, const PrevVertex&,
+                     int light_index, const LightSample& ls) const {
+    return combined_weight(ls, selection_pmf(scene, static_cast<size_t>(light_index)), true,
+                           [&] { return bsdf.pdf(si.wo, ls.wi); });
+  }
 
   DirectMode mode() const { return m_mode; }
   // Probability that direct() samples light `index` (1 when every light is sampled).
@@ -61,6 +67,13 @@ class StandardNee {
   glm::vec3 shade(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
                   const LightSample& ls, float pmf, glm::vec3 f, bool combine, PdfMis&& pdf_mis,
                   uint64_t* rays) const;
+  // The weight shade() gives a visible sample ls: 1 for delta lights, without `combine`
+  // or outside DirectMode::Mis; else the heuristic of pmf·ls.pdf against pdf_mis().
+  template <class PdfMis>
+  float combined_weight(const LightSample& ls, float pmf, bool combine, PdfMis&& pdf_mis) const {
+    if (ls.is_delta || m_mode != DirectMode::Mis || !combine) return 1.0f;
+    return mis(pmf * ls.pdf, pdf_mis());
+  }
   float mis(float pf, float pg) const {
     return m_heuristic == MisHeuristic::Power ? power_heuristic(pf, pg) : balance_heuristic(pf, pg);
   }
@@ -101,10 +114,7 @@ glm::vec3 StandardNee::shade(const Scene& scene, const SurfaceInteraction& si, c
   if (f.x <= 0.0f && f.y <= 0.0f && f.z <= 0.0f) return glm::vec3(0.0f);
   ++*rays;
   if (!light_visible(scene, si.p, si.ng, ls)) return glm::vec3(0.0f);
-  const float pdf_light = pmf * ls.pdf;
-  float w = 1.0f;
-  if (!ls.is_delta && m_mode == DirectMode::Mis && combine) w = mis(pdf_light, pdf_mis());
-  return f * ls.Li * (w / pdf_light);
+  return f * ls.Li * (combined_weight(ls, pmf, combine, pdf_mis) / (pmf * ls.pdf));
 }
 
 static_assert(LightTransportStrategy<StandardNee>);

@@ -16,6 +16,7 @@
 
 #include <glint/core/math.h>
 #include <glint/render/interaction.h>
+#include <glint/render/lights.h>
 #include <glint/render/material.h>
 #include <glint/render/scene.h>
 #include <glint/transport/sampler.h>
@@ -48,6 +49,15 @@ struct PrevVertex {
   // sampled is traced and its emission weighted.
   const ShadingBsdf* bsdf = nullptr;
 
+  // The vertex at si after its BSDF sample bs, reached from `before` (trace_path's next
+  // PrevVertex); bsdf: si's BSDF, which must outlive it.
+  static PrevVertex after_sample(const SurfaceInteraction& si, const BsdfSample& bs, int depth,
+                                 const PrevVertex& before, const ShadingBsdf* bsdf) {
+    return PrevVertex{si.p, si.wo, bs.pdf, bs.is_delta, false, bs.has_density, bs.is_transmission, depth,
+                      si.mesh_id, si.prim_id, before.p, before.is_camera ? Hit::kInvalidId : before.mesh_id,
+                      before.is_camera || before.is_delta || !before.has_density ? 0.0f : before.pdf, bsdf};
+  }
+
   // The density MIS weights use for the unit direction dir sampled at this vertex, towards
   // a finite emitter or an infinite one (ShadingBsdf::pdf_mis_infinite).
   float pdf_mis(glm::vec3 dir) const { return has_density ? pdf : bsdf->pdf(wo, dir); }
@@ -63,12 +73,19 @@ struct PrevVertex {
 //     sampling keeps for emission of light `light_index` found by the ray that left prev
 //     along the unit direction dir, hitting it at p_light with unit geometric normal
 //     n_light (infinite lights: p_light, n_light unused).
+//   light_weight(scene, si, bsdf, prev, light_index, ls): the weight direct() gives its light sample
+//     ls (chosen with probability pmf) at si when ls is visible. For the path that ends
+//     with the segment si → ls, light_weight + emission_weight (at PrevVertex::after_sample
+//     for that direction) = 1 — tests/transport/test_mis_weights.cpp checks it
+//     deterministically at every vertex kind.
 template <class S>
 concept LightTransportStrategy =
     requires(const S& s, const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
-             const PrevVertex& prev, PathSampler& sampler, uint64_t* rays, int light_index, glm::vec3 v) {
+             const PrevVertex& prev, PathSampler& sampler, uint64_t* rays, int light_index, glm::vec3 v,
+             const LightSample& ls) {
       { s.direct(scene, si, bsdf, prev, sampler, rays) } -> std::same_as<glm::vec3>;
       { s.emission_weight(scene, prev, light_index, v, v, v) } -> std::same_as<float>;
+      { s.light_weight(scene, si, bsdf, prev, light_index, ls) } -> std::same_as<float>;
     };
 
 }  // namespace glint
