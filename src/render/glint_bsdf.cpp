@@ -51,10 +51,13 @@ glm::dvec3 direction_change(glm::dvec3 w, double distance, glm::dvec3 dp) {
   return -(dp - w * glm::dot(w, dp)) / distance;
 }
 
-// The pixel footprint is used when its lattice keeps at most one cell in this many: the
-// lattice bounds the query's cost, and a denser lattice lowers the core's noise less than
-// its cost at equal time (docs/results.md, "First-hit sampling").
-constexpr double kPixelLatticeMinCells = 36.0;
+// plain_suffices: plain normal mapping where the narrowest light's solid angle exceeds this
+// fraction of the lobe's 4π a_x a_y. The lobe is widened by the tree's bounds of the
+// footprint's slopes, which overestimate their spread about twice per axis; a quarter of it
+// put the cells of the brushed copper map on the right side (docs/results.md, "Glints at
+// every footprint"): a 0.2 rad light at α = 0.02 and α = 0.1 plain, a 0.05 rad light at
+// α = 0.02 and a 0.018 rad one at α = 0.005 … 0.1 with glints.
+constexpr double kPlainLightToLobe = 0.25;
 
 // The pixel footprint's denser lattices (pixel_query_kernel): a query predicted to find at
 // least kDenseMinCells of its lattice's cells gets a lattice with GlintParams::
@@ -71,23 +74,68 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
       m_dpdv_l(glm::dvec3(frame.to_local(si.dpdv)) / params.tiling),
       m_query(base_query(params, si, frame)),
       m_kernel(m_query.footprint, params.map->map().width(), params.map->map().height(),
-               FootprintLattice{params.lattice_sigma, lattice_u}),
-      m_alpha_mis(glm::sqrt(params.alpha * params.alpha +
-                            2.0 * params.map->rms_slope() * params.map->rms_slope())) {
-  m_alpha_mis = glm::max(m_alpha_mis, glm::dvec2(1e-3));  // a flat smooth map: still a density
+               FootprintLattice{params.lattice_sigma, lattice_u}) {
+  set_up_pixel_footprint(si, frame, lattice_u, pixel);
+  proxy_lobe(m_pixel_kernel ? *m_pixel_kernel : m_kernel);
+}
+
+void GlintBsdf::proxy_lobe(const FootprintKernel& k) {
+  const glm::dmat2 c = k.covariance();
+  // Cholesky factor of the texel-space covariance: points centre + L z.
+  const double l00 = std::sqrt(c[0][0]), l10 = c[0][1] / l00, l11 = std::sqrt(std::max(c[1][1] - l10 * l10, 0.0));
+  glm::dvec2 sum(0.0), sum2(0.0);
+  constexpr int kGrid = 4;
+  for (int j = 0; j < kGrid; ++j)
+    for (int i = 0; i < kGrid; ++i) {
+      const double zx = 1.5 * ((i + 0.5) / kGrid * 2.0 - 1.0), zy = 1.5 * ((j + 0.5) / kGrid * 2.0 - 1.0);
+      const glm::dvec2 s = m_params->map->slope_at(k.centre() + glm::dvec2(l00 * zx, l10 * zx + l11 * zy));
+      sum += s;
+      sum2 += s * s;
+    }
+  constexpr double n = kGrid * kGrid;
+  m_proxy_mean = sum / n;
+  const glm::dvec2 var = glm::max(sum2 / n - m_proxy_mean * m_proxy_mean, glm::dvec2(0.0));
+  // A flat smooth footprint: still a density.
+  m_proxy_alpha = glm::max(glm::sqrt(m_params->alpha * m_params->alpha + 2.0 * var), glm::dvec2(1e-3));
+  m_slope_half_range = footprint_slope_half_range(m_params->map->tree(), k);
+}
+
+glm::dvec2 footprint_slope_half_range(const SlopeTree& tree, const FootprintKernel& k) {
+  // The coarsest level at which the footprint's cells span at most 4 nodes per axis.
+  const glm::i64vec2 lo = k.cell_lo(), hi = k.cell_hi();
+  int level = SlopeTree::kLeafLevel;
+  while (level < tree.top_level() && std::max(hi.x - lo.x, hi.y - lo.y) + 1 > (int64_t(4) << level)) ++level;
+  const int64_t w = tree.level_width(level), h = tree.level_height(level);
+  auto wrap = [](int64_t i, int64_t n) { return ((i % n) + n) % n; };
+  SlopeBox box{std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
+               -std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
+  const int64_t x0 = lo.x >> level, x1 = hi.x >> level, y0 = lo.y >> level, y1 = hi.y >> level;
+  for (int64_t y = y0; y <= y1 && y - y0 < h; ++y)
+    for (int64_t x = x0; x <= x1 && x - x0 < w; ++x) {
+      const SlopeBox& b = tree.node(level, int(wrap(x, w)), int(wrap(y, h)));
+      box = {std::min(box.lo_x, b.lo_x), std::min(box.lo_y, b.lo_y), std::max(box.hi_x, b.hi_x),
+             std::max(box.hi_y, b.hi_y)};
+    }
+  return 0.5 * glm::dvec2(double(box.hi_x) - box.lo_x, double(box.hi_y) - box.lo_y);
+}
+
+bool GlintBsdf::plain_suffices() const {
+  const LightExtents* lights = m_params->lights.get();
+  if (!lights || lights->has_concentrated) return false;
+  const glm::vec3 p = m_pixel_kernel ? m_p + m_frame.to_world(glm::vec3(m_pixel_offset_l)) : m_p;
+  // The lobe's widest extent: α widened by the half range of the footprint's slopes (the
+  // tree's bounds: conservative, so a footprint with a few steep texels keeps the glints).
+  const glm::dvec2 a = glm::sqrt(m_params->alpha * m_params->alpha + m_slope_half_range * m_slope_half_range);
+  return lights->min_solid_angle(p) > kPlainLightToLobe * 4.0 * kPi * a.x * a.y;
+}
+
+void GlintBsdf::set_up_pixel_footprint(const SurfaceInteraction& si, const Frame& frame, glm::dvec2 lattice_u,
+                                       const PixelSample* pixel) {
+  const GlintParams& params = *m_params;
   if (!pixel || !(pixel->filter_sigma > 0.0f)) return;
   // docs/method.md §8: w(x) = K_{σ/√2}(x) / K_σ(x) for what the hit's own footprint filters.
   const float s = pixel->filter_sigma;
   m_fixed_h_weight = 2.0f * std::exp(-glm::dot(pixel->offset, pixel->offset) / (2.0f * s * s));
-  // The pixel footprint is used only with a sparse lattice (see the header): skip the
-  // set-up where none could qualify (FootprintKernel::lattice_strides's own first test, on
-  // the hit's differentials). Without it eval_linearized keeps the hit's footprint and w(x).
-  const double c_lattice = pixel_lattice_sigma();
-  if (!(c_lattice > 0.0)) return;
-  const glm::dvec2 size(params.map->map().width(), params.map->map().height());
-  const glm::dvec2 jx = glm::dvec2(si.diff.duvdx) * params.tiling * size, jy = glm::dvec2(si.diff.duvdy) * params.tiling * size;
-  const double sd_u = s * std::sqrt(jx.x * jx.x + jy.x * jy.x), sd_v = s * std::sqrt(jx.y * jx.y + jy.y * jy.y);
-  if (std::floor(sd_u / c_lattice) * std::floor(sd_v / c_lattice) < kPixelLatticeMinCells) return;
   // From the pixel-centre ray met with the hit's tangent plane (the hit's differentials
   // are computed the same way, scene.cpp); not where it is parallel to the plane.
   const RayDifferential& c = pixel->centre;
@@ -107,17 +155,9 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
                                                      glm::dvec2(sd.duvdy) * params.tiling, double(s),
                                                      std::clamp(double(pixel->filter_radius / s), 3.0, 5.0));
   m_pixel_kernel.emplace(pf, params.map->map().width(), params.map->map().height(),
-                         FootprintLattice{c_lattice, lattice_u});
+                         FootprintLattice{pixel_lattice_sigma(), lattice_u});
   m_pixel_footprint = pf;
   m_lattice_u = lattice_u;
-  // Only where the lattice bounds its cost: unsubsampled, the pixel footprint covers
-  // 2 × (4/3)² the hit footprint's area (docs/results.md, "Light sampling and MIS at glint
-  // vertices").
-  const glm::i64vec2 stride = m_pixel_kernel->stride();
-  if (double(stride.x * stride.y) < kPixelLatticeMinCells) {
-    m_pixel_kernel.reset();
-    return;
-  }
   m_pixel_shift = shift;
   m_pixel_offset_l = glm::dvec3(frame.to_local(dp));
   m_camera_l = glm::dvec3(frame.to_local(c.ray.o - si.p));
@@ -264,18 +304,19 @@ float GlintBsdf::pdf_mis(glm::vec3 wo, glm::vec3 wi) const {
   return reflection_density(r.deterministic, wo_l, h);
 }
 
-float GlintBsdf::pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const {
+float GlintBsdf::pdf_mis_proxy(glm::vec3 wo, glm::vec3 wi) const {
   const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
   if (m_params->is_dielectric()) {
     const auto d = dielectric_at(wo_l, wi_l);
     if (!d) return 0.0f;
     const glm::dvec3 h = d->half.h;
-    return static_cast<float>(pdf_ggx_slope(normal_to_slope(h), m_alpha_mis) / (h.z * h.z * h.z) * d->terms.jacobian);
+    return static_cast<float>(pdf_ggx_slope(normal_to_slope(h) - m_proxy_mean, m_proxy_alpha) / (h.z * h.z * h.z) *
+                              d->terms.jacobian);
   }
   if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return 0.0f;
   const glm::vec3 h = glm::normalize(wo_l + wi_l);
   if (!(h.z > 0.0f)) return 0.0f;
-  return reflection_density(pdf_ggx_slope(normal_to_slope(glm::dvec3(h)), m_alpha_mis), wo_l, h);
+  return reflection_density(pdf_ggx_slope(normal_to_slope(glm::dvec3(h)) - m_proxy_mean, m_proxy_alpha), wo_l, h);
 }
 
 std::optional<BsdfSample> GlintBsdf::sample(glm::vec3 wo, const double u[5], double u_lobe) const {

@@ -61,7 +61,7 @@ float ShadingBsdf::pdf(glm::vec3 wo, glm::vec3 wi) const {
 }
 
 float ShadingBsdf::pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const {
-  if (glint && !black) return glint->pdf_mis_infinite(wo, wi);
+  if (glint && !black) return glint->pdf_mis_proxy(wo, wi);
   return pdf(wo, wi);
 }
 
@@ -118,8 +118,19 @@ ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const 
   // A dielectric scatters from both sides (the camera may be inside); a conductor only above.
   out.black = !g.is_dielectric() && !(glm::dot(si.wo, frame.n) > 0.0f);
   if (node.glints) {
-    out.glint.emplace(g, si, frame, glm::dvec2(u_glint), pixel);
-    return out;
+    // Below a texel, or under lights all wider than the footprint's lobe, the slope at the
+    // hit (the baseline's estimator) is as good and cheaper; the choice depends on the
+    // footprint and the lights only (at a first hit, the pixel centre's), so both estimate
+    // the same pixel integral. A pixel's samples on one triangle share it (PixelSample).
+    const bool known = pixel && pixel->glint_choice.holds(&node, si.mesh_id, si.prim_id);
+    if (!(known && pixel->glint_choice.plain)) {
+      const GlintBsdf& glint = out.glint.emplace(g, si, frame, glm::dvec2(u_glint), pixel);
+      if (known) return out;
+      const bool plain = glint.below_a_texel() || glint.plain_suffices();
+      if (glint.has_pixel_footprint()) pixel->glint_choice = {&node, si.mesh_id, si.prim_id, plain};
+      if (!plain) return out;
+      out.glint.reset();
+    }
   }
   const NormalMap& map = g.map->map();
   const glm::dvec2 uv = glm::dvec2(si.uv) * g.tiling;
@@ -262,6 +273,7 @@ struct BuildContext {
   TextureCache& textures;
   GlintMapCache* glint_maps;  // nullptr: a glint BSDF is an error
   bool glints;
+  std::shared_ptr<const LightExtents> lights = nullptr;  // GlintParams::lights
 };
 
 GlintParams glint_param(const BsdfDesc& d, BuildContext& ctx) {
@@ -365,6 +377,7 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
   } else if (t == "glint") {
     node->kind = Node::Kind::Glint;
     node->glint = glint_param(d, ctx);
+    node->glint.lights = ctx.lights;
     node->transmits = node->glint.is_dielectric();  // not allowed in twosided
     node->glints = ctx.glints;
     // Footprint σ (docs/method.md §5): half the pixel filter's σ² goes to the jitter, half to the
@@ -484,7 +497,7 @@ Material build_material(const SceneDesc& scene, int index, TextureCache& texture
 }
 
 Material build_material(const SceneDesc& scene, int index, MaterialResources& resources) {
-  BuildContext ctx{resources.textures, &resources.glint_maps, resources.glints};
+  BuildContext ctx{resources.textures, &resources.glint_maps, resources.glints, resources.light_extents};
   return Material(build_node(scene, index, ctx, 0));
 }
 

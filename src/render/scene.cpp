@@ -172,6 +172,7 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
       sc.m_infinite_lights.push_back(static_cast<uint32_t>(sc.m_lights.size() - 1));
   }
 
+  *resources.light_extents = LightExtents::of(sc.m_lights);
   sc.m_accel = std::make_unique<const Accel>(sc.m_meshes);
   const Accel::Bounds b = sc.m_accel->bounds();
   if (!b.empty()) {

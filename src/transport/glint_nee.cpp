@@ -1,6 +1,8 @@
 // src/transport/glint_nee.cpp — light sampling at glint vertices (glint_nee.h).
 #include <glint/transport/glint_nee.h>
 
+#include <algorithm>
+
 namespace glint {
 
 glm::vec3 GlintNee::direct(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
@@ -13,16 +15,30 @@ glm::vec3 GlintNee::direct(const Scene& scene, const SurfaceInteraction& si, con
   });
 }
 
+GlintNee::ProxyShare GlintNee::proxy_share(float pdf_light, float pdf_proxy) const {
+  ProxyShare s;
+  // pdf_proxy = 0: q = 1 (min returns its first argument for a NaN second).
+  s.q = std::min(1.0f, pdf_light / (kLightCost * pdf_proxy));
+  s.w_light = m_standard.mis(s.q * pdf_light, pdf_proxy);
+  s.w_bsdf = m_standard.mis(pdf_proxy, s.q * pdf_light);
+  return s;
+}
+
+GlintNee::Share GlintNee::share(const GlintBsdf& glint, const LightSample& ls) const {
+  const bool infinite = !std::isfinite(ls.dist);
+  if (ls.is_delta || m_standard.mode() != DirectMode::Mis || glint.light_alone(infinite)) return Share::LightAlone;
+  if (glint.bsdf_alone(infinite)) return Share::BsdfAlone;
+  return infinite ? Share::ProxyMis : Share::QueryMis;
+}
+
 GlintNee::LightTerm GlintNee::light_term(const SurfaceInteraction& si, const GlintBsdf& glint,
                                          const PrevVertex& prev, const LightSample& ls,
                                          glm::dvec3 residual_u) const {
-  const DirectMode mode = m_standard.mode();
-  const bool infinite = !std::isfinite(ls.dist) && !ls.is_delta;
   LightTerm t;
-  // Smooth glints leave infinite emitters to BSDF sampling (glint_nee.h).
-  t.none = mode == DirectMode::Mis && glint.is_smooth() && infinite;
-  if (t.none) return t;
-  if (ls.is_delta || mode != DirectMode::Mis || glint.light_alone(infinite) || glint.samples_pixel()) {
+  const Share how = share(glint, ls);
+  if (how == Share::BsdfAlone) {
+    t.none = true;
+  } else if (how == Share::LightAlone || glint.samples_pixel()) {
     // The filtered BSDF with h~ linearized over the footprint (Eq. 24): the light is a point
     // (or a direction) that the footprint sees under varying half vectors. With a pixel
     // footprint it filters the whole pixel (weight 1). A glint dielectric takes lights on
@@ -30,50 +46,68 @@ GlintNee::LightTerm GlintNee::light_term(const SurfaceInteraction& si, const Gli
     const DirectionSource from_prev{prev.p, false};
     const DirectionSource from_light{si.p + ls.wi * ls.dist, !std::isfinite(ls.dist)};
     t.f = glint.eval_linearized(si.wo, ls.wi, from_prev, from_light, residual_u).f * glint.linearized_weight();
-    if (glint.samples_pixel() && infinite) t.pdf_mis = glint.pdf_mis_infinite(si.wo, ls.wi);
   } else {
     // Combined with BSDF sampling by MIS: the integrand BSDF sampling estimates (h fixed
     // over the footprint; weights that partition two different integrands would be
     // biased), filtered by the hit's own footprint and so weighted by w(x).
     const GlintEval e = glint.eval(si.wo, ls.wi, residual_u);
     t.f = e.f * glint.fixed_h_weight();
-    t.pdf_mis = std::isfinite(ls.dist) ? e.pdf_mis : glint.pdf_mis_infinite(si.wo, ls.wi);
+    t.pdf_query = e.pdf_mis;
   }
-  t.combine = !glint.light_alone(!std::isfinite(ls.dist));
   return t;
 }
 
 glm::vec3 GlintNee::shade_glint(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
                                 const PrevVertex& prev, const LightSample& ls, float pmf,
                                 PathSampler& sampler, uint64_t* rays) const {
+  const GlintBsdf& glint = *bsdf.glint;
+  const Share how = share(glint, ls);
+  if (how == Share::BsdfAlone) return glm::vec3(0.0f);
+  ProxyShare proxy;
+  if (how == Share::ProxyMis) {
+    // The weight is known before the query: evaluate with probability q (glint_nee.h).
+    proxy = light_proxy_share(glint, si, ls, pmf);
+    if (!(sampler.next1d() < proxy.q)) return glm::vec3(0.0f);
+  }
   const glm::vec2 r2 = sampler.next2d();
   const glm::dvec3 residual_u(sampler.next1d(), r2.x, r2.y);
-  const LightTerm t = light_term(si, *bsdf.glint, prev, ls, residual_u);
-  if (t.none) return glm::vec3(0.0f);
-  return m_standard.shade(scene, si, bsdf, ls, pmf, t.f, t.combine,
-                          [&] { return t.mis_density(bsdf, si.wo, ls.wi); }, rays);
+  const LightTerm t = light_term(si, glint, prev, ls, residual_u);
+  if (how == Share::ProxyMis)
+    return m_standard.shade(scene, si, bsdf, ls, pmf, t.f, false, [] { return 0.0f; }, rays) *
+           (proxy.w_light / proxy.q);
+  return m_standard.shade(scene, si, bsdf, ls, pmf, t.f, how == Share::QueryMis, [&] { return t.pdf_query; }, rays);
 }
 
 float GlintNee::light_weight(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
                              const PrevVertex& prev, int light_index, const LightSample& ls) const {
   if (!bsdf.glint) return m_standard.light_weight(scene, si, bsdf, prev, light_index, ls);
+  const GlintBsdf& glint = *bsdf.glint;
+  const float pmf = StandardNee::selection_pmf(scene, static_cast<size_t>(light_index));
+  switch (share(glint, ls)) {
+    case Share::LightAlone: return 1.0f;
+    case Share::BsdfAlone: return 0.0f;
+    case Share::ProxyMis: return light_proxy_share(glint, si, ls, pmf).w_light;
+    case Share::QueryMis: break;
+  }
   // The weight does not depend on the residual's uniforms (glint_bsdf.h: MIS densities use
   // P̄'s deterministic part).
-  const LightTerm t = light_term(si, *bsdf.glint, prev, ls, glm::dvec3(0.5));
-  if (t.none) return 0.0f;
-  return m_standard.combined_weight(ls, StandardNee::selection_pmf(scene, static_cast<size_t>(light_index)), t.combine,
-                                    [&] { return t.mis_density(bsdf, si.wo, ls.wi); });
+  const LightTerm t = light_term(si, glint, prev, ls, glm::dvec3(0.5));
+  return m_standard.combined_weight(ls, pmf, true, [&] { return t.pdf_query; });
 }
 
 float GlintNee::emission_weight(const Scene& scene, const PrevVertex& prev, int light_index,
                                 glm::vec3 dir, glm::vec3 p_light, glm::vec3 n_light) const {
   const GlintBsdf* glint = prev.bsdf && prev.bsdf->glint ? &*prev.bsdf->glint : nullptr;
   if (glint && !prev.is_delta && m_standard.mode() == DirectMode::Mis) {
-    // Emitters light sampling takes alone, and the infinite ones a smooth glint leaves to
-    // BSDF sampling alone (glint_nee.h).
-    const bool infinite = light_is_infinite(scene.lights()[static_cast<size_t>(light_index)]);
-    if (glint->is_smooth()) return infinite ? 1.0f : 0.0f;
+    const Light& light = scene.lights()[static_cast<size_t>(light_index)];
+    const bool infinite = light_is_infinite(light);
+    if (glint->bsdf_alone(infinite)) return 1.0f;
     if (glint->light_alone(infinite)) return 0.0f;
+    if (infinite) {
+      const float pdf_light = StandardNee::selection_pmf(scene, static_cast<size_t>(light_index)) *
+                              light_pdf_li(light, LightSampleContext{prev.p}, dir, p_light, n_light);
+      return proxy_share(pdf_light, glint->pdf_mis_proxy(prev.wo, dir)).w_bsdf;
+    }
   }
   return m_standard.emission_weight(scene, prev, light_index, dir, p_light, n_light);
 }

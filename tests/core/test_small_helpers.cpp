@@ -1,5 +1,6 @@
 // The shared small helpers of core/: wrap_mod (math.h), parse_exact (parse_number.h) and
 // the message/file-name helpers (text.h).
+#include <glint/core/inline_optional.h>
 #include <glint/core/math.h>
 #include "core/parse_number.h"
 #include "core/text.h"
@@ -46,6 +47,31 @@ TEST(TextHelpers, QuotedFileLineExtension) {
   EXPECT_EQ(file_line("s.xml", 12), "s.xml:12");
   EXPECT_EQ(lower_extension("dir.d/Image.EXR"), ".exr");
   EXPECT_EQ(lower_extension("noext"), "");
+}
+
+// InlineOptional: std::optional's behaviour for the subset the renderer uses.
+TEST(InlineOptional, BehavesAsAnOptional) {
+  struct Big {
+    int a[64];
+    int tag;
+  };
+  InlineOptional<Big> o;
+  EXPECT_FALSE(o.has_value());
+  EXPECT_FALSE(bool(o));
+  Big b{};
+  b.tag = 7;
+  EXPECT_EQ(o.emplace(b).tag, 7);
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->tag, 7);
+  const InlineOptional<Big> copy = o;
+  EXPECT_EQ((*copy).tag, 7);
+  o.reset();
+  EXPECT_FALSE(o.has_value());
+  InlineOptional<Big> assigned;
+  assigned = copy;
+  EXPECT_EQ(assigned->tag, 7);
+  assigned = o;
+  EXPECT_FALSE(assigned.has_value());
 }
 
 }  // namespace

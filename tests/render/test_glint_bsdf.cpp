@@ -749,5 +749,56 @@ TEST(GlintBsdfDielectric, LinearizedFarSourceEqualsInfinity) {
   EXPECT_GT(changed_near, 0);
 }
 
+// ---- Plain normal mapping where filtering cannot help (GlintBsdf::plain_suffices) ----------
+// The proxy lobe of a flat map is α itself: a sphere light seen under a solid angle well
+// above the lobe's (4π α²) leaves the vertex to plain normal mapping, a small one does not,
+// nor does a delta light or an environment map (a sun) in the scene; a footprint below a
+// texel is below_a_texel instead.
+TEST(GlintBsdfChoice, PlainOnlyUnderLightsWiderThanTheLobe) {
+  const SurfaceInteraction si = make_si(glm::vec2(0.4f), 0.05f);  // 3.2 texels per pixel
+  GlintParams params = make_params(flat_map(), glm::dvec2(0.05), NdfMode::Rough);
+  auto with_light = [&](double radius, bool concentrated) {
+    auto lights = std::make_shared<LightExtents>();
+    lights->finite.emplace_back(si.p + glm::vec3(0.0f, 0.0f, 3.0f), float(radius));
+    lights->has_concentrated = concentrated;
+    params.lights = lights;
+    return GlintBsdf(params, si, frame_of(si)).plain_suffices();
+  };
+  // The lobe: 4π · 0.05² = 0.031 sr; at distance 3 a sphere of radius 0.6 subtends 0.12 sr,
+  // one of radius 0.1 0.0035 sr.
+  EXPECT_TRUE(with_light(0.6, false));
+  EXPECT_FALSE(with_light(0.1, false));
+  EXPECT_FALSE(with_light(0.6, true)) << "a delta light or an environment map keeps the glints";
+  params.lights = nullptr;
+  EXPECT_FALSE(GlintBsdf(params, si, frame_of(si)).plain_suffices()) << "no light extents: never";
+  EXPECT_FALSE(GlintBsdf(params, si, frame_of(si)).below_a_texel());
+  const SurfaceInteraction close = make_si(glm::vec2(0.4f), 0.005f);  // 0.3 texels per pixel
+  EXPECT_TRUE(GlintBsdf(params, close, frame_of(close)).below_a_texel());
+}
+
+// The proxy lobe follows the footprint: its width grows with the footprint's slope spread,
+// and it stays a density (at most 1 over the hemisphere, the rest below the horizon).
+TEST(GlintBsdfChoice, ProxyDensityFollowsTheFootprint) {
+  const GlintParams params = make_params(bumps_map(), glm::dvec2(0.02), NdfMode::Rough);
+  const SurfaceInteraction small = make_si(glm::vec2(0.37f, 0.61f), 0.02f);
+  const SurfaceInteraction large = make_si(glm::vec2(0.37f, 0.61f), 0.2f);
+  const GlintBsdf a(params, small, frame_of(small)), b(params, large, frame_of(large));
+  const glm::vec3 wo = frame_of(small).to_world(glm::normalize(glm::vec3(0.2f, 0.1f, 1.0f)));
+  Rng rng(5);
+  double peak_a = 0.0, peak_b = 0.0, integral = 0.0;
+  constexpr int kN = 200000;
+  for (int i = 0; i < kN; ++i) {
+    // Uniform in cos θ over the hemisphere of the base frame: density 1/(2π).
+    const glm::vec3 wi = frame_of(small).to_world(dir_from(rng.next_double(), 2.0 * kPi * rng.next_double()));
+    const double pa = a.pdf_mis_proxy(wo, wi), pb = b.pdf_mis_proxy(wo, wi);
+    peak_a = std::max(peak_a, pa);
+    peak_b = std::max(peak_b, pb);
+    integral += pa * 2.0 * kPi / kN;
+  }
+  EXPECT_LT(peak_b, 0.8 * peak_a) << "the larger footprint sees more of the bumps: a wider proxy";
+  EXPECT_LT(integral, 1.02);
+  EXPECT_GT(integral, 0.5);
+}
+
 }  // namespace
 }  // namespace glint

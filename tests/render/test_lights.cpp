@@ -3,6 +3,7 @@
 // construction errors, LightSampler.
 #include <glint/core/error.h>
 #include <glint/core/rng.h>
+#include <glint/render/light_extents.h>
 #include <glint/render/lights.h>
 #include <glint/render/shapes.h>
 
@@ -652,6 +653,34 @@ TEST(LightsSampler, PmfProportionalToPower) {
   EXPECT_NEAR(dark.pmf(1), 0.5f, 1e-6f);
   const LightSampler none({}, scene);
   EXPECT_TRUE(none.empty());
+}
+
+// ---- Light extents (light_extents.h) -------------------------------------------------------
+// A sphere light's solid angle is its cone's, 2π(1 − cos θ) with sin θ = r/d; a rectangle is
+// bounded by the sphere around its box; delta lights and environment maps are concentrated,
+// constant environments add nothing.
+TEST(LightExtents, SolidAnglesAndKinds) {
+  const TriangleMesh sphere_mesh = make_sphere(kSphereCentre, kSphereRadius, glm::mat4(1.0f), 16);
+  AreaLight sphere = make_area_light(&sphere_mesh, 3, glm::vec3(1.5f));
+  sphere.sphere = true;
+  sphere.sphere_centre = kSphereCentre;
+  sphere.sphere_radius = kSphereRadius;
+  const TriangleMesh quad = make_rectangle(quad_to_world());
+  std::vector<Light> lights{Light(sphere), Light(ConstantLight{})};
+  const LightExtents e = LightExtents::of(lights);
+  EXPECT_FALSE(e.has_concentrated);
+  ASSERT_EQ(e.finite.size(), 1u);
+  const glm::vec3 p(0.0f);
+  const double d = glm::length(kSphereCentre - p), s = kSphereRadius / d;
+  EXPECT_NEAR(e.min_solid_angle(p), 2.0 * kPi * (1.0 - std::sqrt(1.0 - s * s)), 1e-6);
+  EXPECT_DOUBLE_EQ(e.min_solid_angle(kSphereCentre), 4.0 * kPi);
+  lights.push_back(Light(make_area_light(&quad, 0, glm::vec3(2.0f))));
+  const LightExtents with_quad = LightExtents::of(lights);
+  ASSERT_EQ(with_quad.finite.size(), 2u);
+  EXPECT_LE(with_quad.min_solid_angle(p), e.min_solid_angle(p));
+  lights.push_back(Light(PointLight{}));
+  EXPECT_TRUE(LightExtents::of(lights).has_concentrated);
+  EXPECT_EQ(LightExtents::of({Light(ConstantLight{})}).min_solid_angle(p), std::numeric_limits<double>::infinity());
 }
 
 }  // namespace

@@ -114,7 +114,7 @@ TEST(Glints, RoughGlintsConvergeToGlintsOff) {
 }
 
 // An environment as well: MIS against infinite emitters weighs with the query-free stand-in
-// density (GlintBsdf::pdf_mis_infinite), which must leave the image unbiased. The
+// density (GlintBsdf::pdf_mis_proxy), which must leave the image unbiased. The
 // environment map (not constant) makes light sampling and BSDF sampling see different
 // radiance, so a wrong weight would show.
 TEST(Glints, RoughGlintsUnderAnEnvironmentConvergeToGlintsOff) {

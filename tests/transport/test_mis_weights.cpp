@@ -56,6 +56,7 @@ const std::string kGlass = "<float name=\"int_ior\" value=\"1.5\"/><float name=\
 struct WeightCounts {
   int paths = 0;  // BSDF-sampled segments that found emission
   int mixed = 0;  // of which both weights lie in (0.01, 0.99)
+  int glint = 0;  // of which at glint vertices
 };
 
 // For BSDF samples at pixels across the plate — first hits (the camera's PixelSample, the
@@ -94,17 +95,19 @@ WeightCounts expect_weights_sum_to_one(const Scene& scene, const Strategy& strat
         const PrevVertex at = PrevVertex::after_sample(si, *bs, prev.depth + 1, prev, &bsdf);
         const RayDifferential ray = spawn_ray(rd, si, bsdf.frame.n, bs->wi, bs->is_delta, bs->is_transmission,
                                               bs->eta, 0.1f, bs->origin_offset);
-        // The light sample of the same segment, as light sampling at si would have drawn it.
+        // The light sample of the same light point, as light sampling at si would have drawn
+        // it (a sample from the pixel footprint leaves from p(t), BsdfSample::origin_offset).
         auto check = [&](int light_index, glm::vec3 p_light, glm::vec3 n_light, bool infinite) {
           const Light& light = scene.lights()[static_cast<size_t>(light_index)];
           LightSample ls;
-          ls.wi = bs->wi;
+          ls.wi = infinite ? bs->wi : glm::normalize(p_light - si.p);
           ls.dist = infinite ? std::numeric_limits<float>::infinity() : glm::length(p_light - si.p);
-          ls.pdf = light_pdf_li(light, LightSampleContext{si.p}, bs->wi, p_light, n_light);
+          ls.pdf = light_pdf_li(light, LightSampleContext{si.p}, ls.wi, p_light, n_light);
           if (!(ls.pdf > 0.0f)) return;
           const float w_bsdf = strategy.emission_weight(scene, at, light_index, bs->wi, p_light, n_light);
           const float w_light = strategy.light_weight(scene, si, bsdf, prev, light_index, ls);
           ++counts.paths;
+          counts.glint += bsdf.glint.has_value();
           counts.mixed += w_light > 0.01f && w_light < 0.99f;
           EXPECT_NEAR(w_light + w_bsdf, 1.0f, 1e-4f)
               << what << ": pixel " << px << "," << py << ", light " << light_index << ": light sampling "
@@ -123,6 +126,7 @@ WeightCounts expect_weights_sum_to_one(const Scene& scene, const Strategy& strat
 
 struct Case {
   std::string name, bsdf, lights;
+  bool glint;         // the vertices are glint vertices
   bool expect_mixed;  // MIS mixes the techniques here (else one takes each path alone)
 };
 
@@ -134,38 +138,41 @@ void run(const Case& c) {
     const std::string what = c.name + (secondary ? ", secondary hit" : ", first hit");
     const WeightCounts n = expect_weights_sum_to_one(*scene, strategy, secondary, what);
     EXPECT_GE(n.paths, 100) << what << ": too few BSDF samples found emission";
+    if (c.glint) {
+      EXPECT_EQ(n.glint, n.paths) << what << ": every vertex must be a glint vertex";
+    }
     if (c.expect_mixed) EXPECT_GE(n.mixed, 20) << what << ": MIS must mix the techniques";
   }
 }
 
 TEST(MisWeights, ClosedFormBsdfsSumToOne) {
-  run({"diffuse", "<bsdf type=\"diffuse\"/>", sphere_light("x=\"0\" y=\"2.2\" z=\"-2\"", 0.8) + kSky, true});
+  run({"diffuse", "<bsdf type=\"diffuse\"/>", sphere_light("x=\"0\" y=\"2.2\" z=\"-2\"", 0.8) + kSky, false, true});
   run({"rough conductor", "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.3\"/></bsdf>",
-       kPanel + kSky, true});
+       kPanel + kSky, false, true});
   run({"rough dielectric", "<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.3\"/>" + kGlass + "</bsdf>",
-       kPanel + sphere_light("x=\"0\" y=\"-2.2\" z=\"-1\"", 1.0), true});
+       kPanel + sphere_light("x=\"0\" y=\"-2.2\" z=\"-1\"", 1.0), false, true});
 }
 
 TEST(MisWeights, SeveralLightsChosenByPowerSumToOne) {
   std::string lights;
   for (int i = 0; i < 6; ++i)
     lights += sphere_light("x=\"" + std::to_string(-2.5 + i) + "\" y=\"2\" z=\"-2\"", 0.4, 5.0 + 3.0 * i);
-  run({"six sphere lights", "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.4\"/></bsdf>", lights, true});
+  run({"six sphere lights", "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.4\"/></bsdf>", lights, false, true});
 }
 
 TEST(MisWeights, GlintConductorsSumToOne) {
-  // Tiling 4: ~6 texels per pixel, the hit's own footprint; tiling 24: ~35, the pixel
-  // footprint at first hits (BSDF sampling from it, MIS with environments only).
-  run({"rough glint conductor", glint(0.2, 4.0), kPanel + kSky, true});
-  run({"rough glint conductor, pixel footprint", glint(0.2, 24.0), kPanel + kSky, true});
-  run({"smooth glint conductor", glint(0.0, 4.0), kPanel + kSky, false});
+  // First hits have the pixel footprint (BSDF sampling from it, MIS with environments),
+  // secondary hits their own footprint: ~6 texels per pixel at tiling 4, ~35 at 24.
+  run({"rough glint conductor", glint(0.2, 4.0), kPanel + kSky, true, true});
+  run({"rough glint conductor, pixel footprint", glint(0.2, 24.0), kPanel + kSky, true, true});
+  run({"smooth glint conductor", glint(0.0, 4.0), kPanel + kSky, true, false});
 }
 
 TEST(MisWeights, GlintDielectricsSumToOne) {
   const std::string below = sphere_light("x=\"0\" y=\"-2.2\" z=\"-1\"", 1.0);
-  run({"rough glint dielectric", glint(0.2, 4.0, kGlass), kPanel + below + kSky, true});
-  run({"rough glint dielectric, tiling 24", glint(0.2, 24.0, kGlass), kPanel + below, true});
-  run({"smooth glint dielectric", glint(0.0, 4.0, kGlass), kPanel + below + kSky, false});
+  run({"rough glint dielectric", glint(0.2, 4.0, kGlass), kPanel + below + kSky, true, true});
+  run({"rough glint dielectric, tiling 24", glint(0.2, 24.0, kGlass), kPanel + below + kSky, true, true});
+  run({"smooth glint dielectric", glint(0.0, 4.0, kGlass), kPanel + below + kSky, true, false});
 }
 
 }  // namespace

@@ -32,6 +32,7 @@
 #include <glint/render/bsdfs.h>
 #include <glint/render/glint_map.h>
 #include <glint/render/interaction.h>
+#include <glint/render/light_extents.h>
 #include <glint/render/pixel_sample.h>
 
 #include <memory>
@@ -58,7 +59,14 @@ struct GlintParams {
   // of its lattice's cells takes a denser lattice, predicted to find this many
   // (GlintBsdf::pixel_query_kernel); 0 = never.
   double highlight_cells = 512.0;
+  // The scene's lights, for plain_suffices (filled once the lights are built; null: never).
+  std::shared_ptr<const LightExtents> lights;
 };
+
+// Half the range of the slopes of the texels under the footprint k (per axis), from the slope
+// tree's bounds at the coarsest level where k spans at most 4 × 4 nodes: a conservative
+// bound (the whole map's range for a footprint as large as the map).
+glm::dvec2 footprint_slope_half_range(const SlopeTree& tree, const FootprintKernel& k);
 
 // Where the directions at a glint point come from, for the linearized half vector: a point
 // (the camera, the previous vertex, a point on a light) or a direction at infinity.
@@ -91,12 +99,12 @@ class GlintBsdf {
   // The pixel footprint is cut where the filter is (radius/σ standard deviations, 3 to 5),
   // not at the hit footprint's 3σ: a pixel beside a small highlight sees it through the
   // filter's tail, which a 3σ cut would darken (docs/results.md, "Light sampling and MIS at
-  // glint vertices"). Its lattice has the hit
-  // footprint's density in texels (√2 lattice_sigma steps per σ). It is used only when
-  // its lattice keeps at most 1 cell in 36 (a pixel of ≳ 17 texels across: 256² on an 8k
-  // map), where the lattice bounds its cost; smaller footprints keep the split, whose query
-  // covers half the area. Where a linearized query is predicted to find many of its
-  // lattice's cells, it takes a denser lattice (pixel_query_kernel).
+  // glint vertices"). Its lattice has the hit footprint's density in texels (√2
+  // lattice_sigma steps per σ), at every footprint size (a pixel of a few texels, whose
+  // footprint is not subsampled, costs about 2× the split's query and has ~10× less
+  // noise: docs/results.md, "Glints at every footprint"). Where a linearized query is
+  // predicted to find many of its lattice's cells, it takes a denser lattice
+  // (pixel_query_kernel).
   GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, const Frame& frame,
             glm::dvec2 lattice_u = glm::dvec2(0.5), const PixelSample* pixel = nullptr);
 
@@ -118,13 +126,14 @@ class GlintBsdf {
   // times F/(4|wo·h|) (reflection) or (1 − F)|wi·h|/(wi·h + wo·h/etap)² (refraction).
   float pdf_mis(glm::vec3 wo, glm::vec3 wi) const;
   // The density MIS weights use against infinite emitters (environments), in place of
-  // pdf_mis: the same formula with P̄_det replaced by one smooth GGX slope density of the
-  // map's spread, α_mis = √(α² + 2 rms_slope²) per axis, centred on the base normal. MIS
+  // pdf_mis: the same formula with P̄_det replaced
+  // by one GGX slope density of the footprint's slopes (proxy_lobe): centred on their mean,
+  // α_proxy = √(α² + 2 var) per axis. MIS
   // stays unbiased with any density shared by both techniques' weights (Veach 1997 §9.2:
   // they only need to sum to one); this one costs no NDF query, where pdf_mis would cost
   // one for every BSDF-sampled ray that escapes. It gives BSDF sampling the broad
   // environment and light sampling the concentrated parts (a sun) it samples well.
-  float pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const;
+  float pdf_mis_proxy(glm::vec3 wo, glm::vec3 wi) const;
   // t ~ W (the pixel footprint where samples_pixel()), then the GGX lobe translated to the
   // map's slope at t (and the curvature), then mirror reflection. The returned f·|cos θi|/pdf
   // is the exact weight F G |wo·m| / (cos θo cos θm) (P̄ cancels): pdf is 1 and has_density
@@ -137,28 +146,31 @@ class GlintBsdf {
   std::optional<BsdfSample> sample(glm::vec3 wo, const double u[5], double u_lobe = 0.5) const;
 
   // α = 0: the smooth Jacobian. Its fixed-h density is singular on flat facets (a flat map
-  // is a mirror: P̄ at fixed h is a Dirac peak), so smooth glints are not combined with BSDF
-  // sampling by MIS: light sampling (linearized h, where the footprint's change of h~
-  // spreads the peak) takes every emitter it can sample (standard_nee.cpp).
+  // is a mirror: P̄ at fixed h is a Dirac peak), so without the pixel footprint smooth glints
+  // are not combined with BSDF sampling by MIS: light sampling (linearized h, where the
+  // footprint's change of h~ spreads the peak) takes every finite emitter, BSDF sampling
+  // every infinite one.
   bool is_smooth() const { return m_query.mode == NdfMode::Smooth; }
   // Light sampling and MIS. Whether light sampling takes a (non-delta) emitter alone, with
   // h~ linearized (eval_linearized), instead of MIS with BSDF sampling at fixed h (eval):
-  // smooth glints, and rough conductors for finite emitters. At fixed h the footprint does
-  // not spread a highlight over the pixel — of the pixel filter only the jitter's half
-  // would apply (docs/method.md §8's split) — so a small light mirrored in
-  // a rough map would come out too bright at its centre; light sampling alone with h~
-  // linearized filters the whole pixel (docs/results.md, "Light sampling and MIS at glint
-  // vertices"). Rough dielectrics keep MIS for finite
-  // emitters: near the critical angle the linearized h~ of refraction is ill-conditioned
-  // (∂h~ ∝ 1/|wo + η wi|) and light sampling alone throws fireflies. Environments: MIS.
-  // With the pixel footprint the two techniques estimate the same pixel integral
-  // (samples_pixel), and MIS for finite emitters would be unbiased, but noisier: light
-  // sampling's points are spread over the pixel's samples (PathSampler::light2d), BSDF
-  // sampling's are not, and the power heuristic gives the core of a light wider than the
-  // lobe to BSDF sampling (docs/results.md, "First-hit sampling").
+  // smooth glints' and rough conductors' finite emitters. At fixed h the footprint does not
+  // spread a highlight over the pixel — of the pixel filter only the jitter's half would
+  // apply (docs/method.md §8's split) — so a small light mirrored in a rough map would come
+  // out too bright at its centre; light sampling alone with h~ linearized filters the whole
+  // pixel (docs/results.md, "Light sampling and MIS at glint vertices"). Rough dielectrics
+  // keep MIS for finite emitters: near the critical angle the linearized h~ of refraction
+  // is ill-conditioned (∂h~ ∝ 1/|wo + η wi|) and light sampling alone throws fireflies.
+  // Environments: MIS with proxy weights (pdf_mis_proxy), or for smooth glints BSDF
+  // sampling alone (bsdf_alone). With the pixel footprint the two techniques estimate the
+  // same pixel integral, and MIS for finite emitters would be unbiased, but noisier: with
+  // the proxy's weights 2.2× (α = 0.005) the noise of light sampling alone on a brushed map
+  // under a small light (docs/results.md, "Glints at every footprint"). Lights much wider
+  // than the lobe, where BSDF sampling is the better technique, are left to plain normal
+  // mapping instead (plain_suffices).
   bool light_alone(bool infinite_emitter) const {
-    return is_smooth() || (!infinite_emitter && !is_dielectric());
+    return !infinite_emitter && (is_smooth() || !is_dielectric());
   }
+  bool bsdf_alone(bool infinite_emitter) const { return infinite_emitter && is_smooth(); }
   bool is_dielectric() const { return m_params->is_dielectric(); }
 
   // The weights of the estimates made with the hit's own footprint (eval, sample, pdf at
@@ -167,6 +179,19 @@ class GlintBsdf {
   float fixed_h_weight() const { return m_fixed_h_weight; }
   float linearized_weight() const { return m_pixel_kernel ? 1.0f : m_fixed_h_weight; }
   bool has_pixel_footprint() const { return m_pixel_kernel.has_value(); }
+  // The footprint that filters the light (the pixel footprint where there is one) is
+  // narrower than a texel and was widened to one (FootprintKernel::was_clamped): filtering
+  // it would blur the map, and plain normal mapping (the slope at the hit) is as good.
+  bool below_a_texel() const { return m_pixel_kernel ? m_pixel_kernel->was_clamped() : m_kernel.was_clamped(); }
+  // Every light is about as wide as the footprint's lobe or wider (the smallest
+  // bounding-sphere solid angle of the scene's area lights above half the lobe's reflected
+  // solid angle 4π a_x a_y, a = √(α² + r²) with r half the range of the footprint's slopes,
+  // from the pixel centre's point where there is a pixel footprint), and none is a delta
+  // light or an environment map: BSDF sampling is then the better technique, and plain
+  // normal mapping does it as well at a fraction of the cost (docs/results.md, "Glints at
+  // every footprint"). A function of the footprint and the scene alone: at a first hit the
+  // same for every sample of the pixel.
+  bool plain_suffices() const;
 
   // BSDF sampling from the pixel footprint (a conductor with one; the dielectric keeps the
   // hit's footprint). The pixel integral that light sampling takes with h~ linearized is
@@ -177,7 +202,7 @@ class GlintBsdf {
   // (BsdfSample::origin_offset). Its weight is the exact F G |wo·m|/(cos θo cos θm), with
   // no linearization and no w(x) (sample_weight() = 1): the sample does not depend on where
   // in the pixel the camera sample landed. Environments combine it by MIS with linearized
-  // light sampling of the same pixel footprint (pdf_mis_infinite's weights); the path's
+  // light sampling of the same pixel footprint (pdf_mis_proxy's weights); the path's
   // continuation is the pixel's too.
   bool samples_pixel() const { return m_pixel_kernel.has_value() && !is_dielectric(); }
   float sample_weight() const { return samples_pixel() ? 1.0f : m_fixed_h_weight; }
@@ -228,7 +253,15 @@ class GlintBsdf {
   glm::dvec3 m_dpdu_l, m_dpdv_l;  // dp per unit map uv, local frame
   NdfQuery m_query;               // footprint, curvature, α, mode; h~ filled per call
   FootprintKernel m_kernel;       // built from m_query.footprint (declared after it)
-  glm::dvec2 m_alpha_mis;         // pdf_mis_infinite's roughness
+  // pdf_mis_proxy's lobe: the mean slope and roughness of the footprint that filters the
+  // light (the pixel footprint where there is one) from a 4 × 4 grid of its points within
+  // ±1.5σ — a function of the footprint alone, so every sample of a pixel shares it.
+  glm::dvec2 m_proxy_mean{0.0}, m_proxy_alpha{1e-3};
+  glm::dvec2 m_slope_half_range{0.0};  // of the same footprint's texel slopes (plain_suffices)
+  void proxy_lobe(const FootprintKernel& k);
+  // The constructor's pixel footprint (m_pixel_kernel and what goes with it, m_fixed_h_weight).
+  void set_up_pixel_footprint(const SurfaceInteraction& si, const Frame& frame, glm::dvec2 lattice_u,
+                              const PixelSample* pixel);
   // The pixel footprint (see the constructor), its centre minus the hit's (map uv) and the
   // pixel centre's point minus the hit (local frame).
   std::optional<FootprintKernel> m_pixel_kernel;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <glint/core/frame.h>
+#include <glint/core/inline_optional.h>
 #include <glint/render/bsdfs.h>
 #include <glint/render/glint_bsdf.h>
 #include <glint/render/glint_map.h>
@@ -36,14 +37,14 @@ struct ShadingBsdf {
   // A glint material (glint_bsdf.h): when set it replaces `bsdf`. eval is then the filtered
   // BRDF at fixed h (residual uniforms 0.5), pdf the MIS density, sample the footprint
   // sampler; glint light sampling (transport/glint_nee.h) calls it directly.
-  std::optional<GlintBsdf> glint;
+  InlineOptional<GlintBsdf> glint;
 
   glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
   // Solid-angle density of sample() at wi; for a sample without a density
   // (BsdfSample::has_density false) the density MIS weights use in its place.
   float pdf(glm::vec3 wo, glm::vec3 wi) const;
   // The density MIS weights use against infinite emitters: pdf, or where computing it costs
-  // a query, a query-free stand-in shared by both techniques (GlintBsdf::pdf_mis_infinite).
+  // a query, a query-free stand-in shared by both techniques (GlintBsdf::pdf_mis_proxy).
   float pdf_mis_infinite(glm::vec3 wo, glm::vec3 wi) const;
   // u_lobe, u2: the closed-form BSDFs' numbers; u2b: two more (glint materials use 5);
   // u_lobe2: a second lobe choice, for BSDFs with sample_uniform_count() == 6.
@@ -127,6 +128,9 @@ struct MaterialResources {
   TextureCache textures;
   GlintMapCache glint_maps;
   bool glints = true;
+  // The scene's lights as glint materials see them: filled by Scene::load once the lights
+  // are built, before anything renders.
+  std::shared_ptr<LightExtents> light_extents = std::make_shared<LightExtents>();
 };
 
 // Builds SceneDesc::bsdfs[index] (and its children). Throws glint::Error "file:line: ..."

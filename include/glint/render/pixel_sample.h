@@ -4,6 +4,8 @@
 #include <glint/core/math.h>
 #include <glint/render/ray_differentials.h>
 
+#include <cstdint>
+
 namespace glint {
 
 // For the pixel-filter split of glint footprints (docs/method.md, "Filter the glint term
@@ -15,6 +17,19 @@ struct PixelSample {
   float filter_sigma = 0.0f;
   float filter_radius = 0.0f;  // where the filter is cut, pixels (Mitsuba's gaussian: 4σ)
   RayDifferential centre;
+  // A glint material's choice between its filtered BSDF and plain normal mapping at this
+  // pixel (GlintBsdf::plain_suffices), kept for the pixel's later samples that hit the
+  // same triangle: the pixel footprint, and so the choice, is then exactly the same (the
+  // tangent plane, its uv and differentials are the triangle's, the centre ray the pixel's).
+  struct GlintChoice {
+    const void* material = nullptr;
+    uint32_t mesh_id = 0, prim_id = 0;
+    bool plain = false;
+    bool holds(const void* m, uint32_t mesh, uint32_t prim) const {
+      return material == m && mesh_id == mesh && prim_id == prim;
+    }
+  };
+  mutable GlintChoice glint_choice;
 };
 
 }  // namespace glint

@@ -8,11 +8,20 @@
 //  * smooth glints: finite emitters by light sampling alone (linearized), infinite ones by
 //    BSDF sampling alone (their fixed-h density is a Dirac peak on flat facets);
 //  * rough conductors: finite emitters by light sampling alone (linearized: the footprint
-//    spreads a highlight over the pixel as the pixel filter does); infinite ones by MIS;
+//    spreads a highlight over the pixel as the pixel filter does); infinite ones by MIS
+//    (with the pixel footprint: linearized light sampling and the pixel footprint's BSDF
+//    sampling, GlintBsdf::samples_pixel);
 //  * rough dielectrics: MIS at fixed h for every non-delta emitter (the linearized h~ of
-//    refraction is ill-conditioned near the critical angle);
-//  * with a pixel footprint (GlintBsdf::samples_pixel) linearized light sampling, combined
-//    with the pixel footprint's BSDF sampling by MIS for infinite emitters.
+//    refraction is ill-conditioned near the critical angle), with the query's density for
+//    finite ones.
+// Against infinite emitters the weights come from the query-free proxy density
+// (GlintBsdf::pdf_mis_proxy), so they are known before the NDF query, and light sampling is
+// a technique of evaluation probability q: a sample is evaluated with probability
+// q = min(1, p_light / (kLightCost · p_proxy)) and weighted 1/q, and the MIS weights take
+// q·p_light as light sampling's density (a sample count of q), on both sides. Where BSDF
+// sampling is much the better technique (the broad sky), light sampling's query, several
+// times a BSDF sample's cost, is then mostly not made; where light sampling is (a sun,
+// p_light ≥ kLightCost · p_proxy) nothing changes.
 // The weights of emitters a technique takes alone are 1 there and 0 in the other, so the
 // weights of every path still sum to 1.
 #pragma once
@@ -33,17 +42,29 @@ class GlintNee {
                      const PrevVertex& prev, int light_index, const LightSample& ls) const;
 
  private:
+  // How much more a light sample's NDF query costs than a BSDF sample from the footprint
+  // (which needs none): light sampling's evaluation probability (see above).
+  static constexpr float kLightCost = 4.0f;
+  // Light sampling under proxy weights: its evaluation probability q and MIS weight, for a
+  // light point of density pdf_light (selection included) and the proxy density pdf_proxy.
+  struct ProxyShare {
+    float q = 1.0f, w_light = 1.0f, w_bsdf = 0.0f;
+  };
+  ProxyShare proxy_share(float pdf_light, float pdf_proxy) const;
+  ProxyShare light_proxy_share(const GlintBsdf& glint, const SurfaceInteraction& si, const LightSample& ls,
+                               float pmf) const {
+    return proxy_share(pmf * ls.pdf, glint.pdf_mis_proxy(si.wo, ls.wi));
+  }
   // What a light sample at a glint vertex is shaded with: f (no cosine, weights w(x)
-  // included), whether it is combined with BSDF sampling by MIS and the density BSDF
-  // sampling's weight takes (< 0: bsdf.pdf); none: the sample is left to BSDF sampling.
+  // included) and, for MIS with a query's density (rough dielectrics' finite emitters),
+  // that density, from the same query; none: the sample is left to BSDF sampling.
   struct LightTerm {
     glm::vec3 f{0.0f};
-    bool combine = false, none = false;
-    float pdf_mis = -1.0f;
-    float mis_density(const ShadingBsdf& bsdf, glm::vec3 wo, glm::vec3 wi) const {
-      return pdf_mis >= 0.0f ? pdf_mis : bsdf.pdf(wo, wi);
-    }
+    bool none = false;
+    float pdf_query = 0.0f;
   };
+  enum class Share { LightAlone, BsdfAlone, ProxyMis, QueryMis };
+  Share share(const GlintBsdf& glint, const LightSample& ls) const;
   LightTerm light_term(const SurfaceInteraction& si, const GlintBsdf& glint, const PrevVertex& prev,
                        const LightSample& ls, glm::dvec3 residual_u) const;
   // One light sample at a glint vertex: f from the filtered BSDF, then StandardNee::shade.

@@ -12,7 +12,10 @@
 #include <glint/transport/sampler.h>
 #include <glint/transport/strategy.h>
 
+#include <glint/core/inline_optional.h>
+
 #include <cstdint>
+#include <type_traits>
 
 namespace glint {
 
@@ -48,6 +51,14 @@ RayDifferential spawn_ray(const RayDifferential& incident, const SurfaceInteract
 // go with it; ns itself where the half vector vanishes.
 glm::vec3 specular_normal(glm::vec3 wo, glm::vec3 wi, float eta, glm::vec3 ns);
 
+// Converts to what f returns: InlineOptional<T>::emplace(ReturnedBy{f}) builds f's result
+// in the optional's storage (guaranteed copy elision), where emplace(f()) would copy it.
+template <class F>
+struct ReturnedBy {
+  F f;
+  operator std::invoke_result_t<F&>() { return f(); }
+};
+
 // Radiance along the camera ray `rd` (world units: W/(m² sr)). *rays is incremented by the
 // number of rays traced (camera + continuation + shadow).
 // pixel: the camera sample behind the first hit, handed to its material (Material::at; a
@@ -63,7 +74,9 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
   prev.is_camera = true;
   // Two BSDF slots, alternating by depth: the previous vertex's BSDF stays alive while the
   // next ray's emission is weighted (a glint vertex's MIS density is computed lazily).
-  ShadingBsdf slots[2];
+  // Constructed in place (ReturnedBy): a ShadingBsdf with a glint BSDF is ~13 KB, which
+  // neither a path nor a vertex should have to clear or copy.
+  InlineOptional<ShadingBsdf> slots[2];
   for (int depth = 1;; ++depth) {
     ++*rays;
     SurfaceInteraction si;
@@ -90,11 +103,12 @@ glm::vec3 trace_path(const Scene& scene, const Strategy& strategy, const PathSet
     }
     if (settings.max_depth >= 0 && depth >= settings.max_depth) break;
 
-    ShadingBsdf& bsdf = slots[depth & 1];
     // The material's per-hit uniforms: at a first hit from the pixel's low-discrepancy
     // points (PathSampler::lattice2d).
     const glm::vec2 u_hit = depth == 1 ? sampler.lattice2d() : sampler.next2d();
-    bsdf = scene.material_of(si.mesh_id).at(si, u_hit, depth == 1 ? &pixel : nullptr);
+    const ShadingBsdf& bsdf = slots[depth & 1].emplace(ReturnedBy{[&] {
+      return scene.material_of(si.mesh_id).at(si, u_hit, depth == 1 ? &pixel : nullptr);
+    }});
     if (bsdf.black) break;
     if (!bsdf.is_delta()) L += beta * strategy.direct(scene, si, bsdf, prev, sampler, rays);
     // The next ray could only find emission (its vertex is past max_depth): pointless when
