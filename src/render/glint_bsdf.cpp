@@ -18,6 +18,39 @@ Footprint make_footprint(const GlintParams& p, const SurfaceInteraction& si) {
                                        glm::dvec2(si.diff.duvdy) * p.tiling, p.footprint_sigma);
 }
 
+// The pixel footprint of a first hit (see GlintBsdf's constructor): centred where the
+// pixel-centre ray meets the hit's tangent plane (the hit's differentials are computed the
+// same way, scene.cpp), with that ray's differentials and the filter's whole σ; none without
+// a Gaussian filter or where the ray is parallel to the plane.
+struct PixelFootprintGeometry {
+  Footprint footprint;
+  glm::dvec2 shift{0.0};  // its centre minus the hit's, map uv
+  glm::vec3 dp{0.0f};     // the pixel centre's point minus the hit
+};
+std::optional<PixelFootprintGeometry> pixel_footprint_geometry(const GlintParams& params, const SurfaceInteraction& si,
+                                                               const PixelSample* pixel) {
+  if (!pixel || !(pixel->filter_sigma > 0.0f)) return std::nullopt;
+  const RayDifferential& c = pixel->centre;
+  glm::vec3 dp;
+  glm::vec2 duv;
+  if (!c.has_differentials || !tangent_plane_offset(c.ray.o, c.ray.d, si.p, si.ng, si.dpdu, si.dpdv, &dp, &duv))
+    return std::nullopt;
+  const SurfaceDifferentials sd = compute_surface_differentials(c, si.p + dp, si.ng, si.dpdu, si.dpdv);
+  if (sd.duvdx == glm::vec2(0.0f) && sd.duvdy == glm::vec2(0.0f)) return std::nullopt;
+  PixelFootprintGeometry g;
+  g.shift = glm::dvec2(duv) * params.tiling;
+  g.dp = dp;
+  // Wrapped on its own (not the hit's wrapped uv plus the shift): every sample of the pixel
+  // then names the same cells, and so the same lattice for the same uniforms.
+  glm::dvec2 centre = glm::dvec2(si.uv) * params.tiling + g.shift;
+  centre -= glm::floor(centre);
+  const float s = pixel->filter_sigma;
+  g.footprint = Footprint::from_differentials(centre, glm::dvec2(sd.duvdx) * params.tiling,
+                                              glm::dvec2(sd.duvdy) * params.tiling, double(s),
+                                              std::clamp(double(pixel->filter_radius / s), 3.0, 5.0));
+  return g;
+}
+
 // The query fields fixed at a shading point: footprint, roughness, mode, curvature.
 NdfQuery base_query(const GlintParams& p, const SurfaceInteraction& si, const Frame& frame) {
   NdfQuery q;
@@ -51,7 +84,7 @@ glm::dvec3 direction_change(glm::dvec3 w, double distance, glm::dvec3 dp) {
   return -(dp - w * glm::dot(w, dp)) / distance;
 }
 
-// plain_suffices: plain normal mapping where the narrowest light's solid angle exceeds this
+// GlintBsdf::choose: plain normal mapping where the narrowest light's solid angle exceeds this
 // fraction of the lobe's 4π a_x a_y. The lobe is widened by the tree's bounds of the
 // footprint's slopes, which overestimate their spread about twice per axis; a quarter of it
 // put the cells of the brushed copper map on the right side (docs/results.md, "Glints at
@@ -97,7 +130,6 @@ void GlintBsdf::proxy_lobe(const FootprintKernel& k) {
   const glm::dvec2 var = glm::max(sum2 / n - m_proxy_mean * m_proxy_mean, glm::dvec2(0.0));
   // A flat smooth footprint: still a density.
   m_proxy_alpha = glm::max(glm::sqrt(m_params->alpha * m_params->alpha + 2.0 * var), glm::dvec2(1e-3));
-  m_slope_half_range = footprint_slope_half_range(m_params->map->tree(), k);
 }
 
 glm::dvec2 footprint_slope_half_range(const SlopeTree& tree, const FootprintKernel& k) {
@@ -119,48 +151,44 @@ glm::dvec2 footprint_slope_half_range(const SlopeTree& tree, const FootprintKern
   return 0.5 * glm::dvec2(double(box.hi_x) - box.lo_x, double(box.hi_y) - box.lo_y);
 }
 
-bool GlintBsdf::plain_suffices() const {
-  const LightExtents* lights = m_params->lights.get();
-  if (!lights || lights->has_concentrated) return false;
-  const glm::vec3 p = m_pixel_kernel ? m_p + m_frame.to_world(glm::vec3(m_pixel_offset_l)) : m_p;
+GlintBsdf::Choice GlintBsdf::choose(const GlintParams& params, const SurfaceInteraction& si,
+                                    const PixelSample* pixel) {
+  const std::optional<PixelFootprintGeometry> g = pixel_footprint_geometry(params, si, pixel);
+  Choice c;
+  c.per_pixel = g.has_value();
+  // The footprint that filters the light, unsubsampled (its cells' range and its clamp).
+  const FootprintKernel k(g ? g->footprint : make_footprint(params, si), params.map->map().width(),
+                          params.map->map().height(), FootprintLattice{0.0, glm::dvec2(0.5)});
+  if (k.was_clamped()) {
+    c.how = Estimator::BelowATexel;
+    return c;
+  }
+  const LightExtents* lights = params.lights.get();
+  if (!lights || lights->has_concentrated) return c;
   // The lobe's widest extent: α widened by the half range of the footprint's slopes (the
   // tree's bounds: conservative, so a footprint with a few steep texels keeps the glints).
-  const glm::dvec2 a = glm::sqrt(m_params->alpha * m_params->alpha + m_slope_half_range * m_slope_half_range);
-  return lights->min_solid_angle(p) > kPlainLightToLobe * 4.0 * kPi * a.x * a.y;
+  const glm::dvec2 r = footprint_slope_half_range(params.map->tree(), k);
+  const glm::dvec2 a = glm::sqrt(params.alpha * params.alpha + r * r);
+  if (lights->min_solid_angle(si.p + (g ? g->dp : glm::vec3(0.0f))) > kPlainLightToLobe * 4.0 * kPi * a.x * a.y)
+    c.how = Estimator::LightsTooWide;
+  return c;
 }
 
 void GlintBsdf::set_up_pixel_footprint(const SurfaceInteraction& si, const Frame& frame, glm::dvec2 lattice_u,
                                        const PixelSample* pixel) {
-  const GlintParams& params = *m_params;
   if (!pixel || !(pixel->filter_sigma > 0.0f)) return;
   // docs/method.md §8: w(x) = K_{σ/√2}(x) / K_σ(x) for what the hit's own footprint filters.
   const float s = pixel->filter_sigma;
   m_fixed_h_weight = 2.0f * std::exp(-glm::dot(pixel->offset, pixel->offset) / (2.0f * s * s));
-  // From the pixel-centre ray met with the hit's tangent plane (the hit's differentials
-  // are computed the same way, scene.cpp); not where it is parallel to the plane.
-  const RayDifferential& c = pixel->centre;
-  glm::vec3 dp;
-  glm::vec2 duv;
-  if (!c.has_differentials || !tangent_plane_offset(c.ray.o, c.ray.d, si.p, si.ng, si.dpdu, si.dpdv, &dp, &duv))
-    return;
-  const SurfaceDifferentials sd = compute_surface_differentials(c, si.p + dp, si.ng, si.dpdu, si.dpdv);
-  if (sd.duvdx == glm::vec2(0.0f) && sd.duvdy == glm::vec2(0.0f)) return;
-  const glm::dvec2 shift = glm::dvec2(duv) * params.tiling;
-  // Wrapped on its own (not the hit's wrapped uv plus the shift): every sample of the pixel
-  // then names the same cells, and so the same lattice for the same uniforms.
-  glm::dvec2 centre = glm::dvec2(si.uv) * params.tiling + shift;
-  centre -= glm::floor(centre);
-  const Footprint pf = Footprint::from_differentials(centre,
-                                                     glm::dvec2(sd.duvdx) * params.tiling,
-                                                     glm::dvec2(sd.duvdy) * params.tiling, double(s),
-                                                     std::clamp(double(pixel->filter_radius / s), 3.0, 5.0));
-  m_pixel_kernel.emplace(pf, params.map->map().width(), params.map->map().height(),
+  const std::optional<PixelFootprintGeometry> g = pixel_footprint_geometry(*m_params, si, pixel);
+  if (!g) return;
+  m_pixel_kernel.emplace(g->footprint, m_params->map->map().width(), m_params->map->map().height(),
                          FootprintLattice{pixel_lattice_sigma(), lattice_u});
-  m_pixel_footprint = pf;
+  m_pixel_footprint = g->footprint;
   m_lattice_u = lattice_u;
-  m_pixel_shift = shift;
-  m_pixel_offset_l = glm::dvec3(frame.to_local(dp));
-  m_camera_l = glm::dvec3(frame.to_local(c.ray.o - si.p));
+  m_pixel_shift = g->shift;
+  m_pixel_offset_l = glm::dvec3(frame.to_local(g->dp));
+  m_camera_l = glm::dvec3(frame.to_local(pixel->centre.ray.o - si.p));
 }
 
 NdfQuery GlintBsdf::linearized_query(const NdfQuery& at_centre) const {

@@ -13,19 +13,6 @@ namespace glint {
 GlintMap::GlintMap(NormalMap map, std::string name)
     : m_map(std::move(map)), m_histogram(m_map), m_tree(std::make_unique<SlopeTree>(m_map)),
       m_name(std::move(name)) {
-  glm::dvec2 sum(0.0);
-  const int w = m_map.width(), h = m_map.height();
-  for (int y = 0; y < h; ++y) {  // per-row partial sums in float, the rows in double
-    const float* sx = m_map.slopes_x() + size_t(y) * size_t(w);
-    const float* sy = m_map.slopes_y() + size_t(y) * size_t(w);
-    float rx = 0.0f, ry = 0.0f;
-    for (int x = 0; x < w; ++x) {
-      rx += sx[x] * sx[x];
-      ry += sy[x] * sy[x];
-    }
-    sum += glm::dvec2(rx, ry);
-  }
-  m_rms_slope = glm::sqrt(sum / (double(w) * double(h)));
 }
 
 glm::dvec2 GlintMap::slope_at(glm::dvec2 t) const {

@@ -123,13 +123,15 @@ ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const 
     // footprint and the lights only (at a first hit, the pixel centre's), so both estimate
     // the same pixel integral. A pixel's samples on one triangle share it (PixelSample).
     const bool known = pixel && pixel->glint_choice.holds(&node, si.mesh_id, si.prim_id);
-    if (!(known && pixel->glint_choice.plain)) {
-      const GlintBsdf& glint = out.glint.emplace(g, si, frame, glm::dvec2(u_glint), pixel);
-      if (known) return out;
-      const bool plain = glint.below_a_texel() || glint.plain_suffices();
-      if (glint.has_pixel_footprint()) pixel->glint_choice = {&node, si.mesh_id, si.prim_id, plain};
-      if (!plain) return out;
-      out.glint.reset();
+    bool plain = known && pixel->glint_choice.plain;
+    if (!known) {
+      const GlintBsdf::Choice c = GlintBsdf::choose(g, si, pixel);
+      plain = c.how != GlintBsdf::Estimator::Filter;
+      if (c.per_pixel) pixel->glint_choice = {&node, si.mesh_id, si.prim_id, plain};
+    }
+    if (!plain) {
+      out.glint.emplace(g, si, frame, glm::dvec2(u_glint), pixel);
+      return out;
     }
   }
   const NormalMap& map = g.map->map();

@@ -749,31 +749,33 @@ TEST(GlintBsdfDielectric, LinearizedFarSourceEqualsInfinity) {
   EXPECT_GT(changed_near, 0);
 }
 
-// ---- Plain normal mapping where filtering cannot help (GlintBsdf::plain_suffices) ----------
-// The proxy lobe of a flat map is α itself: a sphere light seen under a solid angle well
-// above the lobe's (4π α²) leaves the vertex to plain normal mapping, a small one does not,
-// nor does a delta light or an environment map (a sun) in the scene; a footprint below a
-// texel is below_a_texel instead.
-TEST(GlintBsdfChoice, PlainOnlyUnderLightsWiderThanTheLobe) {
+// ---- Plain normal mapping where filtering cannot help (GlintBsdf::choose) -----------------
+// On a flat map the lobe is α itself: a sphere light seen under a solid angle well above a
+// quarter of the lobe's (4π α²) leaves the hit to plain normal mapping, a small one does
+// not, nor does a delta light or an environment map (a sun) in the scene; a footprint
+// below a texel goes to plain normal mapping whatever the lights.
+TEST(GlintBsdfChoice, PlainOnlyUnderLightsWiderThanTheLobeOrBelowATexel) {
   const SurfaceInteraction si = make_si(glm::vec2(0.4f), 0.05f);  // 3.2 texels per pixel
-  GlintParams params = make_params(flat_map(), glm::dvec2(0.05), NdfMode::Rough);
-  auto with_light = [&](double radius, bool concentrated) {
+  GlintParams params = make_params(flat_map(), glm::dvec2(0.1), NdfMode::Rough);
+  auto with_light = [&](double radius, bool concentrated, const SurfaceInteraction& at = make_si(glm::vec2(0.4f), 0.05f)) {
     auto lights = std::make_shared<LightExtents>();
-    lights->finite.emplace_back(si.p + glm::vec3(0.0f, 0.0f, 3.0f), float(radius));
+    lights->finite.emplace_back(at.p + glm::vec3(0.0f, 0.0f, 3.0f), float(radius));
     lights->has_concentrated = concentrated;
     params.lights = lights;
-    return GlintBsdf(params, si, frame_of(si)).plain_suffices();
+    return GlintBsdf::choose(params, at, nullptr).how;
   };
-  // The lobe: 4π · 0.05² = 0.031 sr; at distance 3 a sphere of radius 0.6 subtends 0.12 sr,
-  // one of radius 0.1 0.0035 sr.
-  EXPECT_TRUE(with_light(0.6, false));
-  EXPECT_FALSE(with_light(0.1, false));
-  EXPECT_FALSE(with_light(0.6, true)) << "a delta light or an environment map keeps the glints";
+  using E = GlintBsdf::Estimator;
+  // A quarter of the lobe: π · 0.1² = 0.031 sr; at distance 3 a sphere of radius 0.6
+  // subtends 0.12 sr, one of radius 0.1 0.0035 sr.
+  EXPECT_EQ(with_light(0.6, false), E::LightsTooWide);
+  EXPECT_EQ(with_light(0.1, false), E::Filter);
+  EXPECT_EQ(with_light(0.6, true), E::Filter) << "a delta light or an environment map keeps the glints";
   params.lights = nullptr;
-  EXPECT_FALSE(GlintBsdf(params, si, frame_of(si)).plain_suffices()) << "no light extents: never";
-  EXPECT_FALSE(GlintBsdf(params, si, frame_of(si)).below_a_texel());
+  EXPECT_EQ(GlintBsdf::choose(params, si, nullptr).how, E::Filter) << "no light extents: glints";
+  EXPECT_FALSE(GlintBsdf::choose(params, si, nullptr).per_pixel) << "no pixel: the hit's own footprint";
   const SurfaceInteraction close = make_si(glm::vec2(0.4f), 0.005f);  // 0.3 texels per pixel
-  EXPECT_TRUE(GlintBsdf(params, close, frame_of(close)).below_a_texel());
+  EXPECT_EQ(GlintBsdf::choose(params, close, nullptr).how, E::BelowATexel);
+  EXPECT_EQ(with_light(0.1, false, close), E::BelowATexel);
 }
 
 // The proxy lobe follows the footprint: its width grows with the footprint's slope spread,

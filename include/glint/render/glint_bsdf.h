@@ -59,7 +59,7 @@ struct GlintParams {
   // of its lattice's cells takes a denser lattice, predicted to find this many
   // (GlintBsdf::pixel_query_kernel); 0 = never.
   double highlight_cells = 512.0;
-  // The scene's lights, for plain_suffices (filled once the lights are built; null: never).
+  // The scene's lights, for GlintBsdf::choose (filled once the lights are built; null: never).
   std::shared_ptr<const LightExtents> lights;
 };
 
@@ -166,7 +166,7 @@ class GlintBsdf {
   // the proxy's weights 2.2× (α = 0.005) the noise of light sampling alone on a brushed map
   // under a small light (docs/results.md, "Glints at every footprint"). Lights much wider
   // than the lobe, where BSDF sampling is the better technique, are left to plain normal
-  // mapping instead (plain_suffices).
+  // mapping instead (choose).
   bool light_alone(bool infinite_emitter) const {
     return !infinite_emitter && (is_smooth() || !is_dielectric());
   }
@@ -179,19 +179,25 @@ class GlintBsdf {
   float fixed_h_weight() const { return m_fixed_h_weight; }
   float linearized_weight() const { return m_pixel_kernel ? 1.0f : m_fixed_h_weight; }
   bool has_pixel_footprint() const { return m_pixel_kernel.has_value(); }
-  // The footprint that filters the light (the pixel footprint where there is one) is
-  // narrower than a texel and was widened to one (FootprintKernel::was_clamped): filtering
-  // it would blur the map, and plain normal mapping (the slope at the hit) is as good.
-  bool below_a_texel() const { return m_pixel_kernel ? m_pixel_kernel->was_clamped() : m_kernel.was_clamped(); }
-  // Every light is about as wide as the footprint's lobe or wider (the smallest
-  // bounding-sphere solid angle of the scene's area lights above half the lobe's reflected
-  // solid angle 4π a_x a_y, a = √(α² + r²) with r half the range of the footprint's slopes,
-  // from the pixel centre's point where there is a pixel footprint), and none is a delta
-  // light or an environment map: BSDF sampling is then the better technique, and plain
-  // normal mapping does it as well at a fraction of the cost (docs/results.md, "Glints at
-  // every footprint"). A function of the footprint and the scene alone: at a first hit the
-  // same for every sample of the pixel.
-  bool plain_suffices() const;
+  // Whether the glint BSDF is worth its cost at a hit, from the footprint that would filter
+  // the light (the pixel footprint where there is one) and the scene's lights alone — so at
+  // a first hit the same for every sample of the pixel on one triangle (per_pixel), and the
+  // two estimators estimate the same pixel integral. Plain normal mapping (the slope at the
+  // hit: `--glints off`'s estimator) does as well at a fraction of the cost where
+  //  * BelowATexel: that footprint is narrower than a texel and would be widened to one
+  //    (FootprintKernel::was_clamped), blurring the map;
+  //  * LightsTooWide: every light is an area light about as wide as the footprint's lobe or
+  //    wider — the smallest bounding-sphere solid angle of the scene's area lights above a
+  //    quarter of the lobe's reflected solid angle 4π a_x a_y, a = √(α² + r²) with r half
+  //    the range of the footprint's slopes (the slope tree's bounds), seen from the pixel
+  //    centre's point — and none is a delta light or an environment map: BSDF sampling is
+  //    then the better technique (docs/results.md, "Glints at every footprint").
+  enum class Estimator { Filter, BelowATexel, LightsTooWide };
+  struct Choice {
+    Estimator how = Estimator::Filter;
+    bool per_pixel = false;
+  };
+  static Choice choose(const GlintParams& params, const SurfaceInteraction& si, const PixelSample* pixel);
 
   // BSDF sampling from the pixel footprint (a conductor with one; the dielectric keeps the
   // hit's footprint). The pixel integral that light sampling takes with h~ linearized is
@@ -257,7 +263,6 @@ class GlintBsdf {
   // light (the pixel footprint where there is one) from a 4 × 4 grid of its points within
   // ±1.5σ — a function of the footprint alone, so every sample of a pixel shares it.
   glm::dvec2 m_proxy_mean{0.0}, m_proxy_alpha{1e-3};
-  glm::dvec2 m_slope_half_range{0.0};  // of the same footprint's texel slopes (plain_suffices)
   void proxy_lobe(const FootprintKernel& k);
   // The constructor's pixel footprint (m_pixel_kernel and what goes with it, m_fixed_h_weight).
   void set_up_pixel_footprint(const SurfaceInteraction& si, const Frame& frame, glm::dvec2 lattice_u,

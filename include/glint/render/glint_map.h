@@ -27,14 +27,11 @@ class GlintMap {
   // over the texel triangle holding t exactly as the NDF queries interpolate (footprint.h's
   // triangulation): what a point sample of the map sees.
   glm::dvec2 slope_at(glm::dvec2 t) const;
-  // Root-mean-square texel slope per axis over the whole map (the spread of its normals).
-  glm::dvec2 rms_slope() const { return m_rms_slope; }
   // How the texel slopes are spread (the pixel footprint's lattice density, glint_bsdf.h).
   const SlopeHistogram& histogram() const { return m_histogram; }
 
  private:
   NormalMap m_map;
-  glm::dvec2 m_rms_slope{0.0};
   SlopeHistogram m_histogram;
   std::unique_ptr<SlopeTree> m_tree;
   std::string m_name;

@@ -1,6 +1,6 @@
 // glint/render/light_extents.h — how wide a scene's lights look from a point: what a glint
 // vertex asks to decide whether filtering the map can beat plain normal mapping there
-// (GlintBsdf::plain_suffices).
+// (GlintBsdf::choose).
 #pragma once
 
 #include <glint/core/math.h>

@@ -18,7 +18,7 @@ struct PixelSample {
   float filter_radius = 0.0f;  // where the filter is cut, pixels (Mitsuba's gaussian: 4σ)
   RayDifferential centre;
   // A glint material's choice between its filtered BSDF and plain normal mapping at this
-  // pixel (GlintBsdf::plain_suffices), kept for the pixel's later samples that hit the
+  // pixel (GlintBsdf::choose), kept for the pixel's later samples that hit the
   // same triangle: the pixel footprint, and so the choice, is then exactly the same (the
   // tangent plane, its uv and differentials are the triangle's, the centre ray the pixel's).
   struct GlintChoice {
