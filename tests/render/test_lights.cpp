@@ -141,6 +141,15 @@ glm::mat4 quad_to_world() {
 
 const glm::vec3 kSphereCentre(0.5f, -0.3f, 3.0f);
 constexpr float kSphereRadius = 1.0f;
+// The analytic sphere light (cone sampling from outside) of the mesh make_sphere(kSphereCentre,
+// kSphereRadius, ..., 16) as mesh 3, radiance 1.5.
+AreaLight outer_sphere_light(const TriangleMesh& mesh) {
+  AreaLight al = make_area_light(&mesh, 3, glm::vec3(1.5f));
+  al.sphere = true;
+  al.sphere_centre = kSphereCentre;
+  al.sphere_radius = kSphereRadius;
+  return al;
+}
 
 Image test_envmap_image() {
   Image img;
@@ -192,11 +201,7 @@ TEST(LightsChi2, QuadAreaLight) {
 
 TEST(LightsChi2, SphereLightFromOutsideCone) {
   const TriangleMesh mesh = make_sphere(kSphereCentre, kSphereRadius, glm::mat4(1.0f), 16);
-  AreaLight al = make_area_light(&mesh, 3, glm::vec3(1.5f));
-  al.sphere = true;
-  al.sphere_centre = kSphereCentre;
-  al.sphere_radius = kSphereRadius;
-  const Light light = al;
+  const Light light = outer_sphere_light(mesh);
   const glm::vec3 p(0.0f);
   const SphereCoords sc(kSphereCentre - p);
   const double dc = glm::length(glm::dvec3(kSphereCentre));
@@ -279,11 +284,7 @@ TEST(LightsIntegral, QuadSolidAngle) {
 
 TEST(LightsIntegral, SphereCone) {
   const TriangleMesh mesh = make_sphere(kSphereCentre, kSphereRadius, glm::mat4(1.0f), 16);
-  AreaLight al = make_area_light(&mesh, 3, glm::vec3(1.5f));
-  al.sphere = true;
-  al.sphere_centre = kSphereCentre;
-  al.sphere_radius = kSphereRadius;
-  const Light light = al;
+  const Light light = outer_sphere_light(mesh);
   const glm::vec3 p(0.0f);
   const double dc = glm::length(glm::dvec3(kSphereCentre));
   const double one_minus_cos = 1.0 - std::sqrt(1.0 - sqr(kSphereRadius / dc));
@@ -311,7 +312,7 @@ TEST(LightsIntegral, SphereCone) {
   }
   EXPECT_GT(hits, 0.95 * n);
   // An inward-emitting sphere is dark from outside.
-  AreaLight inward = al;
+  AreaLight inward = std::get<AreaLight>(light);
   inward.sphere_outward = false;
   EXPECT_FALSE(light_sample_li(Light(inward), {p}, {0.3f, 0.3f}));
   EXPECT_EQ(light_pdf_li(Light(inward), {p}, glm::normalize(kSphereCentre), {}, {}), 0.0f);
@@ -661,10 +662,7 @@ TEST(LightsSampler, PmfProportionalToPower) {
 // constant environments add nothing.
 TEST(LightExtents, SolidAnglesAndKinds) {
   const TriangleMesh sphere_mesh = make_sphere(kSphereCentre, kSphereRadius, glm::mat4(1.0f), 16);
-  AreaLight sphere = make_area_light(&sphere_mesh, 3, glm::vec3(1.5f));
-  sphere.sphere = true;
-  sphere.sphere_centre = kSphereCentre;
-  sphere.sphere_radius = kSphereRadius;
+  const AreaLight sphere = outer_sphere_light(sphere_mesh);
   const TriangleMesh quad = make_rectangle(quad_to_world());
   std::vector<Light> lights{Light(sphere), Light(ConstantLight{})};
   const LightExtents e = LightExtents::of(lights);
