@@ -162,11 +162,11 @@ class GlintBsdf {
   // is ill-conditioned (∂h~ ∝ 1/|wo + η wi|) and light sampling alone throws fireflies.
   // Environments: MIS with proxy weights (pdf_mis_proxy), or for smooth glints BSDF
   // sampling alone (bsdf_alone). With the pixel footprint the two techniques estimate the
-  // same pixel integral, and MIS for finite emitters would be unbiased, but noisier: with
-  // the proxy's weights 2.2× (α = 0.005) the noise of light sampling alone on a brushed map
-  // under a small light (docs/results.md, "Glints at every footprint"). Lights much wider
-  // than the lobe, where BSDF sampling is the better technique, are left to plain normal
-  // mapping instead (choose).
+  // same pixel integral, and MIS for finite emitters would be unbiased: with the proxy's
+  // weights it matched light sampling alone under a small light and halved its noise under
+  // one much wider than the lobe, but still at 5× plain normal mapping's cost there, so such
+  // lights are left to plain normal mapping instead (choose; docs/results.md, "Glints at
+  // every footprint").
   bool light_alone(bool infinite_emitter) const {
     return !infinite_emitter && (is_smooth() || !is_dielectric());
   }
