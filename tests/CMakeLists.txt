@@ -16,4 +16,10 @@ target_compile_definitions(glint_tests PRIVATE
   GLINT_CLI_PATH="$<TARGET_FILE:glint_cli>")
 add_dependencies(glint_tests glint_cli)
 gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# The equal-time grid script end to end on a tiny film (bench/glint_grid.sh --smoke).
+add_test(NAME bench.glint_grid_smoke
+         COMMAND bash ${PROJECT_SOURCE_DIR}/bench/glint_grid.sh --smoke --glint $<TARGET_FILE:glint_cli>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/tmp/glint-grid-smoke)
+set_tests_properties(bench.glint_grid_smoke PROPERTIES TIMEOUT 300 LABELS bench
+                     ENVIRONMENT "GLINT_MAP_CACHE=${CMAKE_CURRENT_BINARY_DIR}/tmp/glint-maps")
 add_subdirectory(install)
