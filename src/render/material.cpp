@@ -122,12 +122,12 @@ ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const 
     // hit (the baseline's estimator) is as good and cheaper; the choice depends on the
     // footprint and the lights only (at a first hit, the pixel centre's), so both estimate
     // the same pixel integral. A pixel's samples on one triangle share it (PixelSample).
-    const bool known = pixel && pixel->glint_choice.holds(&node, si.mesh_id, si.prim_id);
+    const bool known = pixel && pixel->glint_choice.holds(&node, si.mesh_id, si.prim_id, pixel->centre.ray.d);
     bool plain = known && pixel->glint_choice.plain;
     if (!known) {
       const GlintBsdf::Choice c = GlintBsdf::choose(g, si, pixel);
       plain = c.how != GlintBsdf::Estimator::Filter;
-      if (c.per_pixel) pixel->glint_choice = {&node, si.mesh_id, si.prim_id, plain};
+      if (c.per_pixel) pixel->glint_choice = {&node, si.mesh_id, si.prim_id, pixel->centre.ray.d, plain};
     }
     if (!plain) {
       out.glint.emplace(g, si, frame, glm::dvec2(u_glint), pixel);

@@ -21,12 +21,14 @@ struct PixelSample {
   // pixel (GlintBsdf::choose), kept for the pixel's later samples that hit the
   // same triangle: the pixel footprint, and so the choice, is then exactly the same (the
   // tangent plane, its uv and differentials are the triangle's, the centre ray the pixel's).
+  // Keyed by the centre ray too, so a PixelSample reused for another pixel never reuses it.
   struct GlintChoice {
     const void* material = nullptr;
     uint32_t mesh_id = 0, prim_id = 0;
+    glm::vec3 centre_dir{0.0f};
     bool plain = false;
-    bool holds(const void* m, uint32_t mesh, uint32_t prim) const {
-      return material == m && mesh_id == mesh && prim_id == prim;
+    bool holds(const void* m, uint32_t mesh, uint32_t prim, glm::vec3 dir) const {
+      return material == m && mesh_id == mesh && prim_id == prim && centre_dir == dir;
     }
   };
   mutable GlintChoice glint_choice;
