@@ -16,6 +16,8 @@ set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 PROG=$(basename "$0")
+# shellcheck source=bench/common.sh
+source "$ROOT/bench/common.sh"
 
 usage() {
   cat <<EOF
@@ -59,8 +61,6 @@ overview.png (full frames with the crop rectangles), summary.md, summary.json.
 EOF
 }
 
-die() { echo "$PROG: error: $*" >&2; exit 2; }
-note() { echo "$PROG: $*" >&2; }
 
 # ---------------------------------------------------------------- arguments
 GLINT_BIN=${GLINT:-$ROOT/build/glint}
@@ -80,7 +80,6 @@ SCENE=""
 DEFINES=()
 CROPS=()
 
-need_arg() { [[ $# -ge 2 && -n $2 ]] || die "option $1 needs a value (see --help)"; }
 while [[ $# -gt 0 ]]; do
   case $1 in
     -D) need_arg "$@"; DEFINES+=("$2"); shift 2 ;;

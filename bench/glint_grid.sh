@@ -14,6 +14,8 @@ set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 PROG=$(basename "$0")
+# shellcheck source=bench/common.sh
+source "$ROOT/bench/common.sh"
 
 usage() {
   cat <<EOF
@@ -34,8 +36,6 @@ Cells (light angular radius, α, spp, tiling): 0.018 / 0.051 / 0.20 rad × α 0.
 EOF
 }
 
-die() { echo "$PROG: error: $*" >&2; exit 2; }
-need_arg() { [[ $# -ge 2 && -n $2 ]] || die "$1 needs a value"; }
 
 GLINT_BIN=${GLINT:-$ROOT/build/glint}
 MAP=""
@@ -126,7 +126,7 @@ else:
     ratio = "n/a (a render too short to time)"
 print(f"| {name} | {spp} | {tg:.2f}, {ng:.4g} | {tp:.2f}, {np_:.4g} | {ratio} |")
 PY
-  echo "$PROG: $(tail -n 1 "$TABLE")" >&2
+  note "$(tail -n 1 "$TABLE")"
 done
-echo "$PROG: wrote $TABLE" >&2
+note "wrote $TABLE"
 cat "$TABLE"

@@ -7,6 +7,8 @@ set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 PROG=$(basename "$0")
+# shellcheck source=bench/common.sh
+source "$ROOT/bench/common.sh"
 
 usage() {
   cat <<EOF
@@ -36,8 +38,6 @@ writing a 0.2-0.8 GB EXR); that is load time, not render time.
 EOF
 }
 
-die() { echo "$PROG: error: $*" >&2; exit 2; }
-note() { echo "$PROG: $*" >&2; }
 
 GLINT_BIN=${GLINT:-$ROOT/build/glint}
 RES="" SPP="" MAP_SIZE="" MAPS="scratches,bumps" ALPHAS="0,0.005" QUICK=0
@@ -45,7 +45,6 @@ SCENE=$ROOT/bench/scenes/throughput-plane.xml
 OUTDIR=$ROOT/out/throughput
 THREADS=""
 
-need_arg() { [[ $# -ge 2 && -n $2 ]] || die "option $1 needs a value (see --help)"; }
 while [[ $# -gt 0 ]]; do
   case $1 in
     --res) need_arg "$@"; RES=$2; shift 2 ;;

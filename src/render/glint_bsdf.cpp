@@ -109,10 +109,10 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
       m_kernel(m_query.footprint, params.map->map().width(), params.map->map().height(),
                FootprintLattice{params.lattice_sigma, lattice_u}) {
   set_up_pixel_footprint(si, frame, lattice_u, pixel);
-  proxy_lobe(m_pixel_kernel ? *m_pixel_kernel : m_kernel);
 }
 
-void GlintBsdf::proxy_lobe(const FootprintKernel& k) {
+void GlintBsdf::proxy_lobe() const {
+  const FootprintKernel& k = m_pixel_kernel ? *m_pixel_kernel : m_kernel;
   const glm::dmat2 c = k.covariance();
   // Cholesky factor of the texel-space covariance: points centre + L z.
   const double l00 = std::sqrt(c[0][0]), l10 = c[0][1] / l00, l11 = std::sqrt(std::max(c[1][1] - l10 * l10, 0.0));
@@ -130,6 +130,7 @@ void GlintBsdf::proxy_lobe(const FootprintKernel& k) {
   const glm::dvec2 var = glm::max(sum2 / n - m_proxy_mean * m_proxy_mean, glm::dvec2(0.0));
   // A flat smooth footprint: still a density.
   m_proxy_alpha = glm::max(glm::sqrt(m_params->alpha * m_params->alpha + 2.0 * var), glm::dvec2(1e-3));
+  m_proxy_ready = true;
 }
 
 glm::dvec2 footprint_slope_half_range(const SlopeTree& tree, const FootprintKernel& k) {
@@ -333,6 +334,7 @@ float GlintBsdf::pdf_mis(glm::vec3 wo, glm::vec3 wi) const {
 }
 
 float GlintBsdf::pdf_mis_proxy(glm::vec3 wo, glm::vec3 wi) const {
+  if (!m_proxy_ready) proxy_lobe();
   const glm::vec3 wo_l = m_frame.to_local(wo), wi_l = m_frame.to_local(wi);
   if (m_params->is_dielectric()) {
     const auto d = dielectric_at(wo_l, wi_l);

@@ -31,14 +31,11 @@ GlintNee::Share GlintNee::share(const GlintBsdf& glint, const LightSample& ls) c
   return infinite ? Share::ProxyMis : Share::QueryMis;
 }
 
-GlintNee::LightTerm GlintNee::light_term(const SurfaceInteraction& si, const GlintBsdf& glint,
+GlintNee::LightTerm GlintNee::light_term(Share how, const SurfaceInteraction& si, const GlintBsdf& glint,
                                          const PrevVertex& prev, const LightSample& ls,
                                          glm::dvec3 residual_u) const {
   LightTerm t;
-  const Share how = share(glint, ls);
-  if (how == Share::BsdfAlone) {
-    t.none = true;
-  } else if (how == Share::LightAlone || glint.samples_pixel()) {
+  if (how == Share::LightAlone || glint.samples_pixel()) {
     // The filtered BSDF with h~ linearized over the footprint (Eq. 24): the light is a point
     // (or a direction) that the footprint sees under varying half vectors. With a pixel
     // footprint it filters the whole pixel (weight 1). A glint dielectric takes lights on
@@ -71,7 +68,7 @@ glm::vec3 GlintNee::shade_glint(const Scene& scene, const SurfaceInteraction& si
   }
   const glm::vec2 r2 = sampler.next2d();
   const glm::dvec3 residual_u(sampler.next1d(), r2.x, r2.y);
-  const LightTerm t = light_term(si, glint, prev, ls, residual_u);
+  const LightTerm t = light_term(how, si, glint, prev, ls, residual_u);
   if (how == Share::ProxyMis)
     return m_standard.shade(scene, si, bsdf, ls, pmf, t.f, false, [] { return 0.0f; }, rays) *
            (proxy.w_light / proxy.q);
@@ -91,7 +88,7 @@ float GlintNee::light_weight(const Scene& scene, const SurfaceInteraction& si, c
   }
   // The weight does not depend on the residual's uniforms (glint_bsdf.h: MIS densities use
   // P̄'s deterministic part).
-  const LightTerm t = light_term(si, glint, prev, ls, glm::dvec3(0.5));
+  const LightTerm t = light_term(Share::QueryMis, si, glint, prev, ls, glm::dvec3(0.5));
   return m_standard.combined_weight(ls, pmf, true, [&] { return t.pdf_query; });
 }
 

@@ -141,7 +141,9 @@ void run(const Case& c) {
     if (c.glint) {
       EXPECT_EQ(n.glint, n.paths) << what << ": every vertex must be a glint vertex";
     }
-    if (c.expect_mixed) EXPECT_GE(n.mixed, 20) << what << ": MIS must mix the techniques";
+    if (c.expect_mixed) {
+      EXPECT_GE(n.mixed, 20) << what << ": MIS must mix the techniques";
+    }
   }
 }
 

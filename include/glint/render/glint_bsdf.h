@@ -262,8 +262,10 @@ class GlintBsdf {
   // pdf_mis_proxy's lobe: the mean slope and roughness of the footprint that filters the
   // light (the pixel footprint where there is one) from a 4 × 4 grid of its points within
   // ±1.5σ — a function of the footprint alone, so every sample of a pixel shares it.
-  glm::dvec2 m_proxy_mean{0.0}, m_proxy_alpha{1e-3};
-  void proxy_lobe(const FootprintKernel& k);
+  // Computed on first use (only environments' MIS weights ask for it).
+  mutable glm::dvec2 m_proxy_mean{0.0}, m_proxy_alpha{1e-3};
+  mutable bool m_proxy_ready = false;
+  void proxy_lobe() const;
   // The constructor's pixel footprint (m_pixel_kernel and what goes with it, m_fixed_h_weight).
   void set_up_pixel_footprint(const SurfaceInteraction& si, const Frame& frame, glm::dvec2 lattice_u,
                               const PixelSample* pixel);

@@ -55,17 +55,17 @@ class GlintNee {
                                float pmf) const {
     return proxy_share(pmf * ls.pdf, glint.pdf_mis_proxy(si.wo, ls.wi));
   }
-  // What a light sample at a glint vertex is shaded with: f (no cosine, weights w(x)
-  // included) and, for MIS with a query's density (rough dielectrics' finite emitters),
-  // that density, from the same query; none: the sample is left to BSDF sampling.
-  struct LightTerm {
-    glm::vec3 f{0.0f};
-    bool none = false;
-    float pdf_query = 0.0f;
-  };
+  // Which techniques take the light sample ls at this vertex (see above).
   enum class Share { LightAlone, BsdfAlone, ProxyMis, QueryMis };
   Share share(const GlintBsdf& glint, const LightSample& ls) const;
-  LightTerm light_term(const SurfaceInteraction& si, const GlintBsdf& glint, const PrevVertex& prev,
+  // What a light sample that light sampling takes (how ≠ BsdfAlone) is shaded with: f (no
+  // cosine, weights w(x) included) and, for QueryMis (rough dielectrics' finite emitters),
+  // BSDF sampling's density from the same query.
+  struct LightTerm {
+    glm::vec3 f{0.0f};
+    float pdf_query = 0.0f;
+  };
+  LightTerm light_term(Share how, const SurfaceInteraction& si, const GlintBsdf& glint, const PrevVertex& prev,
                        const LightSample& ls, glm::dvec3 residual_u) const;
   // One light sample at a glint vertex: f from the filtered BSDF, then StandardNee::shade.
   glm::vec3 shade_glint(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
