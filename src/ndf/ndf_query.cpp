@@ -4,6 +4,7 @@
 
 #include "ndf/ndf_counters.h"
 #include <glint/ndf/slope.h>
+#include <glint/ndf/disc_coverage.h>
 #include <glint/ndf/smooth_solve.h>
 #include <glint/ndf/triangle_integral.h>
 #include <glint/ndf/triangle_sampling.h>
@@ -27,8 +28,9 @@ namespace {
 
 constexpr double kTexelTriangleArea = 0.5;
 
-// How a triangle is tested and what it contributes.
-enum class Test { Clamp, Solve, All };
+// How a triangle is tested and what it contributes (Ellipse: a smooth map under an area
+// light, NdfQuery::light_ellipse).
+enum class Test { Clamp, Solve, All, Ellipse };
 
 // Everything a traversal needs, in texel coordinates. The slope triangle of texel
 // triangle (t0, t1, t2) is s_j = g(t_j) − n~(t_j) with g(t) = h~_c + A (t − c) (Eq. 23–24).
@@ -41,6 +43,8 @@ struct Geometry {
   glm::dvec2 alpha, inv_alpha;
   Test test;
   double radius2 = 0.0;  // clamp radius² in unit-roughness (u) space
+  glm::dmat2 ellipse{0.0};         // Ellipse: NdfQuery::light_ellipse
+  glm::dvec2 ellipse_half{0.0};    // Ellipse: its bounding box's half extents in slope space
   bool no_tree = false;
 
   glm::dvec2 g(glm::dvec2 t) const { return g_centre + A * (t - centre); }
@@ -69,7 +73,14 @@ Geometry make_geometry(const SlopeTree& tree, const FootprintKernel& kernel, con
   bool smooth = !(q.alpha.x > 0.0 && q.alpha.y > 0.0);
   geo.inv_alpha = smooth ? glm::dvec2(0.0) : 1.0 / q.alpha;
   geo.no_tree = q.no_tree || q.mode == NdfMode::BruteForce;  // the reference never prunes
-  if (smooth) {
+  const bool ellipse = q.light_ellipse[0] != glm::dvec2(0.0) || q.light_ellipse[1] != glm::dvec2(0.0);
+  if (smooth && ellipse) {
+    geo.test = Test::Ellipse;
+    geo.ellipse = q.light_ellipse;
+    // s = L⁻¹ u over |u| ≤ 1: each coordinate's extent is the norm of its row of L⁻¹.
+    const glm::dmat2 inv = glm::inverse(q.light_ellipse);
+    geo.ellipse_half = {std::hypot(inv[0].x, inv[1].x), std::hypot(inv[0].y, inv[1].y)};
+  } else if (smooth) {
     geo.test = Test::Solve;
   } else if (q.mode == NdfMode::BruteForce) {
     geo.test = Test::All;
@@ -129,6 +140,15 @@ bool triangle_contribution(const Geometry& geo, const SlopeTriangle& st, double*
     *value = kTexelTriangleArea / sol.slope_area;
     return true;
   }
+  if (geo.test == Test::Ellipse) {
+    const glm::dvec2 u[3] = {geo.ellipse * st.s[0], geo.ellipse * st.s[1], geo.ellipse * st.s[2]};
+    const glm::dvec2 lo = glm::min(glm::min(u[0], u[1]), u[2]), hi = glm::max(glm::max(u[0], u[1]), u[2]);
+    if (lo.x > 1.0 || lo.y > 1.0 || hi.x < -1.0 || hi.y < -1.0) return false;
+    const double fraction = triangle_unit_disc_fraction(u[0], u[1], u[2]);
+    if (!(fraction > 0.0)) return false;
+    *value = kTexelTriangleArea * fraction;
+    return true;
+  }
   if (geo.test == Test::Clamp) {
     glm::dvec2 u[3] = {st.s[0] * geo.inv_alpha, st.s[1] * geo.inv_alpha, st.s[2] * geo.inv_alpha};
     // The bounding box first (cheap, rejects most), then the exact test.
@@ -146,6 +166,9 @@ bool triangle_contribution(const Geometry& geo, const SlopeTriangle& st, double*
 bool box_may_contribute(const Geometry& geo, glm::dvec2 lo, glm::dvec2 hi) {
   if (geo.test == Test::All) return true;
   if (geo.test == Test::Solve) return lo.x <= 0.0 && hi.x >= 0.0 && lo.y <= 0.0 && hi.y >= 0.0;
+  if (geo.test == Test::Ellipse)
+    return lo.x <= geo.ellipse_half.x && hi.x >= -geo.ellipse_half.x && lo.y <= geo.ellipse_half.y &&
+           hi.y >= -geo.ellipse_half.y;
   // Closest point of the box to the origin, in u space.
   double cx = std::max({lo.x, -hi.x, 0.0}) * geo.inv_alpha.x;
   double cy = std::max({lo.y, -hi.y, 0.0}) * geo.inv_alpha.y;
@@ -155,10 +178,10 @@ bool box_may_contribute(const Geometry& geo, glm::dvec2 lo, glm::dvec2 hi) {
 // box_may_contribute in single precision for the leaf scan, with the margin folded in.
 struct BoxTest {
   Test test;
-  float inv_ax, inv_ay, radius2, margin;
+  float inv_ax, inv_ay, radius2, margin, ex, ey;
   BoxTest(const Geometry& geo, float m)
       : test(geo.test), inv_ax(float(geo.inv_alpha.x)), inv_ay(float(geo.inv_alpha.y)),
-        radius2(float(geo.radius2)), margin(m) {}
+        radius2(float(geo.radius2)), margin(m), ex(float(geo.ellipse_half.x)), ey(float(geo.ellipse_half.y)) {}
 
   // The test for a known mode: branch-free, so loops over cells vectorize.
   template <Test kTest>
@@ -171,6 +194,8 @@ struct BoxTest {
       return true;
     } else if constexpr (kTest == Test::Solve) {
       return (lx <= 0.0f) & (hx >= 0.0f) & (ly <= 0.0f) & (hy >= 0.0f);
+    } else if constexpr (kTest == Test::Ellipse) {
+      return (lx <= ex) & (hx >= -ex) & (ly <= ey) & (hy >= -ey);
     } else {
       float cx = std::max(std::max(lx, -hx), 0.0f) * inv_ax;
       float cy = std::max(std::max(ly, -hy), 0.0f) * inv_ay;
@@ -181,6 +206,7 @@ struct BoxTest {
     switch (test) {
       case Test::All: return passes<Test::All>(lx, ly, hx, hy);
       case Test::Solve: return passes<Test::Solve>(lx, ly, hx, hy);
+      case Test::Ellipse: return passes<Test::Ellipse>(lx, ly, hx, hy);
       case Test::Clamp: break;
     }
     return passes<Test::Clamp>(lx, ly, hx, hy);
@@ -374,6 +400,7 @@ class Traversal {
         case Test::Solve: cell_row_pass<Test::Solve>(box, ax, ay, bx, by, ncells, pass); break;
         case Test::Clamp: cell_row_pass<Test::Clamp>(box, ax, ay, bx, by, ncells, pass); break;
         case Test::All: cell_row_pass<Test::All>(box, ax, ay, bx, by, ncells, pass); break;
+        case Test::Ellipse: cell_row_pass<Test::Ellipse>(box, ax, ay, bx, by, ncells, pass); break;
       }
       for (int cx = int(first.x); cx < ncells; cx += int(s.x)) {
         if (!pass[cx]) continue;
@@ -576,6 +603,7 @@ NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, con
 bool sample_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
                          const NdfQuery& query, glm::dvec4 u, NdfPositionSample* out) {
   Geometry geo = make_geometry(tree, kernel, query);
+  if (geo.test == Test::Ellipse) return false;  // a fraction, not a density to sample
   const double total = contribution_sum(tree, geo);
   if (!(total > 0.0)) return false;
   // Second walk, same order: stop at the triangle where the running sum passes u.x·total.
@@ -630,7 +658,7 @@ bool sample_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
 double pdf_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
                         const NdfQuery& query, glm::dvec2 uv) {
   Geometry geo = make_geometry(tree, kernel, query);
-  if (geo.test == Test::Solve) return 0.0;  // discrete: no density over uv
+  if (geo.test == Test::Solve || geo.test == Test::Ellipse) return 0.0;  // discrete / not sampled
   const double total = contribution_sum(tree, geo);
   if (!(total > 0.0)) return 0.0;
   glm::dvec2 t = texel_near(uv, kernel);

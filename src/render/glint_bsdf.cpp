@@ -278,33 +278,124 @@ glm::vec3 GlintBsdf::prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) co
   return fresnel_masking(wo_l, wi_l, glm::dot(wo_l, h_l)) / (4.0f * wo_l.z * wi_l.z * c2 * c2);
 }
 
+std::optional<GlintBsdf::LinearizedHalf> GlintBsdf::linearized_half(const LinearizationPoint& lp) const {
+  const glm::dvec3 o(lp.wo_l), i(lp.wi_l);
+  LinearizedHalf lh;
+  lh.query = m_query;
+  // h = sign (wo + etap wi)/|wo + etap wi| (the conductor: sign = etap = 1), so Eq. 24 reads
+  // ∂h = sign (I − h hᵀ)(∂wo + etap ∂wi)/|wo + etap wi|, with ∂w/∂p from each source point.
+  double sign = 1.0, len = 0.0, etap = 1.0;
+  if (m_params->is_dielectric()) {
+    const auto hv = dielectric_half(o, i, m_params->dielectric_eta);
+    if (!hv) return std::nullopt;
+    lh.h = hv->h;
+    lh.etap = hv->etap;
+    lh.reflect = hv->reflect;
+    sign = hv->sign;
+    len = hv->len;
+    etap = hv->etap;
+  } else {
+    if (lp.wo_l.z <= 0.0f || lp.wi_l.z <= 0.0f) return std::nullopt;
+    const glm::dvec3 sum = o + i;
+    len = glm::length(sum);
+    if (!(len > 1e-12)) return std::nullopt;
+    lh.h = sum / len;
+    if (lh.h.z <= 0.0) return std::nullopt;
+  }
+  const glm::dvec3 h = lh.h;
+  auto dhalf = [&](glm::dvec3 dp) {
+    glm::dvec3 dsum(0.0);
+    if (lp.dist_o > 0.0) dsum += direction_change(o, lp.dist_o, dp);
+    if (lp.dist_i > 0.0) dsum += etap * direction_change(i, lp.dist_i, dp);
+    const glm::dvec3 dh = sign * (dsum - h * glm::dot(h, dsum)) / len;
+    return slope_derivative(h, dh);
+  };
+  lh.query.half_slope = normal_to_slope(h);
+  lh.query.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
+  return lh;
+}
+
 GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
                                      const DirectionSource& wi_source, glm::dvec3 residual_u) const {
   const LinearizationPoint lp = linearization_point(wo, wi, wo_source, wi_source);
-  const glm::vec3 wo_l = lp.wo_l, wi_l = lp.wi_l;
   if (m_params->is_dielectric()) return eval_linearized_dielectric(lp, residual_u);
-  if (wo_l.z <= 0.0f || wi_l.z <= 0.0f) return {};
-  const glm::dvec3 sum = glm::dvec3(wo_l) + glm::dvec3(wi_l);
-  const double len = glm::length(sum);
-  if (!(len > 1e-12)) return {};
-  const glm::dvec3 h = sum / len;
-  if (h.z <= 0.0) return {};
-  NdfQuery q = m_query;
-  q.half_slope = normal_to_slope(h);
+  const std::optional<LinearizedHalf> lh = linearized_half(lp);
+  if (!lh) return {};
+  NdfQuery q = lh->query;
   q.residual_u = residual_u;
-  // Eq. 24: ∂h~/∂u = (∂slope/∂h)(∂h/∂p)(∂p/∂u), h = (wo + wi)/|wo + wi|.
-  auto dhalf = [&](glm::dvec3 dp) {
-    glm::dvec3 dsum(0.0);
-    if (lp.dist_o > 0.0) dsum += direction_change(glm::dvec3(wo_l), lp.dist_o, dp);
-    if (lp.dist_i > 0.0) dsum += direction_change(glm::dvec3(wi_l), lp.dist_i, dp);
-    const glm::dvec3 dh = (dsum - h * glm::dot(h, dsum)) / len;
-    return slope_derivative(h, dh);
-  };
-  q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
   const NdfResult r = linearized_ndf(q);
   if (!(r.value > 0.0)) return {};  // most smooth queries of a sparse map find nothing
-  const glm::vec3 pre = prefactor_where_found(r, wo, wi, wo_source, wi_source, lp, glm::vec3(h));
+  const glm::vec3 pre = prefactor_where_found(r, wo, wi, wo_source, wi_source, lp, glm::vec3(lh->h));
   return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic)};
+}
+
+std::optional<GlintEval> GlintBsdf::eval_sphere_light(glm::vec3 wo, const DirectionSource& wo_source,
+                                                      glm::vec3 centre, float radius) const {
+  if (!is_smooth()) return std::nullopt;
+  const glm::vec3 to_centre = centre - m_p;
+  const float d = glm::length(to_centre);
+  if (!(d > radius) || !(radius > 0.0f)) return std::nullopt;
+  const double sin_max = double(radius) / double(d);
+  if (sin_max > kMaxSphereLightSin) return std::nullopt;
+  const LinearizationPoint lp = linearization_point(wo, to_centre / d, wo_source, DirectionSource{centre, false});
+  const std::optional<LinearizedHalf> lh = linearized_half(lp);
+  if (!lh) return std::nullopt;
+  // The cone's directions wi = normalize(axis + δ), |δ| ≤ tan θ (δ ⊥ axis), and their
+  // half-vector slopes, linear in δ: the slope ellipse {M δ}, mapped to the unit disc by
+  // L = M⁻¹ / tan θ. M by central differences at a hundredth of the cone.
+  const glm::dvec3 axis = glm::dvec3(lp.wi_l);
+  const glm::dvec3 e1 = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0))
+                                                               : glm::cross(axis, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 e2 = glm::cross(axis, e1);
+  const double tan_max = sin_max / std::sqrt(1.0 - sin_max * sin_max), step = 0.01 * tan_max;
+  const glm::dvec3 o(lp.wo_l);
+  auto half_slope = [&](glm::dvec3 w, glm::dvec2* out) {
+    w = glm::normalize(w);
+    if (m_params->is_dielectric()) {
+      const auto hv = dielectric_half(o, w, m_params->dielectric_eta);
+      if (!hv || hv->reflect != lh->reflect) return false;
+      *out = normal_to_slope(hv->h);
+      return true;
+    }
+    const glm::dvec3 h = glm::normalize(o + w);
+    if (!(h.z > 0.0)) return false;
+    *out = normal_to_slope(h);
+    return true;
+  };
+  glm::dvec2 a1, b1, a2, b2;
+  if (!half_slope(axis + step * e1, &a1) || !half_slope(axis - step * e1, &b1) ||
+      !half_slope(axis + step * e2, &a2) || !half_slope(axis - step * e2, &b2))
+    return std::nullopt;
+  const glm::dmat2 m((a1 - b1) / (2.0 * step), (a2 - b2) / (2.0 * step));
+  const double det = glm::determinant(m);
+  if (!(std::abs(det) > 1e-12)) return std::nullopt;
+  // The ellipse only where it is one: at the cone's rim the slopes must lie within a tenth
+  // of the rim's offset of the linear map's (near grazing half vectors, or refraction close
+  // to its limit, they do not; there the point estimate takes over).
+  const glm::dvec2 s_axis = lh->query.half_slope;
+  for (const glm::dvec3& e : {e1, -e1, e2, -e2}) {
+    glm::dvec2 rim;
+    if (!half_slope(axis + tan_max * e, &rim)) return std::nullopt;
+    const glm::dvec2 linear = m * glm::dvec2(glm::dot(e, e1), glm::dot(e, e2)) * tan_max;
+    if (!(glm::length(rim - s_axis - linear) <= 0.1 * glm::length(linear))) return std::nullopt;
+  }
+  NdfQuery q = lh->query;
+  q.light_ellipse = glm::inverse(m) / tan_max;
+  const NdfResult r = linearized_ndf(q);
+  // What a covered point passes on of the light's radiance: BSDF sampling's weight at the
+  // axis's half vector, |wo·h| / (|cos θo| cos θh) times the Fresnel term (reflection) or
+  // its complement and the radiance factor 1/etap² (refraction).
+  const glm::dvec3 h = lh->h;
+  const double wo_h = glm::dot(o, h);
+  const double weight = std::abs(wo_h) / (std::abs(o.z) * h.z);
+  glm::vec3 pass(0.0f);
+  if (m_params->is_dielectric()) {
+    const double F = fresnel_dielectric(static_cast<float>(wo_h), m_params->dielectric_eta);
+    pass = glm::vec3(static_cast<float>(lh->reflect ? F * weight : (1.0 - F) * weight / sqr(double(lh->etap))));
+  } else {
+    pass = fresnel_conductor(static_cast<float>(wo_h), m_params->eta, m_params->k) * static_cast<float>(weight);
+  }
+  return GlintEval{pass * static_cast<float>(r.value), pass * static_cast<float>(r.deterministic)};
 }
 
 GlintEval GlintBsdf::eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const {
@@ -413,23 +504,12 @@ std::optional<GlintBsdf::DielectricAt> GlintBsdf::dielectric_at(glm::vec3 wo_l, 
 GlintEval GlintBsdf::eval_linearized_dielectric(const LinearizationPoint& lp, glm::dvec3 residual_u) const {
   const auto d = dielectric_at(lp.wo_l, lp.wi_l);
   if (!d) return {};
-  const DielectricHalf* hv = &d->half;
-  const glm::dvec3 o(lp.wo_l), i(lp.wi_l), h = hv->h;
-  NdfQuery q = m_query;
-  q.half_slope = normal_to_slope(h);
+  const std::optional<LinearizedHalf> lh = linearized_half(lp);
+  if (!lh) return {};
+  NdfQuery q = lh->query;
   q.residual_u = residual_u;
-  // Eq. 24 for the generalized half vector: h = sign (wo + etap wi)/|wo + etap wi|, so
-  // ∂h = sign (I − h hᵀ)(∂wo + etap ∂wi)/|wo + etap wi|, with ∂w/∂p from each source point.
-  const double etap = hv->etap;
-  auto dhalf = [&](glm::dvec3 dp) {
-    glm::dvec3 dsum(0.0);
-    if (lp.dist_o > 0.0) dsum += direction_change(o, lp.dist_o, dp);
-    if (lp.dist_i > 0.0) dsum += etap * direction_change(i, lp.dist_i, dp);
-    const glm::dvec3 dh = hv->sign * (dsum - h * glm::dot(h, dsum)) / hv->len;
-    return slope_derivative(h, dh);
-  };
-  q.dhalf_duv = glm::dmat2(dhalf(m_dpdu_l), dhalf(m_dpdv_l));
   const NdfResult r = linearized_ndf(q);
+  const glm::dvec3 h = d->half.h;
   const double c2 = h.z * h.z, pre = d->terms.value / (c2 * c2);
   return {glm::vec3(static_cast<float>(pre * r.value)), glm::vec3(static_cast<float>(pre * r.deterministic))};
 }

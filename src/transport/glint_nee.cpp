@@ -11,7 +11,7 @@ glm::vec3 GlintNee::direct(const Scene& scene, const SurfaceInteraction& si, con
   return StandardNee::sum_over_lights(scene, prev, sampler, [&](size_t index, float pmf, glm::vec2 u2) {
     const std::optional<LightSample> ls = m_standard.sample_light(scene, index, pmf, si, u2);
     if (!ls || bsdf.black) return glm::vec3(0.0f);
-    return shade_glint(scene, si, bsdf, prev, *ls, pmf, sampler, rays);
+    return shade_glint(scene, si, bsdf, prev, scene.lights()[index], *ls, pmf, sampler, rays);
   });
 }
 
@@ -55,11 +55,27 @@ GlintNee::LightTerm GlintNee::light_term(Share how, const SurfaceInteraction& si
 }
 
 glm::vec3 GlintNee::shade_glint(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
-                                const PrevVertex& prev, const LightSample& ls, float pmf,
+                                const PrevVertex& prev, const Light& light, const LightSample& ls, float pmf,
                                 PathSampler& sampler, uint64_t* rays) const {
   const GlintBsdf& glint = *bsdf.glint;
   const Share how = share(glint, ls);
   if (how == Share::BsdfAlone) return glm::vec3(0.0f);
+  const AreaLight* area = std::get_if<AreaLight>(&light);
+  if (how == Share::LightAlone && area && area->sphere && glint.is_smooth()) {
+    // A smooth map under a sphere light: the whole light at once (GlintBsdf::eval_sphere_light),
+    // its visibility from the light point ls.
+    const std::optional<GlintEval> e =
+        glint.eval_sphere_light(si.wo, DirectionSource{prev.p, false}, area->sphere_centre, area->sphere_radius);
+    if (e) {
+      sampler.next2d();  // the residual's uniforms, unused: keep the sample streams aligned
+      sampler.next1d();
+      const glm::vec3 f = e->f * glint.linearized_weight();
+      if (f.x <= 0.0f && f.y <= 0.0f && f.z <= 0.0f) return glm::vec3(0.0f);
+      ++*rays;
+      if (!light_visible(scene, si.p, si.ng, ls)) return glm::vec3(0.0f);
+      return f * area->radiance / pmf;
+    }
+  }
   ProxyShare proxy;
   if (how == Share::ProxyMis) {
     // The weight is known before the query: evaluate with probability q (glint_nee.h).

@@ -312,7 +312,7 @@ TEST(CausticNee, OwnedSmoothPathsAreSharedWithBsdfSampling) {
   prev.p_before = p_v;
   const glm::vec3 dir = glm::normalize(p_l - p_s);
   // A Lambertian ceiling samples the direction towards p_s with cos θ / π.
-  prev.pdf_before = std::abs(glm::normalize(p_s - p_v).z) / kPi;
+  prev.pdf_before = std::abs(glm::normalize(p_s - p_v).z) / float(kPi);
   const float w_bsdf = snee.emission_weight(*scene, prev, light, dir, p_l, n_l);
   const CausticLight* cl = map.light(size_t(light));
   const double omega = map.caster_sampling_solid_angle(*cl, p_v);

@@ -496,7 +496,7 @@ TEST_P(CasterVertexWeights, EmissionWeightOfTheBsdfSampledEmitter) {
     const int light = scene->light_of(hit.mesh_id);
     if (light < 0) continue;
     PrevVertex prev{si.p, si.wo, bs->pdf, bs->is_delta, false, bs->has_density, bs->is_transmission, 2,
-                    si.mesh_id, si.prim_id, p_v, kReceiverMesh, 1.0f / kPi, &bsdf};
+                    si.mesh_id, si.prim_id, p_v, kReceiverMesh, 1.0f / float(kPi), &bsdf};
     const float base = standard.emission_weight(*scene, prev, light, bs->wi, hit.p, hit.ng);
     const float w = snee.emission_weight(*scene, prev, light, bs->wi, hit.p, hit.ng);
     ASSERT_GT(base, 0.0f);

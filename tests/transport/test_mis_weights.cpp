@@ -73,9 +73,9 @@ WeightCounts expect_weights_sum_to_one(const Scene& scene, const Strategy& strat
       PixelSample pixel;
       pixel.filter_sigma = 0.5f;
       pixel.filter_radius = 2.0f;
-      pixel.centre = scene.camera().generate_ray(glm::vec2(px + 0.5f, py + 0.5f));
+      pixel.centre = scene.camera().generate_ray(glm::vec2(float(px) + 0.5f, float(py) + 0.5f));
       pixel.offset = glm::vec2(rng.next_float() - 0.5f, rng.next_float() - 0.5f);
-      const RayDifferential rd = scene.camera().generate_ray(glm::vec2(px + 0.5f, py + 0.5f) + pixel.offset);
+      const RayDifferential rd = scene.camera().generate_ray(glm::vec2(float(px) + 0.5f, float(py) + 0.5f) + pixel.offset);
       SurfaceInteraction si;
       if (!scene.intersect(rd, &si)) continue;
       PrevVertex prev;

@@ -37,6 +37,13 @@ struct NdfQuery {
   // per-triangle tests as `mode` (the reference the tree is tested against).
   bool no_tree = false;
   glm::dvec3 residual_u{0.5};  // uniforms for the residual estimator (Rough mode only)
+  // Smooth mode over an area light instead of at one half vector: L maps the ellipse of
+  // half-vector slopes the light subtends, centred on h~_c, to the unit disc (u = L (h~ − h~_c)).
+  // The result is then the fraction of the footprint whose facets send the light towards
+  // the viewer — Σ_i (W_i/Z) area_tex(Δ_i) |L Δ~_i ∩ disc| / |L Δ~_i| — dimensionless, in
+  // [0, 1], in place of the density at one h~ (whose integral over the ellipse it is, exactly
+  // where h~ is linear over the light). All zeros: the point query.
+  glm::dmat2 light_ellipse{0.0};
 };
 
 struct NdfStats {

@@ -119,6 +119,21 @@ class GlintBsdf {
   // or more). So f depends on the hit for a finite light; f cos θi / d² at the hit does not.
   GlintEval eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
                             const DirectionSource& wi_source, glm::dvec3 residual_u) const;
+  // A smooth map (α = 0) under a sphere light of that centre and radius, whole: the share of
+  // the light's radiance the footprint passes on towards wo — the fraction of the footprint
+  // whose facets send wo into the light's cone (NdfQuery::light_ellipse), times BSDF
+  // sampling's weight |wo·h| F / (|cos θo| cos θh) at the cone axis's half vector h
+  // (dielectric: reflection F, refraction (1 − F)/etap²). The light estimate L = Le · that
+  // (× linearized_weight(), × the visibility of one point of the light) then has no light
+  // sampling noise, and none of the heavy tail point samples have where the smooth Jacobian
+  // is unbounded (at the map's caustic folds). Approximations, besides eval_linearized's
+  // linearized h~: the cone's slope image is an ellipse (h~ linear in the direction over the
+  // cone; so only cones up to kMaxSphereLightSin), the weight is the axis's, and a partly
+  // occluded light is taken as wholly visible or not by one point. nullopt where this
+  // does not apply (rough maps, a point inside or near the light, no half vector).
+  std::optional<GlintEval> eval_sphere_light(glm::vec3 wo, const DirectionSource& wo_source, glm::vec3 centre,
+                                             float radius) const;
+  static constexpr double kMaxSphereLightSin = 0.1;
   // f at fixed h (no linearization): consistent with sample() and pdf().
   GlintEval eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const;
   // Density of sample() in solid angle of wi, from the deterministic part of P̄ at fixed h
@@ -238,6 +253,15 @@ class GlintBsdf {
                                          const DirectionSource& wi_source,
                                          glm::dvec3 shift_l = glm::dvec3(0.0)) const;
   GlintEval eval_linearized_dielectric(const LinearizationPoint& lp, glm::dvec3 residual_u) const;
+  // The half vector at a linearization point and the query with its slope h~_c and ∂h~/∂u
+  // (Eq. 24): the conductor's (wo + wi)/|wo + wi|, the dielectric's generalized one.
+  struct LinearizedHalf {
+    NdfQuery query;
+    glm::dvec3 h{0.0, 0.0, 1.0};
+    float etap = 1.0f;
+    bool reflect = true;
+  };
+  std::optional<LinearizedHalf> linearized_half(const LinearizationPoint& lp) const;
   GlintEval eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const;
   std::optional<BsdfSample> sample_dielectric(glm::vec3 wo_l, const double u[5], double u_lobe) const;
   std::optional<BsdfSample> sample_pixel(const double u[5]) const;  // see samples_pixel()

@@ -5,8 +5,9 @@
 //
 // Which technique takes which emitter at a glint vertex (GlintBsdf::light_alone):
 //  * delta lights: light sampling, linearized;
-//  * smooth glints: finite emitters by light sampling alone (linearized), infinite ones by
-//    BSDF sampling alone (their fixed-h density is a Dirac peak on flat facets);
+//  * smooth glints: finite emitters by light sampling alone (linearized; a sphere light's
+//    whole cone at once, GlintBsdf::eval_sphere_light), infinite ones by BSDF sampling alone
+//    (their fixed-h density is a Dirac peak on flat facets);
 //  * rough conductors: finite emitters by light sampling alone (linearized: the footprint
 //    spreads a highlight over the pixel as the pixel filter does); infinite ones by MIS
 //    (with the pixel footprint: linearized light sampling and the pixel footprint's BSDF
@@ -69,7 +70,7 @@ class GlintNee {
                        const LightSample& ls, glm::dvec3 residual_u) const;
   // One light sample at a glint vertex: f from the filtered BSDF, then StandardNee::shade.
   glm::vec3 shade_glint(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
-                        const PrevVertex& prev, const LightSample& ls, float pmf,
+                        const PrevVertex& prev, const Light& light, const LightSample& ls, float pmf,
                         PathSampler& sampler, uint64_t* rays) const;
   StandardNee m_standard;
 };

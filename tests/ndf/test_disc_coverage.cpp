@@ -1,0 +1,115 @@
+// Triangle ∩ unit disc (disc_coverage.h) against closed forms and Monte Carlo, and the NDF
+// query over an area light's slope ellipse (NdfQuery::light_ellipse) against the fraction
+// of footprint samples whose facet slope falls inside it, with and without the tree.
+#include "../support/generated_map.h"
+#include <glint/core/rng.h>
+#include <glint/ndf/disc_coverage.h>
+#include <glint/ndf/ndf_query.h>
+
+#include "support/estimate.h"
+
+#include <gtest/gtest.h>
+
+namespace glint {
+namespace {
+
+TEST(DiscCoverage, ClosedFormCases) {
+  // Inside: the triangle's own area.
+  const double inside = 0.5 * std::abs((0.5 - 0.1) * (0.6 - 0.1) - (0.0 - 0.1) * (0.0 - 0.1));
+  EXPECT_NEAR(triangle_unit_disc_area({0.1, 0.1}, {0.5, 0.0}, {0.0, 0.6}), inside, 1e-14);
+  // The disc inside: π (either orientation).
+  EXPECT_NEAR(triangle_unit_disc_area({-10, -10}, {10, -10}, {0, 10}), kPi, 1e-12);
+  EXPECT_NEAR(triangle_unit_disc_area({0, 10}, {10, -10}, {-10, -10}), kPi, 1e-12);
+  // An edge through the centre: half the disc.
+  EXPECT_NEAR(triangle_unit_disc_area({-10, 0}, {10, 0}, {0, 10}), kPi / 2.0, 1e-12);
+  // A right-angled corner at the centre, legs beyond the circle: a quarter.
+  EXPECT_NEAR(triangle_unit_disc_area({0, 0}, {5, 0}, {0, 5}), kPi / 4.0, 1e-12);
+  // Outside, and an edge crossing a chord only: the circular segment beyond x = 0.5.
+  EXPECT_EQ(triangle_unit_disc_area({2, 2}, {3, 2}, {2, 3}), 0.0);
+  const double segment = std::acos(0.5) - 0.5 * std::sqrt(0.75);
+  EXPECT_NEAR(triangle_unit_disc_area({0.5, -10}, {0.5, 10}, {30, 0}), segment, 1e-12);
+  // Degenerate: no area; the fraction of a point.
+  EXPECT_EQ(triangle_unit_disc_area({0.2, 0.2}, {0.2, 0.2}, {0.2, 0.2}), 0.0);
+  EXPECT_EQ(triangle_unit_disc_fraction({0.2, 0.2}, {0.2, 0.2}, {0.2, 0.2}), 1.0);
+  EXPECT_EQ(triangle_unit_disc_fraction({2.0, 0.2}, {2.0, 0.2}, {2.0, 0.2}), 0.0);
+}
+
+TEST(DiscCoverage, MatchesMonteCarloOnRandomTriangles) {
+  Rng rng(5);
+  for (int k = 0; k < 200; ++k) {
+    glm::dvec2 v[3];
+    for (auto& p : v) p = {3.0 * rng.next_double() - 1.5, 3.0 * rng.next_double() - 1.5};
+    const double area = 0.5 * std::abs((v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x));
+    if (area < 1e-3) continue;
+    test::MeanEstimator<> acc;
+    for (int i = 0; i < 20000; ++i) {
+      double a = rng.next_double(), b = rng.next_double();
+      if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
+      const glm::dvec2 p = v[0] + a * (v[1] - v[0]) + b * (v[2] - v[0]);
+      acc.add(glm::dot(p, p) <= 1.0 ? 1.0 : 0.0);
+    }
+    const test::Estimate<> e = acc.estimate();
+    const double fraction = triangle_unit_disc_fraction(v[0], v[1], v[2]);
+    EXPECT_NEAR(fraction, e.mean, 5.0 * e.stderr_ + 1e-9) << "triangle " << k;
+    EXPECT_NEAR(triangle_unit_disc_area(v[0], v[1], v[2]), fraction * area, 1e-12);
+  }
+}
+
+// The slope of a smooth map at texel position t inside texel triangle tri (linear on it).
+glm::dvec2 map_slope(const NormalMap& map, const TexelTriangle& tri, glm::dvec2 t) {
+  const int w = map.width(), h = map.height();
+  auto at = [&](int64_t x, int64_t y) {
+    return glm::dvec2(map.slope_at(int(((x % w) + w) % w), int(((y % h) + h) % h)));
+  };
+  const double fx = t.x - double(tri.i), fy = t.y - double(tri.j);
+  const glm::dvec2 s00 = at(tri.i, tri.j), s11 = at(tri.i + 1, tri.j + 1);
+  if (tri.k == 0) return s00 + fx * (at(tri.i + 1, tri.j) - s00) + fy * (s11 - at(tri.i + 1, tri.j));
+  return s00 + fy * (at(tri.i, tri.j + 1) - s00) + fx * (s11 - at(tri.i, tri.j + 1));
+}
+
+TEST(NdfQuery, LightEllipseIsTheCoveredFractionOfTheFootprint) {
+  const test::GeneratedMap g = test::make_map(NormalMapKind::Bumps, 256, 4);
+  const NormalMap& map = *g.map;
+  Rng rng(9);
+  int covered_cases = 0;
+  for (int k = 0; k < 12; ++k) {
+    NdfQuery q;
+    q.mode = NdfMode::Smooth;
+    q.footprint = Footprint::isotropic_texels({rng.next_double(), rng.next_double()}, 2.0 + 10.0 * rng.next_double(),
+                                              256, 256);
+    const FootprintKernel kernel(q.footprint, 256, 256);
+    const glm::dvec2 c = kernel.centre();
+    const glm::dvec2 n_c = glm::dvec2(map.slope_at(int(c.x + 0.5) % 256, int(c.y + 0.5) % 256));
+    q.half_slope = n_c + 0.05 * glm::dvec2(rng.next_double() - 0.5, rng.next_double() - 0.5);
+    if (k % 2 == 1)  // h~ varying over the footprint, as the renderer's linearization makes it
+      q.dhalf_duv = glm::dmat2(rng.next_double() - 0.5, rng.next_double() - 0.5, rng.next_double() - 0.5,
+                               rng.next_double() - 0.5) * (0.01 * 256);
+    // A rotated ellipse, semi-axes 0.02–0.12 in slope.
+    const double phi = 2.0 * kPi * rng.next_double(), a = 0.02 + 0.1 * rng.next_double(),
+                 b = 0.02 + 0.1 * rng.next_double();
+    const glm::dmat2 rot(std::cos(phi), std::sin(phi), -std::sin(phi), std::cos(phi));
+    const glm::dmat2 to_ellipse = rot * glm::dmat2(a, 0.0, 0.0, b);  // unit disc -> slope ellipse
+    q.light_ellipse = glm::inverse(to_ellipse);
+    const NdfResult r = evaluate_ndf(*g.tree, kernel, q);
+    NdfQuery brute = q;
+    brute.no_tree = true;
+    EXPECT_NEAR(evaluate_ndf(*g.tree, kernel, brute).value, r.value, 1e-12) << "case " << k;
+    EXPECT_LE(r.value, 1.0 + 1e-12);
+    // Monte Carlo over the footprint: t ~ W/Z, covered when h~(t) − n~(t) is in the ellipse.
+    const glm::dmat2 A = texel_gradient(q, 256, 256);
+    test::MeanEstimator<> acc;
+    for (int i = 0; i < 40000; ++i) {
+      const FootprintSample fs = kernel.sample({rng.next_double(), rng.next_double(), rng.next_double()});
+      const glm::dvec2 s = q.half_slope + A * (fs.t - c) - map_slope(map, fs.triangle, fs.t);
+      const glm::dvec2 u = q.light_ellipse * s;
+      acc.add(glm::dot(u, u) <= 1.0 ? 1.0 : 0.0);
+    }
+    const test::Estimate<> e = acc.estimate();
+    covered_cases += e.mean > 0.05;
+    EXPECT_NEAR(r.value, e.mean, 5.0 * e.stderr_ + 2e-3) << "case " << k << ": query " << r.value << ", samples " << e.mean;
+  }
+  EXPECT_GE(covered_cases, 6) << "the cases must see the light";
+}
+
+}  // namespace
+}  // namespace glint
