@@ -329,25 +329,26 @@ GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const Direction
   return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic)};
 }
 
-std::optional<GlintEval> GlintBsdf::eval_sphere_light(glm::vec3 wo, const DirectionSource& wo_source,
-                                                      glm::vec3 centre, float radius) const {
-  if (!is_smooth()) return std::nullopt;
+std::optional<GlintBsdf::SphereLightCone> GlintBsdf::sphere_light_cone(glm::vec3 wo, const DirectionSource& wo_source,
+                                                                       glm::vec3 centre, float radius) const {
   const glm::vec3 to_centre = centre - m_p;
   const float d = glm::length(to_centre);
   if (!(d > radius) || !(radius > 0.0f)) return std::nullopt;
   const double sin_max = double(radius) / double(d);
   if (sin_max > kMaxSphereLightSin) return std::nullopt;
   const LinearizationPoint lp = linearization_point(wo, to_centre / d, wo_source, DirectionSource{centre, false});
-  const std::optional<LinearizedHalf> lh = linearized_half(lp);
+  std::optional<LinearizedHalf> lh = linearized_half(lp);
   if (!lh) return std::nullopt;
   // The cone's directions wi = normalize(axis + δ), |δ| ≤ tan θ (δ ⊥ axis), and their
-  // half-vector slopes, linear in δ: the slope ellipse {M δ}, mapped to the unit disc by
-  // L = M⁻¹ / tan θ. M by central differences at a hundredth of the cone.
+  // half-vector slopes: to second order an ellipse {c + M δ}, fitted through the rim's four
+  // points on two perpendicular chords (their midpoints give the centre c, which the
+  // quadratic term moves off the axis's slope; their halves the columns of M tan θ), then
+  // mapped to the unit disc by L = (M tan θ)⁻¹.
   const glm::dvec3 axis = glm::dvec3(lp.wi_l);
   const glm::dvec3 e1 = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0))
                                                                : glm::cross(axis, glm::dvec3(0, 1, 0)));
   const glm::dvec3 e2 = glm::cross(axis, e1);
-  const double tan_max = sin_max / std::sqrt(1.0 - sin_max * sin_max), step = 0.01 * tan_max;
+  const double tan_max = sin_max / std::sqrt(1.0 - sin_max * sin_max);
   const glm::dvec3 o(lp.wo_l);
   auto half_slope = [&](glm::dvec3 w, glm::dvec2* out) {
     w = glm::normalize(w);
@@ -363,39 +364,59 @@ std::optional<GlintEval> GlintBsdf::eval_sphere_light(glm::vec3 wo, const Direct
     return true;
   };
   glm::dvec2 a1, b1, a2, b2;
-  if (!half_slope(axis + step * e1, &a1) || !half_slope(axis - step * e1, &b1) ||
-      !half_slope(axis + step * e2, &a2) || !half_slope(axis - step * e2, &b2))
+  if (!half_slope(axis + tan_max * e1, &a1) || !half_slope(axis - tan_max * e1, &b1) ||
+      !half_slope(axis + tan_max * e2, &a2) || !half_slope(axis - tan_max * e2, &b2))
     return std::nullopt;
-  const glm::dmat2 m((a1 - b1) / (2.0 * step), (a2 - b2) / (2.0 * step));
-  const double det = glm::determinant(m);
-  if (!(std::abs(det) > 1e-12)) return std::nullopt;
-  // The ellipse only where it is one: at the cone's rim the slopes must lie within a tenth
-  // of the rim's offset of the linear map's (near grazing half vectors, or refraction close
-  // to its limit, they do not; there the point estimate takes over).
-  const glm::dvec2 s_axis = lh->query.half_slope;
-  for (const glm::dvec3& e : {e1, -e1, e2, -e2}) {
+  const glm::dmat2 ellipse(0.5 * (a1 - b1), 0.5 * (a2 - b2));
+  if (!(std::abs(glm::determinant(ellipse)) > 1e-14)) return std::nullopt;
+  const glm::dvec2 centre_shift = 0.25 * (a1 + b1 + a2 + b2) - lh->query.half_slope;
+  // The ellipse only where it is one: the rim's diagonal points must lie within 3% of the
+  // ellipse's size of it (near grazing half vectors, or refraction close to its limit, they
+  // do not; there the point estimate takes over).
+  const double size = std::sqrt(std::abs(glm::determinant(ellipse)));
+  for (const glm::dvec2 diagonal : {glm::dvec2(1, 1), glm::dvec2(1, -1), glm::dvec2(-1, 1), glm::dvec2(-1, -1)}) {
+    const glm::dvec2 unit = diagonal / std::sqrt(2.0);
     glm::dvec2 rim;
-    if (!half_slope(axis + tan_max * e, &rim)) return std::nullopt;
-    const glm::dvec2 linear = m * glm::dvec2(glm::dot(e, e1), glm::dot(e, e2)) * tan_max;
-    if (!(glm::length(rim - s_axis - linear) <= 0.1 * glm::length(linear))) return std::nullopt;
+    if (!half_slope(axis + tan_max * (unit.x * e1 + unit.y * e2), &rim)) return std::nullopt;
+    const glm::dvec2 fitted = lh->query.half_slope + centre_shift + ellipse * unit;
+    if (!(glm::length(rim - fitted) <= 0.03 * size)) return std::nullopt;
   }
-  NdfQuery q = lh->query;
-  q.light_ellipse = glm::inverse(m) / tan_max;
-  const NdfResult r = linearized_ndf(q);
+  // The ellipse's semi-axes: the singular values of M tan θ. A rough lobe must be a few
+  // times narrower than the shortest (eval_sphere_light moves the ellipse by one lobe
+  // sample, whose noise grows with α over the ellipse's size).
+  const glm::dmat2 mtm = glm::transpose(ellipse) * ellipse;
+  const double tr = mtm[0][0] + mtm[1][1], det = glm::determinant(mtm);
+  const double shortest = std::sqrt(std::max(0.0, 0.5 * (tr - std::sqrt(std::max(0.0, tr * tr - 4.0 * det)))));
+  if (!(kSphereLightLobeRatio * std::max(m_params->alpha.x, m_params->alpha.y) <= shortest)) return std::nullopt;
+  SphereLightCone cone;
+  cone.query = lh->query;
+  cone.query.alpha = glm::dvec2(0.0);
+  cone.query.mode = NdfMode::Smooth;
+  cone.query.light_ellipse = glm::inverse(ellipse);
+  cone.query.half_slope += centre_shift;
   // What a covered point passes on of the light's radiance: BSDF sampling's weight at the
-  // axis's half vector, |wo·h| / (|cos θo| cos θh) times the Fresnel term (reflection) or
+  // axis's half vector, G |wo·h| / (|cos θo| cos θh) times the Fresnel term (reflection) or
   // its complement and the radiance factor 1/etap² (refraction).
   const glm::dvec3 h = lh->h;
   const double wo_h = glm::dot(o, h);
-  const double weight = std::abs(wo_h) / (std::abs(o.z) * h.z);
-  glm::vec3 pass(0.0f);
+  const double weight = masking(lp.wo_l, lp.wi_l) * std::abs(wo_h) / (std::abs(o.z) * h.z);
   if (m_params->is_dielectric()) {
     const double F = fresnel_dielectric(static_cast<float>(wo_h), m_params->dielectric_eta);
-    pass = glm::vec3(static_cast<float>(lh->reflect ? F * weight : (1.0 - F) * weight / sqr(double(lh->etap))));
+    cone.pass = glm::vec3(static_cast<float>(lh->reflect ? F * weight : (1.0 - F) * weight / sqr(double(lh->etap))));
   } else {
-    pass = fresnel_conductor(static_cast<float>(wo_h), m_params->eta, m_params->k) * static_cast<float>(weight);
+    cone.pass = fresnel_conductor(static_cast<float>(wo_h), m_params->eta, m_params->k) * static_cast<float>(weight);
   }
-  return GlintEval{pass * static_cast<float>(r.value), pass * static_cast<float>(r.deterministic)};
+  return cone;
+}
+
+GlintEval GlintBsdf::eval_sphere_light(const SphereLightCone& cone, glm::dvec2 lobe_u) const {
+  NdfQuery q = cone.query;
+  // A rough map: a microfacet of slope n~ + s, s ~ P (the translated lobe), reaches the
+  // cone when h~ − s − n~ lies in the ellipse: with one s for the whole query, the fraction
+  // is unbiased for the rough one (E_s of the smooth fraction of the moved ellipse).
+  if (m_params->alpha.x > 0.0 && m_params->alpha.y > 0.0) q.half_slope -= sample_ggx_slope(lobe_u, m_params->alpha);
+  const NdfResult r = linearized_ndf(q);
+  return GlintEval{cone.pass * static_cast<float>(r.value), cone.pass * static_cast<float>(r.deterministic)};
 }
 
 GlintEval GlintBsdf::eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const {

@@ -306,6 +306,35 @@ TEST(Glints, SmoothGlintsConvergeToGlintsOff) {
                "smooth glints on vs off");
 }
 
+// Whether the glint BSDF at the view's centre takes the scene's first light (a sphere) whole
+// (GlintBsdf::sphere_light_cone), as the renderer's first hit there would.
+bool centre_takes_sphere_light_whole(const Scene& scene) {
+  PixelSample pixel;
+  pixel.filter_sigma = 0.5f;
+  pixel.filter_radius = 2.0f;
+  pixel.centre = scene.camera().generate_ray(glm::vec2(0.5f * kRes));
+  SurfaceInteraction si;
+  if (!scene.intersect(pixel.centre, &si)) return false;
+  const ShadingBsdf bsdf = scene.material_of(si.mesh_id).at(si, glm::vec2(0.5f), &pixel);
+  const AreaLight* light = std::get_if<AreaLight>(&scene.lights()[0]);
+  if (!bsdf.glint || !light || !light->sphere) return false;
+  return bsdf.glint
+      ->sphere_light_cone(si.wo, DirectionSource{pixel.centre.ray.o, false}, light->sphere_centre, light->sphere_radius)
+      .has_value();
+}
+
+// A sphere light taken whole through a rough map (the ellipse moved by one lobe sample per
+// query): α = 0.005 under the 0.1 rad light, where the lobe is many times narrower than
+// the light's ellipse of half vectors; at α = 0.05 it is not, and point samples take it.
+TEST(Glints, RoughGlintsUnderASphereLightTakenWholeConvergeToGlintsOff) {
+  const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2", 0.005));
+  const auto on = load(xml, true);
+  EXPECT_TRUE(centre_takes_sphere_light_whole(*on));
+  EXPECT_FALSE(centre_takes_sphere_light_whole(*load(plate_scene(glint_bsdf("bumps:128:seed=2", 0.05)), true)));
+  expect_agree(block_stats(*on, 16, 8, 2100), block_stats(*load(xml, false), 16, 64, 2200),
+               "rough glints, sphere light whole, on vs off");
+}
+
 // Large footprints (tiling 12: ~50 texels per pixel, lattice stride ~17): the subsampled
 // kernel (footprint.h, FootprintLattice) renders the same image as the full footprint.
 TEST(Glints, SubsampledFootprintsRenderAsTheFullFootprint) {
@@ -360,13 +389,22 @@ TEST(GlintDielectric, RoughGlintsConvergeToGlintsOff) {
                "rough glint glass on vs off");
 }
 
+TEST(GlintDielectric, RoughGlintsUnderSphereLightsTakenWholeConvergeToGlintsOff) {
+  const std::string xml = glass_scene(glint_glass("bumps:128:seed=2", 0.005));
+  EXPECT_TRUE(centre_takes_sphere_light_whole(*load(xml, true)));
+  expect_agree(block_stats(*load(xml, true), 16, 8, 2300), block_stats(*load(xml, false), 16, 64, 2400),
+               "rough glint glass, sphere lights whole, on vs off");
+}
+
 TEST(GlintDielectric, SmoothGlintsConvergeToGlintsOff) {
   // α = 0: light sampling only through the glint material (reflected and refracted, with the
-  // linearized generalized half vector); the baseline's smooth interface finds the lights by
-  // BSDF sampling only. The glint estimate is heavy-tailed (the smooth Jacobian is singular
-  // where the slope-space triangle folds, and refraction near the critical angle): at
-  // 160 spp per seed the typical image mean sits below the converged one by several
-  // standard errors of a 16-seed mean, hence 640 spp per seed.
+  // linearized generalized half vector: each sphere light's whole cone where its slope image
+  // is an ellipse, GlintBsdf::eval_sphere_light, elsewhere points of it); the baseline's
+  // smooth interface finds the lights by BSDF sampling only. Where points are sampled the
+  // glint estimate is heavy-tailed (the smooth Jacobian is singular where the slope-space
+  // triangle folds, and refraction near the critical angle): at 160 spp per seed the
+  // typical image mean sat below the converged one by several standard errors of a 16-seed
+  // mean, hence 640 spp per seed.
   const std::string xml = glass_scene(glint_glass("bumps:128:seed=2", 0.0));
   expect_agree(block_stats(*load(xml, true), 16, 640, 1100), block_stats(*load(xml, false), 16, 64, 1200),
                "smooth glint glass on vs off");

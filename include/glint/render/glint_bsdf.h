@@ -119,21 +119,37 @@ class GlintBsdf {
   // or more). So f depends on the hit for a finite light; f cos θi / d² at the hit does not.
   GlintEval eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
                             const DirectionSource& wi_source, glm::dvec3 residual_u) const;
-  // A smooth map (α = 0) under a sphere light of that centre and radius, whole: the share of
-  // the light's radiance the footprint passes on towards wo — the fraction of the footprint
-  // whose facets send wo into the light's cone (NdfQuery::light_ellipse), times BSDF
-  // sampling's weight |wo·h| F / (|cos θo| cos θh) at the cone axis's half vector h
-  // (dielectric: reflection F, refraction (1 − F)/etap²). The light estimate L = Le · that
-  // (× linearized_weight(), × the visibility of one point of the light) then has no light
-  // sampling noise, and none of the heavy tail point samples have where the smooth Jacobian
-  // is unbounded (at the map's caustic folds). Approximations, besides eval_linearized's
-  // linearized h~: the cone's slope image is an ellipse (h~ linear in the direction over the
-  // cone; so only cones up to kMaxSphereLightSin), the weight is the axis's, and a partly
-  // occluded light is taken as wholly visible or not by one point. nullopt where this
-  // does not apply (rough maps, a point inside or near the light, no half vector).
-  std::optional<GlintEval> eval_sphere_light(glm::vec3 wo, const DirectionSource& wo_source, glm::vec3 centre,
-                                             float radius) const;
-  static constexpr double kMaxSphereLightSin = 0.1;
+  // A sphere light of that centre and radius, whole: the share of the light's radiance the
+  // footprint passes on towards wo — the fraction of the footprint whose facets send wo into
+  // the light's cone (NdfQuery::light_ellipse), times BSDF sampling's weight
+  // G |wo·h| F / (|cos θo| cos θh) at the cone axis's half vector h (dielectric: reflection
+  // F, refraction (1 − F)/etap²). The light estimate L = Le · that (× linearized_weight(),
+  // × the visibility of one point of the light) then has no light-sampling noise, and none
+  // of the heavy tail point samples have where the smooth Jacobian is unbounded (at the
+  // map's caustic folds). A rough map's lobe moves the ellipse by one slope sample s ~ P
+  // (lobe_u): unbiased, and nearly noiseless while the lobe is narrower than the ellipse.
+  // Approximations, besides eval_linearized's linearized h~: the cone's slope image is an
+  // ellipse (fitted through the rim to second order; only cones up to kMaxSphereLightSin,
+  // with the rim's diagonals checked), the weight is the axis's, and a partly occluded
+  // light is taken as wholly visible or not by one point.
+  // sphere_light_cone: nullopt where this does not apply — a point inside or near the light,
+  // no half vector, a cone whose slope image is no ellipse, or a lobe not much narrower than
+  // the ellipse (kSphereLightLobeRatio), where point samples of the light do better. A function of
+  // the hit, wo's source and the light only: the light-transport strategy asks it on both
+  // sides of MIS.
+  struct SphereLightCone {
+    NdfQuery query;  // smooth, with h~_c, ∂h~/∂u and the ellipse
+    glm::vec3 pass{0.0f};
+  };
+  std::optional<SphereLightCone> sphere_light_cone(glm::vec3 wo, const DirectionSource& wo_source, glm::vec3 centre,
+                                                   float radius) const;
+  GlintEval eval_sphere_light(const SphereLightCone& cone, glm::dvec2 lobe_u) const;
+  static constexpr double kMaxSphereLightSin = 0.2;
+  // A rough lobe's max α times this must fit in the ellipse's shorter semi-axis: at a
+  // ratio of ~1.5 the moved ellipse was noisier than point samples of the light (brushed
+  // copper, 0.018 rad, α 0.005: noise 0.50 → 0.83), at ~5 it halved their noise (0.05 rad,
+  // α 0.005: 1.30 → 0.65; docs/results.md, "Sphere lights taken whole").
+  static constexpr double kSphereLightLobeRatio = 4.0;
   // f at fixed h (no linearization): consistent with sample() and pdf().
   GlintEval eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const;
   // Density of sample() in solid angle of wi, from the deterministic part of P̄ at fixed h

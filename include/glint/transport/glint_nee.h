@@ -5,9 +5,10 @@
 //
 // Which technique takes which emitter at a glint vertex (GlintBsdf::light_alone):
 //  * delta lights: light sampling, linearized;
-//  * smooth glints: finite emitters by light sampling alone (linearized; a sphere light's
-//    whole cone at once, GlintBsdf::eval_sphere_light), infinite ones by BSDF sampling alone
-//    (their fixed-h density is a Dirac peak on flat facets);
+//  * sphere lights up to ~0.1 rad, wider than the lobe: light sampling alone, the whole cone
+//    at once (GlintBsdf::eval_sphere_light), whatever the base;
+//  * smooth glints: other finite emitters by light sampling alone (linearized), infinite
+//    ones by BSDF sampling alone (their fixed-h density is a Dirac peak on flat facets);
 //  * rough conductors: finite emitters by light sampling alone (linearized: the footprint
 //    spreads a highlight over the pixel as the pixel filter does); infinite ones by MIS
 //    (with the pixel footprint: linearized light sampling and the pixel footprint's BSDF
@@ -56,6 +57,10 @@ class GlintNee {
                                float pmf) const {
     return proxy_share(pmf * ls.pdf, glint.pdf_mis_proxy(si.wo, ls.wi));
   }
+  // The sphere light `light` taken whole at a glint vertex whose wo comes from wo_source
+  // (GlintBsdf::sphere_light_cone): by light sampling alone, whatever the share below.
+  static std::optional<GlintBsdf::SphereLightCone> sphere_cone(const GlintBsdf& glint, glm::vec3 wo,
+                                                               glm::vec3 wo_source, const Light& light);
   // Which techniques take the light sample ls at this vertex (see above).
   enum class Share { LightAlone, BsdfAlone, ProxyMis, QueryMis };
   Share share(const GlintBsdf& glint, const LightSample& ls) const;
