@@ -195,6 +195,10 @@ void run_render(const RenderCliOptions& o) {
     throw Error("--snee: expected on, off or walter, got '" + o.snee + "'");
   }
   ro.seed = o.seed_given ? o.seed : static_cast<uint64_t>(desc.sensor.seed);
+  if (!o.quiet && o.spp == 0 && desc.sensor.sample_count != desc.sensor.requested_sample_count)
+    std::fprintf(stderr, "glint: note: sample_count %lld rounded to %lld for this sampler type\n",
+                 static_cast<long long>(desc.sensor.requested_sample_count),
+                 static_cast<long long>(desc.sensor.sample_count));
   SceneLoadOptions load_options;
   if (o.glints == "on") load_options.glints = true;
   else if (o.glints == "off") load_options.glints = false;

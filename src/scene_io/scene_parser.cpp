@@ -588,10 +588,21 @@ class Parser {
         sampler = true;
         Plugin q = read_plugin(src, c, "sampler", {});
         s.sampler = q.type == "stratified"                              ? SamplerType::Stratified
+                    : q.type == "multijitter"                           ? SamplerType::Multijitter
+                    : q.type == "orthogonal"                            ? SamplerType::Orthogonal
+                    : q.type == "zsobol"                                ? SamplerType::ZSobol
                     : q.type == "ldsampler" || q.type == "paddedsobol" ? SamplerType::LowDiscrepancy
                                                                        : SamplerType::Independent;
-        s.sample_count = q.props.get_int("sample_count", 4);
+        s.requested_sample_count = q.props.get_int("sample_count", 4);
+        const int64_t max_count = sampler_max_sample_count(s.sampler);
+        if (max_count > 0 && s.requested_sample_count > max_count)
+          fail(src, c, "sample_count " + std::to_string(s.requested_sample_count) + " of the " + q.type +
+                           " sampler is above its limit " + std::to_string(max_count));
+        s.sample_count = sampler_sample_count(s.sampler, s.requested_sample_count);
         s.seed = q.props.get_int("seed", 0);
+        // Only the orthogonal array of strength 2 (Jarosz et al. 2019's Bush construction).
+        if (q.type == "orthogonal" && q.props.get_int("strength", 2) != 2)
+          fail(src, c, "the orthogonal sampler supports strength 2 only");
         s.jitter = q.props.get_bool("jitter", true);
         check_unused(q);
       }

@@ -28,8 +28,8 @@ double seconds_since(Clock::time_point t0) {
 // Stops between pixels when cancelled (those pixels keep fewer samples).
 template <class Strategy>
 uint64_t render_tile(const Scene& scene, const Strategy& strategy, const PathSettings& path,
-                     const PixelFilter& filter, const RenderOptions& opt, Film& film,
-                     int tx0, int ty0, int tx1, int ty1, int64_t s0, int64_t s1,
+                     const PixelFilter& filter, const SamplerSettings& sampling, const RenderOptions& opt,
+                     Film& film, int tx0, int ty0, int tx1, int ty1, int64_t s0, int64_t s1,
                      bool* cancelled) {
   const SensorDesc& sensor = scene.desc().sensor;
   const int film_width = sensor.width;
@@ -50,7 +50,7 @@ uint64_t render_tile(const Scene& scene, const Strategy& strategy, const PathSet
       if (pixel.filter_sigma > 0.0f)
         pixel.centre = scene.camera().generate_ray(glm::vec2(float(fx) + 0.5f, float(fy) + 0.5f));
       for (int64_t s = s0; s < s1; ++s) {
-        PathSampler sampler(opt.seed, pixel_index, uint64_t(s), sensor.sampler, sensor.sample_count);
+        PathSampler sampler(opt.seed, pixel_index, uint64_t(s), sampling);
         const glm::vec2 offset = filter.sample(sampler.pixel2d(), [&] { return sampler.next2d(); });
         const glm::vec2 film_pos(static_cast<float>(fx) + 0.5f + offset.x,
                                  static_cast<float>(fy) + 0.5f + offset.y);
@@ -113,6 +113,7 @@ void render_passes(const Scene& scene, const Strategy& strategy, const RenderOpt
   PathSettings path = PathSettings::from_desc(scene.desc().integrator);
   if (opt.max_depth) path.max_depth = *opt.max_depth;
   const PixelFilter filter = PixelFilter::from_desc(sensor);
+  const SamplerSettings sampling = SamplerSettings::from_sensor(sensor);
   Film& film = result->film;
   const std::vector<Tile> tiles = make_tiles(film.width(), film.height(), opt.tile_size);
 
@@ -133,7 +134,7 @@ void render_passes(const Scene& scene, const Strategy& strategy, const RenderOpt
         for (size_t i = r.begin(); i != r.end(); ++i) {
           const Tile& t = tiles[i];
           bool tile_cancelled = false;
-          const uint64_t n = render_tile(scene, strategy, path, filter, opt, film,
+          const uint64_t n = render_tile(scene, strategy, path, filter, sampling, opt, film,
                                          t.x0, t.y0, t.x1, t.y1, s0, s1, &tile_cancelled);
           rays.fetch_add(n, std::memory_order_relaxed);
           if (tile_cancelled) cancelled.store(true);

@@ -179,6 +179,44 @@ TEST(SceneParser, Defaults) {
                "err.xml:2", "for 'fov' (must be < 180)");
 }
 
+// Every sampler name, its type and the sample count it rounds `sample_count` 10 to (Mitsuba 3's
+// and pbrt-v4's roundings); jitter where the type has it; an unknown name or an orthogonal
+// strength other than 2 is an error naming it.
+TEST(SceneParser, SamplerTypesAndTheirSampleCounts) {
+  struct Case {
+    const char* name;
+    SamplerType type;
+    int64_t count;  // for sample_count 10
+  };
+  for (const Case& c : {Case{"independent", SamplerType::Independent, 10}, Case{"stratified", SamplerType::Stratified, 16},
+                        Case{"multijitter", SamplerType::Multijitter, 12}, Case{"orthogonal", SamplerType::Orthogonal, 16},
+                        Case{"ldsampler", SamplerType::LowDiscrepancy, 10}, Case{"paddedsobol", SamplerType::LowDiscrepancy, 10},
+                        Case{"zsobol", SamplerType::ZSobol, 8}}) {
+    const SceneDesc d = parse_scene_string(
+        wrap_scene(std::string("<sensor type=\"perspective\"><sampler type=\"") + c.name +
+                   "\"><integer name=\"sample_count\" value=\"10\"/></sampler></sensor>\n"),
+        kDir, {});
+    EXPECT_EQ(d.sensor.sampler, c.type) << c.name;
+    EXPECT_EQ(d.sensor.sample_count, c.count) << c.name;
+    EXPECT_EQ(d.sensor.requested_sample_count, 10) << c.name;
+  }
+  for (const char* name : {"stratified", "multijitter", "orthogonal"}) {
+    const SceneDesc d = parse_scene_string(
+        wrap_scene(std::string("<sensor type=\"perspective\"><sampler type=\"") + name +
+                   "\"><boolean name=\"jitter\" value=\"false\"/></sampler></sensor>\n"),
+        kDir, {});
+    EXPECT_FALSE(d.sensor.jitter) << name;
+  }
+  expect_error(wrap_scene("<sensor type=\"perspective\">\n<sampler type=\"halton\"/></sensor>\n"), "err.xml:3",
+               "unknown sampler type 'halton' (supported: ");
+  expect_error(wrap_scene("<sensor type=\"perspective\">\n<sampler type=\"orthogonal\"><integer name=\"strength\" "
+                          "value=\"3\"/></sampler></sensor>\n"),
+               "err.xml:3", "strength 2 only");
+  expect_error(wrap_scene("<sensor type=\"perspective\">\n<sampler type=\"orthogonal\"><integer name=\"sample_count\" "
+                          "value=\"2000000\"/></sampler></sensor>\n"),
+               "err.xml:3", "above its limit");
+}
+
 TEST(SceneParser, TransformOperations) {
   const SceneDesc s = parse_scene_string(wrap_scene(R"(
 <shape type="rectangle" id="m"><transform name="to_world">

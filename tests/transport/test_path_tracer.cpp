@@ -231,6 +231,22 @@ TEST(PathTracerDirect, SphereLightOnDiffusePlaneWithTheLowDiscrepancySampler) {
   expect_sphere_light_on_plane("ldsampler", SamplerType::LowDiscrepancy);
 }
 
+TEST(PathTracerDirect, SphereLightOnDiffusePlaneWithTheMultijitterSampler) {
+  expect_sphere_light_on_plane("multijitter", SamplerType::Multijitter);
+}
+
+TEST(PathTracerDirect, SphereLightOnDiffusePlaneWithTheOrthogonalSampler) {
+  expect_sphere_light_on_plane("orthogonal", SamplerType::Orthogonal);
+}
+
+TEST(PathTracerDirect, SphereLightOnDiffusePlaneWithTheZSobolSampler) {
+  expect_sphere_light_on_plane("zsobol", SamplerType::ZSobol);
+}
+
+TEST(PathTracerDirect, SphereLightOnDiffusePlaneWithTheIndependentSampler) {
+  expect_sphere_light_on_plane("independent", SamplerType::Independent);
+}
+
 // ---- MIS agreement ---------------------------------------------------------------------
 // A small closed room: rough conductor floor, diffuse walls, a rectangle light. Light-only,
 // BSDF-only and MIS estimate the same image; compare 4x4 block means over independent

@@ -74,10 +74,22 @@ class Properties {
 
 enum class FovAxis { X, Y, Diagonal, Smaller, Larger };
 enum class FilterType { Box, Gaussian, Tent };
-// Independent: PCG32 streams; Stratified: also the film position over a k × k grid;
-// LowDiscrepancy: every dimension pair from Owen-scrambled Sobol points, padded
-// (transport/owen_sobol.h) — Mitsuba's `ldsampler`, pbrt-v4's `paddedsobol`.
-enum class SamplerType { Independent, Stratified, LowDiscrepancy };
+// The <sampler> types (transport/sampler.h; docs/scene-format.md, "Sampler"):
+// Independent: PCG32 streams; Stratified: every dimension stratified per pixel (Mitsuba 3's
+// `stratified`); Multijitter: correlated multi-jittered 2D dimensions (Mitsuba 3's
+// `multijitter`); Orthogonal: orthogonal-array Latin hypercubes, strength 2 (Mitsuba 3's
+// `orthogonal`); LowDiscrepancy: every dimension pair from Owen-scrambled Sobol points, padded
+// (transport/owen_sobol.h) — Mitsuba's `ldsampler`, pbrt-v4's `paddedsobol`; ZSobol: one
+// Owen-scrambled Sobol sequence over the film in Morton order (pbrt-v4's `zsobol`).
+enum class SamplerType { Independent, Stratified, LowDiscrepancy, Multijitter, Orthogonal, ZSobol };
+
+// The samples per pixel a sampler type takes when `requested` are asked for, as Mitsuba 3 and
+// pbrt-v4 round them: stratified up to a square k²; multijitter up to nx × ny with
+// ny = ⌊√n⌋, nx = ⌈n / ny⌉; orthogonal up to q² with q a prime or a power of two (Mitsuba:
+// a prime); zsobol down to a power of two (pbrt-v4); the others as requested.
+int64_t sampler_sample_count(SamplerType type, int64_t requested);
+// The largest sample_count a sampler type accepts (0: no limit).
+int64_t sampler_max_sample_count(SamplerType type);
 
 struct SensorDesc {
   double fov = 39.5978;             // degrees, along fov_axis (Mitsuba's 50 mm default)
@@ -91,9 +103,10 @@ struct SensorDesc {
   double rfilter_stddev = 0.5;      // gaussian only
   double rfilter_radius = 2.0;      // box: 0.5; gaussian: 4 stddev (Mitsuba's truncation); tent: radius (1)
   SamplerType sampler = SamplerType::Independent;
-  int64_t sample_count = 4;
+  int64_t sample_count = 4;         // as the sampler rounds it (sampler_sample_count)
+  int64_t requested_sample_count = 4;  // as the scene gives it
   int64_t seed = 0;
-  bool jitter = true;               // stratified only
+  bool jitter = true;               // stratified, multijitter, orthogonal
 };
 
 struct IntegratorDesc {
