@@ -1,8 +1,9 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!-- The Cornell box as Mitsuba 3 builds it in mi.cornell_box(): a [-1,1]^3 room of
      rectangles, two boxes, a small area light under the ceiling. Render with
-     `glint render scenes/cornell-box.xml -o out/cornell-box.exr` (-D spp=N, -D res=N). -->
+     `glint render scenes/cornell-box.xml -o out/cornell-box.exr` (-D spp=N, -D res=N, -D sampler=NAME). -->
 <scene version="3.0.0">
+    <default name="sampler" value="independent"/>
     <default name="spp" value="256"/>
     <default name="res" value="256"/>
     <default name="max_depth" value="-1"/>
@@ -17,7 +18,7 @@
         <transform name="to_world">
             <lookat origin="0, 0, 3.9" target="0, 0, 0" up="0, 1, 0"/>
         </transform>
-        <sampler type="independent">
+        <sampler type="$sampler">
             <integer name="sample_count" value="$spp"/>
         </sampler>
         <film type="hdrfilm">

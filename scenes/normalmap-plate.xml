@@ -4,6 +4,7 @@
      and pbrt-v4 renders of normal-mapped mirrors). The map is a real brushed-copper normal map
      (tests/data/normalmaps/copper_brushed_normal.png, BSD-3-Clause), tiled 4 times. -->
 <scene version="3.0.0">
+    <default name="sampler" value="independent"/>
     <default name="spp" value="64"/>
     <default name="res" value="256"/>
     <default name="map" value="../tests/data/normalmaps/copper_brushed_normal.png"/>
@@ -17,7 +18,7 @@
         <transform name="to_world">
             <lookat origin="0, 3.2, 3.2" target="0, 0, 0" up="0, 1, 0"/>
         </transform>
-        <sampler type="independent">
+        <sampler type="$sampler">
             <integer name="sample_count" value="$spp"/>
         </sampler>
         <film type="hdrfilm">

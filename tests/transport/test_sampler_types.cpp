@@ -203,7 +203,7 @@ TEST(OrthogonalSampler, GaloisFieldsHaveNoZeroDivisors) {
 // — and each alone is a Latin hypercube (one sample in each of q² strata); further dimensions
 // too, pairs within each block of q + 1.
 TEST(OrthogonalSampler, EveryPairOfDimensionsIsStratifiedAndEachIsLatin) {
-  for (int64_t requested : {int64_t(16), int64_t(25), int64_t(49), int64_t(64)}) {
+  for (int64_t requested : {int64_t(16), int64_t(25), int64_t(49), int64_t(64), int64_t(256)}) {
     const SamplerSettings settings = settings_for(SamplerType::Orthogonal, requested);
     ASSERT_EQ(settings.sample_count, requested);
     const int n = int(requested), q = int(settings.field.order), dims = 2 * (q + 1);
