@@ -7,6 +7,7 @@
 
 #include <glint/core/rng.h>
 
+#include <bit>
 #include <cstdint>
 
 namespace glint {
@@ -15,10 +16,8 @@ namespace glint {
 // [0, n) for every seed. n ≤ 2^31.
 inline uint32_t hashed_permutation(uint32_t index, uint32_t n, uint64_t seed) {
   if (n <= 1) return 0;
-  uint32_t mask = n - 1;  // the bits of the power-of-two range
-  mask |= mask >> 1, mask |= mask >> 2, mask |= mask >> 4, mask |= mask >> 8, mask |= mask >> 16;
-  int bits = 0;
-  while ((mask >> bits) != 0) ++bits;
+  const int bits = std::bit_width(n - 1);  // of the power-of-two range
+  const uint32_t mask = uint32_t((uint64_t(1) << bits) - 1);
   const uint64_t h0 = mix_bits(seed), h1 = mix_bits(h0);
   const auto add0 = uint32_t(h0), add1 = uint32_t(h0 >> 32), add2 = uint32_t(h1);
   const uint32_t mul0 = uint32_t(h1 >> 32) | 1u, mul1 = (uint32_t(h1 >> 32) * 0x2c1b3c6du) | 1u;

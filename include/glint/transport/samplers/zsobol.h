@@ -55,7 +55,9 @@ inline uint64_t zsobol_index(uint64_t morton_index, int log2_spp, int base4_digi
     const int shift = 2 * digit - (odd ? 1 : 0);
     const auto value = uint32_t((morton_index >> shift) & 3u);
     const uint64_t above = morton_index >> (shift + 2);
-    const auto choice = uint32_t(((mix_bits(above ^ dimension_key) >> 32) * 24u) >> 32);
+    uint64_t h = (above ^ dimension_key) * 0xd6e8feb86659fd93ULL;  // a light hash: the key is random
+    h = (h ^ (h >> 32)) * 0xd6e8feb86659fd93ULL;
+    const auto choice = uint32_t(((h >> 32) * 24u) >> 32);
     index |= uint64_t((kFourPermutations[choice] >> (2 * value)) & 3u) << shift;
   }
   if (odd) index |= (morton_index & 1u) ^ (mix_bits((morton_index >> 1) ^ dimension_key) >> 63);
