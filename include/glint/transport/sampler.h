@@ -227,19 +227,19 @@ class PathSampler {
     const float u = m_rng.next_float();
     return {u, m_rng.next_float()};
   }
-  // Dimension m_dimension of the orthogonal array: column d mod (q + 1) of array ⌊d / (q + 1)⌋,
+
+  // The next dimension d of the orthogonal array: column d mod (q + 1) of array ⌊d / (q + 1)⌋,
   // each array with its own random row order (the row this sample is).
   float next_orthogonal() {
-    const uint64_t columns = uint64_t(m_field.order) + 1;
-    const uint64_t dimension = m_dimension++;
-    const uint64_t block = dimension / columns;
-    if (block != m_orthogonal_block || !m_have_orthogonal_row) {
-      m_orthogonal_row = hashed_permutation(m_index32, m_strata, mix_bits(m_run_seed ^ mix_bits(block + 0xda3e39cb94b95bdbULL)));
-      m_orthogonal_block = block;
+    if (!m_have_orthogonal_row || m_orthogonal_column == m_field.order + 1) {
+      if (m_have_orthogonal_row) ++m_orthogonal_block;
+      const uint32_t row = hashed_permutation(m_index32, m_strata, mix_bits(m_run_seed ^ mix_bits(m_orthogonal_block + 0xda3e39cb94b95bdbULL)));
+      m_orthogonal_d0 = row / m_field.order, m_orthogonal_d1 = row % m_field.order;
+      m_orthogonal_column = 0;
       m_have_orthogonal_row = true;
     }
-    const uint64_t seed = mix_bits(m_run_seed + 0x9e3779b97f4a7c15ULL * (dimension + 1));
-    return orthogonal_1d(m_field, m_orthogonal_row, uint32_t(dimension % columns), seed, jitter());
+    const uint64_t seed = mix_bits(m_run_seed + 0x9e3779b97f4a7c15ULL * ++m_dimension);
+    return orthogonal_1d(m_field, m_orthogonal_d0, m_orthogonal_d1, m_orthogonal_column++, seed, jitter());
   }
 
   Rng m_rng;
@@ -254,7 +254,7 @@ class PathSampler {
   uint64_t m_run_seed = 0;
   uint32_t m_strata = 1, m_grid_x = 1, m_grid_y = 1;
   GaloisField m_field;
-  uint32_t m_orthogonal_row = 0;
+  uint32_t m_orthogonal_d0 = 0, m_orthogonal_d1 = 0, m_orthogonal_column = 0;  // the row, its next column
   uint64_t m_orthogonal_block = 0;
   bool m_have_orthogonal_row = false;
   // ZSobol.

@@ -33,7 +33,7 @@ struct GaloisField {
     return s >= order ? s - order : s;
   }
   uint32_t multiply(uint32_t a, uint32_t b) const {
-    if (reduction == 0) return uint32_t(uint64_t(a) * b % order);
+    if (reduction == 0) return a * b % order;  // a, b < q ≤ 1024
     uint32_t product = 0;
     for (; b != 0; b >>= 1) {  // carry-less multiplication, reduced as it goes
       if (b & 1u) product ^= a;
@@ -51,11 +51,11 @@ inline uint32_t orthogonal_array_entry(const GaloisField& field, uint32_t d0, ui
   return field.add(d0, field.multiply(column - 1, d1));
 }
 
-// The value of dimension `column` for row `row` (< q²): the stratum of its value, the
-// sub-stratum of the next column's value, both permuted per (pixel, dimension) by `seed`.
-inline float orthogonal_1d(const GaloisField& field, uint32_t row, uint32_t column, uint64_t seed, float jitter) {
+// The value of dimension `column` for the row (d0, d1) (d0·q + d1 < q²): the stratum of its
+// value, the sub-stratum of the next column's value, both permuted per (pixel, dimension) by
+// `seed`.
+inline float orthogonal_1d(const GaloisField& field, uint32_t d0, uint32_t d1, uint32_t column, uint64_t seed, float jitter) {
   const uint32_t q = field.order;
-  const uint32_t d0 = row / q, d1 = row % q;
   const uint32_t value = orthogonal_array_entry(field, d0, d1, column);
   const uint32_t partner = orthogonal_array_entry(field, d0, d1, column == q ? 0 : column + 1);
   const uint32_t stratum = hashed_permutation(value, q, seed);

@@ -18,7 +18,8 @@ inline uint32_t hashed_permutation(uint32_t index, uint32_t n, uint64_t seed) {
   if (n <= 1) return 0;
   const int bits = std::bit_width(n - 1);  // of the power-of-two range
   const uint32_t mask = uint32_t((uint64_t(1) << bits) - 1);
-  const uint64_t h0 = mix_bits(seed), h1 = mix_bits(h0);
+  const uint64_t h0 = mix_bits(seed);
+  const uint64_t h1 = (h0 ^ (h0 >> 31)) * 0xbf58476d1ce4e5b9ULL;  // more bits from h0, cheaply
   const auto add0 = uint32_t(h0), add1 = uint32_t(h0 >> 32), add2 = uint32_t(h1);
   const uint32_t mul0 = uint32_t(h1 >> 32) | 1u, mul1 = (uint32_t(h1 >> 32) * 0x2c1b3c6du) | 1u;
   const int shift_half = (bits + 1) / 2, shift_third = bits / 3 + 1;
