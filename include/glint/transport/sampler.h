@@ -15,6 +15,7 @@
 #include <glint/transport/samplers/stratified.h>
 #include <glint/transport/samplers/zsobol.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -36,7 +37,8 @@ struct SamplerSettings {
                               int film_width = 0, int film_height = 0) {
     SamplerSettings s;
     s.type = type;
-    s.sample_count = sampler_sample_count(type, sample_count);
+    const int64_t max_count = sampler_max_sample_count(type);  // the parser rejects more
+    s.sample_count = sampler_sample_count(type, max_count > 0 ? std::min(sample_count, max_count) : sample_count);
     s.jitter = jitter;
     s.film_width = uint32_t(film_width > 0 ? film_width : 0);
     const auto n = uint32_t(s.sample_count);
