@@ -5,7 +5,7 @@
 //
 // Which technique takes which emitter at a glint vertex (GlintBsdf::light_alone):
 //  * delta lights: light sampling, linearized;
-//  * sphere lights up to ~0.1 rad, wider than the lobe: light sampling alone, the whole cone
+//  * sphere lights up to sin θ = 0.2, 4× wider than the lobe: light sampling alone, the whole cone
 //    at once (GlintBsdf::eval_sphere_light), whatever the base;
 //  * smooth glints: other finite emitters by light sampling alone (linearized), infinite
 //    ones by BSDF sampling alone (their fixed-h density is a Dirac peak on flat facets);
