@@ -44,15 +44,84 @@ double triangle_unit_disc_area(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
   return std::abs(fan_area(a, b) + fan_area(b, c) + fan_area(c, a));
 }
 
-double triangle_unit_disc_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+namespace {
+
+// The fraction region_area / area of the triangle; below 1e-10 of the region's scale the
+// quotient of two tiny areas would be mostly rounding (~1e-16 each): the triangle is then
+// taken as a point, inside or not.
+template <class Area, class Inside>
+double fraction_of(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, Area&& region_area, Inside&& inside) {
   const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-  // Below 1e-10 of the disc's scale the quotient of two tiny areas would be mostly rounding
-  // (~1e-16 each): take the triangle as a point.
-  if (!(area > 1e-10)) {
-    const glm::dvec2 m = (a + b + c) / 3.0;
-    return glm::dot(m, m) <= 1.0 ? 1.0 : 0.0;
+  if (!(area > 1e-10)) return inside((a + b + c) / 3.0) ? 1.0 : 0.0;
+  return std::clamp(region_area() / area, 0.0, 1.0);
+}
+
+}  // namespace
+
+double triangle_unit_disc_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
+  return fraction_of(
+      a, b, c, [&] { return triangle_unit_disc_area(a, b, c); }, [](glm::dvec2 m) { return glm::dot(m, m) <= 1.0; });
+}
+
+double triangle_convex_polygon_area(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n) {
+  double orientation = 0.0;
+  for (int k = 0; k < n; ++k) orientation += q[k].x * q[(k + 1) % n].y - q[k].y * q[(k + 1) % n].x;
+  if (orientation == 0.0) return 0.0;
+  const double sign = orientation > 0.0 ? 1.0 : -1.0;
+  // A triangle clipped by n ≤ 8 half-planes has at most 3 + n vertices.
+  glm::dvec2 poly[12] = {a, b, c}, next[12];
+  int m = 3;
+  for (int side = 0; side < n && m > 0; ++side) {
+    const glm::dvec2 p0 = q[side], d = q[(side + 1) % n] - p0;
+    auto inside = [&](glm::dvec2 p) { return sign * (d.x * (p.y - p0.y) - d.y * (p.x - p0.x)); };
+    int k2 = 0;
+    for (int k = 0; k < m; ++k) {
+      const glm::dvec2 p = poly[k], r = poly[(k + 1) % m];
+      const double dp = inside(p), dr = inside(r);
+      if (dp >= 0.0) next[k2++] = p;
+      if ((dp >= 0.0) != (dr >= 0.0)) next[k2++] = p + (r - p) * (dp / (dp - dr));
+    }
+    m = k2;
+    for (int k = 0; k < m; ++k) poly[k] = next[k];
   }
-  return std::clamp(triangle_unit_disc_area(a, b, c) / area, 0.0, 1.0);
+  double twice = 0.0;
+  for (int k = 0; k < m; ++k) twice += poly[k].x * poly[(k + 1) % m].y - poly[k].y * poly[(k + 1) % m].x;
+  return 0.5 * std::abs(twice);
+}
+
+double triangle_convex_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n) {
+  // The point test, and the region's scale for the point-sized rule: its bounding box.
+  glm::dvec2 lo = q[0], hi = q[0];
+  for (int k = 1; k < n; ++k) lo = glm::min(lo, q[k]), hi = glm::max(hi, q[k]);
+  const double scale2 = std::max(1e-300, (hi.x - lo.x) * (hi.y - lo.y));
+  double orientation = 0.0;
+  for (int k = 0; k < n; ++k) orientation += q[k].x * q[(k + 1) % n].y - q[k].y * q[(k + 1) % n].x;
+  const double sign = orientation > 0.0 ? 1.0 : -1.0;
+  auto inside = [&](glm::dvec2 p) {
+    for (int k = 0; k < n; ++k) {
+      const glm::dvec2 d = q[(k + 1) % n] - q[k];
+      if (sign * (d.x * (p.y - q[k].y) - d.y * (p.x - q[k].x)) < 0.0) return false;
+    }
+    return true;
+  };
+  const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  if (!(area > 1e-10 * scale2)) return inside((a + b + c) / 3.0) ? 1.0 : 0.0;
+  return std::clamp(triangle_convex_polygon_area(a, b, c, q, n) / area, 0.0, 1.0);
+}
+
+double triangle_star_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n) {
+  double covered = 0.0, fraction_of_point = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const glm::dvec2 fan[3] = {glm::dvec2(0.0), q[k], q[(k + 1) % n]};
+    covered += triangle_convex_polygon_area(a, b, c, fan, 3);
+    fraction_of_point = std::max(fraction_of_point, triangle_convex_polygon_fraction(a, b, c, fan, 3));
+  }
+  glm::dvec2 lo = q[0], hi = q[0];
+  for (int k = 1; k < n; ++k) lo = glm::min(lo, q[k]), hi = glm::max(hi, q[k]);
+  const double scale2 = std::max(1e-300, (hi.x - lo.x) * (hi.y - lo.y));
+  const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  if (!(area > 1e-10 * scale2)) return fraction_of_point;  // a point: inside one fan triangle or none
+  return std::clamp(covered / area, 0.0, 1.0);
 }
 
 }  // namespace glint

@@ -44,7 +44,9 @@ struct Geometry {
   Test test;
   double radius2 = 0.0;  // clamp radius² in unit-roughness (u) space
   glm::dmat2 ellipse{0.0};         // Ellipse: NdfQuery::light_ellipse
-  glm::dvec2 ellipse_half{0.0};    // Ellipse: its bounding box's half extents in slope space
+  glm::dvec2 region_lo{0.0}, region_hi{0.0};  // Ellipse: the light region's bounding box
+  int polygon_count = 0;                      // Ellipse: NdfQuery::light_polygon
+  glm::dvec2 polygon[NdfQuery::kMaxLightPolygon]{};
   bool no_tree = false;
 
   glm::dvec2 g(glm::dvec2 t) const { return g_centre + A * (t - centre); }
@@ -74,12 +76,22 @@ Geometry make_geometry(const SlopeTree& tree, const FootprintKernel& kernel, con
   geo.inv_alpha = smooth ? glm::dvec2(0.0) : 1.0 / q.alpha;
   geo.no_tree = q.no_tree || q.mode == NdfMode::BruteForce;  // the reference never prunes
   const bool ellipse = q.light_ellipse[0] != glm::dvec2(0.0) || q.light_ellipse[1] != glm::dvec2(0.0);
-  if (smooth && ellipse) {
+  if (smooth && q.light_polygon_count >= 3) {
+    geo.test = Test::Ellipse;
+    geo.polygon_count = std::min(q.light_polygon_count, NdfQuery::kMaxLightPolygon);
+    geo.region_lo = geo.region_hi = q.light_polygon[0];
+    for (int k = 0; k < geo.polygon_count; ++k) {
+      geo.polygon[k] = q.light_polygon[k];
+      geo.region_lo = glm::min(geo.region_lo, q.light_polygon[k]);
+      geo.region_hi = glm::max(geo.region_hi, q.light_polygon[k]);
+    }
+  } else if (smooth && ellipse) {
     geo.test = Test::Ellipse;
     geo.ellipse = q.light_ellipse;
     // s = L⁻¹ u over |u| ≤ 1: each coordinate's extent is the norm of its row of L⁻¹.
     const glm::dmat2 inv = glm::inverse(q.light_ellipse);
-    geo.ellipse_half = {std::hypot(inv[0].x, inv[1].x), std::hypot(inv[0].y, inv[1].y)};
+    geo.region_hi = {std::hypot(inv[0].x, inv[1].x), std::hypot(inv[0].y, inv[1].y)};
+    geo.region_lo = -geo.region_hi;
   } else if (smooth) {
     geo.test = Test::Solve;
   } else if (q.mode == NdfMode::BruteForce) {
@@ -141,10 +153,17 @@ bool triangle_contribution(const Geometry& geo, const SlopeTriangle& st, double*
     return true;
   }
   if (geo.test == Test::Ellipse) {
-    const glm::dvec2 u[3] = {geo.ellipse * st.s[0], geo.ellipse * st.s[1], geo.ellipse * st.s[2]};
-    const glm::dvec2 lo = glm::min(glm::min(u[0], u[1]), u[2]), hi = glm::max(glm::max(u[0], u[1]), u[2]);
-    if (lo.x > 1.0 || lo.y > 1.0 || hi.x < -1.0 || hi.y < -1.0) return false;
-    const double fraction = triangle_unit_disc_fraction(u[0], u[1], u[2]);
+    const glm::dvec2 lo = glm::min(glm::min(st.s[0], st.s[1]), st.s[2]);
+    const glm::dvec2 hi = glm::max(glm::max(st.s[0], st.s[1]), st.s[2]);
+    if (lo.x > geo.region_hi.x || lo.y > geo.region_hi.y || hi.x < geo.region_lo.x || hi.y < geo.region_lo.y)
+      return false;
+    double fraction = 0.0;
+    if (geo.polygon_count >= 3) {
+      fraction = triangle_star_polygon_fraction(st.s[0], st.s[1], st.s[2], geo.polygon, geo.polygon_count);
+    } else {
+      const glm::dvec2 u[3] = {geo.ellipse * st.s[0], geo.ellipse * st.s[1], geo.ellipse * st.s[2]};
+      fraction = triangle_unit_disc_fraction(u[0], u[1], u[2]);
+    }
     if (!(fraction > 0.0)) return false;
     *value = kTexelTriangleArea * fraction;
     return true;
@@ -167,8 +186,7 @@ bool box_may_contribute(const Geometry& geo, glm::dvec2 lo, glm::dvec2 hi) {
   if (geo.test == Test::All) return true;
   if (geo.test == Test::Solve) return lo.x <= 0.0 && hi.x >= 0.0 && lo.y <= 0.0 && hi.y >= 0.0;
   if (geo.test == Test::Ellipse)
-    return lo.x <= geo.ellipse_half.x && hi.x >= -geo.ellipse_half.x && lo.y <= geo.ellipse_half.y &&
-           hi.y >= -geo.ellipse_half.y;
+    return lo.x <= geo.region_hi.x && hi.x >= geo.region_lo.x && lo.y <= geo.region_hi.y && hi.y >= geo.region_lo.y;
   // Closest point of the box to the origin, in u space.
   double cx = std::max({lo.x, -hi.x, 0.0}) * geo.inv_alpha.x;
   double cy = std::max({lo.y, -hi.y, 0.0}) * geo.inv_alpha.y;
@@ -178,10 +196,11 @@ bool box_may_contribute(const Geometry& geo, glm::dvec2 lo, glm::dvec2 hi) {
 // box_may_contribute in single precision for the leaf scan, with the margin folded in.
 struct BoxTest {
   Test test;
-  float inv_ax, inv_ay, radius2, margin, ex, ey;
+  float inv_ax, inv_ay, radius2, margin, rlx, rly, rhx, rhy;
   BoxTest(const Geometry& geo, float m)
       : test(geo.test), inv_ax(float(geo.inv_alpha.x)), inv_ay(float(geo.inv_alpha.y)),
-        radius2(float(geo.radius2)), margin(m), ex(float(geo.ellipse_half.x)), ey(float(geo.ellipse_half.y)) {}
+        radius2(float(geo.radius2)), margin(m), rlx(float(geo.region_lo.x)), rly(float(geo.region_lo.y)),
+        rhx(float(geo.region_hi.x)), rhy(float(geo.region_hi.y)) {}
 
   // The test for a known mode: branch-free, so loops over cells vectorize.
   template <Test kTest>
@@ -195,7 +214,7 @@ struct BoxTest {
     } else if constexpr (kTest == Test::Solve) {
       return (lx <= 0.0f) & (hx >= 0.0f) & (ly <= 0.0f) & (hy >= 0.0f);
     } else if constexpr (kTest == Test::Ellipse) {
-      return (lx <= ex) & (hx >= -ex) & (ly <= ey) & (hy >= -ey);
+      return (lx <= rhx) & (hx >= rlx) & (ly <= rhy) & (hy >= rly);
     } else {
       float cx = std::max(std::max(lx, -hx), 0.0f) * inv_ax;
       float cy = std::max(std::max(ly, -hy), 0.0f) * inv_ay;

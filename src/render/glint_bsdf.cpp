@@ -329,29 +329,52 @@ GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const Direction
   return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic)};
 }
 
-std::optional<GlintBsdf::SphereLightCone> GlintBsdf::sphere_light_cone(glm::vec3 wo, const DirectionSource& wo_source,
-                                                                       glm::vec3 centre, float radius) const {
+std::optional<GlintBsdf::WholeLight> GlintBsdf::sphere_light_region(glm::vec3 wo, const DirectionSource& wo_source,
+                                                                    glm::vec3 centre, float radius) const {
   const glm::vec3 to_centre = centre - m_p;
   const float d = glm::length(to_centre);
   if (!(d > radius) || !(radius > 0.0f)) return std::nullopt;
   const double sin_max = double(radius) / double(d);
-  if (sin_max > kMaxSphereLightSin) return std::nullopt;
-  const LinearizationPoint lp = linearization_point(wo, to_centre / d, wo_source, DirectionSource{centre, false});
+  if (sin_max > kMaxWholeLightSin) return std::nullopt;
+  // The cone's directions through the disc c + (x a + y b), x² + y² ≤ 1, perpendicular to
+  // the axis, of radius d tan θ.
+  const glm::vec3 axis = to_centre / d;
+  const glm::vec3 e1 = glm::normalize(std::abs(axis.x) < 0.9f ? glm::cross(axis, glm::vec3(1, 0, 0))
+                                                               : glm::cross(axis, glm::vec3(0, 1, 0)));
+  const glm::vec3 e2 = glm::cross(axis, e1);
+  const float r = static_cast<float>(double(d) * sin_max / std::sqrt(1.0 - sin_max * sin_max));
+  return light_region(wo, wo_source, centre, e1 * r, e2 * r, false);
+}
+
+std::optional<GlintBsdf::WholeLight> GlintBsdf::parallelogram_light_region(glm::vec3 wo,
+                                                                          const DirectionSource& wo_source,
+                                                                          glm::vec3 centre, glm::vec3 a, glm::vec3 b,
+                                                                          glm::vec3 normal) const {
+  const glm::vec3 to_centre = centre - m_p;
+  const float d = glm::length(to_centre);
+  // Seen from its emitting side, and no wider than the cones taken whole.
+  if (!(glm::dot(m_p - centre, normal) > 0.0f)) return std::nullopt;
+  if (!(std::max(glm::length(a), glm::length(b)) <= kMaxWholeLightSin * d)) return std::nullopt;
+  return light_region(wo, wo_source, centre, a, b, true);
+}
+
+std::optional<GlintBsdf::WholeLight> GlintBsdf::light_region(glm::vec3 wo, const DirectionSource& wo_source,
+                                                             glm::vec3 centre, glm::vec3 a, glm::vec3 b,
+                                                             bool square) const {
+  const LinearizationPoint lp = linearization_point(wo, glm::normalize(centre - m_p), wo_source,
+                                                    DirectionSource{centre, false});
   std::optional<LinearizedHalf> lh = linearized_half(lp);
   if (!lh) return std::nullopt;
-  // The cone's directions wi = normalize(axis + δ), |δ| ≤ tan θ (δ ⊥ axis), and their
-  // half-vector slopes: to second order an ellipse {c + M δ}, fitted through the rim's four
-  // points on two perpendicular chords (their midpoints give the centre c, which the
-  // quadratic term moves off the axis's slope; their halves the columns of M tan θ), then
-  // mapped to the unit disc by L = (M tan θ)⁻¹.
-  const glm::dvec3 axis = glm::dvec3(lp.wi_l);
-  const glm::dvec3 e1 = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0))
-                                                               : glm::cross(axis, glm::dvec3(0, 1, 0)));
-  const glm::dvec3 e2 = glm::cross(axis, e1);
-  const double tan_max = sin_max / std::sqrt(1.0 - sin_max * sin_max);
+  // The light's points c + x a + y b over the unit disc or square, and their half-vector
+  // slopes. Disc (a sphere): to second order the ellipse {c~ + x M_a + y M_b}, fitted through
+  // the points (±1, 0) and (0, ±1) (their mean gives the centre c~, which the quadratic terms
+  // move off the axis's slope h~_c; their halves the columns M_a, M_b), then mapped to the
+  // unit disc by L = (M_a M_b)⁻¹. Square (a parallelogram): the octagon of the slopes of its
+  // corners and side midpoints (quad_light_region).
   const glm::dvec3 o(lp.wo_l);
-  auto half_slope = [&](glm::dvec3 w, glm::dvec2* out) {
-    w = glm::normalize(w);
+  auto half_slope = [&](double x, double y, glm::dvec2* out) {
+    const glm::vec3 point = centre + static_cast<float>(x) * a + static_cast<float>(y) * b;
+    const glm::dvec3 w(linearization_point(wo, glm::normalize(point - m_p), wo_source, DirectionSource{point, false}).wi_l);
     if (m_params->is_dielectric()) {
       const auto hv = dielectric_half(o, w, m_params->dielectric_eta);
       if (!hv || hv->reflect != lh->reflect) return false;
@@ -364,59 +387,112 @@ std::optional<GlintBsdf::SphereLightCone> GlintBsdf::sphere_light_cone(glm::vec3
     return true;
   };
   glm::dvec2 a1, b1, a2, b2;
-  if (!half_slope(axis + tan_max * e1, &a1) || !half_slope(axis - tan_max * e1, &b1) ||
-      !half_slope(axis + tan_max * e2, &a2) || !half_slope(axis - tan_max * e2, &b2))
+  if (!half_slope(1, 0, &a1) || !half_slope(-1, 0, &b1) || !half_slope(0, 1, &a2) || !half_slope(0, -1, &b2))
     return std::nullopt;
-  const glm::dmat2 ellipse(0.5 * (a1 - b1), 0.5 * (a2 - b2));
-  if (!(std::abs(glm::determinant(ellipse)) > 1e-14)) return std::nullopt;
+  const glm::dmat2 region(0.5 * (a1 - b1), 0.5 * (a2 - b2));
+  const double det = glm::determinant(region);
+  if (!(std::abs(det) > 1e-14)) return std::nullopt;
+  const double size = std::sqrt(std::abs(det));
+  if (square) return quad_light_region(lp, *lh, half_slope, a1, b1, a2, b2, size);
   const glm::dvec2 centre_shift = 0.25 * (a1 + b1 + a2 + b2) - lh->query.half_slope;
-  // The ellipse only where it is one: the rim's diagonal points must lie within 3% of the
-  // ellipse's size of it (near grazing half vectors, or refraction close to its limit, they
+  // The fit only where it holds: the rim's diagonal points must lie within 3% of the
+  // region's size of it (near grazing half vectors, or refraction close to its limit, they
   // do not; there the point estimate takes over).
-  const double size = std::sqrt(std::abs(glm::determinant(ellipse)));
   for (const glm::dvec2 diagonal : {glm::dvec2(1, 1), glm::dvec2(1, -1), glm::dvec2(-1, 1), glm::dvec2(-1, -1)}) {
     const glm::dvec2 unit = diagonal / std::sqrt(2.0);
-    glm::dvec2 rim;
-    if (!half_slope(axis + tan_max * (unit.x * e1 + unit.y * e2), &rim)) return std::nullopt;
-    const glm::dvec2 fitted = lh->query.half_slope + centre_shift + ellipse * unit;
-    if (!(glm::length(rim - fitted) <= 0.03 * size)) return std::nullopt;
+    glm::dvec2 exact;
+    if (!half_slope(unit.x, unit.y, &exact)) return std::nullopt;
+    const glm::dvec2 fitted = lh->query.half_slope + centre_shift + region * unit;
+    if (!(glm::length(exact - fitted) <= 0.03 * size)) return std::nullopt;
   }
-  // The ellipse's semi-axes: the singular values of M tan θ. A rough lobe must be a few
-  // times narrower than the shortest (eval_sphere_light moves the ellipse by one lobe
-  // sample, whose noise grows with α over the ellipse's size).
-  const glm::dmat2 mtm = glm::transpose(ellipse) * ellipse;
-  const double tr = mtm[0][0] + mtm[1][1], det = glm::determinant(mtm);
-  const double shortest = std::sqrt(std::max(0.0, 0.5 * (tr - std::sqrt(std::max(0.0, tr * tr - 4.0 * det)))));
-  if (!(kSphereLightLobeRatio * std::max(m_params->alpha.x, m_params->alpha.y) <= shortest)) return std::nullopt;
-  SphereLightCone cone;
-  cone.query = lh->query;
-  cone.query.alpha = glm::dvec2(0.0);
-  cone.query.mode = NdfMode::Smooth;
-  cone.query.light_ellipse = glm::inverse(ellipse);
-  cone.query.half_slope += centre_shift;
+  // The ellipse's shorter semi-axis (the smaller singular value of (M_a M_b)): a rough lobe
+  // must be a few times narrower (eval_whole_light moves the region by one lobe sample,
+  // whose noise grows with α over the region's size).
+  const glm::dmat2 mtm = glm::transpose(region) * region;
+  const double tr = mtm[0][0] + mtm[1][1], d2 = glm::determinant(mtm);
+  if (!lobe_fits(std::sqrt(std::max(0.0, 0.5 * (tr - std::sqrt(std::max(0.0, tr * tr - 4.0 * d2)))))))
+    return std::nullopt;
+  WholeLight whole;
+  whole.query = lh->query;
+  whole.query.alpha = glm::dvec2(0.0);
+  whole.query.mode = NdfMode::Smooth;
+  whole.query.light_ellipse = glm::inverse(region);
+  whole.query.half_slope += centre_shift;
+  whole.pass = whole_light_pass(lp, *lh);
+  return whole;
+}
+
+template <class HalfSlope>
+std::optional<GlintBsdf::WholeLight> GlintBsdf::quad_light_region(const LinearizationPoint& lp,
+                                                                  const LinearizedHalf& lh, HalfSlope&& half_slope,
+                                                                  glm::dvec2 right, glm::dvec2 left, glm::dvec2 top,
+                                                                  glm::dvec2 bottom, double size) const {
+  // The square's sides map to curves: the region is the octagon of the images of its
+  // corners and side midpoints, in order around it, star-shaped about the centre's image,
+  // each of its edges passing within 3% of the region's size of the image of its own
+  // midpoint (else the point estimate takes over).
+  constexpr int n = 8;
+  static_assert(n <= NdfQuery::kMaxLightPolygon);
+  const glm::dvec2 at[n] = {{-1, -1}, {0, -1}, {1, -1}, {1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}};
+  glm::dvec2 vertex[n];
+  for (int k = 0; k < n; ++k) {
+    if (at[k] == glm::dvec2(0, -1)) vertex[k] = bottom;
+    else if (at[k] == glm::dvec2(1, 0)) vertex[k] = right;
+    else if (at[k] == glm::dvec2(0, 1)) vertex[k] = top;
+    else if (at[k] == glm::dvec2(-1, 0)) vertex[k] = left;
+    else if (!half_slope(at[k].x, at[k].y, &vertex[k])) return std::nullopt;
+  }
+  const glm::dvec2 centre_slope = lh.query.half_slope;
+  double turn = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const glm::dvec2 p = vertex[k], q = vertex[(k + 1) % n];
+    const glm::dvec2 mid_at = 0.5 * (at[k] + at[(k + 1) % n]);
+    glm::dvec2 mid;
+    if (!half_slope(mid_at.x, mid_at.y, &mid)) return std::nullopt;
+    if (!(glm::length(mid - 0.5 * (p + q)) <= 0.03 * size)) return std::nullopt;
+    const glm::dvec2 u = p - centre_slope, v = q - centre_slope;
+    const double cross = u.x * v.y - u.y * v.x;
+    if (cross == 0.0 || (turn != 0.0 && cross * turn < 0.0)) return std::nullopt;  // not star-shaped
+    turn = cross;
+  }
+  // The inner radius: the smaller of the half distances between opposite sides' midpoints.
+  if (!lobe_fits(0.5 * std::min(glm::length(right - left), glm::length(top - bottom)))) return std::nullopt;
+  WholeLight whole;
+  whole.query = lh.query;
+  whole.query.alpha = glm::dvec2(0.0);
+  whole.query.mode = NdfMode::Smooth;
+  whole.query.light_polygon_count = n;
+  for (int k = 0; k < n; ++k) whole.query.light_polygon[k] = lh.query.half_slope - vertex[k];
+  whole.pass = whole_light_pass(lp, lh);
+  return whole;
+}
+
+bool GlintBsdf::lobe_fits(double inner_radius) const {
+  return kWholeLightLobeRatio * std::max(m_params->alpha.x, m_params->alpha.y) <= inner_radius;
+}
+
+glm::vec3 GlintBsdf::whole_light_pass(const LinearizationPoint& lp, const LinearizedHalf& lh) const {
   // What a covered point passes on of the light's radiance: BSDF sampling's weight at the
-  // axis's half vector, G |wo·h| / (|cos θo| cos θh) times the Fresnel term (reflection) or
-  // its complement and the radiance factor 1/etap² (refraction).
-  const glm::dvec3 h = lh->h;
+  // half vector towards the light's centre, G |wo·h| / (|cos θo| cos θh), times the Fresnel
+  // term (reflection) or its complement and the radiance factor 1/etap² (refraction).
+  const glm::dvec3 o(lp.wo_l), h = lh.h;
   const double wo_h = glm::dot(o, h);
   const double weight = masking(lp.wo_l, lp.wi_l) * std::abs(wo_h) / (std::abs(o.z) * h.z);
   if (m_params->is_dielectric()) {
     const double F = fresnel_dielectric(static_cast<float>(wo_h), m_params->dielectric_eta);
-    cone.pass = glm::vec3(static_cast<float>(lh->reflect ? F * weight : (1.0 - F) * weight / sqr(double(lh->etap))));
-  } else {
-    cone.pass = fresnel_conductor(static_cast<float>(wo_h), m_params->eta, m_params->k) * static_cast<float>(weight);
+    return glm::vec3(static_cast<float>(lh.reflect ? F * weight : (1.0 - F) * weight / sqr(double(lh.etap))));
   }
-  return cone;
+  return fresnel_conductor(static_cast<float>(wo_h), m_params->eta, m_params->k) * static_cast<float>(weight);
 }
 
-GlintEval GlintBsdf::eval_sphere_light(const SphereLightCone& cone, glm::dvec2 lobe_u) const {
-  NdfQuery q = cone.query;
+GlintEval GlintBsdf::eval_whole_light(const WholeLight& whole, glm::dvec2 lobe_u) const {
+  NdfQuery q = whole.query;
   // A rough map: a microfacet of slope n~ + s, s ~ P (the translated lobe), reaches the
-  // cone when h~ − s − n~ lies in the ellipse: with one s for the whole query, the fraction
-  // is unbiased for the rough one (E_s of the smooth fraction of the moved ellipse).
+  // light when h~ − s − n~ lies in its region: with one s for the whole query, the fraction
+  // is unbiased for the rough one (E_s of the smooth fraction of the moved region).
   if (m_params->alpha.x > 0.0 && m_params->alpha.y > 0.0) q.half_slope -= sample_ggx_slope(lobe_u, m_params->alpha);
   const NdfResult r = linearized_ndf(q);
-  return GlintEval{cone.pass * static_cast<float>(r.value), cone.pass * static_cast<float>(r.deterministic)};
+  return GlintEval{whole.pass * static_cast<float>(r.value), whole.pass * static_cast<float>(r.deterministic)};
 }
 
 GlintEval GlintBsdf::eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const {

@@ -260,6 +260,46 @@ float SpotLight::falloff(float cos_theta) const {
 
 // ---- construction ------------------------------------------------------------------------
 
+namespace {
+
+// Two triangles sharing a diagonal whose midpoint is the other diagonal's, facing the same
+// way: a parallelogram (AreaLight::parallelogram), within a relative 1e-5.
+void set_parallelogram(AreaLight* l) {
+  const TriangleMesh& m = *l->mesh;
+  if (m.triangle_count() != 2) return;
+  const uint32_t* t0 = &m.indices[0];
+  const uint32_t* t1 = &m.indices[3];
+  uint32_t shared[2], own[2];
+  int ns = 0, no = 0;
+  for (int k = 0; k < 3; ++k) {
+    const bool in_t1 = t0[k] == t1[0] || t0[k] == t1[1] || t0[k] == t1[2];
+    if (in_t1 && ns < 2) shared[ns++] = t0[k];
+    else if (!in_t1) own[no++] = t0[k];
+  }
+  if (ns != 2 || no != 1) return;
+  for (int k = 0; k < 3; ++k)
+    if (t1[k] != shared[0] && t1[k] != shared[1]) own[no++] = t1[k];
+  if (no != 2) return;
+  const glm::dvec3 d0(m.positions[shared[0]]), d1(m.positions[shared[1]]);
+  const glm::dvec3 o0(m.positions[own[0]]), o1(m.positions[own[1]]);
+  const glm::dvec3 c = 0.5 * (d0 + d1);
+  const double size = glm::length(d0 - d1);
+  if (!(size > 0.0) || glm::length(0.5 * (o0 + o1) - c) > 1e-5 * size) return;
+  const auto [p0, p1, p2] = triangle(m, 0);
+  const auto [q0, q1, q2] = triangle(m, 1);
+  const glm::dvec3 n0 = glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0));
+  const glm::dvec3 n1 = glm::cross(glm::dvec3(q1 - q0), glm::dvec3(q2 - q0));
+  if (!(glm::dot(n0, n1) > 0.0)) return;
+  // Corners c ± a ± b: d0 = c + a + b, o0 = c + a − b.
+  l->parallelogram = true;
+  l->parallelogram_centre = glm::vec3(c);
+  l->parallelogram_a = glm::vec3(0.5 * (d0 + o0) - c);
+  l->parallelogram_b = glm::vec3(0.5 * (d0 - o0));
+  l->parallelogram_normal = glm::vec3(glm::normalize(n0));
+}
+
+}  // namespace
+
 AreaLight make_area_light(const TriangleMesh* mesh, uint32_t mesh_id, glm::vec3 radiance) {
   if (!mesh) throw Error("area light: no mesh");
   const std::string name = "area light on mesh '" + mesh->name + "'";
@@ -285,6 +325,7 @@ AreaLight make_area_light(const TriangleMesh* mesh, uint32_t mesh_id, glm::vec3 
   l.radiance = radiance;
   l.triangle_areas = AliasTable(areas);
   l.total_area = static_cast<float>(total);
+  set_parallelogram(&l);
   return l;
 }
 

@@ -15,11 +15,16 @@ glm::vec3 GlintNee::direct(const Scene& scene, const SurfaceInteraction& si, con
   });
 }
 
-std::optional<GlintBsdf::SphereLightCone> GlintNee::sphere_cone(const GlintBsdf& glint, glm::vec3 wo,
-                                                                glm::vec3 wo_source, const Light& light) {
+std::optional<GlintBsdf::WholeLight> GlintNee::whole_light(const GlintBsdf& glint, glm::vec3 wo, glm::vec3 wo_source,
+                                                           const Light& light) {
   const AreaLight* area = std::get_if<AreaLight>(&light);
-  if (!area || !area->sphere) return std::nullopt;
-  return glint.sphere_light_cone(wo, DirectionSource{wo_source, false}, area->sphere_centre, area->sphere_radius);
+  if (!area) return std::nullopt;
+  const DirectionSource from{wo_source, false};
+  if (area->sphere) return glint.sphere_light_region(wo, from, area->sphere_centre, area->sphere_radius);
+  if (area->parallelogram)
+    return glint.parallelogram_light_region(wo, from, area->parallelogram_centre, area->parallelogram_a,
+                                            area->parallelogram_b, area->parallelogram_normal);
+  return std::nullopt;
 }
 
 GlintNee::ProxyShare GlintNee::proxy_share(float pdf_light, float pdf_proxy) const {
@@ -67,12 +72,12 @@ glm::vec3 GlintNee::shade_glint(const Scene& scene, const SurfaceInteraction& si
   const GlintBsdf& glint = *bsdf.glint;
   const Share how = share(glint, ls);
   if (how == Share::BsdfAlone) return glm::vec3(0.0f);
-  if (const std::optional<GlintBsdf::SphereLightCone> cone = sphere_cone(glint, si.wo, prev.p, light)) {
-    // The whole sphere light at once (GlintBsdf::eval_sphere_light), its visibility from the
-    // light point ls.
+  if (const std::optional<GlintBsdf::WholeLight> whole = whole_light(glint, si.wo, prev.p, light)) {
+    // The whole light at once (GlintBsdf::eval_whole_light), its visibility from the light
+    // point ls.
     const glm::vec2 lobe_u = sampler.next2d();
     sampler.next1d();  // the residual's third uniform, unused: keep the sample streams aligned
-    const glm::vec3 f = glint.eval_sphere_light(*cone, glm::dvec2(lobe_u)).f * glint.linearized_weight();
+    const glm::vec3 f = glint.eval_whole_light(*whole, glm::dvec2(lobe_u)).f * glint.linearized_weight();
     if (f.x <= 0.0f && f.y <= 0.0f && f.z <= 0.0f) return glm::vec3(0.0f);
     ++*rays;
     if (!light_visible(scene, si.p, si.ng, ls)) return glm::vec3(0.0f);
@@ -98,7 +103,7 @@ float GlintNee::light_weight(const Scene& scene, const SurfaceInteraction& si, c
   if (!bsdf.glint) return m_standard.light_weight(scene, si, bsdf, prev, light_index, ls);
   const GlintBsdf& glint = *bsdf.glint;
   const float pmf = StandardNee::selection_pmf(scene, static_cast<size_t>(light_index));
-  if (sphere_cone(glint, si.wo, prev.p, scene.lights()[static_cast<size_t>(light_index)])) return 1.0f;
+  if (whole_light(glint, si.wo, prev.p, scene.lights()[static_cast<size_t>(light_index)])) return 1.0f;
   switch (share(glint, ls)) {
     case Share::LightAlone: return 1.0f;
     case Share::BsdfAlone: return 0.0f;
@@ -118,7 +123,7 @@ float GlintNee::emission_weight(const Scene& scene, const PrevVertex& prev, int 
     const Light& light = scene.lights()[static_cast<size_t>(light_index)];
     const bool infinite = light_is_infinite(light);
     if (glint->bsdf_alone(infinite)) return 1.0f;
-    if (sphere_cone(*glint, prev.wo, prev.p_before, light)) return 0.0f;
+    if (whole_light(*glint, prev.wo, prev.p_before, light)) return 0.0f;
     if (glint->light_alone(infinite)) return 0.0f;
     if (infinite) {
       const float pdf_light = StandardNee::selection_pmf(scene, static_cast<size_t>(light_index)) *

@@ -5,6 +5,8 @@
 #include "support/estimate.h"
 #include "support/render.h"
 
+#include <glint/transport/glint_nee.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -306,9 +308,9 @@ TEST(Glints, SmoothGlintsConvergeToGlintsOff) {
                "smooth glints on vs off");
 }
 
-// Whether the glint BSDF at the view's centre takes the scene's first light (a sphere) whole
-// (GlintBsdf::sphere_light_cone), as the renderer's first hit there would.
-bool centre_takes_sphere_light_whole(const Scene& scene) {
+// Whether the glint BSDF at the view's centre takes the scene's first light whole
+// (GlintNee::whole_light), as the renderer's first hit there would.
+bool centre_takes_light_whole(const Scene& scene) {
   PixelSample pixel;
   pixel.filter_sigma = 0.5f;
   pixel.filter_radius = 2.0f;
@@ -316,11 +318,8 @@ bool centre_takes_sphere_light_whole(const Scene& scene) {
   SurfaceInteraction si;
   if (!scene.intersect(pixel.centre, &si)) return false;
   const ShadingBsdf bsdf = scene.material_of(si.mesh_id).at(si, glm::vec2(0.5f), &pixel);
-  const AreaLight* light = std::get_if<AreaLight>(&scene.lights()[0]);
-  if (!bsdf.glint || !light || !light->sphere) return false;
-  return bsdf.glint
-      ->sphere_light_cone(si.wo, DirectionSource{pixel.centre.ray.o, false}, light->sphere_centre, light->sphere_radius)
-      .has_value();
+  if (!bsdf.glint) return false;
+  return GlintNee::whole_light(*bsdf.glint, si.wo, pixel.centre.ray.o, scene.lights()[0]).has_value();
 }
 
 // A sphere light taken whole through a rough map (the ellipse moved by one lobe sample per
@@ -329,10 +328,29 @@ bool centre_takes_sphere_light_whole(const Scene& scene) {
 TEST(Glints, RoughGlintsUnderASphereLightTakenWholeConvergeToGlintsOff) {
   const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2", 0.005));
   const auto on = load(xml, true);
-  EXPECT_TRUE(centre_takes_sphere_light_whole(*on));
-  EXPECT_FALSE(centre_takes_sphere_light_whole(*load(plate_scene(glint_bsdf("bumps:128:seed=2", 0.05)), true)));
+  EXPECT_TRUE(centre_takes_light_whole(*on));
+  EXPECT_FALSE(centre_takes_light_whole(*load(plate_scene(glint_bsdf("bumps:128:seed=2", 0.05)), true)));
   expect_agree(block_stats(*on, 16, 8, 2100), block_stats(*load(xml, false), 16, 64, 2200),
                "rough glints, sphere light whole, on vs off");
+}
+
+// A rectangle light (0.5 × 0.5, where the sphere was, facing the plate's centre) taken whole,
+// smooth and rough.
+TEST(Glints, GlintsUnderARectangleLightTakenWholeConvergeToGlintsOff) {
+  const std::string panel =
+      "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"0.25\"/><rotate x=\"1\" "
+      "angle=\"47.7\"/><translate y=\"2.2\" z=\"-2\"/></transform><emitter type=\"area\"><rgb "
+      "name=\"radiance\" value=\"30\"/></emitter></shape>\n";
+  for (double alpha : {0.0, 0.005}) {
+    const std::string xml = scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"
+                                      "<rotate x=\"1\" angle=\"-90\"/></transform>" +
+                                          glint_bsdf("bumps:128:seed=2", alpha) + "</shape>\n" + panel,
+                                      "0, 3, 3", "0, 0, 0", kRes, kRes, 30.0, 2, "gaussian");
+    const auto on = load(xml, true);
+    EXPECT_TRUE(centre_takes_light_whole(*on)) << "alpha " << alpha;
+    expect_agree(block_stats(*on, 16, 8, 2500), block_stats(*load(xml, false), 16, 64, 2600),
+                 "glints under a rectangle light taken whole, alpha " + std::to_string(alpha) + ", on vs off");
+  }
 }
 
 // Large footprints (tiling 12: ~50 texels per pixel, lattice stride ~17): the subsampled
@@ -391,7 +409,7 @@ TEST(GlintDielectric, RoughGlintsConvergeToGlintsOff) {
 
 TEST(GlintDielectric, RoughGlintsUnderSphereLightsTakenWholeConvergeToGlintsOff) {
   const std::string xml = glass_scene(glint_glass("bumps:128:seed=2", 0.005));
-  EXPECT_TRUE(centre_takes_sphere_light_whole(*load(xml, true)));
+  EXPECT_TRUE(centre_takes_light_whole(*load(xml, true)));
   expect_agree(block_stats(*load(xml, true), 16, 8, 2300), block_stats(*load(xml, false), 16, 64, 2400),
                "rough glint glass, sphere lights whole, on vs off");
 }

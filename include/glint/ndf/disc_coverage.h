@@ -1,7 +1,7 @@
-// glint/ndf/disc_coverage.h — the area of a triangle inside the unit disc: what a smooth
-// normal map's texel triangle contributes to the fraction of a footprint that sees an area
-// light (NdfQuery::light_ellipse), once the light's ellipse of half-vector slopes is mapped to
-// the unit disc.
+// glint/ndf/disc_coverage.h — the area of a triangle inside the unit disc or a convex
+// polygon: what a smooth normal map's texel triangle contributes to the fraction of a
+// footprint that sees an area light (NdfQuery::light_ellipse, light_polygon), the light's
+// region of half-vector slopes being an ellipse (mapped to the unit disc) or a polygon.
 #pragma once
 
 #include <glint/core/math.h>
@@ -17,5 +17,15 @@ double triangle_unit_disc_area(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c);
 // thin to have an area (a flat facet of the map, whose slopes are all alike) whether its
 // centroid is inside (the limit of the fraction as the triangle shrinks to a point).
 double triangle_unit_disc_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c);
+
+// The area of triangle (a, b, c) inside the convex polygon q[0..n) (n ≤ 8, either
+// orientation): the triangle clipped by the polygon's sides (Sutherland–Hodgman), its area
+// by the shoelace formula; and the fraction of the triangle that is, with the same
+// point-sized triangles' rule as the disc's.
+double triangle_convex_polygon_area(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n);
+double triangle_convex_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n);
+// The fraction of the triangle inside the polygon q[0..n) that is star-shaped about the
+// origin (every fan triangle (0, q_k, q_k+1) turning the same way): the sum over the fan.
+double triangle_star_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n);
 
 }  // namespace glint

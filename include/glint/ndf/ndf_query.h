@@ -44,6 +44,13 @@ struct NdfQuery {
   // [0, 1], in place of the density at one h~ (whose integral over the ellipse it is, exactly
   // where h~ is linear over the light). All zeros: the point query.
   glm::dmat2 light_ellipse{0.0};
+  // Or a polygon star-shaped about 0 (a parallelogram light's region; light_polygon_count
+  // ≥ 3 selects it): its vertices, in the slope triangles' coordinates s = h~ − n~ (so h~_c,
+  // the slope towards the light's centre, minus the light's half-vector slopes), in place
+  // of the ellipse.
+  static constexpr int kMaxLightPolygon = 8;
+  int light_polygon_count = 0;
+  glm::dvec2 light_polygon[kMaxLightPolygon]{};
 };
 
 struct NdfStats {

@@ -119,37 +119,44 @@ class GlintBsdf {
   // or more). So f depends on the hit for a finite light; f cos θi / d² at the hit does not.
   GlintEval eval_linearized(glm::vec3 wo, glm::vec3 wi, const DirectionSource& wo_source,
                             const DirectionSource& wi_source, glm::dvec3 residual_u) const;
-  // A sphere light of that centre and radius, whole: the share of the light's radiance the
+  // A sphere light (centre, radius) or a parallelogram one (points c + u a + v b, u, v ∈
+  // [−1, 1], emitting towards `normal`), whole: the share of the light's radiance the
   // footprint passes on towards wo — the fraction of the footprint whose facets send wo into
-  // the light's cone (NdfQuery::light_ellipse), times BSDF sampling's weight
-  // G |wo·h| F / (|cos θo| cos θh) at the cone axis's half vector h (dielectric: reflection
-  // F, refraction (1 − F)/etap²). The light estimate L = Le · that (× linearized_weight(),
-  // × the visibility of one point of the light) then has no light-sampling noise, and none
-  // of the heavy tail point samples have where the smooth Jacobian is unbounded (at the
-  // map's caustic folds). A rough map's lobe moves the ellipse by one slope sample s ~ P
-  // (lobe_u): unbiased, and nearly noiseless while the lobe is narrower than the ellipse.
-  // Approximations, besides eval_linearized's linearized h~: the cone's slope image is an
-  // ellipse (fitted through the rim to second order; only cones up to kMaxSphereLightSin,
-  // with the rim's diagonals checked), the weight is the axis's, and a partly occluded
-  // light is taken as wholly visible or not by one point.
-  // sphere_light_cone: nullopt where this does not apply — a point inside or near the light,
-  // no half vector, a cone whose slope image is no ellipse, or a lobe not much narrower than
-  // the ellipse (kSphereLightLobeRatio), where point samples of the light do better. A function of
-  // the hit, wo's source and the light only: the light-transport strategy asks it on both
-  // sides of MIS.
-  struct SphereLightCone {
-    NdfQuery query;  // smooth, with h~_c, ∂h~/∂u and the ellipse
+  // the light (NdfQuery::light_ellipse: the light's region of half-vector slopes, an ellipse
+  // or a parallelogram), times BSDF sampling's weight G |wo·h| F / (|cos θo| cos θh) at the
+  // half vector h towards the light's centre (dielectric: reflection F, refraction
+  // (1 − F)/etap²). The light estimate L = Le · that (× linearized_weight(), × the
+  // visibility of one point of the light) then has no light-sampling noise, and none of the
+  // heavy tail point samples have where the smooth Jacobian is unbounded (at the map's
+  // caustic folds). A rough map's lobe moves the region by one slope sample s ~ P (lobe_u):
+  // unbiased, and nearly noiseless while the lobe is much narrower than the region.
+  // Approximations, besides eval_linearized's linearized h~: the region's shape (fitted to
+  // second order through the light's axis points, checked at its diagonals), the weight
+  // taken at the centre, and a partly occluded light taken as wholly visible or not by one
+  // point.
+  // *_light_region: nullopt where this does not apply — a point inside, near or behind the
+  // light, a light wider than kMaxWholeLightSin, no half vector, a region the fit does not
+  // hold for, or a lobe not much narrower than the region (kWholeLightLobeRatio), where
+  // point samples of the light do better. A function of the hit, wo's source and the light
+  // only: the light-transport strategy asks it on both sides of MIS.
+  struct WholeLight {
+    NdfQuery query;  // smooth, with h~_c, ∂h~/∂u and the region
     glm::vec3 pass{0.0f};
   };
-  std::optional<SphereLightCone> sphere_light_cone(glm::vec3 wo, const DirectionSource& wo_source, glm::vec3 centre,
-                                                   float radius) const;
-  GlintEval eval_sphere_light(const SphereLightCone& cone, glm::dvec2 lobe_u) const;
-  static constexpr double kMaxSphereLightSin = 0.2;
-  // A rough lobe's max α times this must fit in the ellipse's shorter semi-axis: at a
-  // ratio of ~1.5 the moved ellipse was noisier than point samples of the light (brushed
-  // copper, 0.018 rad, α 0.005: noise 0.50 → 0.83), at ~5 it halved their noise (0.05 rad,
+  std::optional<WholeLight> sphere_light_region(glm::vec3 wo, const DirectionSource& wo_source, glm::vec3 centre,
+                                                float radius) const;
+  std::optional<WholeLight> parallelogram_light_region(glm::vec3 wo, const DirectionSource& wo_source,
+                                                       glm::vec3 centre, glm::vec3 a, glm::vec3 b,
+                                                       glm::vec3 normal) const;
+  GlintEval eval_whole_light(const WholeLight& whole, glm::dvec2 lobe_u) const;
+  // The light's half-width over its distance (a sphere's sin θ; a parallelogram's longest
+  // half-side) up to which it is taken whole.
+  static constexpr double kMaxWholeLightSin = 0.2;
+  // A rough lobe's max α times this must fit in the region's inner radius: at a ratio of
+  // ~1.5 the moved region was noisier than point samples of the light (brushed copper,
+  // 0.018 rad, α 0.005: noise 0.50 → 0.83), at ~5 it halved their noise (0.05 rad,
   // α 0.005: 1.30 → 0.65; docs/results.md, "Sphere lights taken whole").
-  static constexpr double kSphereLightLobeRatio = 4.0;
+  static constexpr double kWholeLightLobeRatio = 4.0;
   // f at fixed h (no linearization): consistent with sample() and pdf().
   GlintEval eval(glm::vec3 wo, glm::vec3 wi, glm::dvec3 residual_u) const;
   // Density of sample() in solid angle of wi, from the deterministic part of P̄ at fixed h
@@ -278,6 +285,16 @@ class GlintBsdf {
     bool reflect = true;
   };
   std::optional<LinearizedHalf> linearized_half(const LinearizationPoint& lp) const;
+  // The region of the light c + x a + y b, (x, y) in the unit disc (square: the square
+  // [−1, 1]², quad_light_region), the lobe's fit in it, and what a covered point passes on.
+  std::optional<WholeLight> light_region(glm::vec3 wo, const DirectionSource& wo_source, glm::vec3 centre,
+                                         glm::vec3 a, glm::vec3 b, bool square) const;
+  template <class HalfSlope>
+  std::optional<WholeLight> quad_light_region(const LinearizationPoint& lp, const LinearizedHalf& lh,
+                                              HalfSlope&& half_slope, glm::dvec2 right, glm::dvec2 left,
+                                              glm::dvec2 top, glm::dvec2 bottom, double size) const;
+  bool lobe_fits(double inner_radius) const;
+  glm::vec3 whole_light_pass(const LinearizationPoint& lp, const LinearizedHalf& lh) const;
   GlintEval eval_dielectric(glm::vec3 wo_l, glm::vec3 wi_l, glm::dvec3 residual_u) const;
   std::optional<BsdfSample> sample_dielectric(glm::vec3 wo_l, const double u[5], double u_lobe) const;
   std::optional<BsdfSample> sample_pixel(const double u[5]) const;  // see samples_pixel()

@@ -97,6 +97,12 @@ struct AreaLight {
   // Cone sampling from outside only sees the outer side, so an inward-emitting sphere gives
   // nullopt (and pdf 0) from outside; from inside both cases use area sampling.
   bool sphere_outward = true;
+  // A parallelogram (two triangles sharing a diagonal, as Mitsuba's rectangle): its points
+  // c + u a + v b, u, v ∈ [−1, 1], and the unit normal of its emitting side. Set by
+  // make_area_light.
+  bool parallelogram = false;
+  glm::vec3 parallelogram_centre{0.0f}, parallelogram_a{0.0f}, parallelogram_b{0.0f};
+  glm::vec3 parallelogram_normal{0.0f, 0.0f, 1.0f};
 };
 // Builds the area distribution. Throws glint::Error if the mesh is null, has an index out
 // of range, has zero (or non-finite) area, or the radiance is negative or not finite.

@@ -5,8 +5,8 @@
 //
 // Which technique takes which emitter at a glint vertex (GlintBsdf::light_alone):
 //  * delta lights: light sampling, linearized;
-//  * sphere lights up to sin θ = 0.2, 4× wider than the lobe: light sampling alone, the whole cone
-//    at once (GlintBsdf::eval_sphere_light), whatever the base;
+//  * sphere and parallelogram lights up to sin θ = 0.2, 4× wider than the lobe: light
+//    sampling alone, the whole light at once (GlintBsdf::eval_whole_light), whatever the base;
 //  * smooth glints: other finite emitters by light sampling alone (linearized), infinite
 //    ones by BSDF sampling alone (their fixed-h density is a Dirac peak on flat facets);
 //  * rough conductors: finite emitters by light sampling alone (linearized: the footprint
@@ -43,6 +43,11 @@ class GlintNee {
   float light_weight(const Scene& scene, const SurfaceInteraction& si, const ShadingBsdf& bsdf,
                      const PrevVertex& prev, int light_index, const LightSample& ls) const;
 
+  // The light `light` (a sphere or a parallelogram) taken whole at a glint vertex whose wo
+  // comes from wo_source (GlintBsdf::*_light_region): by light sampling alone, whatever the
+  // share of its samples (below).
+  static std::optional<GlintBsdf::WholeLight> whole_light(const GlintBsdf& glint, glm::vec3 wo,
+                                                          glm::vec3 wo_source, const Light& light);
  private:
   // How much more a light sample's NDF query costs than a BSDF sample from the footprint
   // (which needs none): light sampling's evaluation probability (see above).
@@ -57,10 +62,6 @@ class GlintNee {
                                float pmf) const {
     return proxy_share(pmf * ls.pdf, glint.pdf_mis_proxy(si.wo, ls.wi));
   }
-  // The sphere light `light` taken whole at a glint vertex whose wo comes from wo_source
-  // (GlintBsdf::sphere_light_cone): by light sampling alone, whatever the share below.
-  static std::optional<GlintBsdf::SphereLightCone> sphere_cone(const GlintBsdf& glint, glm::vec3 wo,
-                                                               glm::vec3 wo_source, const Light& light);
   // Which techniques take the light sample ls at this vertex (see above).
   enum class Share { LightAlone, BsdfAlone, ProxyMis, QueryMis };
   Share share(const GlintBsdf& glint, const LightSample& ls) const;
