@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace glint {
 namespace {
@@ -68,8 +69,11 @@ double triangle_convex_polygon_area(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, co
   for (int k = 0; k < n; ++k) orientation += q[k].x * q[(k + 1) % n].y - q[k].y * q[(k + 1) % n].x;
   if (orientation == 0.0) return 0.0;
   const double sign = orientation > 0.0 ? 1.0 : -1.0;
-  // A triangle clipped by n ≤ 8 half-planes has at most 3 + n vertices.
-  glm::dvec2 poly[12] = {a, b, c}, next[12];
+  // A triangle clipped by n ≤ 8 half-planes has at most 3 + n vertices (two buffers, swapped).
+  glm::dvec2 buffers[2][12];
+  buffers[0][0] = a, buffers[0][1] = b, buffers[0][2] = c;
+  glm::dvec2* poly = buffers[0];
+  glm::dvec2* next = buffers[1];
   int m = 3;
   for (int side = 0; side < n && m > 0; ++side) {
     const glm::dvec2 p0 = q[side], d = q[(side + 1) % n] - p0;
@@ -82,7 +86,7 @@ double triangle_convex_polygon_area(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, co
       if ((dp >= 0.0) != (dr >= 0.0)) next[k2++] = p + (r - p) * (dp / (dp - dr));
     }
     m = k2;
-    for (int k = 0; k < m; ++k) poly[k] = next[k];
+    std::swap(poly, next);
   }
   double twice = 0.0;
   for (int k = 0; k < m; ++k) twice += poly[k].x * poly[(k + 1) % m].y - poly[k].y * poly[(k + 1) % m].x;
@@ -110,17 +114,32 @@ double triangle_convex_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c
 }
 
 double triangle_star_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n) {
-  double covered = 0.0, fraction_of_point = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const glm::dvec2 fan[3] = {glm::dvec2(0.0), q[k], q[(k + 1) % n]};
-    covered += triangle_convex_polygon_area(a, b, c, fan, 3);
-    fraction_of_point = std::max(fraction_of_point, triangle_convex_polygon_fraction(a, b, c, fan, 3));
-  }
+  const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
   glm::dvec2 lo = q[0], hi = q[0];
   for (int k = 1; k < n; ++k) lo = glm::min(lo, q[k]), hi = glm::max(hi, q[k]);
-  const double scale2 = std::max(1e-300, (hi.x - lo.x) * (hi.y - lo.y));
-  const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-  if (!(area > 1e-10 * scale2)) return fraction_of_point;  // a point: inside one fan triangle or none
+  const bool point = !(area > 1e-10 * std::max(1e-300, (hi.x - lo.x) * (hi.y - lo.y)));
+  const glm::dvec2 t_lo = glm::min(glm::min(a, b), c), t_hi = glm::max(glm::max(a, b), c);
+  double covered = 0.0;
+  for (int k = 0; k < n; ++k) {
+    // The fan triangle (0, q_k, q_k+1), counter-clockwise.
+    glm::dvec2 u = q[k], v = q[(k + 1) % n];
+    if (u.x * v.y - u.y * v.x < 0.0) std::swap(u, v);
+    const glm::dvec2 f_lo = glm::min(glm::min(u, v), glm::dvec2(0.0)), f_hi = glm::max(glm::max(u, v), glm::dvec2(0.0));
+    if (t_lo.x > f_hi.x || t_lo.y > f_hi.y || t_hi.x < f_lo.x || t_hi.y < f_lo.y) continue;
+    auto inside = [&](glm::dvec2 p) {
+      return (u.x * p.y - u.y * p.x) >= 0.0 && ((v.x - u.x) * (p.y - u.y) - (v.y - u.y) * (p.x - u.x)) >= 0.0 &&
+             (p.x * v.y - p.y * v.x) >= 0.0;
+    };
+    if (point) {
+      if (inside((a + b + c) / 3.0)) return 1.0;
+      continue;
+    }
+    // Wholly inside one fan triangle (the usual case: texel triangles are small): all of it.
+    if (inside(a) && inside(b) && inside(c)) return 1.0;
+    const glm::dvec2 fan[3] = {glm::dvec2(0.0), u, v};
+    covered += triangle_convex_polygon_area(a, b, c, fan, 3);
+  }
+  if (point) return 0.0;
   return std::clamp(covered / area, 0.0, 1.0);
 }
 
