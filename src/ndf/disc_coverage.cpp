@@ -93,26 +93,6 @@ double triangle_convex_polygon_area(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, co
   return 0.5 * std::abs(twice);
 }
 
-double triangle_convex_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n) {
-  // The point test, and the region's scale for the point-sized rule: its bounding box.
-  glm::dvec2 lo = q[0], hi = q[0];
-  for (int k = 1; k < n; ++k) lo = glm::min(lo, q[k]), hi = glm::max(hi, q[k]);
-  const double scale2 = std::max(1e-300, (hi.x - lo.x) * (hi.y - lo.y));
-  double orientation = 0.0;
-  for (int k = 0; k < n; ++k) orientation += q[k].x * q[(k + 1) % n].y - q[k].y * q[(k + 1) % n].x;
-  const double sign = orientation > 0.0 ? 1.0 : -1.0;
-  auto inside = [&](glm::dvec2 p) {
-    for (int k = 0; k < n; ++k) {
-      const glm::dvec2 d = q[(k + 1) % n] - q[k];
-      if (sign * (d.x * (p.y - q[k].y) - d.y * (p.x - q[k].x)) < 0.0) return false;
-    }
-    return true;
-  };
-  const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-  if (!(area > 1e-10 * scale2)) return inside((a + b + c) / 3.0) ? 1.0 : 0.0;
-  return std::clamp(triangle_convex_polygon_area(a, b, c, q, n) / area, 0.0, 1.0);
-}
-
 double triangle_star_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n) {
   const double area = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
   glm::dvec2 lo = q[0], hi = q[0];

@@ -278,36 +278,33 @@ glm::vec3 GlintBsdf::prefactor(glm::vec3 wo_l, glm::vec3 wi_l, glm::vec3 h_l) co
   return fresnel_masking(wo_l, wi_l, glm::dot(wo_l, h_l)) / (4.0f * wo_l.z * wi_l.z * c2 * c2);
 }
 
+std::optional<DielectricHalf> GlintBsdf::half_vector(glm::dvec3 o, glm::dvec3 i) const {
+  if (m_params->is_dielectric()) return dielectric_half(o, i, m_params->dielectric_eta);
+  // The conductor's (wo + wi)/|wo + wi|, both above the surface (sign = etap = 1, reflect).
+  if (o.z <= 0.0 || i.z <= 0.0) return std::nullopt;
+  DielectricHalf hv;
+  hv.len = glm::length(o + i);
+  if (!(hv.len > 1e-12)) return std::nullopt;
+  hv.h = (o + i) / hv.len;
+  if (hv.h.z <= 0.0) return std::nullopt;
+  return hv;
+}
+
 std::optional<GlintBsdf::LinearizedHalf> GlintBsdf::linearized_half(const LinearizationPoint& lp) const {
   const glm::dvec3 o(lp.wo_l), i(lp.wi_l);
+  const std::optional<DielectricHalf> hv = half_vector(o, i);
+  if (!hv) return std::nullopt;
   LinearizedHalf lh;
+  lh.half = *hv;
   lh.query = m_query;
   // h = sign (wo + etap wi)/|wo + etap wi| (the conductor: sign = etap = 1), so Eq. 24 reads
   // ∂h = sign (I − h hᵀ)(∂wo + etap ∂wi)/|wo + etap wi|, with ∂w/∂p from each source point.
-  double sign = 1.0, len = 0.0, etap = 1.0;
-  if (m_params->is_dielectric()) {
-    const auto hv = dielectric_half(o, i, m_params->dielectric_eta);
-    if (!hv) return std::nullopt;
-    lh.h = hv->h;
-    lh.etap = hv->etap;
-    lh.reflect = hv->reflect;
-    sign = hv->sign;
-    len = hv->len;
-    etap = hv->etap;
-  } else {
-    if (lp.wo_l.z <= 0.0f || lp.wi_l.z <= 0.0f) return std::nullopt;
-    const glm::dvec3 sum = o + i;
-    len = glm::length(sum);
-    if (!(len > 1e-12)) return std::nullopt;
-    lh.h = sum / len;
-    if (lh.h.z <= 0.0) return std::nullopt;
-  }
-  const glm::dvec3 h = lh.h;
+  const glm::dvec3 h = hv->h;
   auto dhalf = [&](glm::dvec3 dp) {
     glm::dvec3 dsum(0.0);
     if (lp.dist_o > 0.0) dsum += direction_change(o, lp.dist_o, dp);
-    if (lp.dist_i > 0.0) dsum += etap * direction_change(i, lp.dist_i, dp);
-    const glm::dvec3 dh = sign * (dsum - h * glm::dot(h, dsum)) / len;
+    if (lp.dist_i > 0.0) dsum += double(hv->etap) * direction_change(i, lp.dist_i, dp);
+    const glm::dvec3 dh = hv->sign * (dsum - h * glm::dot(h, dsum)) / hv->len;
     return slope_derivative(h, dh);
   };
   lh.query.half_slope = normal_to_slope(h);
@@ -325,7 +322,7 @@ GlintEval GlintBsdf::eval_linearized(glm::vec3 wo, glm::vec3 wi, const Direction
   q.residual_u = residual_u;
   const NdfResult r = linearized_ndf(q);
   if (!(r.value > 0.0)) return {};  // most smooth queries of a sparse map find nothing
-  const glm::vec3 pre = prefactor_where_found(r, wo, wi, wo_source, wi_source, lp, glm::vec3(lh->h));
+  const glm::vec3 pre = prefactor_where_found(r, wo, wi, wo_source, wi_source, lp, glm::vec3(lh->half.h));
   return {pre * static_cast<float>(r.value), pre * static_cast<float>(r.deterministic)};
 }
 
@@ -375,15 +372,9 @@ std::optional<GlintBsdf::WholeLight> GlintBsdf::light_region(glm::vec3 wo, const
   auto half_slope = [&](double x, double y, glm::dvec2* out) {
     const glm::vec3 point = centre + static_cast<float>(x) * a + static_cast<float>(y) * b;
     const glm::dvec3 w(linearization_point(wo, glm::normalize(point - m_p), wo_source, DirectionSource{point, false}).wi_l);
-    if (m_params->is_dielectric()) {
-      const auto hv = dielectric_half(o, w, m_params->dielectric_eta);
-      if (!hv || hv->reflect != lh->reflect) return false;
-      *out = normal_to_slope(hv->h);
-      return true;
-    }
-    const glm::dvec3 h = glm::normalize(o + w);
-    if (!(h.z > 0.0)) return false;
-    *out = normal_to_slope(h);
+    const std::optional<DielectricHalf> hv = half_vector(o, w);
+    if (!hv || hv->reflect != lh->half.reflect) return false;
+    *out = normal_to_slope(hv->h);
     return true;
   };
   glm::dvec2 a1, b1, a2, b2;
@@ -475,12 +466,12 @@ glm::vec3 GlintBsdf::whole_light_pass(const LinearizationPoint& lp, const Linear
   // What a covered point passes on of the light's radiance: BSDF sampling's weight at the
   // half vector towards the light's centre, G |wo·h| / (|cos θo| cos θh), times the Fresnel
   // term (reflection) or its complement and the radiance factor 1/etap² (refraction).
-  const glm::dvec3 o(lp.wo_l), h = lh.h;
+  const glm::dvec3 o(lp.wo_l), h = lh.half.h;
   const double wo_h = glm::dot(o, h);
   const double weight = masking(lp.wo_l, lp.wi_l) * std::abs(wo_h) / (std::abs(o.z) * h.z);
   if (m_params->is_dielectric()) {
     const double F = fresnel_dielectric(static_cast<float>(wo_h), m_params->dielectric_eta);
-    return glm::vec3(static_cast<float>(lh.reflect ? F * weight : (1.0 - F) * weight / sqr(double(lh.etap))));
+    return glm::vec3(static_cast<float>(lh.half.reflect ? F * weight : (1.0 - F) * weight / sqr(double(lh.half.etap))));
   }
   return fresnel_conductor(static_cast<float>(wo_h), m_params->eta, m_params->k) * static_cast<float>(weight);
 }
@@ -599,15 +590,15 @@ std::optional<GlintBsdf::DielectricAt> GlintBsdf::dielectric_at(glm::vec3 wo_l, 
 }
 
 GlintEval GlintBsdf::eval_linearized_dielectric(const LinearizationPoint& lp, glm::dvec3 residual_u) const {
-  const auto d = dielectric_at(lp.wo_l, lp.wi_l);
-  if (!d) return {};
   const std::optional<LinearizedHalf> lh = linearized_half(lp);
   if (!lh) return {};
   NdfQuery q = lh->query;
   q.residual_u = residual_u;
   const NdfResult r = linearized_ndf(q);
-  const glm::dvec3 h = d->half.h;
-  const double c2 = h.z * h.z, pre = d->terms.value / (c2 * c2);
+  const DielectricTerms terms = dielectric_terms(lh->half, glm::dvec3(lp.wo_l), glm::dvec3(lp.wi_l),
+                                                 m_params->dielectric_eta, masking(lp.wo_l, lp.wi_l));
+  const glm::dvec3 h = lh->half.h;
+  const double c2 = h.z * h.z, pre = terms.value / (c2 * c2);
   return {glm::vec3(static_cast<float>(pre * r.value)), glm::vec3(static_cast<float>(pre * r.deterministic))};
 }
 

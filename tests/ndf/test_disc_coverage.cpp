@@ -46,8 +46,8 @@ TEST(DiscCoverage, ConvexPolygonClosedFormCases) {
     EXPECT_NEAR(triangle_convex_polygon_area({-5, 0}, {5, 0}, {0, 5}, q, 4), 2.0, 1e-12);         // the upper half
     EXPECT_NEAR(triangle_convex_polygon_area({0, 0}, {1.5, 0}, {0, 1.5}, q, 4), 0.875, 1e-12);    // a corner cut off
     EXPECT_EQ(triangle_convex_polygon_area({2, 2}, {3, 2}, {2, 3}, q, 4), 0.0);
-    EXPECT_EQ(triangle_convex_polygon_fraction({0.9, 0.9}, {0.9, 0.9}, {0.9, 0.9}, q, 4), 1.0);
-    EXPECT_EQ(triangle_convex_polygon_fraction({1.1, 0.0}, {1.1, 0.0}, {1.1, 0.0}, q, 4), 0.0);
+    EXPECT_EQ(triangle_star_polygon_fraction({0.9, 0.9}, {0.9, 0.9}, {0.9, 0.9}, q, 4), 1.0);
+    EXPECT_EQ(triangle_star_polygon_fraction({1.1, 0.0}, {1.1, 0.0}, {1.1, 0.0}, q, 4), 0.0);
   }
   // A skewed quadrilateral: the triangle that is its half.
   const glm::dvec2 quad[4] = {{0, 0}, {2, 0}, {3, 1}, {0.5, 2}};
@@ -86,7 +86,7 @@ TEST(DiscCoverage, MatchesMonteCarloOnRandomTriangles) {
       in_square.add(std::abs(p.x) <= 1.0 && std::abs(p.y) <= 1.0 ? 1.0 : 0.0);
     }
     const test::Estimate<> es = in_square.estimate();
-    EXPECT_NEAR(triangle_convex_polygon_fraction(v[0], v[1], v[2], kSquare, 4), es.mean, 5.0 * es.stderr_ + 1e-9)
+    EXPECT_NEAR(triangle_star_polygon_fraction(v[0], v[1], v[2], kSquare, 4), es.mean, 5.0 * es.stderr_ + 1e-9)
         << "triangle " << k;
   }
 }

@@ -20,12 +20,11 @@ double triangle_unit_disc_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c);
 
 // The area of triangle (a, b, c) inside the convex polygon q[0..n) (n ≤ 8, either
 // orientation): the triangle clipped by the polygon's sides (Sutherland–Hodgman), its area
-// by the shoelace formula; and the fraction of the triangle that is, with the same
-// point-sized triangles' rule as the disc's.
+// by the shoelace formula.
 double triangle_convex_polygon_area(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n);
-double triangle_convex_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n);
 // The fraction of the triangle inside the polygon q[0..n) that is star-shaped about the
-// origin (every fan triangle (0, q_k, q_k+1) turning the same way): the sum over the fan.
+// origin (every fan triangle (0, q_k, q_k+1) turning the same way): the sum over the fan,
+// with the disc's rule for point-sized triangles.
 double triangle_star_polygon_fraction(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, const glm::dvec2* q, int n);
 
 }  // namespace glint

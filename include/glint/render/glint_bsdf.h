@@ -280,11 +280,12 @@ class GlintBsdf {
   // (Eq. 24): the conductor's (wo + wi)/|wo + wi|, the dielectric's generalized one.
   struct LinearizedHalf {
     NdfQuery query;
-    glm::dvec3 h{0.0, 0.0, 1.0};
-    float etap = 1.0f;
-    bool reflect = true;
+    DielectricHalf half;  // the conductor's: sign = etap = 1, reflect
   };
   std::optional<LinearizedHalf> linearized_half(const LinearizationPoint& lp) const;
+  // The half vector of local wo, wi: the dielectric's generalized one (dielectric_half), or
+  // the conductor's with both above the surface.
+  std::optional<DielectricHalf> half_vector(glm::dvec3 o, glm::dvec3 i) const;
   // The region of the light c + x a + y b, (x, y) in the unit disc (square: the square
   // [−1, 1]², quad_light_region), the lobe's fit in it, and what a covered point passes on.
   std::optional<WholeLight> light_region(glm::vec3 wo, const DirectionSource& wo_source, glm::vec3 centre,
