@@ -17,6 +17,11 @@ glm::dvec2 centroid_offset(int k) {
   return k == 0 ? glm::dvec2(kTwoThirds, kOneThird) : glm::dvec2(kOneThird, kTwoThirds);
 }
 
+double smallest_eigenvalue(const glm::dmat2& m) {
+  const double a = m[0][0], b = 0.5 * (m[0][1] + m[1][0]), d = m[1][1];
+  return 0.5 * (a + d) - std::sqrt(0.25 * sqr(a - d) + b * b);
+}
+
 // Raises the eigenvalues of a symmetric 2×2 matrix to at least `lo`.
 glm::dmat2 clamp_eigenvalues(const glm::dmat2& m, double lo, bool* clamped) {
   double a = m[0][0], b = 0.5 * (m[0][1] + m[1][0]), d = m[1][1];
@@ -172,10 +177,23 @@ FootprintKernel::FootprintKernel(const Footprint& footprint, int width, int heig
     : m_width(width), m_height(height), m_truncation(footprint.truncation) {
   m_centre = glm::dvec2(footprint.centre.x * width - 0.5, footprint.centre.y * height - 0.5);
   glm::dmat2 scale(double(width), 0.0, 0.0, double(height));
-  m_covariance = clamp_eigenvalues(scale * footprint.covariance * scale, 1.0, &m_clamped);
+  glm::dmat2 covariance = scale * footprint.covariance * scale;
+  // Narrower than a texel: refined into n × n sub-cells (footprint.h, FootprintLattice), the
+  // kernel's own cells from here on.
+  if (lattice.max_refinement > 1) {
+    const double lambda_min = smallest_eigenvalue(covariance);
+    if (!(lambda_min >= 1.0)) {
+      const double n = lambda_min > 0.0 ? std::ceil(1.0 / std::sqrt(lambda_min)) : double(kMaxRefinement);
+      m_refine = int(std::clamp(n, 2.0, double(std::min(lattice.max_refinement, kMaxRefinement))));
+      m_inv_refine2 = 1.0 / (double(m_refine) * double(m_refine));
+      m_centre *= double(m_refine);
+      covariance *= double(m_refine) * double(m_refine);
+    }
+  }
+  m_covariance = clamp_eigenvalues(covariance, 1.0, &m_clamped);
   m_precision = glm::inverse(m_covariance);
 
-  if (lattice.sigma_per_stride > 0.0) {
+  if (lattice.sigma_per_stride > 0.0 && m_refine == 1) {
     m_stride = lattice_strides(m_covariance, lattice.sigma_per_stride);
     const glm::dvec2 u = glm::clamp(lattice.u, 0.0, 1.0);
     m_lattice_offset = glm::min(glm::i64vec2(u * glm::dvec2(m_stride)), m_stride - int64_t(1));
@@ -242,7 +260,32 @@ bool FootprintKernel::cached_contains(const TexelTriangle& tri) const {
   return di < row.count;
 }
 
+bool FootprintKernel::refined_contains(const TexelTriangle& tri) const {
+  const int64_t n = m_refine, i0 = tri.i * n, j0 = tri.j * n;
+  for (int64_t j = j0; j < j0 + n; ++j) {
+    int64_t lo, hi;
+    if (row_range(j, &lo, &hi) && lo <= i0 + n - 1 && hi >= i0) return true;
+  }
+  return false;
+}
+
+void FootprintKernel::sub_weights(const TexelTriangle& tri, double w[kMaxRefinement][kMaxRefinement]) const {
+  const int n = m_refine;
+  const int64_t i0 = tri.i * n, j0 = tri.j * n;
+  for (int b = 0; b < n; ++b) {
+    for (int a = 0; a < n; ++a) w[b][a] = 0.0;
+    int64_t lo, hi;
+    if (!row_range(j0 + b, &lo, &hi)) continue;
+    lo = std::max(lo, i0);
+    hi = std::min(hi, i0 + n - 1);
+    if (lo > hi) continue;
+    RowWalk walk = row_walk(j0 + b, lo);
+    for (int64_t i = lo; i <= hi; ++i) w[b][i - i0] = walk.next();
+  }
+}
+
 bool FootprintKernel::contains(const TexelTriangle& tri) const {
+  if (m_refine > 1) return refined_contains(tri);
   if (m_rows_ready && m_row_count <= kMaxCachedRows) return cached_contains(tri);
   int64_t lo, hi;
   return row_range(tri.j, &lo, &hi) && tri.i >= lo && tri.i <= hi &&
@@ -251,7 +294,17 @@ bool FootprintKernel::contains(const TexelTriangle& tri) const {
 
 double FootprintKernel::weight(const TexelTriangle& tri) const {
   if (!contains(tri)) return 0.0;
-  return std::exp(-0.5 * mahalanobis2(tri));
+  if (m_refine == 1) return std::exp(-0.5 * mahalanobis2(tri));
+  // The mean W of the triangle's n² sub-triangles: sub-cells (a, b) below the diagonal
+  // (a > b) lie in triangle 0, above it in 1, and those on it give one half to each.
+  double w[kMaxRefinement][kMaxRefinement];
+  sub_weights(tri, w);
+  double sum = 0.0;
+  for (int b = 0; b < m_refine; ++b)
+    for (int a = 0; a < m_refine; ++a)
+      if (a == b) sum += w[b][a];
+      else if ((a > b) == (tri.k == 0)) sum += 2.0 * w[b][a];
+  return sum * m_inv_refine2;
 }
 
 bool FootprintKernel::row_range(int64_t j, int64_t* i_lo, int64_t* i_hi) const {
@@ -356,6 +409,10 @@ FootprintSample FootprintKernel::sample(glm::dvec3 u) const {
   }
   // A uniform point in the cell; its triangle: k = 0 below the diagonal (TexelTriangle).
   const glm::dvec2 local(u.y, u.z);
+  if (m_refine > 1) {  // a sub-cell: the point in texel coordinates, and its texel triangle
+    const glm::dvec2 t = (glm::dvec2(double(i), double(j)) + local) / double(m_refine);
+    return {triangle_at(t), t};
+  }
   return {TexelTriangle{i, j, local.x >= local.y ? 0 : 1}, glm::dvec2(double(i), double(j)) + local};
 }
 

@@ -122,6 +122,34 @@ SlopeTriangle slope_triangle(const Geometry& geo, const TexelTriangle& tri) {
   return st;
 }
 
+// A refined kernel's pieces of a texel triangle (footprint.h, FootprintLattice): sub-cell
+// (a, b) of the n × n sub-cells of its cell, split like the cell into pieces kk = 0, 1; the
+// texel triangle of kind k holds the pieces of sub-cells below (k = 0: a > b) or above
+// (k = 1: a < b) the diagonal and piece k of those on it.
+bool piece_in_triangle(int k, int a, int b, int kk) { return a == b ? kk == k : (a > b) == (k == 0); }
+
+// The piece's vertices and slopes, by the texel triangle's linear interpolation (exact: the
+// map's slope field is linear on the triangle).
+SlopeTriangle piece_slope_triangle(const SlopeTriangle& st, int k, int n, int a, int b, int kk) {
+  const double inv = 1.0 / double(n);
+  const glm::dvec2 corner(double(a) * inv, double(b) * inv);
+  const glm::dvec2 local[3] = {corner, corner + (kk == 0 ? glm::dvec2(inv, 0.0) : glm::dvec2(inv, inv)),
+                               corner + (kk == 0 ? glm::dvec2(inv, inv) : glm::dvec2(0.0, inv))};
+  SlopeTriangle piece;
+  for (int m = 0; m < 3; ++m) {
+    const glm::dvec2 p = local[m];
+    const glm::dvec2 bary = k == 0 ? glm::dvec2(p.x - p.y, p.y) : glm::dvec2(p.x, p.y - p.x);
+    piece.t[m] = st.t[0] + p;
+    piece.s[m] = st.s[0] + bary.x * (st.s[1] - st.s[0]) + bary.y * (st.s[2] - st.s[0]);
+  }
+  return piece;
+}
+
+// The sub-cell (a, b) of n × n holding the cell-local point p ∈ [0, 1]².
+glm::ivec2 sub_cell_at(glm::dvec2 p, int n) {
+  return glm::clamp(glm::ivec2(glm::floor(p * double(n))), glm::ivec2(0), glm::ivec2(n - 1));
+}
+
 // Does the triangle (in u space) meet the disk |u| <= r? Exact: origin inside, or an
 // edge closer than r.
 bool triangle_meets_disk(const glm::dvec2 u[3], double r2) {
@@ -178,6 +206,31 @@ bool triangle_contribution(const Geometry& geo, const SlopeTriangle& st, double*
   }
   *value = kTexelTriangleArea * ggx_triangle_mean_density(st.s[0], st.s[1], st.s[2], geo.alpha);
   return true;
+}
+
+// A texel triangle's contribution under a refined kernel (footprint.h), W included: each
+// piece's own W (w[b][a], sub-cell (a, b)) times its contribution, whose area is 1/n² of
+// the triangle's. Smooth: the one solution point's sub-cell W (exact, no pieces needed).
+double refined_contribution(const Geometry& geo, const SlopeTriangle& st, int k, int n,
+                            const double w[FootprintKernel::kMaxRefinement][FootprintKernel::kMaxRefinement]) {
+  if (geo.test == Test::Solve) {
+    SmoothSolution sol;
+    if (!solve_smooth_triangle(st.s[0], st.s[1], st.s[2], &sol) || !(sol.slope_area > 0.0)) return 0.0;
+    const glm::dvec2 p = sol.barycentric.x * (st.t[1] - st.t[0]) + sol.barycentric.y * (st.t[2] - st.t[0]);
+    const glm::ivec2 sub = sub_cell_at(p, n);
+    return w[sub.y][sub.x] * kTexelTriangleArea / sol.slope_area;
+  }
+  double total = 0.0;
+  for (int b = 0; b < n; ++b)
+    for (int a = 0; a < n; ++a) {
+      if (!(w[b][a] > 0.0)) continue;
+      for (int kk = 0; kk < 2; ++kk) {
+        if (!piece_in_triangle(k, a, b, kk)) continue;
+        double value;
+        if (triangle_contribution(geo, piece_slope_triangle(st, k, n, a, b, kk), &value)) total += w[b][a] * value;
+      }
+    }
+  return total / (double(n) * double(n));
 }
 
 // Does the slope box [lo, hi] (a tree node's, in double precision) meet the clamp region
@@ -482,9 +535,27 @@ class Traversal {
   }
 
   bool test_triangle(const TexelTriangle& tri) {
+    if (m_geo.kernel->refinement() > 1) return test_refined_triangle(tri);
     double w = m_geo.kernel->weight(tri);
     if (w <= 0.0) return true;
     return test_inside_triangle(tri, w);
+  }
+  // A refined kernel's triangle: its pieces with their own weights (refined_contribution).
+  bool test_refined_triangle(const TexelTriangle& tri) {
+    const FootprintKernel& kernel = *m_geo.kernel;
+    double w[FootprintKernel::kMaxRefinement][FootprintKernel::kMaxRefinement];
+    kernel.sub_weights(tri, w);
+    const int n = kernel.refinement();
+    bool any = false;
+    for (int b = 0; b < n && !any; ++b)
+      for (int a = 0; a < n; ++a) any = any || w[b][a] > 0.0;
+    if (!any) return true;
+    ++m_stats->triangles_tested;
+    const SlopeTriangle st = slope_triangle(m_geo, tri);
+    const double value = refined_contribution(m_geo, st, tri.k, n, w);
+    if (!(value > 0.0)) return true;
+    ++m_stats->triangles_integrated;
+    return m_visit(tri, st, value);
   }
   // A triangle of the kernel (weight w > 0): the exact test and its contribution.
   bool test_inside_triangle(const TexelTriangle& tri, double w) {
@@ -608,7 +679,16 @@ NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, con
   if (residual && z > 0.0) {
     FootprintSample fs = kernel.sample(query.residual_u);
     SlopeTriangle st = slope_triangle(geo, fs.triangle);
-    glm::dvec2 u[3] = {st.s[0] * geo.inv_alpha, st.s[1] * geo.inv_alpha, st.s[2] * geo.inv_alpha};
+    // A refined kernel's deterministic sum took the pieces one by one: the clamp test of the
+    // piece holding t.
+    SlopeTriangle tested = st;
+    if (const int n = kernel.refinement(); n > 1) {
+      const glm::dvec2 p = fs.t - st.t[0];
+      const glm::ivec2 sub = sub_cell_at(p, n);
+      const glm::dvec2 f = p * double(n) - glm::dvec2(sub);
+      tested = piece_slope_triangle(st, fs.triangle.k, n, sub.x, sub.y, f.x >= f.y ? 0 : 1);
+    }
+    glm::dvec2 u[3] = {tested.s[0] * geo.inv_alpha, tested.s[1] * geo.inv_alpha, tested.s[2] * geo.inv_alpha};
     if (!triangle_meets_disk(u, geo.radius2)) {
       glm::dvec2 s = interpolate(st.s, texel_barycentric(fs.triangle, fs.t));
       result.residual = pdf_ggx_slope(s, geo.alpha);
@@ -621,6 +701,7 @@ NdfResult evaluate_ndf(const SlopeTree& tree, const FootprintKernel& kernel, con
 
 bool sample_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
                          const NdfQuery& query, glm::dvec4 u, NdfPositionSample* out) {
+  if (kernel.refinement() > 1) return false;  // per-triangle weights only (ndf_query.h)
   Geometry geo = make_geometry(tree, kernel, query);
   if (geo.test == Test::Ellipse) return false;  // a fraction, not a density to sample
   const double total = contribution_sum(tree, geo);
@@ -676,6 +757,7 @@ bool sample_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
 
 double pdf_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
                         const NdfQuery& query, glm::dvec2 uv) {
+  if (kernel.refinement() > 1) return 0.0;  // not sampled (sample_ndf_position)
   Geometry geo = make_geometry(tree, kernel, query);
   if (geo.test == Test::Solve || geo.test == Test::Ellipse) return 0.0;  // discrete / not sampled
   const double total = contribution_sum(tree, geo);

@@ -91,18 +91,6 @@ TEST(DiscCoverage, MatchesMonteCarloOnRandomTriangles) {
   }
 }
 
-// The slope of a smooth map at texel position t inside texel triangle tri (linear on it).
-glm::dvec2 map_slope(const NormalMap& map, const TexelTriangle& tri, glm::dvec2 t) {
-  const int w = map.width(), h = map.height();
-  auto at = [&](int64_t x, int64_t y) {
-    return glm::dvec2(map.slope_at(int(((x % w) + w) % w), int(((y % h) + h) % h)));
-  };
-  const double fx = t.x - double(tri.i), fy = t.y - double(tri.j);
-  const glm::dvec2 s00 = at(tri.i, tri.j), s11 = at(tri.i + 1, tri.j + 1);
-  if (tri.k == 0) return s00 + fx * (at(tri.i + 1, tri.j) - s00) + fy * (s11 - at(tri.i + 1, tri.j));
-  return s00 + fy * (at(tri.i, tri.j + 1) - s00) + fx * (s11 - at(tri.i, tri.j + 1));
-}
-
 TEST(NdfQuery, LightEllipseIsTheCoveredFractionOfTheFootprint) {
   const test::GeneratedMap g = test::make_map(NormalMapKind::Bumps, 256, 4);
   const NormalMap& map = *g.map;
@@ -141,7 +129,7 @@ TEST(NdfQuery, LightEllipseIsTheCoveredFractionOfTheFootprint) {
     test::MeanEstimator<> acc;
     for (int i = 0; i < 40000; ++i) {
       const FootprintSample fs = kernel.sample({rng.next_double(), rng.next_double(), rng.next_double()});
-      const glm::dvec2 s = q.half_slope + A * (fs.t - c) - map_slope(map, fs.triangle, fs.t);
+      const glm::dvec2 s = q.half_slope + A * (fs.t - c) - test::map_slope(map, fs.triangle, fs.t);
       const glm::dvec2 u = q.light_ellipse * s;
       bool inside = glm::dot(u, u) <= 1.0;
       if (square) {

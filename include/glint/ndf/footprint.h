@@ -53,9 +53,20 @@ struct TexelTriangle {
 // footprint's mean. The approximation's error is checked by
 // tests/ndf/test_footprint_lattice.cpp (docs/results.md, "Accuracy checks"). A query then costs ~π (5c)² cells (a whole 8k map in one pixel, or a sliver
 // thousands of texels long).
+//
+// Footprints narrower than a texel are refined instead (an addition to the paper): with
+// max_refinement n_max > 1, a kernel whose texel covariance has a standard deviation
+// σ_min < 1 texel splits every cell into n × n sub-cells, n = min(⌈1/σ_min⌉, n_max), and
+// takes W constant per sub-cell (at its centre) — the statements above, over sub-cells of
+// area 1/n², with the same accuracy as an unrefined kernel at σ ≥ 1 texel. The map's slope
+// field is linear on each texel triangle, so its sub-triangles (the sub-cells split along the
+// same diagonal, each inside one texel triangle) are exact pieces of it: the query integrates
+// each piece with its own W (ndf_query.cpp) and nothing is blurred. Only footprints thinner
+// than 1/n_max texel are still widened (was_clamped()).
 struct FootprintLattice {
   double sigma_per_stride = 0.0;  // c; ≤ 0: no subsampling (stride 1, every triangle)
   glm::dvec2 u{0.0};              // uniforms in [0,1) placing the lattice offset
+  int max_refinement = 1;         // n_max; 1: cells are never split, σ clamped to 1 texel
 };
 
 // A point drawn from the discrete footprint distribution.
@@ -71,7 +82,10 @@ struct FootprintSample {
 // which takes W per triangle: per cell halves the kernel's rows and keeps Σ W·area exact;
 // at σ ≥ 1 texel the discrete sum is the continuous integral to ~1e-4 either way).
 // Close-ups: the covariance is clamped from below to σ ≥ 1 texel in every direction
-// (eigenvalues of the texel-space covariance raised to at least 1), see was_clamped().
+// (eigenvalues of the texel-space covariance raised to at least 1), see was_clamped(), or
+// with FootprintLattice::max_refinement to σ ≥ 1 sub-cell of a refined kernel.
+// A refined kernel (refinement() = n > 1) keeps the interface in texel units: weight() of a
+// triangle is the mean W of its sub-triangles, sub_weights() gives them one by one.
 // With a FootprintLattice, the triangles are those of the lattice's cells only (weight 0
 // elsewhere) and every statement above holds over them.
 class FootprintKernel {
@@ -88,12 +102,18 @@ class FootprintKernel {
   bool row_interval(int64_t j, int /*k: both triangles of a cell*/, int64_t* lo, int64_t* hi) const {
     return row_range(j, lo, hi);
   }
-  // W of a triangle known to be contained (no membership test).
+  // W of a triangle known to be contained (no membership test; unrefined kernels).
   double weight_inside(const TexelTriangle& tri) const { return std::exp(-0.5 * mahalanobis2(tri)); }
-  double normalization() const {  // Z
+  double normalization() const {  // Z, in texel area
     ensure_rows();
-    return m_z;
+    return m_z * m_inv_refine2;
   }
+  // Sub-cells per texel cell along each axis (1: not refined).
+  int refinement() const { return m_refine; }
+  static constexpr int kMaxRefinement = 8;
+  // A refined kernel's W of the n × n sub-cells of tri's cell, w[b][a] for sub-cell (a, b)
+  // (x, y from the cell's corner (i, j)); 0 outside the truncation.
+  void sub_weights(const TexelTriangle& tri, double w[kMaxRefinement][kMaxRefinement]) const;
 
   // Draws a cell with probability W_i·area_i/Z and a uniform point inside it (and so the
   // triangle holding it), from three uniforms in [0,1): u.x selects, (u.y, u.z) place. The density of t (texel-area measure)
@@ -103,18 +123,20 @@ class FootprintKernel {
   double pdf(const TexelTriangle& tri) const { return weight(tri) / normalization(); }
 
   // Cells that may hold a triangle of positive weight: [cell_lo, cell_hi] inclusive.
-  glm::i64vec2 cell_lo() const { return m_cell_lo; }
-  glm::i64vec2 cell_hi() const { return m_cell_hi; }
-  glm::dvec2 centre() const { return m_centre; }            // texel coordinates
-  glm::dmat2 covariance() const { return m_covariance; }    // texel², after clamping
-  glm::dmat2 precision() const { return m_precision; }      // inverse covariance
+  glm::i64vec2 cell_lo() const { return coarse_cell(m_cell_lo); }
+  glm::i64vec2 cell_hi() const { return coarse_cell(m_cell_hi); }
+  glm::dvec2 centre() const { return m_centre / double(m_refine); }  // texel coordinates
+  glm::dmat2 covariance() const { return m_covariance * m_inv_refine2; }  // texel², after clamping
+  glm::dmat2 precision() const {  // inverse covariance
+    return m_refine == 1 ? m_precision : m_precision / m_inv_refine2;
+  }
   double truncation() const { return m_truncation; }
   bool was_clamped() const { return m_clamped; }
   int width() const { return m_width; }
   int height() const { return m_height; }
-  double cell_count() const {  // cells inside the truncation
+  double cell_count() const {  // cells inside the truncation (refined: their sub-cells' area)
     ensure_rows();
-    return m_cell_count;
+    return m_cell_count * m_inv_refine2;
   }
   // The sub-lattice (strides (1, 1), offset 0 without subsampling).
   glm::i64vec2 stride() const { return m_stride; }
@@ -147,6 +169,16 @@ class FootprintKernel {
   void ensure_rows() const {
     if (!m_rows_ready) build_rows();
   }
+  // Below, "cells" are the kernel's own: texel cells, or a refined kernel's sub-cells (in
+  // sub-cell coordinates, n × texel coordinates: m_centre, m_covariance, m_precision,
+  // m_cell_lo/hi, the rows and m_z are in them).
+  glm::i64vec2 coarse_cell(glm::i64vec2 c) const {
+    if (m_refine == 1) return c;
+    const int64_t n = m_refine;
+    auto floor_div = [n](int64_t a) { return a >= 0 ? a / n : -((-a + n - 1) / n); };
+    return {floor_div(c.x), floor_div(c.y)};
+  }
+  bool refined_contains(const TexelTriangle& tri) const;
   void build_rows() const;
   int64_t floor_mod(int64_t a, int axis) const {
     const int64_t s = m_stride[axis];
@@ -206,6 +238,8 @@ class FootprintKernel {
   double m_truncation;
   mutable double m_z = 0.0;
   bool m_clamped = false;
+  int m_refine = 1;
+  double m_inv_refine2 = 1.0;  // 1/n²: a sub-cell's area in texels
   glm::i64vec2 m_cell_lo, m_cell_hi;
 };
 

@@ -95,7 +95,8 @@ struct NdfPositionSample {
 // Picks a texel triangle with probability ∝ its deterministic contribution and a point
 // in it with slope density ∝ P (sample_ggx_triangle), mapped to texture space by the
 // affine map of §5. Covers the deterministic part only (in Rough mode the tail is the
-// residual's). u: four uniforms. Returns false when nothing contributes.
+// residual's). u: four uniforms. Returns false when nothing contributes, and for a refined
+// kernel (FootprintKernel::refinement() > 1, whose weights vary inside a triangle).
 bool sample_ndf_position(const SlopeTree& tree, const FootprintKernel& kernel,
                          const NdfQuery& query, glm::dvec4 u, NdfPositionSample* out);
 // The density sample_ndf_position has at texture position uv (same measure as its pdf).
