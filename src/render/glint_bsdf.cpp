@@ -107,7 +107,7 @@ GlintBsdf::GlintBsdf(const GlintParams& params, const SurfaceInteraction& si, co
       m_dpdv_l(glm::dvec3(frame.to_local(si.dpdv)) / params.tiling),
       m_query(base_query(params, si, frame)),
       m_kernel(m_query.footprint, params.map->map().width(), params.map->map().height(),
-               FootprintLattice{params.lattice_sigma, lattice_u}) {
+               FootprintLattice{params.lattice_sigma, lattice_u, params.max_refinement}) {
   set_up_pixel_footprint(si, frame, lattice_u, pixel);
 }
 
@@ -159,16 +159,24 @@ GlintBsdf::Choice GlintBsdf::choose(const GlintParams& params, const SurfaceInte
   c.per_pixel = g.has_value();
   // The footprint that filters the light, unsubsampled (its cells' range and its clamp).
   const FootprintKernel k(g ? g->footprint : make_footprint(params, si), params.map->map().width(),
-                          params.map->map().height(), FootprintLattice{0.0, glm::dvec2(0.5)});
+                          params.map->map().height(), FootprintLattice{0.0, glm::dvec2(0.5), params.max_refinement});
   if (k.was_clamped()) {
     c.how = Estimator::BelowATexel;
     return c;
   }
   const LightExtents* lights = params.lights.get();
-  if (!lights || lights->has_concentrated) return c;
+  if (!lights) return c;
   // The lobe's widest extent: α widened by the half range of the footprint's slopes (the
   // tree's bounds: conservative, so a footprint with a few steep texels keeps the glints).
   const glm::dvec2 r = footprint_slope_half_range(params.map->tree(), k);
+  // The 95% clamp radius covers the footprint's slopes: a query integrates every triangle,
+  // and the filtered NDF is about as smooth as the lobe, which plain normal mapping samples
+  // with little noise.
+  if (kClampRadius95 * params.alpha.x >= r.x && kClampRadius95 * params.alpha.y >= r.y) {
+    c.how = Estimator::LightsTooWide;
+    return c;
+  }
+  if (lights->has_delta) return c;
   const glm::dvec2 a = glm::sqrt(params.alpha * params.alpha + r * r);
   if (lights->min_solid_angle(si.p + (g ? g->dp : glm::vec3(0.0f))) > kPlainLightToLobe * 4.0 * kPi * a.x * a.y)
     c.how = Estimator::LightsTooWide;
@@ -184,7 +192,7 @@ void GlintBsdf::set_up_pixel_footprint(const SurfaceInteraction& si, const Frame
   const std::optional<PixelFootprintGeometry> g = pixel_footprint_geometry(*m_params, si, pixel);
   if (!g) return;
   m_pixel_kernel.emplace(g->footprint, m_params->map->map().width(), m_params->map->map().height(),
-                         FootprintLattice{pixel_lattice_sigma(), lattice_u});
+                         FootprintLattice{pixel_lattice_sigma(), lattice_u, m_params->max_refinement});
   m_pixel_footprint = g->footprint;
   m_lattice_u = lattice_u;
   m_pixel_shift = g->shift;
@@ -228,7 +236,7 @@ const FootprintKernel& GlintBsdf::pixel_query_kernel(const NdfQuery& q,
   if (!(denser >= 2.0)) return k;
   // Strides scale as 1/c per axis: c √denser divides the cells per lattice point by denser.
   dense->emplace(m_pixel_footprint, map.width(), map.height(),
-                 FootprintLattice{pixel_lattice_sigma() * std::sqrt(denser), m_lattice_u});
+                 FootprintLattice{pixel_lattice_sigma() * std::sqrt(denser), m_lattice_u, m_params->max_refinement});
   return **dense;
 }
 

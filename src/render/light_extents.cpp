@@ -31,8 +31,8 @@ LightExtents LightExtents::of(const std::vector<Light>& lights) {
         hi = glm::max(hi, v);
       }
       e.finite.emplace_back(0.5f * (lo + hi), 0.5f * glm::length(hi - lo));
-    } else if (!std::holds_alternative<ConstantLight>(light)) {
-      e.has_concentrated = true;  // point, spot, directional, envmap
+    } else if (!std::holds_alternative<ConstantLight>(light) && !std::holds_alternative<EnvmapLight>(light)) {
+      e.has_delta = true;  // point, spot, directional
     }
   }
   return e;

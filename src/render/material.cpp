@@ -118,7 +118,8 @@ ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const 
   // A dielectric scatters from both sides (the camera may be inside); a conductor only above.
   out.black = !g.is_dielectric() && !(glm::dot(si.wo, frame.n) > 0.0f);
   if (node.glints) {
-    // Below a texel, or under lights all wider than the footprint's lobe, the slope at the
+    // Far below a texel, under lights all wider than the footprint's lobe, or with a lobe
+    // wider than the footprint's slopes (GlintBsdf::choose), the slope at the
     // hit (the baseline's estimator) is as good and cheaper; the choice depends on the
     // footprint and the lights only (at a first hit, the pixel centre's), so both estimate
     // the same pixel integral. A pixel's samples on one triangle share it (PixelSample).

@@ -750,32 +750,49 @@ TEST(GlintBsdfDielectric, LinearizedFarSourceEqualsInfinity) {
 }
 
 // ---- Plain normal mapping where filtering cannot help (GlintBsdf::choose) -----------------
-// On a flat map the lobe is α itself: a sphere light seen under a solid angle well above a
-// quarter of the lobe's (4π α²) leaves the hit to plain normal mapping, a small one does
-// not, nor does a delta light or an environment map (a sun) in the scene; a footprint
-// below a texel goes to plain normal mapping whatever the lights.
-TEST(GlintBsdfChoice, PlainOnlyUnderLightsWiderThanTheLobeOrBelowATexel) {
+// The lobe is α widened by the footprint's slope range r (the tree's bounds): a sphere light
+// seen under a solid angle well above a quarter of the lobe's (4π a_x a_y) leaves the hit to
+// plain normal mapping, a small one does not, nor does a delta light in the scene (an
+// environment map does not count); a lobe whose 95% clamp radius covers r (a flat map, or α
+// large) goes to plain normal mapping, and so does a footprint thinner than 1/8 texel,
+// whatever the lights; one of 0.3 texel is refined, not widened.
+TEST(GlintBsdfChoice, PlainUnderLightsWiderThanTheLobeOrLobesWiderThanTheSlopesOrBelowATexel) {
   const SurfaceInteraction si = make_si(glm::vec2(0.4f), 0.05f);  // 3.2 texels per pixel
-  GlintParams params = make_params(flat_map(), glm::dvec2(0.1), NdfMode::Rough);
-  auto with_light = [&](double radius, bool concentrated, const SurfaceInteraction& at = make_si(glm::vec2(0.4f), 0.05f)) {
+  GlintParams params = make_params(bumps_map(), glm::dvec2(0.02), NdfMode::Rough);
+  const Footprint f = Footprint::from_differentials(glm::dvec2(si.uv), glm::dvec2(si.diff.duvdx),
+                                                    glm::dvec2(si.diff.duvdy), params.footprint_sigma);
+  const FootprintKernel k(f, 128, 128, FootprintLattice{0.0, glm::dvec2(0.5), 8});
+  const glm::dvec2 r = footprint_slope_half_range(params.map->tree(), k);
+  ASSERT_GT(std::min(r.x, r.y), kClampRadius95 * 0.02) << "the bumps must be steeper than the lobe";
+  const glm::dvec2 a = glm::sqrt(params.alpha * params.alpha + r * r);
+  const double quarter_lobe = kPi * a.x * a.y;  // a quarter of 4π a_x a_y
+  auto with_light = [&](double solid_angle, bool delta, const SurfaceInteraction& at) {
     auto lights = std::make_shared<LightExtents>();
-    lights->finite.emplace_back(at.p + glm::vec3(0.0f, 0.0f, 3.0f), float(radius));
-    lights->has_concentrated = concentrated;
+    // A sphere at distance 3 subtending `solid_angle` (2π(1 − cos θ)).
+    const double cos_t = 1.0 - solid_angle / (2.0 * kPi);
+    lights->finite.emplace_back(at.p + glm::vec3(0.0f, 0.0f, 3.0f), float(3.0 * std::sqrt(1.0 - cos_t * cos_t)));
+    lights->has_delta = delta;
     params.lights = lights;
     return GlintBsdf::choose(params, at, nullptr).how;
   };
   using E = GlintBsdf::Estimator;
-  // A quarter of the lobe: π · 0.1² = 0.031 sr; at distance 3 a sphere of radius 0.6
-  // subtends 0.12 sr, one of radius 0.1 0.0035 sr.
-  EXPECT_EQ(with_light(0.6, false), E::LightsTooWide);
-  EXPECT_EQ(with_light(0.1, false), E::Filter);
-  EXPECT_EQ(with_light(0.6, true), E::Filter) << "a delta light or an environment map keeps the glints";
+  EXPECT_EQ(with_light(2.0 * quarter_lobe, false, si), E::LightsTooWide);
+  EXPECT_EQ(with_light(0.5 * quarter_lobe, false, si), E::Filter);
+  EXPECT_EQ(with_light(2.0 * quarter_lobe, true, si), E::Filter) << "a delta light keeps the glints";
   params.lights = nullptr;
   EXPECT_EQ(GlintBsdf::choose(params, si, nullptr).how, E::Filter) << "no light extents: glints";
   EXPECT_FALSE(GlintBsdf::choose(params, si, nullptr).per_pixel) << "no pixel: the hit's own footprint";
-  const SurfaceInteraction close = make_si(glm::vec2(0.4f), 0.005f);  // 0.3 texels per pixel
-  EXPECT_EQ(GlintBsdf::choose(params, close, nullptr).how, E::BelowATexel);
-  EXPECT_EQ(with_light(0.1, false, close), E::BelowATexel);
+  // A lobe wider than the slopes: plain, whatever the lights.
+  params.alpha = glm::dvec2(1.01 * std::max(r.x, r.y) / kClampRadius95);
+  EXPECT_EQ(with_light(0.0, true, si), E::LightsTooWide);
+  params.map = flat_map();
+  params.alpha = glm::dvec2(0.02);
+  EXPECT_EQ(with_light(0.0, true, si), E::LightsTooWide) << "a flat map is the rough conductor";
+  params.map = bumps_map();
+  const SurfaceInteraction close = make_si(glm::vec2(0.4f), 0.005f);   // 0.3 texels per pixel
+  const SurfaceInteraction closer = make_si(glm::vec2(0.4f), 0.001f);  // 0.06 texels per pixel
+  EXPECT_EQ(with_light(0.0, true, close), E::Filter) << "a footprint of a fraction of a texel is refined";
+  EXPECT_EQ(with_light(0.0, true, closer), E::BelowATexel);
 }
 
 // The proxy lobe follows the footprint: its width grows with the footprint's slope spread,
@@ -798,7 +815,8 @@ TEST(GlintBsdfChoice, ProxyDensityFollowsTheFootprint) {
     integral += pa * 2.0 * kPi / kN;
   }
   EXPECT_LT(peak_b, 0.8 * peak_a) << "the larger footprint sees more of the bumps: a wider proxy";
-  EXPECT_LT(integral, 1.02);
+  // Uniform samples of a peaked density: a few percent of Monte Carlo error.
+  EXPECT_LT(integral, 1.05);
   EXPECT_GT(integral, 0.5);
 }
 

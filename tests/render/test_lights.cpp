@@ -658,15 +658,15 @@ TEST(LightsSampler, PmfProportionalToPower) {
 
 // ---- Light extents (light_extents.h) -------------------------------------------------------
 // A sphere light's solid angle is its cone's, 2π(1 − cos θ) with sin θ = r/d; a rectangle is
-// bounded by the sphere around its box; delta lights and environment maps are concentrated,
-// constant environments add nothing.
+// bounded by the sphere around its box; delta lights count as such, environment maps and
+// constant environments do not.
 TEST(LightExtents, SolidAnglesAndKinds) {
   const TriangleMesh sphere_mesh = make_sphere(kSphereCentre, kSphereRadius, glm::mat4(1.0f), 16);
   const AreaLight sphere = outer_sphere_light(sphere_mesh);
   const TriangleMesh quad = make_rectangle(quad_to_world());
   std::vector<Light> lights{Light(sphere), Light(ConstantLight{})};
   const LightExtents e = LightExtents::of(lights);
-  EXPECT_FALSE(e.has_concentrated);
+  EXPECT_FALSE(e.has_delta);
   ASSERT_EQ(e.finite.size(), 1u);
   const glm::vec3 p(0.0f);
   const double d = glm::length(kSphereCentre - p), s = kSphereRadius / d;
@@ -676,8 +676,10 @@ TEST(LightExtents, SolidAnglesAndKinds) {
   const LightExtents with_quad = LightExtents::of(lights);
   ASSERT_EQ(with_quad.finite.size(), 2u);
   EXPECT_LE(with_quad.min_solid_angle(p), e.min_solid_angle(p));
+  lights.push_back(Light(EnvmapLight{}));
+  EXPECT_FALSE(LightExtents::of(lights).has_delta) << "an environment map is not a delta light";
   lights.push_back(Light(PointLight{}));
-  EXPECT_TRUE(LightExtents::of(lights).has_concentrated);
+  EXPECT_TRUE(LightExtents::of(lights).has_delta);
   EXPECT_EQ(LightExtents::of({Light(ConstantLight{})}).min_solid_angle(p), std::numeric_limits<double>::infinity());
 }
 

@@ -22,14 +22,16 @@ constexpr int kRes = 32, kGrid = 8;
 
 // The plate fills the view: a footprint straddling a geometric edge would integrate texels
 // where the surface is not (the map wraps), which the plain baseline never sees. Tiling 4:
-// ~6 texels per pixel, so the footprint (σ/√2 px) is not clamped to its 1-texel minimum,
-// which blurs close-ups on purpose and would move block means far from the baseline.
-std::string plate_scene(const std::string& bsdf, const std::string& extra_emitters = "") {
+// ~6 texels per pixel (footprints narrower than a texel are refined: SubTexelFootprints…).
+// The sphere light: radius 0.3 (0.1 rad), or smaller at the same power.
+std::string plate_scene(const std::string& bsdf, const std::string& extra_emitters = "", double light_radius = 0.3) {
+  const double radiance = 20.0 * (0.3 / light_radius) * (0.3 / light_radius);
   return scene_xml("<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"
                    "<rotate x=\"1\" angle=\"-90\"/></transform>" + bsdf + "</shape>\n"
                    "<shape type=\"sphere\"><point name=\"center\" x=\"0\" y=\"2.2\" z=\"-2\"/>"
-                   "<float name=\"radius\" value=\"0.3\"/><emitter type=\"area\"><rgb name=\"radiance\" "
-                   "value=\"20\"/></emitter></shape>\n" + extra_emitters,
+                   "<float name=\"radius\" value=\"" + std::to_string(light_radius) +
+                   "\"/><emitter type=\"area\"><rgb name=\"radiance\" value=\"" + std::to_string(radiance) +
+                   "\"/></emitter></shape>\n" + extra_emitters,
                    "0, 3, 3", "0, 0, 0", kRes, kRes, 30.0, 2, "gaussian");
 }
 
@@ -77,10 +79,21 @@ BlockStats block_stats(const Scene& scene, int seeds, int64_t spp, uint64_t seed
   return st;
 }
 
+// Whether the first hit at the view's centre takes the filtered BSDF (GlintBsdf::choose).
+bool centre_uses_glints(const Scene& scene) {
+  PixelSample pixel;
+  pixel.filter_sigma = 0.5f;
+  pixel.filter_radius = 2.0f;
+  pixel.centre = scene.camera().generate_ray(glm::vec2(0.5f * kRes));
+  SurfaceInteraction si;
+  if (!scene.intersect(pixel.centre, &si)) return false;
+  return scene.material_of(si.mesh_id).at(si, glm::vec2(0.5f), &pixel).glint.has_value();
+}
+
 // The whole image's mean within 3 standard errors; each of the 64
 // blocks within 4.5 (64 comparisons of t statistics with 15 degrees of freedom: 4.5 keeps a
 // false alarm below ~2% for the family, 3 would fail ~10% of correct runs).
-void expect_agree(const BlockStats& a, const BlockStats& b, const std::string& what) {
+void expect_agree(const BlockStats& a, const BlockStats& b, const std::string& what, int min_lit_blocks = 17) {
   const int n = static_cast<int>(a.mean.size());
   int nonzero = 0;
   // An absolute floor of 1% of the image mean per block: the footprint's truncation (3σ_fp)
@@ -97,7 +110,7 @@ void expect_agree(const BlockStats& a, const BlockStats& b, const std::string& w
       EXPECT_LT(z, 4.5) << what << ": block " << i << " " << a.mean[i] << " vs " << b.mean[i] << " ± " << se;
     }
   }
-  EXPECT_GT(nonzero, 16) << what << ": the light must reach a good part of the image";
+  EXPECT_GE(nonzero, min_lit_blocks) << what << ": the light must reach a good part of the image";
   std::printf("%s: image mean %.4f ± %.4f vs %.4f ± %.4f\n", what.c_str(), a.mean[n - 1], a.se[n - 1],
               b.mean[n - 1], b.se[n - 1]);
 }
@@ -122,8 +135,12 @@ TEST(Glints, RoughGlintsConvergeToGlintsOff) {
 TEST(Glints, RoughGlintsUnderAnEnvironmentConvergeToGlintsOff) {
   const std::string env = "<emitter type=\"envmap\"><string name=\"filename\" value=\"" GLINT_SOURCE_DIR
                           "/scenes/textures/sky.exr\"/><float name=\"scale\" value=\"2\"/></emitter>\n";
-  const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2", 0.03), env);
-  expect_agree(block_stats(*load(xml, true), 16, 8, 1300), block_stats(*load(xml, false), 16, 64, 1400),
+  // A small sphere light as well: glints are chosen for it (GlintBsdf::choose), and the
+  // environment is then taken by MIS at the glint vertices.
+  const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2:strength=0.3:feature=16", 0.02), env, 0.06);
+  const auto on = load(xml, true);
+  ASSERT_TRUE(centre_uses_glints(*on));
+  expect_agree(block_stats(*on, 16, 8, 1300), block_stats(*load(xml, false), 16, 64, 1400),
                "rough glints under an environment, on vs off");
 }
 
@@ -306,6 +323,33 @@ TEST(Glints, SmoothGlintsConvergeToGlintsOff) {
   const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2", 0.0));
   expect_agree(block_stats(*load(xml, true), 16, 48, 500), block_stats(*load(xml, false), 16, 64, 600),
                "smooth glints on vs off");
+}
+
+// Tiling 0.5: ~0.75 texel per pixel, footprints of σ ≈ 0.4 texel, refined into sub-cells
+// (footprint.h) instead of being widened to a texel or left to plain normal mapping; under a
+// 0.02 rad light, which the glints take (a wider one would leave the pixel to plain normal
+// mapping: GlintBsdf::choose).
+TEST(Glints, SubTexelFootprintsConvergeToGlintsOff) {
+  for (double alpha : {0.02, 0.0}) {
+    // Bumps steep enough that the lobe does not cover a footprint's slopes (choose).
+    const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2:strength=0.3:feature=16", alpha, 0.5), "", 0.06);
+    const auto on = load(xml, true);
+    PixelSample pixel;
+    pixel.filter_sigma = 0.5f;
+    pixel.filter_radius = 2.0f;
+    pixel.centre = on->camera().generate_ray(glm::vec2(0.5f * kRes));
+    SurfaceInteraction si;
+    ASSERT_TRUE(on->intersect(pixel.centre, &si));
+    const ShadingBsdf at_centre = on->material_of(si.mesh_id).at(si, glm::vec2(0.5f), &pixel);
+    ASSERT_TRUE(at_centre.glint) << "the filtered BSDF must be chosen";
+    EXPECT_GT(at_centre.glint->kernel().refinement(), 1) << "the footprint must be refined";
+    EXPECT_FALSE(at_centre.glint->kernel().was_clamped());
+    // α = 0: a mirror's few glints of the small light, which plain normal mapping finds by
+    // BSDF sampling alone (many more samples).
+    const bool smooth = alpha == 0.0;
+    expect_agree(block_stats(*on, 16, 8, 2700), block_stats(*load(xml, false), 16, smooth ? 1024 : 64, 2800),
+                 "sub-texel footprints, alpha " + std::to_string(alpha) + ", on vs off", smooth ? 4 : 17);
+  }
 }
 
 // Whether the glint BSDF at the view's centre takes the scene's first light whole

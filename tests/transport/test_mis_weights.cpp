@@ -46,8 +46,10 @@ std::unique_ptr<Scene> plate(const std::string& bsdf, const std::string& lights)
   return load_scene_xml(xml, options, "mis-weights.xml");
 }
 
+// Bumps steep enough that the lobe does not cover a footprint's slopes (GlintBsdf::choose).
 std::string glint(double alpha, double tiling, const std::string& base = "<string name=\"material\" value=\"Cu\"/>") {
-  return "<bsdf type=\"glint\"><string name=\"normalmap\" value=\"bumps:128:seed=2\"/><float name=\"alpha\" value=\"" +
+  return "<bsdf type=\"glint\"><string name=\"normalmap\" value=\"bumps:128:seed=2:strength=0.3:feature=16\"/>"
+         "<float name=\"alpha\" value=\"" +
          std::to_string(alpha) + "\"/><float name=\"tiling\" value=\"" + std::to_string(tiling) + "\"/>" + base +
          "</bsdf>";
 }
@@ -109,7 +111,8 @@ WeightCounts expect_weights_sum_to_one(const Scene& scene, const Strategy& strat
           ++counts.paths;
           counts.glint += bsdf.glint.has_value();
           counts.mixed += w_light > 0.01f && w_light < 0.99f;
-          EXPECT_NEAR(w_light + w_bsdf, 1.0f, 1e-4f)
+          // Single-precision densities, recomputed from the two ends of the segment.
+          EXPECT_NEAR(w_light + w_bsdf, 1.0f, 3e-4f)
               << what << ": pixel " << px << "," << py << ", light " << light_index << ": light sampling "
               << w_light << " + BSDF sampling " << w_bsdf;
         };
@@ -139,7 +142,8 @@ void run(const Case& c) {
     const WeightCounts n = expect_weights_sum_to_one(*scene, strategy, secondary, what);
     EXPECT_GE(n.paths, 100) << what << ": too few BSDF samples found emission";
     if (c.glint) {
-      EXPECT_EQ(n.glint, n.paths) << what << ": every vertex must be a glint vertex";
+      // (a few hit footprints, whose slopes the lobe covers, go to plain normal mapping)
+      EXPECT_GE(n.glint, 0.9 * n.paths) << what << ": the vertices must be glint vertices";
     }
     if (c.expect_mixed) {
       EXPECT_GE(n.mixed, 20) << what << ": MIS must mix the techniques";
@@ -162,19 +166,24 @@ TEST(MisWeights, SeveralLightsChosenByPowerSumToOne) {
   run({"six sphere lights", "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.4\"/></bsdf>", lights, false, true});
 }
 
+// A dim point light keeps the glints under the wide panel (GlintBsdf::choose); it is a delta
+// light, which no BSDF sample finds, so the segments checked are still the panel's and the sky's.
+const std::string kPoint = "<emitter type=\"point\"><point name=\"position\" x=\"1\" y=\"3\" z=\"-1\"/>"
+                           "<rgb name=\"intensity\" value=\"1\"/></emitter>\n";
+
 TEST(MisWeights, GlintConductorsSumToOne) {
   // First hits have the pixel footprint (BSDF sampling from it, MIS with environments),
   // secondary hits their own footprint: ~6 texels per pixel at tiling 4, ~35 at 24.
-  run({"rough glint conductor", glint(0.2, 4.0), kPanel + kSky, true, true});
-  run({"rough glint conductor, pixel footprint", glint(0.2, 24.0), kPanel + kSky, true, true});
-  run({"smooth glint conductor", glint(0.0, 4.0), kPanel + kSky, true, false});
+  run({"rough glint conductor", glint(0.1, 4.0), kPanel + kSky + kPoint, true, true});
+  run({"rough glint conductor, pixel footprint", glint(0.1, 24.0), kPanel + kSky + kPoint, true, true});
+  run({"smooth glint conductor", glint(0.0, 4.0), kPanel + kSky + kPoint, true, false});
 }
 
 TEST(MisWeights, GlintDielectricsSumToOne) {
   const std::string below = sphere_light("x=\"0\" y=\"-2.2\" z=\"-1\"", 1.0);
-  run({"rough glint dielectric", glint(0.2, 4.0, kGlass), kPanel + below + kSky, true, true});
-  run({"rough glint dielectric, tiling 24", glint(0.2, 24.0, kGlass), kPanel + below + kSky, true, true});
-  run({"smooth glint dielectric", glint(0.0, 4.0, kGlass), kPanel + below + kSky, true, false});
+  run({"rough glint dielectric", glint(0.1, 4.0, kGlass), kPanel + below + kSky + kPoint, true, true});
+  run({"rough glint dielectric, tiling 24", glint(0.1, 24.0, kGlass), kPanel + below + kSky + kPoint, true, true});
+  run({"smooth glint dielectric", glint(0.0, 4.0, kGlass), kPanel + below + kSky + kPoint, true, false});
 }
 
 }  // namespace

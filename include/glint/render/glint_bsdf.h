@@ -55,6 +55,9 @@ struct GlintParams {
   // Large footprints are subsampled on a random lattice with at least this many lattice
   // steps per footprint standard deviation (footprint.h, FootprintLattice); 0 = never.
   double lattice_sigma = 1.0;
+  // Footprints narrower than a texel are refined into at most this many sub-cells per texel
+  // along each axis (footprint.h, FootprintLattice::max_refinement); 1 = widened to a texel.
+  int max_refinement = FootprintKernel::kMaxRefinement;
   // A pixel footprint's query that the map's slope histogram predicts to find at least 16
   // of its lattice's cells takes a denser lattice, predicted to find this many
   // (GlintBsdf::pixel_query_kernel); 0 = never.
@@ -222,14 +225,18 @@ class GlintBsdf {
   // a first hit the same for every sample of the pixel on one triangle (per_pixel), and the
   // two estimators estimate the same pixel integral. Plain normal mapping (the slope at the
   // hit: `--glints off`'s estimator) does as well at a fraction of the cost where
-  //  * BelowATexel: that footprint is narrower than a texel and would be widened to one
-  //    (FootprintKernel::was_clamped), blurring the map;
-  //  * LightsTooWide: every light is an area light about as wide as the footprint's lobe or
-  //    wider — the smallest bounding-sphere solid angle of the scene's area lights above a
-  //    quarter of the lobe's reflected solid angle 4π a_x a_y, a = √(α² + r²) with r half
-  //    the range of the footprint's slopes (the slope tree's bounds), seen from the pixel
-  //    centre's point — and none is a delta light or an environment map: BSDF sampling is
-  //    then the better technique (docs/results.md, "Glints at every footprint").
+  //  * BelowATexel: that footprint is thinner than 1/FootprintKernel::kMaxRefinement texel
+  //    and would be widened (FootprintKernel::was_clamped), blurring the map (thicker ones
+  //    below a texel are refined: footprint.h);
+  //  * LightsTooWide: the lobe covers the footprint's slopes (the 95% clamp radius 4.36 α
+  //    reaches r on both axes, r half the range of the footprint's slopes from the slope
+  //    tree's bounds: a query would integrate every triangle, the filtered NDF is about as
+  //    smooth as the lobe); or no light is a delta light and every area light is about as
+  //    wide as the footprint's lobe or wider — the smallest bounding-sphere solid angle of
+  //    the scene's area lights above a quarter of the lobe's reflected solid angle
+  //    4π a_x a_y, a = √(α² + r²), seen from the pixel centre's point: BSDF sampling is then
+  //    the better technique. Environment maps count as neither (LightExtents).
+  //    docs/results.md, "Glints at every footprint" and "The equal-time grid".
   enum class Estimator { Filter, BelowATexel, LightsTooWide };
   struct Choice {
     Estimator how = Estimator::Filter;

@@ -12,9 +12,11 @@
 namespace glint {
 
 struct LightExtents {
-  // A delta light or an environment map (which may hold a sun): light a filtered footprint
-  // always resolves better than plain normal mapping.
-  bool has_concentrated = false;
+  // A point, spot or directional light: light a filtered footprint always resolves better
+  // than plain normal mapping. Environment maps (their sun included) do not count: light
+  // sampling takes them by point samples of the map, as plain normal mapping does, and the
+  // filtered footprint removes none of that noise (docs/results.md, "The equal-time grid").
+  bool has_delta = false;
   std::vector<glm::vec4> finite;  // area lights' bounding spheres: centre, radius
 
   // The smallest solid angle at p of the finite lights' bounding spheres (4π inside one),
