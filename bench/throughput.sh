@@ -24,6 +24,8 @@ options:
                     scratches,bumps); a bare kind K becomes K:<map-size>:seed=3
   --map-size N      size of maps given as bare kinds (default 8192)
   --alphas LIST     comma-separated GGX roughnesses (default 0,0.005)
+  --materials LIST  comma-separated conductor (the light in front) and dielectric (BK7,
+                    the light behind the plane: the paper's Fig. 12 kind); default both
   --quick           smoke test: --res 64 --spp 2 --map-size 1024 (unless given)
   --scene FILE      scene (default bench/scenes/throughput-plane.xml; needs \$res, \$spp,
                     \$map, \$alpha defaults)
@@ -40,7 +42,7 @@ EOF
 
 
 GLINT_BIN=${GLINT:-$ROOT/build/glint}
-RES="" SPP="" MAP_SIZE="" MAPS="scratches,bumps" ALPHAS="0,0.005" QUICK=0
+RES="" SPP="" MAP_SIZE="" MAPS="scratches,bumps" ALPHAS="0,0.005" MATERIALS="conductor,dielectric" QUICK=0
 SCENE=$ROOT/bench/scenes/throughput-plane.xml
 OUTDIR=$ROOT/out/throughput
 THREADS=""
@@ -52,6 +54,7 @@ while [[ $# -gt 0 ]]; do
     --maps) need_arg "$@"; MAPS=$2; shift 2 ;;
     --map-size) need_arg "$@"; MAP_SIZE=$2; shift 2 ;;
     --alphas) need_arg "$@"; ALPHAS=$2; shift 2 ;;
+    --materials) need_arg "$@"; MATERIALS=$2; shift 2 ;;
     --quick) QUICK=1; shift ;;
     --scene) need_arg "$@"; SCENE=$2; shift 2 ;;
     --out) need_arg "$@"; OUTDIR=$2; shift 2 ;;
@@ -75,6 +78,10 @@ done
 [[ -z $THREADS ]] || { [[ $THREADS =~ ^[0-9]+$ ]] && (( THREADS > 0 )); } || die "--threads: expected a positive integer, got '$THREADS'"
 IFS=, read -r -a MAP_LIST <<<"$MAPS"
 IFS=, read -r -a ALPHA_LIST <<<"$ALPHAS"
+IFS=, read -r -a MATERIAL_LIST <<<"$MATERIALS"
+for mat in "${MATERIAL_LIST[@]}"; do
+  [[ $mat == conductor || $mat == dielectric ]] || die "--materials: '$mat' is neither conductor nor dielectric"
+done
 (( ${#MAP_LIST[@]} > 0 )) || die "--maps: empty list"
 (( ${#ALPHA_LIST[@]} > 0 )) || die "--alphas: empty list"
 for a in "${ALPHA_LIST[@]}"; do
@@ -91,11 +98,11 @@ mkdir -p "$GLINT_MAP_CACHE"
 target_for() {
   [[ $RES == 1024 && $SPP == 50 ]] || { echo "—"; return; }
   case $2 in *:8192*) ;; *) echo "—"; return ;; esac
-  case $1 in 0|0.0) echo "≤ 72 s" ;; 0.005) echo "≤ 160 s" ;; *) echo "—" ;; esac
+  case $1 in 0|0.0) echo "≤ 36 s" ;; 0.005) echo "≤ 80 s" ;; *) echo "—" ;; esac
 }
 
-HEADER="| map | α | film | spp | render time (s) | wall (s) | load (s) | Msamples/s | peak memory (MiB) | NDF queries | target |
-|---|---|---|---|---|---|---|---|---|---|---|"
+HEADER="| map | material | α | film | spp | render time (s) | wall (s) | load (s) | Msamples/s | peak memory (MiB) | NDF queries | target |
+|---|---|---|---|---|---|---|---|---|---|---|---|"
 ROWS=()
 NDF_LINES=()
 note "glint $GLINT_BIN, scene $SCENE, ${RES}², $SPP spp, maps: ${MAP_LIST[*]}, alphas: ${ALPHA_LIST[*]}"
@@ -110,12 +117,14 @@ for m in "${MAP_LIST[@]}"; do
     note "note: $spec is not in $GLINT_MAP_CACHE yet: the first render generates it"
     (( size < 4096 )) || note "      (an ${size}² map: ~30 s of generation plus writing a 0.2-0.8 GB EXR; not counted as render time)"
   fi
+  for mat in "${MATERIAL_LIST[@]}"; do
   for a in "${ALPHA_LIST[@]}"; do
-    tag=$(tr ':=' '_-' <<<"$spec")_a$a
+    tag=$(tr ':=' '_-' <<<"$spec")_${mat}_a$a
     out=$OUTDIR/$tag.exr log=$OUTDIR/$tag.log
-    args=(-D "res=$RES" -D "spp=$SPP" -D "map=$spec" -D "alpha=$a" --glints on --no-png)
+    args=(-D "res=$RES" -D "spp=$SPP" -D "map=$spec" -D "alpha=$a" -D "material=$mat" --glints on --no-png)
+    [[ $mat == dielectric ]] && args+=(-D "light_z=-2.2")
     [[ -z $THREADS ]] || args+=(--threads "$THREADS")
-    note "rendering $spec, alpha $a: $GLINT_BIN render $SCENE ${args[*]} -o $out"
+    note "rendering $spec, $mat, alpha $a: $GLINT_BIN render $SCENE ${args[*]} -o $out"
     t0=$(date +%s.%N)
     if ! "$GLINT_BIN" render "$SCENE" "${args[@]}" -o "$out" 2>&1 | tee "$log" >&2; then
       die "render failed for $spec, alpha $a (log: $log)"
@@ -131,15 +140,16 @@ for m in "${MAP_LIST[@]}"; do
     load=$(sed -nE 's/.* loaded in ([0-9.]+) s.*/\1/p' <<<"$clean" | tail -n 1)
     ndf=$(grep -E '^glint: ndf queries:' <<<"$clean" | tail -n 1 || true)
     if [[ -n $ndf ]]; then
-      NDF_LINES+=("$spec α=$a: $ndf")
+      NDF_LINES+=("$spec $mat α=$a: $ndf")
       ndf_cell=${ndf#glint: ndf queries:}
       ndf_cell=$(sed -E 's/^ +//; s/\|/\\|/g' <<<"$ndf_cell")
     else
       ndf_cell="(not reported)"
     fi
-    ROWS+=("| \`$spec\` | $a | ${w}×${h} | $spp | $secs | $wall | ${load:-?} | $msps | $mem | $ndf_cell | $(target_for "$a" "$spec") |")
-    note "done: $spec alpha $a: $secs s render ($wall s wall), $msps Msamples/s, peak $mem MiB"
+    ROWS+=("| \`$spec\` | $mat | $a | ${w}×${h} | $spp | $secs | $wall | ${load:-?} | $msps | $mem | $ndf_cell | $(target_for "$a" "$spec") |")
+    note "done: $spec $mat alpha $a: $secs s render ($wall s wall), $msps Msamples/s, peak $mem MiB"
     [[ -z $ndf ]] || note "      $ndf"
+  done
   done
 done
 

@@ -15,6 +15,9 @@
     <default name="map" value="../../tests/data/normalmaps/copper_brushed_normal.png"/>
     <default name="light_radius" value="0.064"/>
     <default name="light_radiance" value="2000"/>
+    <default name="material" value="conductor"/>
+    <default name="light" value="sphere"/>
+    <default name="env_scale" value="0.5"/>
 
     <integrator type="path">
         <integer name="max_depth" value="8"/>
@@ -34,28 +37,29 @@
         </film>
     </sensor>
 
+    <!-- The plate's BSDF (-D material=conductor|dielectric): the same map, copper or glass
+         (BK7, the interior below the plate, where the dielectric's light is). -->
+    <bsdf type="glint" id="conductor">
+        <string name="normalmap" value="$map"/>
+        <float name="alpha" value="$alpha"/>
+        <float name="tiling" value="$tiling"/>
+        <string name="material" value="Cu"/>
+    </bsdf>
+    <bsdf type="glint" id="dielectric">
+        <string name="normalmap" value="$map"/>
+        <float name="alpha" value="$alpha"/>
+        <float name="tiling" value="$tiling"/>
+        <string name="int_ior" value="bk7"/>
+        <string name="ext_ior" value="air"/>
+    </bsdf>
+
     <shape type="rectangle">
         <transform name="to_world">
             <scale value="1.4"/>
             <rotate x="1" angle="-90"/>
         </transform>
-        <bsdf type="glint">
-            <string name="normalmap" value="$map"/>
-            <float name="alpha" value="$alpha"/>
-            <float name="tiling" value="$tiling"/>
-            <string name="material" value="Cu"/>
-        </bsdf>
+        <ref id="$material"/>
     </shape>
 
-    <shape type="sphere">
-        <point name="center" x="0" y="2.5" z="-2.5"/>
-        <float name="radius" value="$light_radius"/>
-        <emitter type="area">
-            <rgb name="radiance" value="$light_radiance"/>
-        </emitter>
-    </shape>
-
-    <emitter type="constant">
-        <rgb name="radiance" value="0.02"/>
-    </emitter>
+    <include filename="glint-plate/$light-$material.xml"/>
 </scene>
