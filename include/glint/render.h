@@ -39,6 +39,7 @@
 #include <glint/transport/glint_nee.h>
 #include <glint/transport/path_tracer.h>
 #include <glint/transport/renderer.h>
+#include <glint/transport/scene_render.h>
 #include <glint/transport/sampler.h>
 #include <glint/transport/standard_nee.h>
 #include <glint/transport/strategy.h>

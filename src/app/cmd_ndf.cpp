@@ -39,10 +39,8 @@ struct NdfOptions {
 };
 
 NdfMode parse_mode(const std::string& s) {
-  if (s == "rough") return NdfMode::Rough;
-  if (s == "conservative") return NdfMode::Conservative;
-  if (s == "smooth") return NdfMode::Smooth;
-  if (s == "brute") return NdfMode::BruteForce;
+  NdfMode mode = NdfMode::Rough;
+  if (parse_ndf_mode(s, &mode)) return mode;
   throw Error("--mode: unknown mode '" + s + "' (rough, conservative, smooth, brute)");
 }
 

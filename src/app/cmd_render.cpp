@@ -11,6 +11,7 @@
 #include <glint/render/scene.h>
 #include <glint/snee/caustic_precompute.h>
 #include <glint/transport/renderer.h>
+#include <glint/transport/scene_render.h>
 
 #include <sys/resource.h>
 
@@ -146,13 +147,6 @@ void print_render_summary(const std::string& output, const Image& image, const R
   }
 }
 
-// Per scene mesh: whether its shape casts caustics (the shape's `caustics` flag).
-std::vector<bool> caster_flags(const SceneDesc& desc) {
-  std::vector<bool> casts;
-  for (const ShapeDesc& s : desc.shapes) casts.push_back(s.caustics);
-  return casts;
-}
-
 void print_caustic_summary(const CausticMap& map) {
   const CausticPrecomputeStats& s = map.stats();
   std::fprintf(stderr, "glint: caustic boxes: %zu caster triangles, %zu lights, %llu boxes, BVH %.1f MiB, "
@@ -187,13 +181,7 @@ void run_render(const RenderCliOptions& o) {
 
   const auto t_load = std::chrono::steady_clock::now();
   SceneDesc desc = parse_scene_file(o.scene, parse_defines(o.defines));
-  if (o.snee == "off") desc.integrator.snee.enabled = false;
-  else if (o.snee == "on" || o.snee == "walter") {
-    desc.integrator.snee.enabled = true;
-    desc.integrator.snee.pruning = o.snee == "on" ? SneePruning::Stochastic : SneePruning::Walter;
-  } else if (!o.snee.empty()) {
-    throw Error("--snee: expected on, off or walter, got '" + o.snee + "'");
-  }
+  set_snee_mode(desc, o.snee, "--snee");
   ro.seed = o.seed_given ? o.seed : static_cast<uint64_t>(desc.sensor.seed);
   if (!o.quiet && o.spp == 0 && desc.sensor.sample_count != desc.sensor.requested_sample_count)
     std::fprintf(stderr, "glint: note: sample_count %lld rounded to %lld for this sampler type\n",
@@ -217,14 +205,10 @@ void run_render(const RenderCliOptions& o) {
   CausticMap caustics;
   if (desc.integrator.snee.enabled) {
     Progress pre("caustic boxes", 1);
-    caustics = precompute_caustics(*scene, desc.integrator.snee, caster_flags(desc),
-                                   o.quiet ? std::function<void(double)>() : [&](double f) { pre.update(f); });
+    prepare_caustics(*scene, desc, ro, &caustics,
+                     o.quiet ? std::function<void(double)>() : [&](double f) { pre.update(f); });
     if (!o.quiet) pre.finish();
     if (!o.quiet && !caustics.casters().empty()) print_caustic_summary(caustics);
-    ro.caustics = &caustics;
-    ro.snee = desc.integrator.snee;
-    // --time is the whole job's budget: the precomputation is part of it.
-    if (ro.time_limit > 0.0) ro.time_limit = std::max(ro.time_limit - caustics.stats().seconds, 1e-3);
   }
 
   Progress progress("rendering", 1);

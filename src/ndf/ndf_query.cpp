@@ -24,6 +24,15 @@ const char* to_string(NdfMode mode) {
   return "?";
 }
 
+bool parse_ndf_mode(std::string_view name, NdfMode* mode) {
+  for (NdfMode m : {NdfMode::Rough, NdfMode::Conservative, NdfMode::Smooth, NdfMode::BruteForce})
+    if (name == to_string(m)) {
+      *mode = m;
+      return true;
+    }
+  return false;
+}
+
 namespace {
 
 constexpr double kTexelTriangleArea = 0.5;

@@ -14,6 +14,7 @@
 #include <glint/ndf/slope_tree.h>
 
 #include <cstdint>
+#include <string_view>
 
 namespace glint {
 
@@ -24,7 +25,9 @@ enum class NdfMode {
   BruteForce,    // every triangle of the footprint (no tree), no clamp: the
                  // reference; α = 0 solves every triangle
 };
-const char* to_string(NdfMode mode);
+const char* to_string(NdfMode mode);  // "rough", "conservative", "smooth", "brute"
+// The inverse of to_string: false (and *mode unchanged) for any other name.
+bool parse_ndf_mode(std::string_view name, NdfMode* mode);
 
 struct NdfQuery {
   Footprint footprint;
