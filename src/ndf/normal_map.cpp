@@ -137,10 +137,38 @@ NormalMap NormalMap::from_normals(int width, int height, const std::vector<glm::
   if (width <= 0 || height <= 0 || normals.size() != size_t(width) * size_t(height))
     throw Error("'" + name + "': " + std::to_string(normals.size()) + " normals for a " +
                 std::to_string(width) + "x" + std::to_string(height) + " map");
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+  return from_normals(width, height, &normals[0].x, name, options, report);
+}
+
+NormalMap NormalMap::from_normals(int width, int height, const float* xyz, const std::string& name,
+                                  const NormalMapLoadOptions& options, NormalMapLoadReport* report) {
+  if (width <= 0 || height <= 0)
+    throw Error("'" + name + "': normal map size must be positive, got " + std::to_string(width) + "x" +
+                std::to_string(height));
   if (report) *report = NormalMapLoadReport{0, 32, true};
   return convert(
       width, height, name,
-      [&](int x, int y) { return glm::dvec3(normals[size_t(y) * size_t(width) + size_t(x)]); },
+      [&](int x, int y) {
+        const float* p = xyz + 3 * (size_t(y) * size_t(width) + size_t(x));
+        return glm::dvec3(p[0], p[1], p[2]);
+      },
+      1e-6, options, report);
+}
+
+NormalMap NormalMap::from_slopes(int width, int height, const float* slopes, const std::string& name,
+                                 const NormalMapLoadOptions& options, NormalMapLoadReport* report) {
+  if (width <= 0 || height <= 0)
+    throw Error("'" + name + "': normal map size must be positive, got " + std::to_string(width) + "x" +
+                std::to_string(height));
+  if (report) *report = NormalMapLoadReport{0, 32, true};
+  // m = (−sx, −sy, 1) has the slope (sx, sy) exactly, and the validation of float normals.
+  return convert(
+      width, height, name,
+      [&](int x, int y) {
+        const float* p = slopes + 2 * (size_t(y) * size_t(width) + size_t(x));
+        return glm::dvec3(-double(p[0]), -double(p[1]), 1.0);
+      },
       1e-6, options, report);
 }
 

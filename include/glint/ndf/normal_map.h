@@ -55,6 +55,20 @@ class NormalMap {
                                 const NormalMapLoadOptions& options = {},
                                 NormalMapLoadReport* report = nullptr);
 
+  // The same from a pointer to width × height row-major (x, y, z) float triples (what an
+  // H×W×3 array holds); the input is read once, not kept.
+  static NormalMap from_normals(int width, int height, const float* xyz,
+                                const std::string& name = "normals",
+                                const NormalMapLoadOptions& options = {},
+                                NormalMapLoadReport* report = nullptr);
+  // From width × height row-major slope pairs m~ = (sx, sy) (an H×W×2 array), validated as
+  // the float normals (−sx, −sy, 1) would be: non-finite slopes, and slopes at or beyond
+  // the horizon (n.z <= min_z) are errors unless repaired; green_down negates sy.
+  static NormalMap from_slopes(int width, int height, const float* slopes,
+                               const std::string& name = "slopes",
+                               const NormalMapLoadOptions& options = {},
+                               NormalMapLoadReport* report = nullptr);
+
   // Loads a tangent-space map: 8/16-bit PNG/TIFF/JPEG (RGB in [0,1] -> n = 2 c - 1) or
   // float EXR/TIFF (RGB taken as the normal itself). A 4th (alpha) channel and any further
   // channels are ignored. Throws glint::Error naming the file (and texel) for unreadable
