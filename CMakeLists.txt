@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GLINT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GLINT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(GLINT_BUILD_PYTHON "Build the glint Python module when Python 3 and pybind11 are found" ON)
 set(GLINT_MARCH "" CACHE STRING "Value for -march (e.g. native, x86-64-v3); empty = compiler default")
 
 include(GNUInstallDirs)
@@ -32,6 +33,20 @@ if(GLINT_BUILD_TESTS)
 endif()
 if(GLINT_BUILD_BENCH)
   find_package(benchmark CONFIG REQUIRED)
+endif()
+# The Python module (optional): Python 3 with its headers and pybind11 (Debian
+# python3-dev, pybind11-dev). -DPython3_EXECUTABLE=... picks the interpreter.
+set(GLINT_HAVE_PYTHON OFF)
+if(GLINT_BUILD_PYTHON)
+  find_package(Python3 3.8 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(GLINT_HAVE_PYTHON ON)
+  else()
+    message(STATUS "glint: Python module not built (needs Python 3 with headers and pybind11)")
+  endif()
 endif()
 
 set(GLINT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -98,6 +113,23 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/glintConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/glintConfig.cmake ${PROJECT_BINARY_DIR}/glintConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/glint)
+
+# ---- the Python module: <build>/python/glint, installed to GLINT_PYTHON_INSTALL_DIR -----
+if(GLINT_HAVE_PYTHON)
+  # Relative to the prefix: Debian's interpreter searches <prefix>/lib/python3.X/dist-packages
+  # for /usr/local, others lib/python3.X/site-packages.
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                    "import sys; print(any(p.endswith('dist-packages') for p in sys.path))"
+                  OUTPUT_VARIABLE _glint_dist_packages OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(_glint_dist_packages STREQUAL "True")
+    set(_glint_site dist-packages)
+  else()
+    set(_glint_site site-packages)
+  endif()
+  set(GLINT_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${_glint_site}
+      CACHE STRING "Where the glint Python package is installed (relative to the prefix)")
+  add_subdirectory(src/python)
+endif()
 
 # ---- tests and benchmarks ----------------------------------------------------
 if(GLINT_BUILD_TESTS)
