@@ -23,3 +23,5 @@ add_test(NAME bench.glint_grid_smoke
 set_tests_properties(bench.glint_grid_smoke PROPERTIES TIMEOUT 300 LABELS bench
                      ENVIRONMENT "GLINT_MAP_CACHE=${CMAKE_CURRENT_BINARY_DIR}/tmp/glint-maps")
 add_subdirectory(install)
+# The Python module's pytest suite (tests/python/CMakeLists.txt).
+add_subdirectory(python)
