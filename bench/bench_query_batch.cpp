@@ -4,8 +4,8 @@
 //
 // GLINT_BENCH_QUERY_INPUT: a raw float64 file of N×5 values (h~, residual uniforms), as
 // written by python_query.py; without it, 10⁶ half vectors uniform in [−0.15, 0.15]².
-// GLINT_BENCH_QUERY_MAP (default scratches:1024:seed=1), _SIGMA (texels, default 6),
-// _ALPHA (default 0.01): the map, footprint and roughness.
+// GLINT_BENCH_QUERY_MAP (default scratches:1024:seed=1), _SIGMA (texels, default 2),
+// _ALPHA (default 0.005): the map, footprint and roughness.
 #include <glint/core/rng.h>
 #include <glint/ndf/generators.h>
 #include <glint/ndf/ndf_query.h>
@@ -49,9 +49,9 @@ void BM_QueryBatchLoop(benchmark::State& state) {
   static const std::vector<double> in = inputs();
   const size_t n = in.size() / 5;
   NdfQuery q;
-  q.footprint = Footprint::isotropic_texels({0.31, 0.62}, std::stod(env("GLINT_BENCH_QUERY_SIGMA", "6")),
+  q.footprint = Footprint::isotropic_texels({0.31, 0.62}, std::stod(env("GLINT_BENCH_QUERY_SIGMA", "2")),
                                             map.width(), map.height());
-  q.alpha = glm::dvec2(std::stod(env("GLINT_BENCH_QUERY_ALPHA", "0.01")));
+  q.alpha = glm::dvec2(std::stod(env("GLINT_BENCH_QUERY_ALPHA", "0.005")));
   std::vector<double> value(n), deterministic(n), residual(n);
   for (auto _ : state) {
     const FootprintKernel kernel(q.footprint, map.width(), map.height());

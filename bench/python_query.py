@@ -3,7 +3,7 @@
 
     PYTHONPATH=build/python python3 bench/python_query.py [--build build] [--n 1000000] [--repeat 5]
 
-One footprint (σ = 6 texels at uv (0.31, 0.62)) on a generated 1024² scratch map, α = 0.01,
+One footprint (σ = 2 texels at uv (0.31, 0.62)) on a generated 1024² scratch map, α = 0.005,
 rough mode, N half vectors uniform in [−0.15, 0.15]² with their residual uniforms; both sides
 on one thread, on the same inputs (written to a file the C++ program reads). Prints the
 best time of each and their ratio; the results are checked to be identical.
@@ -20,7 +20,7 @@ import numpy as np
 
 import glint
 
-MAP, SIGMA, ALPHA, UV = "scratches:1024:seed=1", 6.0, 0.01, (0.31, 0.62)
+MAP, SIGMA, ALPHA, UV = "scratches:1024:seed=1", 2.0, 0.005, (0.31, 0.62)
 
 
 def main():
