@@ -15,3 +15,15 @@ foreach(consumer ndf render)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
   set_tests_properties(install.consumer_${consumer} PROPERTIES TIMEOUT 600 LABELS install)
 endforeach()
+# install.python: the installed Python package imports from its prefix (run_python.cmake).
+if(GLINT_HAVE_PYTHON)
+  add_test(NAME install.python
+    COMMAND ${CMAKE_COMMAND}
+      -DGLINT_BINARY_DIR=${PROJECT_BINARY_DIR}
+      -DGLINT_CONFIG=$<CONFIG>
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/python
+      -DPYTHON=${Python3_EXECUTABLE}
+      -DPYTHON_INSTALL_DIR=${GLINT_PYTHON_INSTALL_DIR}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_python.cmake)
+  set_tests_properties(install.python PROPERTIES TIMEOUT 600 LABELS "install;python")
+endif()
