@@ -17,6 +17,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -167,7 +168,12 @@ PyRenderResult render_scene(const PyScene& s, int64_t spp, double time, std::opt
   meta["glint:scene"] = s.path;
   meta["glint:spp"] = std::to_string(st.spp);
   meta["glint:seed"] = std::to_string(ro.seed);
-  meta["glint:render_time"] = std::to_string(st.seconds);
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.6g", st.seconds);
+  meta["glint:render_time"] = seconds;
+  meta["glint:integrator"] = "path max_depth=" + std::to_string(s.desc.integrator.max_depth) +
+                             " rr_depth=" + std::to_string(s.desc.integrator.rr_depth) + " direct=" + direct +
+                             " mis=" + mis;
   meta["glint:film"] = std::to_string(s.desc.sensor.width) + " " + std::to_string(s.desc.sensor.height);
   meta["glint:rays"] = std::to_string(st.rays);
   meta["glint:glints"] = s.glints ? "on" : "off";

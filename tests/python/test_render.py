@@ -41,7 +41,7 @@ def test_render_equals_cli(cli, tmp_path, map_cache, plate):
     assert r.image.shape == (24, 24, 3) and r.image.dtype == np.float32
     assert same_bits(r.image, image)
     assert r.stats["spp"] == 8 and not r.stats["interrupted"] and r.stats["ndf"]["queries"] > 0
-    for key in ("glint:spp", "glint:seed", "glint:film", "glint:glints"):
+    for key in ("glint:spp", "glint:seed", "glint:film", "glint:glints", "glint:snee", "glint:integrator", "glint:rays"):
         assert r.metadata[key] == meta[key], key
     # The thread count does not change the image; a crop is that window of it.
     assert same_bits(glint.render(plate, spp=8, seed=3, threads=1).image, r.image)
