@@ -22,6 +22,8 @@ packages=(
   # Debian 12's OpenImageIO CMake package lists /usr/include/opencv4 as an include
   # directory of OpenImageIO::OpenImageIO; without it CMake's generate step fails.
   libopencv-core-dev
+  # The Python module (src/python) and its tests and examples, for Debian's python3.
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 die() {
@@ -96,7 +98,11 @@ jobs=${GLINT_JOBS:-$(nproc 2>/dev/null || echo 2)}
 start=$SECONDS
 echo "setup: building Release into $build_dir/ with $jobs jobs (log: $log) ..."
 : >"$log"
-if ! cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >>"$log" 2>&1; then
+# The Python module is built for Debian's interpreter, which the packages above serve (not a
+# python3 that comes first on PATH, e.g. pyenv's).
+python_args=()
+[[ -x /usr/bin/python3 ]] && python_args=(-DPython3_EXECUTABLE=/usr/bin/python3)
+if ! cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${python_args[@]}" "$@" >>"$log" 2>&1; then
   show_tail "$log"
   die "cmake configure failed"
 fi
