@@ -245,7 +245,7 @@ TEST(MeshIo, Teapot) {
   for (size_t t = 0; t < s.triangle_count(); ++t)
     for (int k = 0; k < 3; ++k)
       close += glm::dot(s.normals[s.indices[3 * t + k]], glm::normalize(geometric_normal(s, t))) > 0.9f;
-  EXPECT_GT(double(close) / (3 * s.triangle_count()), 0.98);
+  EXPECT_GT(double(close) / double(3 * s.triangle_count()), 0.98);
 }
 
 TEST(MeshIo, ToWorldMovesPositionsAndNormals) {
