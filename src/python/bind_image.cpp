@@ -99,24 +99,27 @@ void bind_image(py::module_& m) {
       img = read_image(path, &info);
     }
     return py::make_tuple(image_to_array(std::move(img)), info.metadata);
-  }, "path"_a);
+  }, "path"_a, "An image file as a float32 array and its string metadata.");
   m.def("write_exr", [](const std::string& path, const py::handle& image, const Metadata& metadata, bool half) {
     const Image img = array_to_image(image, "image");
     py::gil_scoped_release release;
     write_exr(path, img, metadata, half);
-  }, "path"_a, "image"_a, "metadata"_a = Metadata{}, "half"_a = false);
+  }, "path"_a, "image"_a, "metadata"_a = Metadata{}, "half"_a = false,
+        "A float EXR with string metadata (written atomically).");
   m.def("write_png_preview", [](const std::string& path, const py::handle& image, float exposure) {
     const Image img = array_to_image(image, "image");
     py::gil_scoped_release release;
     write_png_preview(path, img, exposure);
-  }, "path"_a, "image"_a, "exposure"_a = 0.0f);
-  m.def("compare", &compare, "image"_a, "ref"_a, py::kw_only(), "window"_a = py::none(),
-        "ref_variance"_a = py::none());
+  }, "path"_a, "image"_a, "exposure"_a = 0.0f, "An 8-bit sRGB PNG preview of linear values.");
+  m.def("compare", &compare,
+        "glint compare on arrays: means, RMSE, relMSE, max difference per channel and overall.", "image"_a,
+        "ref"_a, py::kw_only(), "window"_a = py::none(), "ref_variance"_a = py::none());
   m.def("reference_from_halves", [](const py::handle& a, const py::handle& b) {
     HalvesReference h = reference_from_halves(array_to_image(a, "a"), array_to_image(b, "b"), "a", "b");
     return py::make_tuple(image_to_array(std::move(h.mean)), image_to_array(std::move(h.variance)));
-  }, "a"_a, "b"_a);
-  m.def("merge", &merge, "inputs"_a, py::kw_only(), "allow_holes"_a = false, "equal_weights"_a = false);
+  }, "a"_a, "b"_a, "(mean, variance) of a reference rendered as two independent halves.");
+  m.def("merge", &merge, "glint merge on arrays: renders of one film as spp-weighted means.", "inputs"_a,
+        py::kw_only(), "allow_holes"_a = false, "equal_weights"_a = false);
 }
 
 }  // namespace glint::python

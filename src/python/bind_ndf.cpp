@@ -370,7 +370,7 @@ void bind_ndf(py::module_& m) {
             return with_report(std::move(map), r, report);
           },
           "path"_a, py::kw_only(), "green_down"_a = false, "repair"_a = false, "min_z"_a = 1e-3,
-          "report"_a = false)
+          "report"_a = false, "Loads an 8/16-bit PNG/TIFF/JPEG or float EXR/TIFF normal map (NormalMap::load).")
       .def_static(
           "generate",
           [](const std::string& spec, const std::optional<std::string>& cache_dir) {
@@ -378,9 +378,11 @@ void bind_ndf(py::module_& m) {
             py::gil_scoped_release release;
             return cache_dir ? cached_normal_map(g, *cache_dir) : generate_normal_map(g);
           },
-          "spec"_a, "cache_dir"_a = py::none())
+          "spec"_a, "cache_dir"_a = py::none(),
+          "A generated map from a spec such as scratches:2048:seed=3; with cache_dir, cached there.")
       .def_static("from_array", &map_from_array, "array"_a, py::kw_only(), "green_down"_a = false,
-                  "repair"_a = false, "min_z"_a = 1e-3, "name"_a = "array", "report"_a = false)
+                  "repair"_a = false, "min_z"_a = 1e-3, "name"_a = "array", "report"_a = false,
+                  "From an H×W×3 array of normals or an H×W×2 array of slopes, validated as the loader does.")
       .def_property_readonly("width", &NormalMap::width)
       .def_property_readonly("height", &NormalMap::height)
       .def_property_readonly("shape", [](const NormalMap& n) { return py::make_tuple(n.height(), n.width()); })
@@ -451,33 +453,44 @@ void bind_ndf(py::module_& m) {
         return view;
       }, "level"_a);
 
-  m.def("query", &query, "tree"_a, "h"_a, py::kw_only(), "uv"_a = std::make_pair(0.5, 0.5),
-        "sigma"_a = py::none(), "covariance"_a = py::none(), "alpha"_a = 0.005, "mode"_a = py::none(),
-        "dhalf_duv"_a = py::none(), "dnormal_duv"_a = py::none(), "residual_u"_a = py::none(),
-        "truncation"_a = 3.0, "no_tree"_a = false, "threads"_a = 0);
-  m.def("sample_microfacet_slope", &sample_slopes, "tree"_a, "u"_a, py::kw_only(),
-        "uv"_a = std::make_pair(0.5, 0.5), "sigma"_a = py::none(), "covariance"_a = py::none(),
-        "alpha"_a = 0.005, "mode"_a = py::none(), "dnormal_duv"_a = py::none(), "truncation"_a = 3.0,
+  m.def("query", &query,
+        "P-bar at half-vector slope(s) h over a Gaussian footprint (evaluate_ndf), for one query or "
+        "NumPy batches; returns value, deterministic, residual, offset and per-query counts.",
+        "tree"_a, "h"_a, py::kw_only(), "uv"_a = std::make_pair(0.5, 0.5), "sigma"_a = py::none(),
+        "covariance"_a = py::none(), "alpha"_a = 0.005, "mode"_a = py::none(), "dhalf_duv"_a = py::none(),
+        "dnormal_duv"_a = py::none(), "residual_u"_a = py::none(), "truncation"_a = 3.0, "no_tree"_a = false,
         "threads"_a = 0);
-  m.def("pdf_microfacet_slope", &pdf_slopes, "tree"_a, "slope"_a, py::kw_only(),
-        "uv"_a = std::make_pair(0.5, 0.5), "sigma"_a = py::none(), "covariance"_a = py::none(),
-        "alpha"_a = 0.005, "mode"_a = py::none(), "dnormal_duv"_a = py::none(), "residual_u"_a = py::none(),
+  m.def("sample_microfacet_slope", &sample_slopes,
+        "Microfacet slopes drawn from the footprint, from five uniforms each; returns (slopes, texels).",
+        "tree"_a, "u"_a, py::kw_only(), "uv"_a = std::make_pair(0.5, 0.5), "sigma"_a = py::none(),
+        "covariance"_a = py::none(), "alpha"_a = 0.005, "mode"_a = py::none(), "dnormal_duv"_a = py::none(),
         "truncation"_a = 3.0, "threads"_a = 0);
-  m.def("ggx_triangle_integral", &triangle_function<&ggx_triangle_integral>, "s0"_a, "s1"_a, "s2"_a, "alpha"_a);
-  m.def("ggx_triangle_mean_density", &triangle_function<&ggx_triangle_mean_density>, "s0"_a, "s1"_a, "s2"_a,
-        "alpha"_a);
-  m.def("ndf_image", &ndf_image, "tree"_a, py::kw_only(), "uv"_a = std::make_pair(0.5, 0.5), "sigma"_a = 8.0,
-        "alpha"_a = 0.005, "mode"_a = py::none(), "dhalf"_a = 0.0, "size"_a = 512, "window"_a = 0.0,
+  m.def("pdf_microfacet_slope", &pdf_slopes,
+        "The density of sample_microfacet_slope at slope(s): P-bar at fixed half vector, as query returns it.",
+        "tree"_a, "slope"_a, py::kw_only(), "uv"_a = std::make_pair(0.5, 0.5), "sigma"_a = py::none(),
+        "covariance"_a = py::none(), "alpha"_a = 0.005, "mode"_a = py::none(), "dnormal_duv"_a = py::none(),
+        "residual_u"_a = py::none(), "truncation"_a = 3.0, "threads"_a = 0);
+  m.def("ggx_triangle_integral", &triangle_function<&ggx_triangle_integral>,
+        "Integral of the centred GGX slope density over slope triangles (Eq. 13-14), vectorized.", "s0"_a,
+        "s1"_a, "s2"_a, "alpha"_a);
+  m.def("ggx_triangle_mean_density", &triangle_function<&ggx_triangle_mean_density>,
+        "Mean GGX slope density over slope triangles (defined for degenerate ones), vectorized.", "s0"_a,
+        "s1"_a, "s2"_a, "alpha"_a);
+  m.def("ndf_image", &ndf_image,
+        "What glint ndf draws: P-bar of one footprint over a window of half-vector slopes, as an array.",
+        "tree"_a, py::kw_only(), "uv"_a = std::make_pair(0.5, 0.5), "sigma"_a = 8.0, "alpha"_a = 0.005,
+        "mode"_a = py::none(), "dhalf"_a = 0.0, "size"_a = 512, "window"_a = 0.0,
         "window_centre"_a = std::make_pair(0.0, 0.0), "seed"_a = 1);
   m.def("ndf_preview", [](const py::handle& image, float peak, bool log_scale) {
     return image_to_array(ndf_preview(array_to_image(image, "image"), peak, log_scale));
-  }, "image"_a, "peak"_a, "log_scale"_a = false);
+  }, "image"_a, "peak"_a, "log_scale"_a = false, "The colour-mapped RGB preview glint ndf writes as PNG.");
   m.def("ndf_counters", [] {
     const NdfCounters c = ndf_counters_total();
     return py::dict("queries"_a = c.queries, "nodes_visited"_a = c.nodes_visited,
                     "triangles_tested"_a = c.triangles_tested, "triangles_integrated"_a = c.triangles_integrated);
-  });
-  m.def("generator_spec", [](const std::string& spec) { return to_string(parse_generator_spec(spec)); }, "spec"_a);
+  }, "Totals of the NDF queries made in this process so far.");
+  m.def("generator_spec", [](const std::string& spec) { return to_string(parse_generator_spec(spec)); }, "spec"_a,
+        "The canonical form of a generator spec.");
 }
 
 }  // namespace glint::python

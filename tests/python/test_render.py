@@ -121,3 +121,9 @@ def test_scene_errors_have_the_cli_messages(cli, tmp_path):
         glint.load_scene(PLATE, snee="maybe")
     with pytest.raises(ValueError, match="direct: unknown 'both'"):
         glint.render(glint.load_scene(PLATE, res=8, map="flat:16"), direct="both")
+
+
+def test_time_budget_and_progress_line(plate, capsys):
+    r = glint.render(plate, time=0.5, spp=1 << 16, progress=True)
+    assert 0 < r.stats["spp"] < 1 << 16 and r.stats["seconds"] < 5 and not r.stats["interrupted"]
+    assert "rendering" in capsys.readouterr().err  # tqdm's bar, or a plain line without tqdm
