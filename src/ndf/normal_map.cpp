@@ -141,12 +141,20 @@ NormalMap NormalMap::from_normals(int width, int height, const std::vector<glm::
   return from_normals(width, height, &normals[0].x, name, options, report);
 }
 
-NormalMap NormalMap::from_normals(int width, int height, const float* xyz, const std::string& name,
-                                  const NormalMapLoadOptions& options, NormalMapLoadReport* report) {
+namespace {
+// A map from a float array (from_normals, from_slopes): its size, and the load report of
+// 32-bit float samples.
+void check_array_size(int width, int height, const std::string& name, NormalMapLoadReport* report) {
   if (width <= 0 || height <= 0)
     throw Error("'" + name + "': normal map size must be positive, got " + std::to_string(width) + "x" +
                 std::to_string(height));
   if (report) *report = NormalMapLoadReport{0, 32, true};
+}
+}  // namespace
+
+NormalMap NormalMap::from_normals(int width, int height, const float* xyz, const std::string& name,
+                                  const NormalMapLoadOptions& options, NormalMapLoadReport* report) {
+  check_array_size(width, height, name, report);
   return convert(
       width, height, name,
       [&](int x, int y) {
@@ -158,10 +166,7 @@ NormalMap NormalMap::from_normals(int width, int height, const float* xyz, const
 
 NormalMap NormalMap::from_slopes(int width, int height, const float* slopes, const std::string& name,
                                  const NormalMapLoadOptions& options, NormalMapLoadReport* report) {
-  if (width <= 0 || height <= 0)
-    throw Error("'" + name + "': normal map size must be positive, got " + std::to_string(width) + "x" +
-                std::to_string(height));
-  if (report) *report = NormalMapLoadReport{0, 32, true};
+  check_array_size(width, height, name, report);
   // m = (−sx, −sy, 1) has the slope (sx, sy) exactly, and the validation of float normals.
   return convert(
       width, height, name,

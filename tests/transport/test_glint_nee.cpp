@@ -79,15 +79,25 @@ BlockStats block_stats(const Scene& scene, int seeds, int64_t spp, uint64_t seed
   return st;
 }
 
-// Whether the first hit at the view's centre takes the filtered BSDF (GlintBsdf::choose).
-bool centre_uses_glints(const Scene& scene) {
+// The first hit at the view's centre as the renderer makes it (the pixel-centre ray, a
+// Gaussian filter's pixel sample): f(si, pixel, bsdf); false for a miss.
+template <class F>
+bool at_centre(const Scene& scene, F&& f) {
   PixelSample pixel;
   pixel.filter_sigma = 0.5f;
   pixel.filter_radius = 2.0f;
   pixel.centre = scene.camera().generate_ray(glm::vec2(0.5f * kRes));
   SurfaceInteraction si;
   if (!scene.intersect(pixel.centre, &si)) return false;
-  return scene.material_of(si.mesh_id).at(si, glm::vec2(0.5f), &pixel).glint.has_value();
+  const ShadingBsdf bsdf = scene.material_of(si.mesh_id).at(si, glm::vec2(0.5f), &pixel);
+  return f(si, pixel, bsdf);
+}
+
+// Whether the first hit at the view's centre takes the filtered BSDF (GlintBsdf::choose).
+bool centre_uses_glints(const Scene& scene) {
+  return at_centre(scene, [](const SurfaceInteraction&, const PixelSample&, const ShadingBsdf& b) {
+    return b.glint.has_value();
+  });
 }
 
 // The whole image's mean within 3 standard errors; each of the 64
@@ -334,16 +344,12 @@ TEST(Glints, SubTexelFootprintsConvergeToGlintsOff) {
     // Bumps steep enough that the lobe does not cover a footprint's slopes (choose).
     const std::string xml = plate_scene(glint_bsdf("bumps:128:seed=2:strength=0.3:feature=16", alpha, 0.5), "", 0.06);
     const auto on = load(xml, true);
-    PixelSample pixel;
-    pixel.filter_sigma = 0.5f;
-    pixel.filter_radius = 2.0f;
-    pixel.centre = on->camera().generate_ray(glm::vec2(0.5f * kRes));
-    SurfaceInteraction si;
-    ASSERT_TRUE(on->intersect(pixel.centre, &si));
-    const ShadingBsdf at_centre = on->material_of(si.mesh_id).at(si, glm::vec2(0.5f), &pixel);
-    ASSERT_TRUE(at_centre.glint) << "the filtered BSDF must be chosen";
-    EXPECT_GT(at_centre.glint->kernel().refinement(), 1) << "the footprint must be refined";
-    EXPECT_FALSE(at_centre.glint->kernel().was_clamped());
+    int refinement = 0;
+    ASSERT_TRUE(at_centre(*on, [&](const SurfaceInteraction&, const PixelSample&, const ShadingBsdf& bsdf) {
+      if (bsdf.glint && !bsdf.glint->kernel().was_clamped()) refinement = bsdf.glint->kernel().refinement();
+      return bsdf.glint.has_value();
+    })) << "the filtered BSDF must be chosen";
+    EXPECT_GT(refinement, 1) << "the footprint must be refined, not widened";
     // α = 0: a mirror's few glints of the small light, which plain normal mapping finds by
     // BSDF sampling alone (many more samples).
     const bool smooth = alpha == 0.0;
@@ -355,15 +361,10 @@ TEST(Glints, SubTexelFootprintsConvergeToGlintsOff) {
 // Whether the glint BSDF at the view's centre takes the scene's first light whole
 // (GlintNee::whole_light), as the renderer's first hit there would.
 bool centre_takes_light_whole(const Scene& scene) {
-  PixelSample pixel;
-  pixel.filter_sigma = 0.5f;
-  pixel.filter_radius = 2.0f;
-  pixel.centre = scene.camera().generate_ray(glm::vec2(0.5f * kRes));
-  SurfaceInteraction si;
-  if (!scene.intersect(pixel.centre, &si)) return false;
-  const ShadingBsdf bsdf = scene.material_of(si.mesh_id).at(si, glm::vec2(0.5f), &pixel);
-  if (!bsdf.glint) return false;
-  return GlintNee::whole_light(*bsdf.glint, si.wo, pixel.centre.ray.o, scene.lights()[0]).has_value();
+  return at_centre(scene, [&](const SurfaceInteraction& si, const PixelSample& pixel, const ShadingBsdf& bsdf) {
+    return bsdf.glint &&
+           GlintNee::whole_light(*bsdf.glint, si.wo, pixel.centre.ray.o, scene.lights()[0]).has_value();
+  });
 }
 
 // A sphere light taken whole through a rough map (the ellipse moved by one lobe sample per
