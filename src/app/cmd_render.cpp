@@ -20,6 +20,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <limits>
 #include <functional>
 #include <map>
 #include <memory>
@@ -86,6 +87,9 @@ RenderOptions render_options(const RenderCliOptions& o) {
   ro.time_limit = o.time;
   ro.threads = o.threads;
   if (o.spp < 0) throw Error("--spp must be > 0, got " + std::to_string(o.spp));
+  if (o.spp > int64_t(std::numeric_limits<uint32_t>::max()))  // the film's per-pixel sample count
+    throw Error("--spp must be at most " + std::to_string(std::numeric_limits<uint32_t>::max()) + ", got " +
+                std::to_string(o.spp));
   if (o.time < 0.0) throw Error("--time must be > 0 seconds, got " + format_number(o.time));
   if (o.threads < 0) throw Error("--threads must be >= 0, got " + std::to_string(o.threads));
   if (!o.crop.empty()) ro.crop = {o.crop[0], o.crop[1], o.crop[2], o.crop[3]};

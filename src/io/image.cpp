@@ -2,6 +2,7 @@
 // Writers go through a temporary file in the target directory and rename it over the
 // target, so readers never see a partial file.
 #include <glint/core/error.h>
+#include "core/system_memory.h"
 #include "core/text.h"
 #include "io/atomic_write.h"
 #include <glint/io/image.h>
@@ -132,6 +133,14 @@ Image read_image(const std::string& path, ImageFileInfo* info) {
                 std::to_string(spec.width) + "x" + std::to_string(spec.height) + "x" +
                 std::to_string(spec.nchannels));
 
+  // A header can claim any size: refuse what this machine's memory cannot hold as floats.
+  const double bytes = double(spec.width) * double(spec.height) * double(spec.nchannels) * sizeof(float);
+  const uint64_t memory = physical_memory_bytes();
+  if (memory > 0 && bytes > double(memory))
+    throw Error("cannot read " + quoted(path) + ": a " + std::to_string(spec.width) + "x" +
+                std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) + " image needs " +
+                format_gib(bytes) + " as floats, more than this machine's " + format_gib(double(memory)) +
+                " of memory");
   Image image;
   image.width = spec.width;
   image.height = spec.height;

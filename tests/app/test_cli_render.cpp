@@ -67,6 +67,12 @@ TEST(CliRender, BadInputExits2WithoutOutput) {
     std::ofstream badmesh(dir + "/badmesh.xml");
     badmesh << "<scene version=\"3.0.0\">\n<shape type=\"obj\">\n<string name=\"filename\" "
                "value=\"corrupt.obj\"/>\n</shape>\n</scene>\n";
+    // An image whose header claims 65536 × 65536 pixels (48 GiB as floats) over 3 bytes.
+    std::ofstream liar(dir + "/liar.ppm", std::ios::binary);
+    liar << "P6\n65536 65536\n255\nabc";
+    std::ofstream liarmap(dir + "/liarmap.xml");
+    liarmap << "<scene version=\"3.0.0\">\n<shape type=\"rectangle\">\n<bsdf type=\"glint\">"
+               "<string name=\"normalmap\" value=\"liar.ppm\"/></bsdf>\n</shape>\n</scene>\n";
   }
   const struct {
     std::string args, expect;
@@ -82,6 +88,8 @@ TEST(CliRender, BadInputExits2WithoutOutput) {
       {"'" + kCornell + "' -D res=16 --direct fancy", "fancy"},
       {"'" + kCornell + "' -D res=16 -D broken", "name=value"},
       {"'" + kCornell + "' -D res=abc", "abc"},
+      {"'" + dir + "/liarmap.xml'", "of memory"},  // refused before allocating
+      {"'" + kCornell + "' -D res=16 --spp 1000000000000", "--spp must be at most"},
   };
   for (const auto& c : cases) {
     EXPECT_EQ(test::run_cli("render " + c.args + " -o '" + exr + "'", log), 2) << c.args;
