@@ -60,8 +60,8 @@ bool dual_lattice_clear(const glm::dmat2& cov, double lambda_min, glm::i64vec2 s
 }  // namespace
 
 glm::i64vec2 FootprintKernel::lattice_strides(const glm::dmat2& cov, double c) {
-  const double a = cov[0][0], b = cov[0][1], d = cov[1][1];
-  const double lambda_min = std::max(0.5 * (a + d) - std::sqrt(0.25 * sqr(a - d) + b * b), 1e-12);
+  const double a = cov[0][0], d = cov[1][1];
+  const double lambda_min = std::max(smallest_eigenvalue(cov), 1e-12);
   const double c2 = c * c;
   const double max_x = std::min(std::floor(std::sqrt(a) / c), 1e9);
   const double max_y = std::min(std::floor(std::sqrt(d) / c), 1e9);

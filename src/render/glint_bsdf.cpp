@@ -173,7 +173,7 @@ GlintBsdf::Choice GlintBsdf::choose(const GlintParams& params, const SurfaceInte
   // and the filtered NDF is about as smooth as the lobe, which plain normal mapping samples
   // with little noise.
   if (kClampRadius95 * params.alpha.x >= r.x && kClampRadius95 * params.alpha.y >= r.y) {
-    c.how = Estimator::LightsTooWide;
+    c.how = Estimator::LobeCoversSlopes;
     return c;
   }
   if (lights->has_delta) return c;

@@ -784,10 +784,10 @@ TEST(GlintBsdfChoice, PlainUnderLightsWiderThanTheLobeOrLobesWiderThanTheSlopesO
   EXPECT_FALSE(GlintBsdf::choose(params, si, nullptr).per_pixel) << "no pixel: the hit's own footprint";
   // A lobe wider than the slopes: plain, whatever the lights.
   params.alpha = glm::dvec2(1.01 * std::max(r.x, r.y) / kClampRadius95);
-  EXPECT_EQ(with_light(0.0, true, si), E::LightsTooWide);
+  EXPECT_EQ(with_light(0.0, true, si), E::LobeCoversSlopes);
   params.map = flat_map();
   params.alpha = glm::dvec2(0.02);
-  EXPECT_EQ(with_light(0.0, true, si), E::LightsTooWide) << "a flat map is the rough conductor";
+  EXPECT_EQ(with_light(0.0, true, si), E::LobeCoversSlopes) << "a flat map is the rough conductor";
   params.map = bumps_map();
   const SurfaceInteraction close = make_si(glm::vec2(0.4f), 0.005f);   // 0.3 texels per pixel
   const SurfaceInteraction closer = make_si(glm::vec2(0.4f), 0.001f);  // 0.06 texels per pixel

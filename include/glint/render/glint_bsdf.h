@@ -228,16 +228,16 @@ class GlintBsdf {
   //  * BelowATexel: that footprint is thinner than 1/FootprintKernel::kMaxRefinement texel
   //    and would be widened (FootprintKernel::was_clamped), blurring the map (thicker ones
   //    below a texel are refined: footprint.h);
-  //  * LightsTooWide: the lobe covers the footprint's slopes (the 95% clamp radius 4.36 α
-  //    reaches r on both axes, r half the range of the footprint's slopes from the slope
-  //    tree's bounds: a query would integrate every triangle, the filtered NDF is about as
-  //    smooth as the lobe); or no light is a delta light and every area light is about as
+  //  * LobeCoversSlopes: the 95% clamp radius 4.36 α reaches r on both axes, r half the
+  //    range of the footprint's slopes from the slope tree's bounds: a query would integrate
+  //    every triangle, and the filtered NDF is about as smooth as the lobe;
+  //  * LightsTooWide: no light is a delta light and every area light is about as
   //    wide as the footprint's lobe or wider — the smallest bounding-sphere solid angle of
   //    the scene's area lights above a quarter of the lobe's reflected solid angle
   //    4π a_x a_y, a = √(α² + r²), seen from the pixel centre's point: BSDF sampling is then
   //    the better technique. Environment maps count as neither (LightExtents).
   //    docs/results.md, "Glints at every footprint" and "The equal-time grid".
-  enum class Estimator { Filter, BelowATexel, LightsTooWide };
+  enum class Estimator { Filter, BelowATexel, LobeCoversSlopes, LightsTooWide };
   struct Choice {
     Estimator how = Estimator::Filter;
     bool per_pixel = false;
