@@ -42,9 +42,21 @@ if(GLINT_BUILD_PYTHON)
   if(Python3_FOUND)
     find_package(pybind11 2.6 CONFIG)
   endif()
+  # The module hands out NumPy arrays: an interpreter without NumPy (say a pyenv one first on
+  # PATH) could build it but not import it.
+  if(Python3_FOUND AND pybind11_FOUND)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE _glint_numpy
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(NOT _glint_numpy EQUAL 0)
+      message(STATUS "glint: Python module not built: ${Python3_EXECUTABLE} has no NumPy "
+                     "(-DPython3_EXECUTABLE=/usr/bin/python3 picks Debian's, with python3-numpy)")
+      set(_glint_python_reported ON)
+      set(pybind11_FOUND OFF)
+    endif()
+  endif()
   if(Python3_FOUND AND pybind11_FOUND)
     set(GLINT_HAVE_PYTHON ON)
-  else()
+  elseif(NOT _glint_python_reported)
     message(STATUS "glint: Python module not built (needs Python 3 with headers and pybind11)")
   endif()
 endif()
