@@ -21,6 +21,7 @@ struct MergeCliOptions {
   bool no_png = false;
   bool allow_holes = false;
   bool equal_weights = false;
+  bool allow_interrupted = false;
   float exposure = 0.0f;
 };
 
@@ -39,6 +40,7 @@ void run_merge(const MergeCliOptions& o) {
   MergeOptions mo;
   mo.allow_holes = o.allow_holes;
   mo.equal_weights = o.equal_weights;
+  mo.allow_interrupted = o.allow_interrupted;
   const MergeResult r = merge_images(inputs, mo);
   for (const std::string& w : r.warnings) std::fprintf(stderr, "glint: warning: %s\n", w.c_str());
 
@@ -71,6 +73,8 @@ void add_merge_command(CLI::App& app) {
                 "Fill pixels of the merged window that no input covers with 0 (a warning) instead of failing");
   cmd->add_flag("--equal-weights", opts->equal_weights,
                 "Weigh every input 1 and accept EXRs without glint:spp/glint:seed (not written by glint)");
+  cmd->add_flag("--allow-interrupted", opts->allow_interrupted,
+                "Accept renders stopped before their spp (glint:interrupted; checkpoints) instead of failing");
   cmd->callback([opts]() { run_merge(*opts); });
 }
 

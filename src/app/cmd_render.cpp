@@ -1,5 +1,8 @@
 // `glint render scene.xml`: renders a Mitsuba-format scene to a float EXR (with the render's
-// metadata) and an sRGB PNG preview. Ctrl-C stops the render and saves what it has.
+// metadata) and an sRGB PNG preview. Ctrl-C, SIGTERM and SIGHUP stop the render and save
+// what it has, with the state `--resume` continues (checkpoint.h); `--checkpoint SECONDS`
+// saves both periodically.
+#include "checkpoint.h"
 #include "commands.h"
 #include "paths.h"
 #include "progress.h"
@@ -14,12 +17,16 @@
 #include <glint/transport/scene_render.h>
 
 #include <sys/resource.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -29,12 +36,43 @@
 namespace glint::app {
 namespace {
 
+// Set by the signal handler (nothing else happens there): the render's cancel flag and
+// which signal stopped it.
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
 
-extern "C" void on_sigint(int) {
+extern "C" void on_stop_signal(int sig) {
+  g_signal.store(sig);
   g_interrupted.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
 }
+
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+const char* signal_name(int sig) {
+  return sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "SIGINT";
+}
+
+// Installs on_stop_signal for SIGINT, SIGTERM and SIGHUP for the scope's lifetime. Each
+// handler is reset to the default on delivery (SA_RESETHAND): a second signal ends the
+// process at once.
+struct StopSignals {
+  struct sigaction previous[3];
+  StopSignals() {
+    g_interrupted.store(false);
+    g_signal.store(0);
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &sa, &previous[i]);
+  }
+  ~StopSignals() {
+    for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &previous[i], nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+};
 
 struct RenderCliOptions {
   std::string scene;
@@ -54,6 +92,8 @@ struct RenderCliOptions {
   std::string glints = "on";
   std::string snee;  // empty: the scene's integrator setting
   std::string map_cache;
+  double checkpoint = 0.0;  // seconds between checkpoints; 0 = none
+  bool resume = false;
 };
 
 std::map<std::string, std::string> parse_defines(const std::vector<std::string>& defs) {
@@ -127,16 +167,42 @@ std::map<std::string, std::string> render_metadata(const RenderCliOptions& o, co
   return meta;
 }
 
+// What a checkpoint must agree on with the run that resumes it (--threads, --exposure,
+// --no-png, -q and --map-cache may differ).
+std::map<std::string, std::string> resume_fields(const RenderCliOptions& o, const SceneDesc& desc,
+                                                 const RenderOptions& ro) {
+  std::string defines, crop;
+  for (const std::string& d : o.defines) defines += (defines.empty() ? "" : " ") + d;
+  for (int c : o.crop) crop += (crop.empty() ? "" : " ") + std::to_string(c);
+  return {{"scene", o.scene},
+          {"scene_hash", file_hash(o.scene)},
+          {"defines", defines},
+          {"seed", std::to_string(ro.seed)},
+          {"spp", std::to_string(o.spp > 0 ? o.spp : desc.sensor.sample_count)},
+          {"film", std::to_string(desc.sensor.width) + " " + std::to_string(desc.sensor.height)},
+          {"crop", crop},
+          {"direct", o.direct},
+          {"mis", o.heuristic},
+          {"glints", o.glints},
+          {"snee", o.snee.empty() ? "scene" : o.snee}};
+}
+
 // The summary lines on stderr: throughput, memory, and the NDF query counters.
+// `stopped_by`: the signal that stopped the render (0: it finished); `resume_state`: the
+// checkpoint written beside the output, if any.
 void print_render_summary(const std::string& output, const Image& image, const RenderStats& st,
-                          const NdfCounters& ndf) {
+                          const NdfCounters& ndf, int stopped_by, const std::string& resume_state) {
   const double mrays = st.seconds > 0.0 ? double(st.rays) / st.seconds * 1e-6 : 0.0;
   const double msamples = st.seconds > 0.0 ? double(st.samples) / st.seconds * 1e-6 : 0.0;
-  std::fprintf(stderr, "glint: %s%s: %dx%d, %lld spp in %.2f s (%.2f Msamples/s, %.1f Mrays/s), "
+  std::string what = "wrote " + output;
+  if (st.interrupted) {
+    what = std::string("interrupted by ") + signal_name(stopped_by) + ", saved the partial image " + output;
+    if (!resume_state.empty()) what += " and " + resume_state + " (continue with --resume)";
+  }
+  std::fprintf(stderr, "glint: %s: %dx%d, %lld spp in %.2f s (%.2f Msamples/s, %.1f Mrays/s), "
                "peak memory %.0f MiB\n",
-               st.interrupted ? "interrupted, saved " : "wrote ", output.c_str(), image.width,
-               image.height, static_cast<long long>(st.spp), st.seconds, msamples, mrays,
-               peak_memory_mib());
+               what.c_str(), image.width, image.height, static_cast<long long>(st.spp), st.seconds,
+               msamples, mrays, peak_memory_mib());
   if (ndf.queries > 0) {
     const double q = double(ndf.queries);
     std::fprintf(stderr, "glint: ndf queries: %.4g (%.3g M/s, %.1f per sample), %.1f nodes/query, "
@@ -171,13 +237,14 @@ void print_caustic_summary(const CausticMap& map) {
 
 void run_render(const RenderCliOptions& o) {
   RenderOptions ro = render_options(o);
-  g_interrupted.store(false);
+  if (o.checkpoint < 0.0 || !std::isfinite(o.checkpoint))
+    throw Error("--checkpoint must be > 0 seconds, got " + format_number(o.checkpoint));
+  if (o.time > 0.0 && (o.checkpoint > 0.0 || o.resume))
+    throw Error(std::string(o.resume ? "--resume" : "--checkpoint") +
+                ": not with --time (how many samples a timed render takes depends on the machine); "
+                "give --spp");
+  const StopSignals stop_signals;
   ro.cancel = &g_interrupted;
-  const auto previous = std::signal(SIGINT, on_sigint);
-  struct RestoreSignal {
-    decltype(previous) handler;
-    ~RestoreSignal() { std::signal(SIGINT, handler); }
-  } restore{previous};
 
   const auto t_load = std::chrono::steady_clock::now();
   SceneDesc desc = parse_scene_file(o.scene, parse_defines(o.defines));
@@ -196,6 +263,26 @@ void run_render(const RenderCliOptions& o) {
   const double load_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
   const std::string output = o.output.empty() ? stem(o.scene) + ".exr" : o.output;
+  // The resume state: continued with --resume, written when stopped or by --checkpoint.
+  const std::string state_path = checkpoint_path(output);
+  const bool resumable = o.time <= 0.0;
+  const std::map<std::string, std::string> fields =
+      resumable ? resume_fields(o, desc, ro) : std::map<std::string, std::string>{};
+  Checkpoint resumed;
+  double seconds_before = 0.0;
+  if (o.resume) {
+    resumed = read_checkpoint(state_path);
+    check_checkpoint_matches(state_path, resumed, fields);
+    seconds_before = std::atof(resumed.fields["seconds"].c_str());
+    ro.resume = &resumed.film;
+    if (!o.quiet)
+      std::fprintf(stderr, "glint: resuming %s at %u spp\n", state_path.c_str(), resumed.film.min_count());
+  }
+  auto state_fields = [&](double seconds) {
+    std::map<std::string, std::string> f = fields;
+    f["seconds"] = format_number(seconds_before + seconds);
+    return f;
+  };
   if (!o.quiet)
     std::fprintf(stderr, "glint: %s: %zu triangles, %zu lights, %dx%d, loaded in %.2f s\n",
                  o.scene.c_str(), scene->triangle_count(), scene->lights().size(),
@@ -213,19 +300,51 @@ void run_render(const RenderCliOptions& o) {
 
   Progress progress("rendering", 1);
   if (!o.quiet) ro.progress = [&](double f) { progress.update(f); };
+  const auto t_render = std::chrono::steady_clock::now();
+  if (o.checkpoint > 0.0) {
+    ro.checkpoint_interval = o.checkpoint;
+    // The state first, then the image it came from (each atomic): whichever a kill leaves
+    // behind, the state never claims samples the image lacks.
+    ro.checkpoint = [&](const Film& film, int64_t spp_done) {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_render).count();
+      write_checkpoint(state_path, state_fields(t), film);
+      RenderStats st;
+      st.spp = spp_done;
+      st.seconds = seconds_before + t;
+      st.interrupted = true;
+      std::map<std::string, std::string> meta = render_metadata(o, desc, ro, st);
+      meta["glint:checkpoint"] = state_path;
+      write_exr(output, film.develop(), meta);
+    };
+  }
   const NdfCounters ndf_before = ndf_counters_total();
   const RenderResult result = render(*scene, ro);
   const NdfCounters ndf = ndf_counters_total() - ndf_before;
   if (!o.quiet) progress.finish();
-  const RenderStats& st = result.stats;
+  RenderStats st = result.stats;
+  const double run_seconds = st.seconds;
+  st.seconds += seconds_before;
 
-  const std::map<std::string, std::string> meta = render_metadata(o, desc, ro, st);
+  // Stopped: the resume state (the film is whole again: no worker runs), then the image.
+  std::map<std::string, std::string> meta = render_metadata(o, desc, ro, st);
+  const bool save_state = st.interrupted && resumable;
+  if (save_state) {
+    write_checkpoint(state_path, state_fields(run_seconds), result.film);
+    meta["glint:checkpoint"] = state_path;
+  }
+  if (o.resume) meta["glint:resumed_at_spp"] = std::to_string(resumed.film.min_count());
   const Image image = result.film.develop();
   write_exr(output, image, meta);
   if (!o.no_png) write_png_preview(replace_extension(output, ".png"), image, o.exposure);
+  // Finished: a resume state left by a checkpoint or an earlier stop is spent.
+  if (!st.interrupted && resumable) {
+    std::error_code ec;
+    std::filesystem::remove(state_path, ec);
+  }
 
-  print_render_summary(output, image, st, ndf);
-  if (st.interrupted) throw Interrupted();
+  const int sig = g_signal.load();
+  print_render_summary(output, image, st, ndf, sig, save_state ? state_path : std::string());
+  if (st.interrupted) throw Interrupted{sig != 0 ? sig : SIGINT};
 }
 
 }  // namespace
@@ -263,6 +382,12 @@ void add_render_command(CLI::App& app) {
                   "(default: the scene's `snee` integrator parameter, on)");
   cmd->add_option("--map-cache", opts->map_cache,
                   "Directory for generated glint normal maps (default $GLINT_MAP_CACHE or normalmaps/cache)");
+  cmd->add_option("--checkpoint", opts->checkpoint,
+                  "Every SECONDS, save the image so far to the output and the state --resume continues "
+                  "to <output>.checkpoint (both atomically); not with --time");
+  cmd->add_flag("--resume", opts->resume,
+                "Continue the render stopped (signal, kill after a checkpoint) with these same arguments "
+                "from <output>.checkpoint: the same image as an uninterrupted render");
   cmd->callback([opts]() { run_render(*opts); });
 }
 

@@ -12,8 +12,11 @@ void add_compare_command(CLI::App& app);    // cmd_compare.cpp
 void add_merge_command(CLI::App& app);      // cmd_merge.cpp
 void add_render_command(CLI::App& app);     // cmd_render.cpp
 
-// Thrown after a command saved its partial result because the user pressed Ctrl-C:
-// main() exits with 130 (128 + SIGINT), as shells expect of an interrupted program.
-struct Interrupted {};
+// Thrown after a command saved its partial result because it was stopped by a signal
+// (Ctrl-C's SIGINT, or SIGTERM/SIGHUP from a scheduler): main() exits with 128 + the
+// signal's number (130 for Ctrl-C), as shells expect of an interrupted program.
+struct Interrupted {
+  int signal = 2;  // SIGINT
+};
 
 }  // namespace glint::app

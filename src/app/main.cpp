@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;
-  } catch (const glint::app::Interrupted&) {
-    return 130;
+  } catch (const glint::app::Interrupted& e) {
+    return 128 + e.signal;
   } catch (const glint::Error& e) {
     std::fprintf(stderr, "glint: error: %s\n", e.what());
     return 2;

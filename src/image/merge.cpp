@@ -220,6 +220,11 @@ void write_merged_metadata(const std::vector<Placed>& placed, const PixelWindow&
 
 MergeResult merge_images(const std::vector<MergeInput>& inputs, const MergeOptions& options) {
   if (inputs.empty()) throw Error("merge: no input images");
+  if (!options.allow_interrupted)
+    for (const MergeInput& in : inputs)
+      if (const auto it = in.metadata.find("glint:interrupted"); it != in.metadata.end() && it->second == "true")
+        throw Error(in.name + " is an interrupted render (glint:interrupted): finish it with glint render "
+                    "--resume, or merge it anyway with --allow-interrupted");
   const std::vector<Placed> placed = place_inputs(inputs, options);
   check_seed_independence(placed);
   const PixelWindow box = union_window(placed);

@@ -31,6 +31,9 @@ struct MergeOptions {
   // Weigh every input 1 and accept inputs without glint:spp / glint:seed (EXRs not written
   // by glint). The seed check then only compares the seeds that are present.
   bool equal_weights = false;
+  // Accept inputs marked glint:interrupted (stopped renders, checkpoints): their pixels
+  // may hold fewer samples than glint:spp says of the others. Refused by default.
+  bool allow_interrupted = false;
 };
 
 struct MergeResult {
@@ -48,7 +51,8 @@ struct MergeResult {
 // glint:merged_seeds (every input seed, so merges of merges are still checked),
 // glint:merged_from (input names, ", "-separated), glint:interrupted = "true" if any input
 // was, glint:scene if all inputs agree, glint:holes when pixels were filled.
-// Throws glint::Error naming the files for: no inputs, channel count or film mismatch,
+// Throws glint::Error naming the files for: no inputs, an interrupted input (unless
+// allow_interrupted), channel count or film mismatch,
 // missing/invalid glint:spp, overlapping inputs sharing a seed, uncovered pixels.
 // Warns (MergeResult::warnings) when inputs differ in glint:scene, glint:defines or
 // glint:integrator, and when holes were filled.

@@ -71,12 +71,13 @@ MergeInput merge_input(const py::handle& item, size_t index) {
   return in;
 }
 
-py::dict merge(const py::sequence& items, bool allow_holes, bool equal_weights) {
+py::dict merge(const py::sequence& items, bool allow_holes, bool equal_weights, bool allow_interrupted) {
   std::vector<MergeInput> inputs;
   for (size_t i = 0; i < items.size(); ++i) inputs.push_back(merge_input(items[i], i));
   MergeOptions o;
   o.allow_holes = allow_holes;
   o.equal_weights = equal_weights;
+  o.allow_interrupted = allow_interrupted;
   MergeResult r;
   {
     py::gil_scoped_release release;
@@ -119,7 +120,7 @@ void bind_image(py::module_& m) {
     return py::make_tuple(image_to_array(std::move(h.mean)), image_to_array(std::move(h.variance)));
   }, "a"_a, "b"_a, "(mean, variance) of a reference rendered as two independent halves.");
   m.def("merge", &merge, "glint merge on arrays: renders of one film as spp-weighted means.", "inputs"_a,
-        py::kw_only(), "allow_holes"_a = false, "equal_weights"_a = false);
+        py::kw_only(), "allow_holes"_a = false, "equal_weights"_a = false, "allow_interrupted"_a = false);
 }
 
 }  // namespace glint::python

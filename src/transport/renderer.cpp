@@ -10,6 +10,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -24,8 +26,10 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Samples [s0, s1) of every pixel of the tile, added to the film; returns rays traced.
-// Stops between pixels when cancelled (those pixels keep fewer samples).
+// Samples [s0, s1) of every pixel of the tile, added to the film one by one onto the
+// pixel's stored sum (pixels that already have some of them, from a resumed film, take
+// the rest); returns rays traced. Stops between pixels when cancelled (those pixels keep
+// fewer samples).
 template <class Strategy>
 uint64_t render_tile(const Scene& scene, const Strategy& strategy, const PathSettings& path,
                      const PixelFilter& filter, const SamplerSettings& sampling, const RenderOptions& opt,
@@ -42,14 +46,16 @@ uint64_t render_tile(const Scene& scene, const Strategy& strategy, const PathSet
       }
       const int fx = film.x0() + x, fy = film.y0() + y;  // film pixel
       const uint64_t pixel_index = uint64_t(fy) * uint64_t(film_width) + uint64_t(fx);
-      glm::dvec3 sum(0.0);
+      const int64_t first = std::max<int64_t>(s0, film.count(x, y));
+      if (first >= s1) continue;
+      glm::dvec3 sum = film.sum(x, y);
       // The pixel centre's ray, for materials that filter the whole pixel (PixelSample).
       PixelSample pixel;
       pixel.filter_sigma = filter.gaussian_sigma();
       pixel.filter_radius = filter.radius;
       if (pixel.filter_sigma > 0.0f)
         pixel.centre = scene.camera().generate_ray(glm::vec2(float(fx) + 0.5f, float(fy) + 0.5f));
-      for (int64_t s = s0; s < s1; ++s) {
+      for (int64_t s = first; s < s1; ++s) {
         PathSampler sampler(opt.seed, pixel_index, uint64_t(s), sampling);
         const glm::vec2 offset = filter.sample(sampler.pixel2d(), [&] { return sampler.next2d(); });
         const glm::vec2 film_pos(static_cast<float>(fx) + 0.5f + offset.x,
@@ -60,7 +66,7 @@ uint64_t render_tile(const Scene& scene, const Strategy& strategy, const PathSet
         // A sample that is not finite is dropped as zero (counted): never poison a pixel.
         if (std::isfinite(L.x) && std::isfinite(L.y) && std::isfinite(L.z)) sum += glm::dvec3(L);
       }
-      film.add(x, y, sum, static_cast<uint32_t>(s1 - s0));
+      film.set(x, y, sum, static_cast<uint32_t>(s1));
     }
   }
   return rays;
@@ -95,11 +101,20 @@ CropWindow checked_crop(const CropWindow& requested, const SensorDesc& sensor) {
 // 16 passes for a fixed spp (even progress, graceful Ctrl-C); with a time budget, passes
 // grow geometrically, never beyond what the time left affords at the measured rate
 // (0: the budget is spent).
-int64_t next_pass(const RenderOptions& opt, int64_t target, int64_t done, double elapsed) {
+// With checkpoints, no pass is planned to take longer than their interval (`start`: the
+// samples a resumed film began with, not timed here).
+int64_t next_pass(const RenderOptions& opt, int64_t target, int64_t start, int64_t done, double elapsed) {
   const int64_t fixed_pass = opt.pass_spp > 0 ? opt.pass_spp : std::max<int64_t>(1, target / 16);
-  if (opt.time_limit <= 0.0) return std::min(fixed_pass, target - done);
-  if (done == 0) return 1;
-  const double seconds_per_spp = elapsed / double(done);
+  if (opt.time_limit <= 0.0) {
+    int64_t pass = std::min(fixed_pass, target - done);
+    if (opt.checkpoint_interval > 0.0 && done > start && elapsed > 0.0) {
+      const double seconds_per_spp = elapsed / double(done - start);
+      pass = std::min(pass, std::max<int64_t>(1, int64_t(opt.checkpoint_interval / seconds_per_spp)));
+    }
+    return pass;
+  }
+  if (done == start) return 1;
+  const double seconds_per_spp = elapsed / double(done - start);
   const auto affordable = static_cast<int64_t>((opt.time_limit - elapsed) / (seconds_per_spp * 1.02));
   if (affordable <= 0) return 0;
   return std::min({target - done, affordable, std::max<int64_t>(1, done)});
@@ -123,9 +138,17 @@ void render_passes(const Scene& scene, const Strategy& strategy, const RenderOpt
   const double pixels = double(film.width()) * double(film.height());
   std::atomic<uint64_t> rays{0}, pixel_samples_done{0};
   std::atomic<bool> cancelled{false};
-  int64_t done = 0;
+  const int64_t start = film.min_count();  // > 0 for a resumed film
+  if (opt.resume) {
+    uint64_t resumed = 0;
+    for (int y = 0; y < film.height(); ++y)
+      for (int x = 0; x < film.width(); ++x) resumed += std::min<uint64_t>(film.count(x, y), uint64_t(target));
+    pixel_samples_done.store(resumed);
+  }
+  int64_t done = start;
+  auto last_checkpoint = t0;
   while (done < target && !cancelled.load()) {
-    const int64_t pass = next_pass(opt, target, done, seconds_since(t0));
+    const int64_t pass = next_pass(opt, target, start, done, seconds_since(t0));
     if (pass <= 0) break;
     const int64_t s0 = done, s1 = done + pass;
     arena.execute([&] {
@@ -150,6 +173,11 @@ void render_passes(const Scene& scene, const Strategy& strategy, const RenderOpt
       }, tbb::simple_partitioner());
     });
     if (!cancelled.load()) done = s1;
+    if (opt.checkpoint && !cancelled.load() && done < target &&
+        seconds_since(last_checkpoint) >= opt.checkpoint_interval) {
+      opt.checkpoint(film, done);
+      last_checkpoint = Clock::now();
+    }
   }
   result->stats.seconds = seconds_since(t0);
   result->stats.rays = rays.load();
@@ -171,6 +199,12 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
 
   RenderResult result;
   result.film = Film(crop.x, crop.y, crop.width, crop.height);
+  if (opt.resume) {
+    const Film& r = *opt.resume;
+    if (r.x0() != crop.x || r.y0() != crop.y || r.width() != crop.width || r.height() != crop.height)
+      throw Error("the film to resume is not the render's window");
+    result.film = r;
+  }
   // The strategies the scene needs: glint light sampling only where a material renders
   // glints (it defers every other vertex to the standard strategy).
   // Caustic NEE, where the scene has caustic boxes, layered on either.

@@ -111,7 +111,7 @@ TEST(CliRender, CtrlCSavesThePartialImage) {
   const Image img = read_image(exr, &info);
   EXPECT_EQ(img.width, 64);
   EXPECT_EQ(info.metadata["glint:interrupted"], "true");
-  EXPECT_CONTAINS(test::read_text(log), "interrupted, saved");
+  EXPECT_CONTAINS(test::read_text(log), "interrupted by SIGINT, saved the partial image " + exr);
   double sum = 0.0;
   for (float v : img.pixels) sum += v;
   EXPECT_GT(sum, 0.0);

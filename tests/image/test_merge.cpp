@@ -189,13 +189,16 @@ TEST(ImageMerge, InterruptedAndSceneArePassedOn) {
   MergeInput a = part("a.exr", 2, 2, {0, 0, 2, 2}, 2, 1, ramp), b = part("b.exr", 2, 2, {0, 0, 2, 2}, 5, 2, ramp);
   a.metadata["glint:interrupted"] = "true";
   a.metadata["glint:scene"] = b.metadata["glint:scene"] = "scenes/box.xml";
-  const MergeResult r = merge_images({a, b});
+  EXPECT_CONTAINS(test::error_of([&] { merge_images({a, b}); }), "a.exr is an interrupted render");
+  MergeOptions allow;
+  allow.allow_interrupted = true;
+  const MergeResult r = merge_images({a, b}, allow);
   EXPECT_EQ(r.metadata.at("glint:interrupted"), "true");
   EXPECT_EQ(r.metadata.at("glint:scene"), "scenes/box.xml");
   EXPECT_EQ(r.metadata.at("glint:spp"), "7");
   EXPECT_TRUE(r.warnings.empty());
   b.metadata["glint:defines"] = "roughness=0.2";
-  const MergeResult w = merge_images({a, b});
+  const MergeResult w = merge_images({a, b}, allow);
   ASSERT_EQ(w.warnings.size(), 1u);
   EXPECT_CONTAINS(w.warnings[0], "glint:defines");
   EXPECT_CONTAINS(w.warnings[0], "b.exr has 'roughness=0.2'");

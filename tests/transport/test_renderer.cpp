@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstring>
+#include <vector>
 
 namespace glint::test {
 namespace {
@@ -53,9 +54,9 @@ TEST(Renderer, CropIsTheSameWindowOfTheFullImage) {
       for (int c = 0; c < 3; ++c) ASSERT_EQ(crop.at(x, y, c), full.at(x + 5, y + 9, c));
 }
 
-TEST(Renderer, PassLayoutDoesNotChangeTheSamples) {
-  // Sample streams belong to (pixel, sample index): 16 passes of 1 or one pass of 16 give
-  // the same samples (the double sums differ only in rounding order).
+TEST(Renderer, PassLayoutDoesNotChangeTheImage) {
+  // Sample streams belong to (pixel, sample index) and each pixel adds its samples in
+  // order: 16 passes of 1 or one pass of 16 give the same bits.
   const auto scene = cornell(16);
   RenderOptions o;
   o.spp = 16;
@@ -63,8 +64,63 @@ TEST(Renderer, PassLayoutDoesNotChangeTheSamples) {
   const Image a = render(*scene, o).film.develop();
   o.pass_spp = 16;
   const Image b = render(*scene, o).film.develop();
-  for (size_t i = 0; i < a.pixels.size(); ++i)
-    ASSERT_NEAR(a.pixels[i], b.pixels[i], 1e-6f * (1.0f + std::abs(a.pixels[i])));
+  o.pass_spp = 5;
+  const Image c = render(*scene, o).film.develop();
+  EXPECT_TRUE(bit_identical(a, b));
+  EXPECT_TRUE(bit_identical(a, c));
+}
+
+TEST(Renderer, ResumingAFilmGivesTheUninterruptedImage) {
+  // A film stopped mid-pass (pixels at 3 or 6 samples) continued to 10 spp, and one
+  // continued again from there, equal the film rendered straight to 10 spp, bit for bit.
+  const auto scene = cornell(16);
+  RenderOptions o;
+  o.spp = 10;
+  o.seed = 7;
+  o.crop = {2, 3, 11, 9};
+  const RenderResult straight = render(*scene, o);
+  Film partial(2, 3, 11, 9);
+  {
+    RenderOptions p = o;
+    p.spp = 3;
+    partial = render(*scene, p).film;
+    p.spp = 6;
+    const Film six = render(*scene, p).film;
+    for (int y = 0; y < 9; ++y)
+      for (int x = 0; x < 11; x += 2) partial.set(x, y, six.sum(x, y), six.count(x, y));
+  }
+  o.resume = &partial;
+  const RenderResult resumed = render(*scene, o);
+  EXPECT_EQ(resumed.stats.spp, 10);
+  EXPECT_TRUE(bit_identical(straight.film.develop(), resumed.film.develop()));
+  for (int y = 0; y < 9; ++y)
+    for (int x = 0; x < 11; ++x) ASSERT_EQ(resumed.film.count(x, y), 10u);
+  o.resume = &resumed.film;  // already complete: nothing more is taken
+  EXPECT_TRUE(bit_identical(straight.film.develop(), render(*scene, o).film.develop()));
+  Film other(0, 0, 16, 16);
+  o.resume = &other;
+  EXPECT_THROW(render(*scene, o), Error);
+}
+
+TEST(Renderer, CheckpointsSeeWholePassesBetweenPasses) {
+  const auto scene = cornell(16);
+  RenderOptions o;
+  o.spp = 8;
+  o.pass_spp = 2;
+  o.checkpoint_interval = 1e-9;  // after every pass but the last (passes kept that short)
+  std::vector<int64_t> seen;
+  o.checkpoint = [&](const Film& film, int64_t done) {
+    seen.push_back(done);
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) ASSERT_EQ(film.count(x, y), uint32_t(done));
+  };
+  const Image with = render(*scene, o).film.develop();
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.front(), 2);
+  for (size_t i = 1; i < seen.size(); ++i) EXPECT_GT(seen[i], seen[i - 1]);
+  EXPECT_LT(seen.back(), 8);
+  o.checkpoint = nullptr;
+  EXPECT_TRUE(bit_identical(with, render(*scene, o).film.develop()));
 }
 
 TEST(Renderer, CancelStopsEarlyAndKeepsWhatWasRendered) {

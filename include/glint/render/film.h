@@ -71,6 +71,15 @@ class Film {
     m_count[i] += count;
   }
   uint32_t count(int x, int y) const { return m_count[size_t(y) * m_width + x]; }
+  // The pixel's radiance sum, and setting sum and count at once: the renderer adds each
+  // sample to the stored sum in sample order, so a pixel's sum does not depend on how its
+  // samples were split into passes (or runs: a resumed render continues the same sums).
+  glm::dvec3 sum(int x, int y) const { return m_sum[size_t(y) * m_width + x]; }
+  void set(int x, int y, glm::dvec3 sum, uint32_t count) {
+    const size_t i = size_t(y) * m_width + x;
+    m_sum[i] = sum;
+    m_count[i] = count;
+  }
   uint32_t min_count() const;
   // RGB mean per pixel (0 where no sample was taken).
   Image develop() const;

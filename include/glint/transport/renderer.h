@@ -38,6 +38,15 @@ struct RenderOptions {
   SneeSettings snee;
   // Polled between pixels: set → stop early and return what was rendered.
   const std::atomic<bool>* cancel = nullptr;
+  // A film to continue (a stopped render's, same crop window): each pixel resumes at its
+  // own sample count, and since pixel sums add samples in order, the result is
+  // bit-identical to an uninterrupted render with the same seed and spp.
+  const Film* resume = nullptr;
+  // Called between passes (no worker running) with the film so far and the samples every
+  // pixel has, at most every checkpoint_interval seconds; passes are kept short enough
+  // (by the measured rate) that one is written about that often.
+  double checkpoint_interval = 0.0;
+  std::function<void(const Film& film, int64_t spp_done)> checkpoint;
   // Called from worker threads (serialize yourself) with the fraction done in [0, 1].
   std::function<void(double fraction)> progress;
 };
