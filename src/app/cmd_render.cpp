@@ -303,30 +303,36 @@ void run_render(const RenderCliOptions& o) {
   const auto t_render = std::chrono::steady_clock::now();
   if (o.checkpoint > 0.0) {
     ro.checkpoint_interval = o.checkpoint;
-    // The state first, then the image it came from (each atomic): whichever a kill leaves
-    // behind, the state never claims samples the image lacks.
+    // The state first, then the image it came from, each atomic (--resume reads only the
+    // state). A checkpoint that cannot be written (disk full) is a warning: the render
+    // goes on and the next one tries again.
     ro.checkpoint = [&](const Film& film, int64_t spp_done) {
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_render).count();
-      write_checkpoint(state_path, state_fields(t), film);
-      RenderStats st;
-      st.spp = spp_done;
-      st.seconds = seconds_before + t;
-      st.interrupted = true;
-      std::map<std::string, std::string> meta = render_metadata(o, desc, ro, st);
-      meta["glint:checkpoint"] = state_path;
-      write_exr(output, film.develop(), meta);
+      try {
+        write_checkpoint(state_path, state_fields(t), film);
+        RenderStats st;
+        st.spp = spp_done;
+        st.seconds = seconds_before + t;
+        st.interrupted = true;
+        std::map<std::string, std::string> meta = render_metadata(o, desc, ro, st);
+        meta["glint:checkpoint"] = state_path;
+        write_exr(output, film.develop(), meta);
+      } catch (const Error& e) {
+        std::fprintf(stderr, "glint: warning: checkpoint not saved: %s\n", e.what());
+      }
     };
   }
   const NdfCounters ndf_before = ndf_counters_total();
   const RenderResult result = render(*scene, ro);
   const NdfCounters ndf = ndf_counters_total() - ndf_before;
   if (!o.quiet) progress.finish();
-  RenderStats st = result.stats;
+  const RenderStats& st = result.stats;  // this run's (the summary's rates)
   const double run_seconds = st.seconds;
-  st.seconds += seconds_before;
+  RenderStats total = st;  // glint:render_time: the runs' seconds together
+  total.seconds += seconds_before;
 
   // Stopped: the resume state (the film is whole again: no worker runs), then the image.
-  std::map<std::string, std::string> meta = render_metadata(o, desc, ro, st);
+  std::map<std::string, std::string> meta = render_metadata(o, desc, ro, total);
   const bool save_state = st.interrupted && resumable;
   if (save_state) {
     write_checkpoint(state_path, state_fields(run_seconds), result.film);

@@ -224,9 +224,10 @@ RenderResult render(const Scene& scene, const RenderOptions& opt) {
   }
 
   result.stats.spp = result.film.min_count();
-  uint64_t samples = 0;
+  uint64_t samples = 0;  // taken by this call: a resumed film's are not counted
   for (int y = 0; y < crop.height; ++y)
-    for (int x = 0; x < crop.width; ++x) samples += result.film.count(x, y);
+    for (int x = 0; x < crop.width; ++x)
+      samples += result.film.count(x, y) - (opt.resume ? opt.resume->count(x, y) : 0u);
   result.stats.samples = samples;
   return result;
 }

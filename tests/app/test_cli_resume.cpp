@@ -117,10 +117,12 @@ TEST(CliResume, SighupSavesThePartialImage) {
 TEST(CliResume, CheckpointedRenderKilledThenResumedGivesTheSameImage) {
   const std::string dir = test::scratch_dir("cli_resume");
   const std::string exr = dir + "/killed.exr", log = dir + "/log.txt";
-  // SIGKILL (nothing is saved at the kill) once the first checkpoint exists.
-  EXPECT_EQ(run_and_signal(dir, kArgs + " --checkpoint 0.2 -o '" + exr + "'",
-                           "[ -e '" + exr + ".checkpoint' ]", "KILL", log), 128 + 9)
+  // SIGKILL (nothing is saved at the kill) once the first checkpoint is written: the
+  // state, then the image (which the render writes only there before it ends).
+  EXPECT_EQ(run_and_signal(dir, kArgs + " --checkpoint 0.2 -o '" + exr + "'", "[ -e '" + exr + "' ]",
+                           "KILL", log), 128 + 9)
       << test::read_text(log);
+  EXPECT_TRUE(fs::exists(exr + ".checkpoint"));
   ImageFileInfo info;
   read_image(exr, &info);  // the checkpoint's image: whole, marked interrupted
   EXPECT_EQ(info.metadata["glint:interrupted"], "true");

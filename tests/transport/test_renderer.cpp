@@ -92,6 +92,10 @@ TEST(Renderer, ResumingAFilmGivesTheUninterruptedImage) {
   o.resume = &partial;
   const RenderResult resumed = render(*scene, o);
   EXPECT_EQ(resumed.stats.spp, 10);
+  uint64_t before = 0;
+  for (int y = 0; y < 9; ++y)
+    for (int x = 0; x < 11; ++x) before += partial.count(x, y);
+  EXPECT_EQ(resumed.stats.samples, 11u * 9u * 10u - before) << "samples taken by this run";
   EXPECT_TRUE(bit_identical(straight.film.develop(), resumed.film.develop()));
   for (int y = 0; y < 9; ++y)
     for (int x = 0; x < 11; ++x) ASSERT_EQ(resumed.film.count(x, y), 10u);
