@@ -1,5 +1,6 @@
 // `glint merge`: combines renders of one film (different seeds and/or crops) into one EXR.
 #include "commands.h"
+#include "output_path.h"
 #include "paths.h"
 
 #include <glint/core/error.h>
@@ -27,6 +28,7 @@ struct MergeCliOptions {
 
 void run_merge(const MergeCliOptions& o) {
   if (o.inputs.empty()) throw Error("merge: give one or more input images");
+  check_output_path(o.output, ".exr", "-o");
   std::vector<MergeInput> inputs;
   for (const std::string& path : o.inputs) {
     if (path == o.output) throw Error("-o " + o.output + " is also an input; write the merge to a new file");

@@ -1,6 +1,7 @@
 // `glint ndf`: renders a footprint's filtered slope density P̄ over a window of slope space
 // (the kind of picture in Yan et al. 2014), to EXR and a colour-mapped PNG.
 #include "commands.h"
+#include "output_path.h"
 #include "paths.h"
 #include "progress.h"
 
@@ -68,6 +69,7 @@ void check_options(const NdfOptions& o) {
 
 void run_ndf(const NdfOptions& o) {
   check_options(o);
+  check_output_path(o.output, ".exr", "-o");
   glm::dvec2 alpha(o.alpha[0], o.alpha.size() == 2 ? o.alpha[1] : o.alpha[0]);
   const NdfMode mode = resolve_mode(o, alpha);
 

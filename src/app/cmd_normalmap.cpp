@@ -1,9 +1,10 @@
 // `glint normalmap`: generate a procedural normal map, write it as EXR (and optionally a
 // PNG preview), print one summary line.
 #include "commands.h"
-#include "core/text.h"
+#include "output_path.h"
 
 #include <glint/core/error.h>
+#include <glint/core/memory_limit.h>
 #include <glint/image/exr.h>
 #include <glint/io/image.h>
 #include <glint/ndf/generators.h>
@@ -61,13 +62,14 @@ void run(const NormalmapOptions& o, const CLI::App& cmd) {
     spec.count = o.count;
   }
   const std::string canonical = to_string(spec);  // validates before any work
-  if (lower_extension(o.output) != ".exr")
-    throw Error("output '" + o.output + "' must end in .exr");
-  if (!o.png.empty() && lower_extension(o.png) != ".png")
-    throw Error("preview '" + o.png + "' must end in .png");
+  check_output_path(o.output, ".exr", "-o");
+  if (!o.png.empty()) check_output_path(o.png, ".png", "--png");
 
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
+  // The slopes (8 bytes a texel) and the EXR writer's float normals (12).
+  ensure_memory_fits(double(spec.size) * double(spec.size) * 20.0,
+                     "a " + std::to_string(spec.size) + "x" + std::to_string(spec.size) + " normal map and its EXR");
   const NormalMap map = generate_normal_map(spec);
   const auto t1 = Clock::now();
   write_normal_map_exr(o.output, map);

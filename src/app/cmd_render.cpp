@@ -4,10 +4,12 @@
 // saves both periodically.
 #include "checkpoint.h"
 #include "commands.h"
+#include "output_path.h"
 #include "paths.h"
 #include "progress.h"
 
 #include <glint/core/error.h>
+#include <glint/core/memory_limit.h>
 #include <glint/image/exr.h>
 #include <glint/io/image.h>
 #include "ndf/ndf_counters.h"
@@ -247,12 +249,19 @@ void run_render(const RenderCliOptions& o) {
     throw Error(std::string(o.resume ? "--resume" : "--checkpoint") +
                 ": not with --time (how many samples a timed render takes depends on the machine); "
                 "give --spp");
+  const std::string output = o.output.empty() ? stem(o.scene) + ".exr" : o.output;
+  check_output_path(output, ".exr", "-o");
   const StopSignals stop_signals;
   ro.cancel = &g_interrupted;
 
   const auto t_load = std::chrono::steady_clock::now();
   SceneDesc desc = parse_scene_file(o.scene, parse_defines(o.defines));
   set_snee_mode(desc, o.snee, "--snee");
+  // The film is allocated after the scene loads: refuse one that cannot fit before that.
+  const int film_w = o.crop.empty() ? desc.sensor.width : o.crop[2];
+  const int film_h = o.crop.empty() ? desc.sensor.height : o.crop[3];
+  ensure_memory_fits(Film::peak_bytes(film_w, film_h),
+                     "a " + std::to_string(film_w) + "x" + std::to_string(film_h) + " film");
   ro.seed = o.seed_given ? o.seed : static_cast<uint64_t>(desc.sensor.seed);
   if (!o.quiet && o.spp == 0 && desc.sensor.sample_count != desc.sensor.requested_sample_count)
     std::fprintf(stderr, "glint: note: sample_count %lld rounded to %lld for this sampler type\n",
@@ -266,7 +275,6 @@ void run_render(const RenderCliOptions& o) {
   const std::unique_ptr<Scene> scene = Scene::load(desc, load_options);
   const double load_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
-  const std::string output = o.output.empty() ? stem(o.scene) + ".exr" : o.output;
   // The resume state: continued with --resume, written when stopped or by --checkpoint.
   const std::string state_path = checkpoint_path(output);
   const bool resumable = o.time <= 0.0;

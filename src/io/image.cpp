@@ -2,9 +2,10 @@
 // Writers go through a temporary file in the target directory and rename it over the
 // target, so readers never see a partial file.
 #include <glint/core/error.h>
-#include "core/system_memory.h"
+#include <glint/core/memory_limit.h>
 #include "core/text.h"
 #include "io/atomic_write.h"
+#include "io/stderr_capture.h"
 #include <glint/io/image.h>
 
 #include <OpenImageIO/imageio.h>
@@ -13,6 +14,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -26,11 +28,34 @@
 #include <mutex>
 #include <system_error>
 #include <thread>
+#include <vector>
 
 namespace glint {
 namespace {
 
 namespace fs = std::filesystem;
+
+// OpenImageIO's error text on one line: its lines, trimmed, repeats dropped, joined by "; ".
+std::string one_line(const std::string& text, const char* fallback) {
+  std::string out, line;
+  std::vector<std::string> seen;
+  for (size_t i = 0; i <= text.size(); ++i) {
+    if (i < text.size() && text[i] != '\n' && text[i] != '\r') {
+      line += text[i];
+      continue;
+    }
+    const size_t a = line.find_first_not_of(" \t"), b = line.find_last_not_of(" \t");
+    if (a != std::string::npos) {
+      std::string t = line.substr(a, b - a + 1);
+      if (std::find(seen.begin(), seen.end(), t) == seen.end()) {
+        out += (out.empty() ? "" : "; ") + t;
+        seen.push_back(std::move(t));
+      }
+    }
+    line.clear();
+  }
+  return out.empty() ? std::string(fallback) : out;
+}
 
 }  // namespace
 
@@ -112,7 +137,7 @@ std::vector<uint8_t> convert_to_bytes(const Image& image, int out_channels, F f)
 
 }  // namespace
 
-Image read_image(const std::string& path, ImageFileInfo* info) {
+Image read_image(const std::string& path, ImageFileInfo* info, double extra_bytes_per_pixel) {
   std::error_code ec;
   if (!fs::exists(path, ec))
     throw Error("cannot open " + quoted(path) + ": no such file");
@@ -121,11 +146,13 @@ Image read_image(const std::string& path, ImageFileInfo* info) {
   // Keep alpha as stored: premultiplying would corrupt data images such as normal maps.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
+  // libpng prints its errors to stderr itself as well: held back while the file is read,
+  // dropped when the read fails (the error below says it), passed on otherwise.
+  StderrCapture held_back;
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) {
-    std::string why = OIIO::geterror();
-    throw Error("cannot open " + quoted(path) + ": " +
-                (why.empty() ? std::string("not a readable image") : why));
+    held_back.release();
+    throw Error("cannot open " + quoted(path) + ": " + one_line(OIIO::geterror(), "not a readable image"));
   }
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
@@ -133,26 +160,24 @@ Image read_image(const std::string& path, ImageFileInfo* info) {
                 std::to_string(spec.width) + "x" + std::to_string(spec.height) + "x" +
                 std::to_string(spec.nchannels));
 
-  // A header can claim any size: refuse what this machine's memory cannot hold as floats.
-  const double bytes = double(spec.width) * double(spec.height) * double(spec.nchannels) * sizeof(float);
-  const uint64_t memory = physical_memory_bytes();
-  if (memory > 0 && bytes > double(memory))
-    throw Error("cannot read " + quoted(path) + ": a " + std::to_string(spec.width) + "x" +
-                std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) + " image needs " +
-                format_gib(bytes) + " as floats, more than this machine's " + format_gib(double(memory)) +
-                " of memory");
+  // A header can claim any size: refuse what the memory limit cannot hold before
+  // allocating. The peak is the float pixels, OpenImageIO's buffer of the file's own
+  // samples (its PNG and JPEG readers decode the whole image first), and the caller's use.
+  const double pixels = double(spec.width) * double(spec.height);
+  const double bytes = pixels * (double(spec.nchannels) * sizeof(float) + double(spec.pixel_bytes(true)) +
+                                 extra_bytes_per_pixel);
+  ensure_memory_fits(bytes, "cannot read " + quoted(path) + ": a " + std::to_string(spec.width) + "x" +
+                                std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) + " image");
   Image image;
   image.width = spec.width;
   image.height = spec.height;
   image.channels = spec.nchannels;
   image.pixels.resize(size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
-    std::string why = in->geterror();
-    throw Error("cannot read " + quoted(path) + ": " +
-                (why.empty() ? std::string("corrupt image data") : why));
-  }
   // Some readers (PNG) report truncated data as an error without failing the call.
-  if (in->has_error()) throw Error("cannot read " + quoted(path) + ": " + in->geterror());
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()) || in->has_error()) {
+    held_back.release();
+    throw Error("cannot read " + quoted(path) + ": " + one_line(in->geterror(), "corrupt image data"));
+  }
 
   if (info) {
     const OIIO::TypeDesc fmt = spec.format;

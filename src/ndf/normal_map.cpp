@@ -1,5 +1,6 @@
 // Normal maps: decoding, validation and conversion to slopes (docs/method.md §1, §5).
 #include <glint/core/error.h>
+#include <glint/core/memory_limit.h>
 #include <glint/io/image.h>
 #include <glint/ndf/normal_map.h>
 #include <glint/ndf/slope.h>
@@ -127,6 +128,8 @@ NormalMap::NormalMap(int width, int height) : m_width(width), m_height(height) {
   if (width <= 0 || height <= 0)
     throw Error("normal map size must be positive, got " + std::to_string(width) + "x" +
                 std::to_string(height));
+  ensure_memory_fits(double(texel_count()) * 2.0 * sizeof(float),
+                     "a " + std::to_string(width) + "x" + std::to_string(height) + " normal map");
   m_sx.assign(texel_count(), 0.0f);
   m_sy.assign(texel_count(), 0.0f);
 }
@@ -180,7 +183,7 @@ NormalMap NormalMap::from_slopes(int width, int height, const float* slopes, con
 NormalMap NormalMap::load(const std::string& path, const NormalMapLoadOptions& options,
                           NormalMapLoadReport* report) {
   ImageFileInfo info;
-  Image image = read_image(path, &info);
+  Image image = read_image(path, &info, 2.0 * sizeof(float));  // and the slopes made from it
   if (image.channels < 3)
     throw Error("'" + path + "': a normal map needs 3 channels (RGB), found " +
                 std::to_string(image.channels));

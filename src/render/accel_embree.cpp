@@ -4,6 +4,7 @@
 // geometry per mesh (vertex + index buffer, committed, attached), a scene commit, then
 // rtcIntersect1/rtcOccluded1 with a stack RTCIntersectContext per query.
 #include <glint/core/error.h>
+#include <glint/core/memory_limit.h>
 #include "render/accel.h"
 
 #include <embree3/rtcore.h>
@@ -123,6 +124,14 @@ Accel::Accel(const std::vector<TriangleMesh>& meshes, const AccelOptions& option
   if (meshes.size() >= std::numeric_limits<unsigned int>::max())
     throw Error("Accel: too many meshes (" + std::to_string(meshes.size()) + ")");
   for (size_t i = 0; i < meshes.size(); ++i) validate(meshes[i], i);
+  // Embree's copies of the vertices and indices and its high-quality (spatial split) BVH,
+  // per triangle: measured ~60 bytes after the build on a 1M-triangle grid, twice that
+  // for the builder's temporary memory (docs/results.md "Memory").
+  constexpr double kBuildPeakBytesPerTriangle = 128.0;
+  size_t triangles = 0;
+  for (const TriangleMesh& m : meshes) triangles += m.triangle_count();
+  ensure_memory_fits(double(triangles) * kBuildPeakBytesPerTriangle,
+                     "the ray-tracing BVH of " + std::to_string(triangles) + " triangles");
 
   // A device with the default configuration: the build uses all hardware threads.
   DevicePtr device(rtcNewDevice(nullptr));

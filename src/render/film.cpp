@@ -1,7 +1,10 @@
 // src/render/film.cpp — per-pixel sums to an RGB image.
 #include <glint/render/film.h>
 
+#include <glint/core/memory_limit.h>
+
 #include <algorithm>
+#include <string>
 
 namespace glint {
 
@@ -13,9 +16,24 @@ PixelFilter PixelFilter::from_desc(const SensorDesc& s) {
   return f;
 }
 
+double Film::peak_bytes(int width, int height) {
+  // Per pixel: the sums and counts (28 bytes), the developed float image (12), the EXR and
+  // PNG writers' buffers: measured 43 bytes at 4096² (docs/results.md "Memory"), with margin.
+  constexpr double kPeakBytesPerPixel = 64.0;
+  return double(width) * double(height) * kPeakBytesPerPixel;
+}
+
+namespace {
+size_t checked_pixel_count(int width, int height) {
+  ensure_memory_fits(Film::peak_bytes(width, height),
+                     "a " + std::to_string(width) + "x" + std::to_string(height) + " film");
+  return size_t(width) * size_t(height);
+}
+}  // namespace
+
 Film::Film(int x0, int y0, int width, int height)
     : m_x0(x0), m_y0(y0), m_width(width), m_height(height),
-      m_sum(size_t(width) * height, glm::dvec3(0.0)), m_count(size_t(width) * height, 0) {}
+      m_sum(checked_pixel_count(width, height), glm::dvec3(0.0)), m_count(m_sum.size(), 0) {}
 
 uint32_t Film::min_count() const {
   return m_count.empty() ? 0 : *std::min_element(m_count.begin(), m_count.end());

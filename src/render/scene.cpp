@@ -17,6 +17,16 @@ namespace {
 
 std::string where(const std::string& file, int line) { return file_line(file, line) + ": "; }
 
+// Whether some triangle has an area > 0 (a mesh of points or lines is nothing to render).
+bool has_positive_area(const TriangleMesh& m) {
+  for (size_t t = 0; t < m.triangle_count(); ++t) {
+    const glm::vec3 a = m.positions[m.indices[3 * t]], b = m.positions[m.indices[3 * t + 1]],
+                    c = m.positions[m.indices[3 * t + 2]];
+    if (glm::length(glm::cross(b - a, c - a)) > 0.0f) return true;
+  }
+  return false;
+}
+
 TriangleMesh build_shape_mesh(const ShapeDesc& s, const SceneLoadOptions& options) {
   switch (s.type) {
     case ShapeType::Obj:
@@ -74,14 +84,14 @@ Light build_emitter(const EmitterDesc& e) {
       return DirectionalLight{glm::normalize(e.direction), e.irradiance};
     case EmitterType::Constant: return ConstantLight{e.radiance};
     case EmitterType::Envmap: {
-      const std::string what = where(e.file, e.line) + "envmap '" + e.filename + "'";
-      Image image;
       try {
-        image = read_image(e.filename);
+        // And what the light builds per pixel: its RGB copy, luminance and sampling density,
+        // and the 2D distribution's function and CDF (lights.cpp), ~36 bytes.
+        Image image = read_image(e.filename, nullptr, 40.0);
+        return make_envmap_light(std::move(image), e.to_world, static_cast<float>(e.scale), e.filename);
       } catch (const Error& err) {
         throw Error(where(e.file, e.line) + err.what());
       }
-      return make_envmap_light(std::move(image), e.to_world, static_cast<float>(e.scale), what);
     }
     case EmitterType::Area: break;
   }
@@ -131,6 +141,9 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
       throw Error(where(s.file, s.line) + err.what());
     }
     if (mesh.triangle_count() == 0) throw Error(where(s.file, s.line) + "shape has no triangles");
+    if (!has_positive_area(mesh))
+      throw Error(where(s.file, s.line) + "every triangle of '" + mesh.name +
+                  "' has zero area (a degenerate mesh: points or lines)");
     int mat = default_index;
     if (s.bsdf >= 0) {
       if (!built[s.bsdf]) {

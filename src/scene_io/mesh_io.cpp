@@ -2,6 +2,7 @@
 #include <glint/scene_io/mesh_io.h>
 
 #include <glint/core/error.h>
+#include <glint/core/memory_limit.h>
 
 #include "core/text.h"
 #include "scene_io/ply_check.h"
@@ -210,6 +211,8 @@ void transform_mesh(TriangleMesh& mesh, const glm::mat4& to_world, bool flip_nor
   transform_impl(mesh, to_world, flip_normals, mesh.name);
 }
 
+constexpr double kMeshBytesPerFileByte = 16.0;
+
 TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world, bool flip_normals,
                        std::optional<bool> flip_tex_coords) {
   const std::string what = "cannot load mesh " + quoted(path);
@@ -227,6 +230,10 @@ TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world, bool 
   TriangleMesh mesh;
   mesh.name = path;
   if (ext == ".ply") check_ply_structure(path, what);
+  // Assimp's scene, its post-processing copies and our arrays at their peak, per byte of the
+  // file: measured 8.5 for OBJ and 13.3 for binary PLY (the densest bytes) on a 1M-triangle
+  // grid with normals and uvs (docs/results.md "Memory").
+  ensure_memory_fits(double(fs::file_size(path, ec)) * kMeshBytesPerFileByte, what + ": reading it");
   try {
     Assimp::Importer importer;
     auto assimp_error = [&] {

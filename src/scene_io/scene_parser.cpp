@@ -216,6 +216,11 @@ class Parser {
     if (std::find(m_stack.begin(), m_stack.end(), key) != m_stack.end())
       fail(src, c, "include cycle: '" + path.string() + "' is already being read");
     if (!fs::exists(path)) fail(src, c, "included file not found: '" + path.string() + "'");
+    // Each level holds a parsed document and a stack frame: a chain deeper than any
+    // hand-written scene is a generated mistake, refused before it exhausts the stack.
+    constexpr size_t kMaxIncludeDepth = 64;
+    if (m_stack.size() > kMaxIncludeDepth)
+      fail(src, c, "includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " files");
     m_stack.push_back(key);
     parse_file(path, path.string(), &src, c);
     m_stack.pop_back();
@@ -422,7 +427,11 @@ class Parser {
         if (s->empty()) fail(src, c, "empty file name for '" + name + "' of " + p.label());
         if (spec.kind == Kind::MapSpec && is_generator_spec(*s)) break;
         const fs::path path = resolve(src, *s);
-        if (!fs::exists(path)) fail(src, c, p.label() + ": file not found: '" + path.string() + "'");
+        if (!fs::exists(path))
+          fail(src, c, p.label() + ": file not found: '" + path.string() + "'" +
+                           (spec.kind == Kind::MapSpec && s->find(':') != std::string::npos
+                                ? " (nor a generator spec: scratches, brushed, flakes, bumps, waves or flat)"
+                                : ""));
         v = path.string();
         break;
       }

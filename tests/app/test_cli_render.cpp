@@ -88,7 +88,7 @@ TEST(CliRender, BadInputExits2WithoutOutput) {
       {"'" + kCornell + "' -D res=16 --direct fancy", "fancy"},
       {"'" + kCornell + "' -D res=16 -D broken", "name=value"},
       {"'" + kCornell + "' -D res=abc", "abc"},
-      {"'" + dir + "/liarmap.xml'", "of memory"},  // refused before allocating
+      {"'" + dir + "/liarmap.xml'", "memory limit"},  // refused before allocating
       {"'" + kCornell + "' -D res=16 --spp 1000000000000", "--spp must be at most"},
   };
   for (const auto& c : cases) {

@@ -39,9 +39,9 @@ int run_and_signal(const std::string& dir, const std::string& args, const std::s
   return std::stoi(test::read_text(status_file));
 }
 
-// Rendering has begun: the scene is loaded, and a little later.
-std::string rendering(const std::string& log) {
-  return "grep -q 'loaded in' '" + log + "' && sleep 0.4";
+// Rendering has begun: the scene is loaded, and `seconds` later.
+std::string rendering(const std::string& log, double seconds = 0.4) {
+  return "grep -q 'loaded in' '" + log + "' && sleep " + std::to_string(seconds);
 }
 
 bool same_pixels(const Image& a, const Image& b) {
@@ -92,8 +92,15 @@ void expect_resumes_to_reference(const std::string& exr, const std::string& extr
 TEST(CliResume, SigtermSavesThePartialImageAndResumesToTheSameImage) {
   const std::string dir = test::scratch_dir("cli_resume");
   const std::string exr = dir + "/term.exr", log = dir + "/log.txt";
-  EXPECT_EQ(run_and_signal(dir, kArgs + " -o '" + exr + "'", rendering(log), "TERM", log), 128 + 15)
-      << test::read_text(log);
+  // Stopped after at least one whole pass (what merge needs: glint:spp > 0); on a loaded
+  // machine the first pass may take longer than the first wait, so the wait doubles.
+  for (double wait = 0.4;; wait *= 2.0) {
+    ASSERT_EQ(run_and_signal(dir, kArgs + " -o '" + exr + "'", rendering(log, wait), "TERM", log), 128 + 15)
+        << test::read_text(log);
+    ImageFileInfo info;
+    read_image(exr, &info);
+    if (info.metadata["glint:spp"] != "0" || wait > 3.0) break;
+  }
   expect_partial(exr, log, "SIGTERM");
   // A partial part is refused by merge unless asked.
   const std::string merged = dir + "/merged.exr", mlog = dir + "/merge.log";

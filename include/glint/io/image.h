@@ -30,8 +30,10 @@ struct ImageFileInfo {
 
 // Reads any format OpenImageIO reads into float (8/16-bit integers map to [0,1]), first
 // subimage, all channels; alpha is left unassociated (as stored). Throws glint::Error
-// naming the file when it is missing, unreadable or corrupt.
-Image read_image(const std::string& path, ImageFileInfo* info = nullptr);
+// naming the file when it is missing, unreadable or corrupt, and, before allocating, when
+// the decoded pixels plus `extra_bytes_per_pixel` (what the caller builds from them: a
+// normal map's slopes and tree) would exceed the memory limit (glint/core/memory_limit.h).
+Image read_image(const std::string& path, ImageFileInfo* info = nullptr, double extra_bytes_per_pixel = 0.0);
 
 // Throws glint::Error "cannot write '<path>': ..." for an image no writer takes: empty,
 // channels outside 1..max_channels, or a pixel buffer of the wrong size.

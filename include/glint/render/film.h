@@ -57,7 +57,10 @@ struct PixelFilter {
 // so millions of samples add up exactly enough.
 class Film {
  public:
+  // Throws glint::Error when peak_bytes(width, height) does not fit the memory limit.
   Film(int x0, int y0, int width, int height);
+  // The memory a width × height film takes at its peak (rendered, developed and written).
+  static double peak_bytes(int width, int height);
   int x0() const { return m_x0; }
   int y0() const { return m_y0; }
   int width() const { return m_width; }
