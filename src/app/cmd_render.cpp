@@ -257,6 +257,8 @@ void run_render(const RenderCliOptions& o) {
   const auto t_load = std::chrono::steady_clock::now();
   SceneDesc desc = parse_scene_file(o.scene, parse_defines(o.defines));
   set_snee_mode(desc, o.snee, "--snee");
+  if (!o.quiet)
+    for (const std::string& note : desc.notes) std::fprintf(stderr, "glint: note: %s\n", note.c_str());
   // The film is allocated after the scene loads: refuse one that cannot fit before that.
   const int film_w = o.crop.empty() ? desc.sensor.width : o.crop[2];
   const int film_h = o.crop.empty() ? desc.sensor.height : o.crop[3];

@@ -5,6 +5,7 @@
 #include <glint/scene_io/scene_desc.h>
 
 #include "core/text.h"
+#include "scene_io/legacy_upgrade.h"
 #include "scene_io/plugin_schema.h"
 #include "scene_io/scene_parser_internal.h"
 
@@ -72,8 +73,16 @@ class Parser {
       fail(src, root, "the root element must be <scene>, got <" + std::string(root.name()) + ">");
     check_attrs(src, root, {"version"});
     const std::string version = attr(src, root, "version", true);
-    if (version.rfind("2.", 0) != 0 && version.rfind("3.", 0) != 0)
-      fail(src, root, "unsupported scene version '" + version + "' (expected 3.x or 2.x)");
+    if (is_legacy_version(version)) {
+      LegacyUpgradeHooks hooks;
+      hooks.note = [&](pugi::xml_node n, const std::string& text) {
+        m_scene.notes.push_back(file_line(src.name, line(src, n)) + ": " + text);
+      };
+      hooks.fail = [&](pugi::xml_node n, const std::string& text) { fail(src, n, text); };
+      upgrade_legacy_scene(root, hooks);
+    } else if (version.rfind("2.", 0) != 0 && version.rfind("3.", 0) != 0) {
+      fail(src, root, "unsupported scene version '" + version + "' (expected 3.x, 2.x, or Mitsuba 0.x)");
+    }
     for (pugi::xml_node c : root.children()) {
       if (!element(src, c)) continue;
       top_level(src, c);
@@ -659,7 +668,8 @@ class Parser {
     d.rr_depth = p.props.get_int("rr_depth", 5);
     d.hide_emitters = p.props.get_bool("hide_emitters", false);
     SneeSettings& snee = d.snee;
-    snee.enabled = p.props.get_bool("snee", snee.enabled);
+    // A caustic path (camera, receiver, caster, light) has three segments at least.
+    snee.enabled = p.props.get_bool("snee", snee.enabled) && (d.max_depth < 0 || d.max_depth >= 3);
     snee.pruning = p.props.get_string("snee_pruning", "stochastic") == "walter" ? SneePruning::Walter
                                                                               : SneePruning::Stochastic;
     snee.prune_threshold = static_cast<float>(p.props.get_float("snee_threshold", snee.prune_threshold));

@@ -195,6 +195,9 @@ struct SceneDesc {
   std::vector<ShapeDesc> shapes;
   std::vector<BsdfDesc> bsdfs;      // every bsdf, top-level or inline
   std::vector<EmitterDesc> emitters;  // not area emitters: those sit on their shape
+  // "file:line: text" for what reading the scene changed (a Mitsuba 0.6 plugin mapped onto
+  // glint's, a parameter without effect dropped): for the user to see.
+  std::vector<std::string> notes;
 };
 
 // Parses a scene file. `defines` (-D name=value) override the file's <default> values.
