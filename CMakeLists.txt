@@ -28,6 +28,7 @@ find_package(embree 3 CONFIG REQUIRED)       # ray tracing: used by the renderer
 find_package(CLI11 CONFIG REQUIRED)          # command line of the glint executable
 find_package(pugixml CONFIG REQUIRED)        # scene files (Mitsuba 3 XML subset)
 find_package(assimp CONFIG REQUIRED)         # meshes: OBJ and PLY (ASCII and binary)
+find_package(ZLIB REQUIRED)                  # Mitsuba's serialized meshes
 if(GLINT_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()
@@ -101,7 +102,7 @@ file(GLOB_RECURSE GLINT_RENDER_SOURCES CONFIGURE_DEPENDS
 glint_library(glint_render render ${GLINT_RENDER_SOURCES})
 target_link_libraries(glint_render
   PUBLIC glint_ndf
-  PRIVATE TBB::tbb OpenEXR::OpenEXR embree pugixml::pugixml assimp::assimp
+  PRIVATE TBB::tbb OpenEXR::OpenEXR embree pugixml::pugixml assimp::assimp ZLIB::ZLIB
           $<BUILD_INTERFACE:glint_options>)
 
 # ---- the command-line program -----------------------------------------------

@@ -17,7 +17,7 @@ repo_root=$(pwd -P)
 packages=(
   build-essential cmake pkg-config
   libopenimageio-dev openimageio-tools libopenexr-dev
-  libembree-dev libglm-dev libtbb-dev libpugixml-dev libcli11-dev libtinyobjloader-dev libassimp-dev
+  libembree-dev libglm-dev libtbb-dev libpugixml-dev libcli11-dev libtinyobjloader-dev libassimp-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # Debian 12's OpenImageIO CMake package lists /usr/include/opencv4 as an include
   # directory of OpenImageIO::OpenImageIO; without it CMake's generate step fails.

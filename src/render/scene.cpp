@@ -30,8 +30,11 @@ bool has_positive_area(const TriangleMesh& m) {
 TriangleMesh build_shape_mesh(const ShapeDesc& s, const SceneLoadOptions& options) {
   switch (s.type) {
     case ShapeType::Obj:
-    case ShapeType::Ply: {
-      TriangleMesh m = load_mesh(s.filename, s.to_world, s.flip_normals);
+    case ShapeType::Ply:
+    case ShapeType::Serialized: {
+      TriangleMesh m = s.type == ShapeType::Serialized
+                           ? load_serialized_mesh(s.filename, s.shape_index, s.to_world, s.flip_normals)
+                           : load_mesh(s.filename, s.to_world, s.flip_normals);
       if (s.face_normals) m.normals.clear();
       if (s.smooth_normals && !m.has_normals()) compute_smooth_normals(m);
       return m;

@@ -239,6 +239,16 @@ void upgrade_shape(Node s, const LegacyUpgradeHooks& h) {
   if (Node f = param(s, "flip_tex_coords"); f && std::string_view(f.attribute("value").value()) == "false")
     h.fail(f, "flip_tex_coords false is not supported (glint flips OBJ texture coordinates as Mitsuba does)");
   drop(s, {"flip_tex_coords", "collapse", "max_smooth_angle"}, "no equivalent needed", h);
+  // Mitsuba gives a mesh without normals smooth vertex normals unless faceNormals is set;
+  // glint's own default is flat shading (scene-format.md), so a 0.6 mesh says it.
+  const std::string t = type_of(s);
+  Node face = param(s, "face_normals");
+  if ((t == "obj" || t == "ply" || t == "serialized") && !param(s, "smooth_normals") &&
+      !(face && std::string_view(face.attribute("value").value()) == "true")) {
+    Node b = s.prepend_child("boolean");
+    b.append_attribute("name") = "smooth_normals";
+    b.append_attribute("value") = "true";
+  }
 }
 
 }  // namespace

@@ -34,6 +34,13 @@ TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world = glm:
                        bool flip_normals = false,
                        std::optional<bool> flip_tex_coords = std::nullopt);
 
+// Loads shape `shape_index` of a Mitsuba `serialized` file (zlib-compressed shapes with a
+// shape table; the layout is described in serialized_mesh.cpp), then transforms it as
+// load_mesh does. Normals are dropped when the file asks for face normals; vertex colours
+// are skipped. Throws glint::Error naming the file for a bad header, shape table, index,
+// count or compressed stream, and for what validate_mesh rejects.
+TriangleMesh load_serialized_mesh(const std::string& path, int shape_index = 0,
+                                  const glm::mat4& to_world = glm::mat4(1.0f), bool flip_normals = false);
 // The checks load_mesh applies after loading, usable on any mesh: sizes of normals/uvs
 // match positions, index count is a multiple of 3, indices in range, values finite.
 // Throws glint::Error whose message starts with `what` (e.g. the file name).

@@ -148,7 +148,7 @@ struct EmitterDesc {
   int line = 0;
 };
 
-enum class ShapeType { Obj, Ply, Rectangle, Cube, Sphere, Disk, Cylinder, Waves, Lathe };
+enum class ShapeType { Obj, Ply, Serialized, Rectangle, Cube, Sphere, Disk, Cylinder, Waves, Lathe };
 
 // `waves` (glint): a procedural water surface over [-1,1]² (render/shapes.h, make_waves).
 struct WavesDesc {
@@ -169,7 +169,8 @@ struct LatheDesc {
 struct ShapeDesc {
   ShapeType type = ShapeType::Rectangle;
   std::string id;
-  std::string filename;             // obj, ply: absolute path
+  std::string filename;             // obj, ply, serialized: absolute path
+  int shape_index = 0;              // serialized: which shape of the file
   glm::mat4 to_world{1.0f};
   bool flip_normals = false;
   bool face_normals = false;        // obj, ply: ignore the file's normals

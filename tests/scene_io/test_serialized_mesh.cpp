@@ -1,0 +1,125 @@
+// Mitsuba's serialized meshes: both format versions, single and double precision, the
+// shape table and shape_index; corrupt files (header, table, counts, compressed stream)
+// refused naming the file; and a Mitsuba 0.6 scene of serialized shapes rendered as
+// Mitsuba 0.6 renders it.
+#include "support/cli.h"
+#include "support/scratch.h"
+
+#include <glint/io/image.h>
+#include <glint/scene_io/mesh_io.h>
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace glint {
+namespace {
+
+const std::string kMeshes = GLINT_SOURCE_DIR "/tests/data/meshes";
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+template <class T>
+std::string le(T v) {
+  std::string s(sizeof(T), '\0');
+  std::memcpy(s.data(), &v, sizeof(T));
+  return s;
+}
+// One version-4 shape whose header claims nv vertices and nt triangles over `payload`.
+std::string forged_file(uint64_t nv, uint64_t nt, const std::string& payload) {
+  const std::string body = le<uint32_t>(0x1000) + "x" + std::string(1, '\0') + le(nv) + le(nt) + payload;
+  uLongf size = compressBound(uLong(body.size()));
+  std::string z(size, '\0');
+  compress(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(body.data()), uLong(body.size()));
+  z.resize(size);
+  return le<uint16_t>(0x041C) + le<uint16_t>(4) + z + le<uint64_t>(0) + le<uint32_t>(1);
+}
+
+TEST(SerializedMesh, ReadsBothVersionsAndEveryShape) {
+  for (const char* file : {"two_shapes_v3.serialized", "two_shapes_v4.serialized"}) {
+    const std::string path = kMeshes + "/" + file;
+    const TriangleMesh quad = load_serialized_mesh(path, 0);
+    EXPECT_EQ(quad.positions.size(), 4u) << file;
+    EXPECT_EQ(quad.triangle_count(), 2u);
+    ASSERT_TRUE(quad.has_normals());
+    ASSERT_TRUE(quad.has_uvs());
+    EXPECT_EQ(quad.normals[2], glm::vec3(0.0f, 0.0f, 1.0f));
+    EXPECT_EQ(quad.uvs[2], glm::vec2(1.0f, 1.0f));
+    EXPECT_EQ(quad.positions[1], glm::vec3(1.0f, -1.0f, 0.0f));
+    const TriangleMesh tetra = load_serialized_mesh(path, 1);
+    EXPECT_EQ(tetra.triangle_count(), 4u);
+    EXPECT_FALSE(tetra.has_normals());  // double precision, no normals in the file
+    EXPECT_EQ(tetra.positions[3], glm::vec3(0.0f, 0.0f, 1.0f));
+    EXPECT_EQ(tetra.indices[11], 3u);
+    // to_world and flip_normals as for OBJ and PLY.
+    const TriangleMesh moved = load_serialized_mesh(path, 0, glm::mat4(1.0f), true);
+    EXPECT_EQ(moved.normals[0], glm::vec3(0.0f, 0.0f, -1.0f));
+  }
+}
+
+TEST(SerializedMesh, CorruptFilesAreErrorsNamingTheFile) {
+  const std::string dir = test::scratch_dir("serialized");
+  const std::string good = read_bytes(kMeshes + "/two_shapes_v4.serialized");
+  const auto error_for = [&](const std::string& bytes, int index = 0) {
+    write_bytes(dir + "/m.serialized", bytes);
+    return test::error_of([&] { load_serialized_mesh(dir + "/m.serialized", index); });
+  };
+  EXPECT_CONTAINS(test::error_of([&] { load_serialized_mesh(kMeshes + "/two_shapes_v4.serialized", 2); }),
+                  "shape_index 2 out of range (the file holds 2 shapes)");
+  EXPECT_CONTAINS(error_for("abc"), "too short");
+  EXPECT_CONTAINS(error_for(std::string(64, 'x')), "not a Mitsuba serialized mesh");
+  std::string table = good;
+  table[table.size() - 4] = char(200);  // 200 shapes claimed
+  EXPECT_CONTAINS(error_for(table), "corrupt shape table");
+  std::string stream = good;
+  for (size_t i = 10; i < 30; ++i) stream[i] = char(~stream[i]);
+  EXPECT_CONTAINS(error_for(stream), "m.serialized");
+  const std::string cut = good.substr(0, 40) + good.substr(good.size() - 12);  // shape 0 truncated
+  EXPECT_CONTAINS(error_for(cut), "m.serialized");
+  EXPECT_CONTAINS(error_for(forged_file(uint64_t(1) << 40, 1, std::string(64, '\0'))), "corrupt counts");
+  EXPECT_CONTAINS(error_for(forged_file(3, 1, std::string(36, '\0') + le<uint32_t>(0) + le<uint32_t>(1) +
+                                                  le<uint32_t>(7))),
+                  "out of range");
+  const float nan = std::nanf("");
+  EXPECT_CONTAINS(error_for(forged_file(3, 1, le(nan) + std::string(32, '\0') + le<uint32_t>(0) +
+                                                  le<uint32_t>(1) + le<uint32_t>(2))),
+                  "non-finite position");
+}
+
+TEST(SerializedMesh, Mitsuba06SceneRendersAsMitsuba06Does) {
+  const std::string dir = test::scratch_dir("serialized");
+  const std::string exr = dir + "/glint.exr", log = dir + "/log.txt";
+  const std::string scene = GLINT_SOURCE_DIR "/tests/data/scenes/mitsuba06/serialized.xml";
+  ASSERT_EQ(test::run_cli("render '" + scene + "' -q --spp 256 --seed 1 --no-png -o '" + exr + "'", log), 0)
+      << test::read_text(log);
+  const Image ours = read_image(exr);
+  const Image ref = read_image(GLINT_SOURCE_DIR "/tests/data/scenes/mitsuba06/serialized-mitsuba06-4096spp.exr");
+  ASSERT_EQ(ours.width, ref.width);
+  ASSERT_EQ(ours.height, ref.height);
+  // Mitsuba's 4096 spp are close to converged; glint's 256 spp of ambient occlusion-like
+  // light are not: the means agree within 1%, and no pixel is off by more than the noise.
+  double sum_a = 0.0, sum_r = 0.0, worst = 0.0;
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const double a = ours.at(x, y, c), r = ref.at(x, y, c);
+        sum_a += a;
+        sum_r += r;
+        worst = std::max(worst, std::abs(a - r));
+      }
+  EXPECT_NEAR(sum_a / sum_r, 1.0, 0.01);
+  EXPECT_LT(worst, 0.25);
+}
+
+}  // namespace
+}  // namespace glint
