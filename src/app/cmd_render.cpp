@@ -12,8 +12,11 @@
 #include <glint/core/memory_limit.h>
 #include <glint/image/exr.h>
 #include <glint/io/image.h>
+#include "core/text.h"
 #include "ndf/ndf_counters.h"
+#include <glint/render/glint_map.h>
 #include <glint/render/scene.h>
+#include <glint/scene_io/gltf_io.h>
 #include <glint/snee/caustic_precompute.h>
 #include <glint/transport/renderer.h>
 #include <glint/transport/scene_render.h>
@@ -93,6 +96,7 @@ struct RenderCliOptions {
   std::string heuristic = "power";
   bool quiet = false;
   std::string glints = "on";
+  bool glints_given = false;  // --glints on asked for: glTF assets' normal-mapped metals glint
   std::string snee;  // empty: the scene's integrator setting
   std::string map_cache;
   double checkpoint = 0.0;  // seconds between checkpoints; 0 = none
@@ -255,7 +259,15 @@ void run_render(const RenderCliOptions& o) {
   ro.cancel = &g_interrupted;
 
   const auto t_load = std::chrono::steady_clock::now();
-  SceneDesc desc = parse_scene_file(o.scene, parse_defines(o.defines));
+  // A glTF asset alone gets a camera and lights (gltf_io.h); a scene's gltf shapes are
+  // expanded here so that their notes are printed with the scene's.
+  const std::string map_cache = o.map_cache.empty() ? default_map_cache_dir() : o.map_cache;
+  const std::string ext = lower_extension(o.scene);
+  const bool gltf = ext == ".gltf" || ext == ".glb";
+  if (gltf && !o.defines.empty()) throw Error("-D sets variables of XML scenes, not of glTF assets");
+  SceneDesc desc = gltf ? gltf_scene(o.scene, o.glints_given && o.glints == "on", gltf_texture_dir(map_cache))
+                        : parse_scene_file(o.scene, parse_defines(o.defines));
+  expand_gltf_shapes(desc, gltf_texture_dir(map_cache));
   set_snee_mode(desc, o.snee, "--snee");
   if (!o.quiet)
     for (const std::string& note : desc.notes) std::fprintf(stderr, "glint: note: %s\n", note.c_str());
@@ -395,8 +407,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress line");
   cmd->add_option("--glints", opts->glints,
                   "on: glint BSDFs filter the normal map over each pixel's footprint; off: plain "
-                  "normal-mapped microfacets (the baseline)")
-      ->capture_default_str();
+                  "normal-mapped microfacets (the baseline). For a glTF asset, --glints on makes its "
+                  "normal-mapped metals glint BSDFs")
+      ->capture_default_str()
+      ->each([opts](const std::string&) { opts->glints_given = true; });
   cmd->add_option("--snee", opts->snee,
                   "Caustic NEE: on (stochastic pruning), walter (Walter et al. 2009 pruning) or off "
                   "(default: the scene's `snee` integrator parameter, on)");

@@ -1,6 +1,10 @@
 // src/render/scene.cpp — SceneDesc → meshes, materials, lights, BVH; hit → interaction.
 #include <glint/render/scene.h>
 
+#include <glint/scene_io/gltf_io.h>
+
+#include <algorithm>
+
 #include "core/text.h"
 #include "render/accel.h"
 
@@ -39,6 +43,8 @@ TriangleMesh build_shape_mesh(const ShapeDesc& s, const SceneLoadOptions& option
       if (s.smooth_normals && !m.has_normals()) compute_smooth_normals(m);
       return m;
     }
+    case ShapeType::Mesh: return *s.mesh;
+    case ShapeType::Gltf: throw Error("a gltf shape must be expanded first (expand_gltf_shapes)");
     case ShapeType::Rectangle: return make_rectangle(s.to_world, s.flip_normals);
     case ShapeType::Cube: return make_cube(s.to_world, s.flip_normals);
     case ShapeType::Disk: return make_disk(s.to_world, options.disk_segments, s.flip_normals);
@@ -122,6 +128,11 @@ glm::vec3 offset_ray_origin(glm::vec3 p, glm::vec3 ng, glm::vec3 towards) {
 }
 
 std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions& options) {
+  if (std::any_of(desc.shapes.begin(), desc.shapes.end(), [](const ShapeDesc& s) { return s.type == ShapeType::Gltf; })) {
+    SceneDesc expanded = desc;
+    expand_gltf_shapes(expanded, gltf_texture_dir(options.map_cache_dir));
+    return load(expanded, options);
+  }
   std::unique_ptr<Scene> scene(new Scene());
   Scene& sc = *scene;
   sc.m_desc = desc;

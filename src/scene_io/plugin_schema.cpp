@@ -55,6 +55,8 @@ const std::vector<PluginSpec>& plugin_table() {
       {"shape", "serialized",
        {{"filename", K::Path, R::Any, true}, {"shape_index", K::Int, R::NonNegative}, {"to_world", K::Transform},
         {"flip_normals", K::Bool}, {"caustics", K::Bool}, {"face_normals", K::Bool}, {"smooth_normals", K::Bool}}},
+      {"shape", "gltf",
+       {{"filename", K::Path, R::Any, true}, {"to_world", K::Transform}, {"glints", K::Bool}, {"caustics", K::Bool}}},
       {"shape", "rectangle", {{"to_world", K::Transform}, {"flip_normals", K::Bool}, {"caustics", K::Bool}}},
       {"shape", "cube", {{"to_world", K::Transform}, {"flip_normals", K::Bool}, {"caustics", K::Bool}}},
       {"shape", "disk", {{"to_world", K::Transform}, {"flip_normals", K::Bool}, {"caustics", K::Bool}}},

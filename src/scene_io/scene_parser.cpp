@@ -809,11 +809,13 @@ class Parser {
     s.line = line(src, node);
     const std::string& t = p.type;
     s.type = t == "obj" ? ShapeType::Obj : t == "ply" ? ShapeType::Ply : t == "serialized" ? ShapeType::Serialized
+             : t == "gltf" ? ShapeType::Gltf
              : t == "rectangle" ? ShapeType::Rectangle
              : t == "cube" ? ShapeType::Cube : t == "sphere" ? ShapeType::Sphere : t == "disk" ? ShapeType::Disk
              : t == "cylinder" ? ShapeType::Cylinder : t == "waves" ? ShapeType::Waves : ShapeType::Lathe;
     s.filename = p.props.get_string("filename", "");
     s.shape_index = static_cast<int>(std::min<int64_t>(p.props.get_int("shape_index", 0), INT32_MAX));
+    s.glints = p.props.get_bool("glints", false);
     s.to_world = p.props.get_transform("to_world", glm::mat4(1.0f));
     s.flip_normals = p.props.get_bool("flip_normals", false);
     s.face_normals = p.props.get_bool("face_normals", false);

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <glint/core/math.h>
+#include <glint/scene_io/mesh.h>
 #include <glint/scene_io/snee_settings.h>
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -148,7 +150,8 @@ struct EmitterDesc {
   int line = 0;
 };
 
-enum class ShapeType { Obj, Ply, Serialized, Rectangle, Cube, Sphere, Disk, Cylinder, Waves, Lathe };
+// Gltf: a glTF asset, expanded into Mesh shapes (preloaded meshes) by expand_gltf_shapes.
+enum class ShapeType { Obj, Ply, Serialized, Gltf, Mesh, Rectangle, Cube, Sphere, Disk, Cylinder, Waves, Lathe };
 
 // `waves` (glint): a procedural water surface over [-1,1]² (render/shapes.h, make_waves).
 struct WavesDesc {
@@ -171,6 +174,8 @@ struct ShapeDesc {
   std::string id;
   std::string filename;             // obj, ply, serialized: absolute path
   int shape_index = 0;              // serialized: which shape of the file
+  bool glints = false;              // gltf: normal-mapped metals become glint BSDFs
+  std::shared_ptr<const TriangleMesh> mesh;  // Mesh: the world-space mesh
   glm::mat4 to_world{1.0f};
   bool flip_normals = false;
   bool face_normals = false;        // obj, ply: ignore the file's normals
