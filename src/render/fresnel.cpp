@@ -22,6 +22,28 @@ float fresnel_dielectric(float cos_theta_i, float eta) {
   return 0.5f * (r_parl * r_parl + r_perp * r_perp);
 }
 
+double fresnel_diffuse_reflectance(float eta) {
+  // Composite Simpson of g over [0, 1] with n (even) intervals.
+  auto simpson = [](auto g, int n) {
+    const double h = 1.0 / n;
+    double s = g(0.0) + g(1.0);
+    for (int i = 1; i < n; ++i) s += (i % 2 ? 4.0 : 2.0) * g(i * h);
+    return s * h / 3.0;
+  };
+  auto F = [eta](double mu) { return double(fresnel_dielectric(float(mu), eta)); };
+  if (eta >= 1.0f) return simpson([&](double mu) { return 2.0 * F(mu) * mu; }, 2048);
+  // Total internal reflection below μc = cos θc = √(1 − η²) contributes μc². Above, F has a
+  // square-root edge at μc: μ = μc + (1 − μc) t² makes the integrand smooth in t.
+  const double mu_c = std::sqrt(1.0 - double(eta) * eta);
+  const double rest = simpson(
+      [&](double t) {
+        const double mu = mu_c + (1.0 - mu_c) * t * t;
+        return 2.0 * F(mu) * mu * 2.0 * (1.0 - mu_c) * t;
+      },
+      2048);
+  return mu_c * mu_c + rest;
+}
+
 // The exact conductor Fresnel term in real arithmetic (the usual a², b² form of the complex
 // Snell law, as Mitsuba's fresnelConductorExact): with n = η + ik,
 //   a² + b² = √((η² − k² − sin²θ)² + 4η²k²),  a = √((a² + b² + η² − k² − sin²θ) / 2),

@@ -13,6 +13,12 @@
 //    perturbed and unperturbed normal are cut (ShadingBsdf::unperturbed_n).
 //  * roughconductor/roughdielectric with GgxDistribution(alpha_u, alpha_v)
 //    .effectively_smooth() become the smooth Conductor/Dielectric (delta lobes).
+//  * plastic, roughplastic, thindielectric (Kind::Lobe) and blendbsdf (Kind::Blend) are never
+//    casters. A blendbsdf is resolved into one BlendBsdf value (bsdfs.h), nested blends
+//    flattened with their weights multiplied: the hit's BSDF stays a single variant without
+//    indirection, at the price that blended BSDFs share the shading frame (their children
+//    are closed-form BSDFs, not twosided, normalmap or glint). A roughplastic builds its
+//    coating's tables (RoughPlasticTables) once; its lobes point to them.
 //  * casters (Material::is_caster) are resolved in the base frame, not the shading frame:
 //    the front/back test of a twosided caster is against the base normal, and a back that
 //    is not a conductor gets the flipped shading frame as in any twosided.
@@ -26,6 +32,7 @@
 #include <glint/ndf/slope.h>
 
 #include <string>
+#include <type_traits>
 
 namespace glint {
 
@@ -88,16 +95,21 @@ std::optional<BsdfSample> ShadingBsdf::sample(glm::vec3 wo, float u_lobe, glm::v
 // ---- the tree ------------------------------------------------------------------------------
 
 struct Material::Node {
-  enum class Kind { Diffuse, Scatter, TwoSided, NormalMap, Glint };
+  enum class Kind { Diffuse, Scatter, Lobe, Blend, TwoSided, NormalMap, Glint };
   Kind kind = Kind::Diffuse;
-  Bsdf bsdf = Lambert{};        // Scatter: the closed-form BSDF
+  Bsdf bsdf = Lambert{};        // Scatter, Lobe: the closed-form BSDF
   CasterLobeParams caster;      // Scatter: the same BSDF as a caster's lobe
-  ColorTexture reflectance;     // Diffuse: reflectance; Scatter: specular_reflectance
-  ColorTexture transmittance;   // Scatter: specular_transmittance
+  ColorTexture reflectance;     // Diffuse: reflectance; Scatter, Lobe: specular_reflectance
+  ColorTexture transmittance;   // Scatter, Lobe: specular_transmittance
+  ColorTexture diffuse;         // Lobe (plastics): diffuse_reflectance
+  ColorTexture weight;          // Blend: weight (its luminance) of the second BSDF
+  std::shared_ptr<const RoughPlasticTables> plastic_tables;  // Lobe (roughplastic)
+  int lobe_count = 1;           // Blend: closed-form BSDFs after flattening
   bool transmits = false;       // a dielectric (here or below): not allowed in twosided
   std::string type;             // the scene's bsdf type, for messages
   std::shared_ptr<const BitmapTexture> normalmap;
-  std::shared_ptr<const Node> front, back;  // twosided: both sides; normalmap: front = nested
+  std::shared_ptr<const Node> front, back;  // twosided: both sides; normalmap: front = nested;
+                                            // blendbsdf: front, back = its first, second BSDF
   GlintParams glint;            // Glint: map, tiling, roughness, conductor
   bool glints = true;           // Glint: false = the plain normal-mapped baseline
 };
@@ -167,6 +179,53 @@ ShadingBsdf resolve_caster_lobe(const Node& node, const SurfaceInteraction& si, 
   return out;
 }
 
+// A Diffuse, Scatter or Lobe node's BSDF at uv, its textures looked up, with the scales
+// ShadingBsdf (or a blend) applies to its reflection and transmission.
+template <class Out>
+Out leaf_at(const Node& node, glm::vec2 uv, glm::vec3* reflect, glm::vec3* transmit) {
+  *reflect = *transmit = glm::vec3(1.0f);
+  if (node.kind == Node::Kind::Diffuse) return Lambert{node.reflectance.eval(uv)};
+  if (const auto* p = std::get_if<Plastic>(&node.bsdf)) {
+    Plastic out = *p;
+    out.diffuse = node.diffuse.eval(uv);
+    out.specular = node.reflectance.eval(uv);
+    return out;
+  }
+  if (const auto* p = std::get_if<RoughPlastic>(&node.bsdf)) {
+    RoughPlastic out = *p;
+    out.diffuse = node.diffuse.eval(uv);
+    out.specular = node.reflectance.eval(uv);
+    return out;
+  }
+  *reflect = node.reflectance.eval(uv);
+  *transmit = node.transmittance.eval(uv);
+  return std::visit([](const auto& x) -> Out {
+    if constexpr (std::is_constructible_v<Out, decltype(x)>) return x;
+    else return Lambert{};  // not reached: Scatter and Lobe nodes hold scene-plugin BSDFs
+  }, node.bsdf);
+}
+
+// Rec. 709 luminance of a blend weight, clamped to [0, 1] (Mitsuba reads a weight texture
+// as a single value).
+float blend_weight(const Node& node, glm::vec2 uv) {
+  const glm::vec3 c = node.weight.eval(uv);
+  return std::clamp(0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z, 0.0f, 1.0f);
+}
+
+// Appends the closed-form BSDFs of `node` (a blend's flattened tree) with weight w.
+void add_lobes(const Node& node, glm::vec2 uv, float w, BlendBsdf* out) {
+  if (node.kind == Node::Kind::Blend) {
+    const float t = blend_weight(node, uv);
+    add_lobes(*node.front, uv, w * (1.0f - t), out);
+    add_lobes(*node.back, uv, w * t, out);
+    return;
+  }
+  if (out->count >= BlendBsdf::kMaxLobes) return;  // not reached: checked when built
+  BlendBsdf::Lobe& l = out->lobes[size_t(out->count++)];
+  l.bsdf = leaf_at<BsdfLobe>(node, uv, &l.reflect_scale, &l.transmit_scale);
+  l.weight = w;
+}
+
 // `is_back`: frame is a twosided back frame (flipped(...) of the front one).
 ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame& frame,
                     glm::vec3 unperturbed_n, bool is_back, glm::vec2 u_glint,
@@ -185,6 +244,21 @@ ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame&
         out.transmit_scale = node.transmittance.eval(si.uv);
       }
       // Opaque BSDFs reflect only for wo above the shading normal (bsdfs.h).
+      out.black = !node.transmits && !(glm::dot(si.wo, frame.n) > 0.0f);
+      return out;
+    }
+    case Node::Kind::Lobe:
+    case Node::Kind::Blend: {
+      ShadingBsdf out;
+      out.frame = frame;
+      out.unperturbed_n = unperturbed_n;
+      if (node.kind == Node::Kind::Lobe) {
+        out.bsdf = leaf_at<Bsdf>(node, si.uv, &out.reflect_scale, &out.transmit_scale);
+      } else {
+        BlendBsdf blend;
+        add_lobes(node, si.uv, 1.0f, &blend);
+        out.bsdf = blend;
+      }
       out.black = !node.transmits && !(glm::dot(si.wo, frame.n) > 0.0f);
       return out;
     }
@@ -265,9 +339,10 @@ glm::vec2 alpha_param(const BsdfDesc& d) {
   return {static_cast<float>(p.get_float("alpha_u", 0.1)), static_cast<float>(p.get_float("alpha_v", 0.1))};
 }
 
-float eta_param(const BsdfDesc& d) {
-  // Mitsuba's defaults: int_ior bk7, ext_ior air; named IORs arrive as numbers.
-  const double int_ior = d.params.get_float("int_ior", 1.5046);
+float eta_param(const BsdfDesc& d, double default_int_ior = 1.5046) {
+  // Mitsuba's defaults: int_ior bk7 (plastics: polypropylene), ext_ior air; named IORs
+  // arrive as numbers.
+  const double int_ior = d.params.get_float("int_ior", default_int_ior);
   const double ext_ior = d.params.get_float("ext_ior", 1.00028);
   return static_cast<float>(int_ior / ext_ior);
 }
@@ -358,6 +433,56 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     }
     node->caster.dielectric = true;
     node->caster.eta = eta;
+  } else if (t == "plastic" || t == "roughplastic") {
+    node->kind = Node::Kind::Lobe;
+    const float eta = eta_param(d, 1.49);  // Mitsuba: int_ior polypropylene
+    node->diffuse = color_param(d, "diffuse_reflectance", glm::vec3(0.5f), textures);
+    node->reflectance = color_param(d, "specular_reflectance", glm::vec3(1.0f), textures);
+    const bool nonlinear = d.params.get_bool("nonlinear", false);
+    // Mitsuba's specular sampling weight takes the textures' means.
+    auto mean = [](const ColorTexture& c) { return c.bitmap ? c.bitmap->mean() : c.value; };
+    const glm::vec3 dm = mean(node->diffuse), sm = mean(node->reflectance);
+    node->bsdf = Plastic::make(dm, sm, eta, nonlinear);
+    if (t == "roughplastic") {
+      d.params.get_string("distribution", "ggx");  // ggx only (validated by the parser)
+      d.params.get_bool("sample_visible", true);   // glint always samples visible normals
+      const float alpha = static_cast<float>(d.params.get_float("alpha", 0.1));
+      if (!GgxDistribution(alpha, alpha).effectively_smooth()) {
+        node->plastic_tables = std::make_shared<const RoughPlasticTables>(RoughPlasticTables::compute(alpha, eta));
+        node->bsdf = RoughPlastic::make(dm, sm, nonlinear, node->plastic_tables.get());
+      }
+    }
+  } else if (t == "thindielectric") {
+    node->kind = Node::Kind::Lobe;
+    node->transmits = true;
+    node->bsdf = ThinDielectric{eta_param(d)};
+    node->reflectance = color_param(d, "specular_reflectance", glm::vec3(1.0f), textures);
+    node->transmittance = color_param(d, "specular_transmittance", glm::vec3(1.0f), textures);
+  } else if (t == "blendbsdf") {
+    node->kind = Node::Kind::Blend;
+    if (d.children.size() != 2) throw Error(where(d) + ": blendbsdf takes exactly two nested bsdfs");
+    node->weight = color_param(d, "weight", glm::vec3(0.5f), textures);
+    if (!node->weight.bitmap) {
+      const glm::vec3 w = node->weight.value;
+      if (!(glm::all(glm::greaterThanEqual(w, glm::vec3(0.0f))) && glm::all(glm::lessThanEqual(w, glm::vec3(1.0f)))))
+        throw Error(where(d) + ": blendbsdf: 'weight' must lie in [0, 1]");
+    }
+    node->front = build_node(scene, d.children[0], ctx, depth + 1);
+    node->back = build_node(scene, d.children[1], ctx, depth + 1);
+    node->lobe_count = 0;
+    for (const auto* child : {node->front.get(), node->back.get()}) {
+      using K = Node::Kind;
+      if (child->kind != K::Diffuse && child->kind != K::Scatter && child->kind != K::Lobe && child->kind != K::Blend)
+        throw Error(where(d) + ": blendbsdf cannot blend the bsdf '" + child->type +
+                    "' (glint blends diffuse, conductors, dielectrics, plastics, thindielectric and blendbsdf; "
+                    "put twosided and normalmap around the blend)");
+      node->lobe_count += child->kind == K::Blend ? child->lobe_count : 1;
+      node->transmits = node->transmits || child->transmits;
+    }
+    if (node->lobe_count > BlendBsdf::kMaxLobes)
+      throw Error(where(d) + ": blendbsdf blends " + std::to_string(node->lobe_count) +
+                  " bsdfs after flattening nested blends; glint blends at most " +
+                  std::to_string(BlendBsdf::kMaxLobes));
   } else if (t == "twosided") {
     node->kind = Node::Kind::TwoSided;
     if (d.children.empty() || d.children.size() > 2)
@@ -415,7 +540,9 @@ bool has_delta_node(const Node* node) {
   switch (node->kind) {
     case Node::Kind::Diffuse: return false;
     case Node::Kind::Scatter: return bsdf_is_delta(node->bsdf);
+    case Node::Kind::Lobe: return !std::holds_alternative<RoughPlastic>(node->bsdf);  // plastic: its coating
     case Node::Kind::Glint: return !node->glints && !(node->glint.alpha.x > 0.0);
+    case Node::Kind::Blend:
     case Node::Kind::TwoSided:
     case Node::Kind::NormalMap: break;
   }

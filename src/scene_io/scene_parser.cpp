@@ -697,12 +697,12 @@ class Parser {
     b.file = src.name;
     b.line = line(src, node);
     for (auto& [c, index] : p.nested) b.children.push_back(index >= 0 ? index : bsdf(src, c));
-    const size_t want_min = p.type == "twosided" || p.type == "normalmap" ? 1 : 0;
+    const size_t want_min = p.type == "blendbsdf" ? 2 : p.type == "twosided" || p.type == "normalmap" ? 1 : 0;
     const size_t want_max = p.type == "twosided" ? 2 : want_min;
     if (b.children.size() < want_min || b.children.size() > want_max)
       fail(src, node, p.label() + " takes " +
                           (want_max == 0 ? std::string("no nested bsdf")
-                           : want_min == want_max ? std::string("exactly one nested bsdf")
+                           : want_min == want_max ? "exactly " + std::string(want_min == 1 ? "one nested bsdf" : "two nested bsdfs")
                                                   : std::string("one or two nested bsdfs")) +
                           ", got " + std::to_string(b.children.size()));
     for (size_t k = 0; k < b.children.size(); ++k)
@@ -711,6 +711,24 @@ class Parser {
     if ((p.type == "roughconductor" || p.type == "roughdielectric" || p.type == "glint") &&
         p.props.has("alpha") && (p.props.has("alpha_u") || p.props.has("alpha_v")))
       fail(src, node, p.label() + ": give either 'alpha' or 'alpha_u'/'alpha_v'");
+    // Mitsuba's other distribution: accepted by name so that the message can say why not.
+    if (const Properties::Entry* e = p.props.find("distribution");
+        e && std::get<std::string>(e->value) == "beckmann")
+      throw Error(file_line(e->file, e->line) + ": distribution 'beckmann' of " + p.label() +
+                  " is not supported: glint implements GGX only (give 'ggx', the same alpha)");
+    if (p.type == "blendbsdf")
+      if (const Properties::Entry* e = p.props.find("weight"); e && std::holds_alternative<Rgb>(e->value)) {
+        const glm::vec3 w = std::get<Rgb>(e->value).value;
+        if (!(glm::all(glm::greaterThanEqual(w, glm::vec3(0.0f))) && glm::all(glm::lessThanEqual(w, glm::vec3(1.0f)))))
+        {
+          std::ostringstream os;
+          os << file_line(e->file, e->line) << ": bad value " << (w.x == w.y && w.y == w.z ? "" : "rgb ")
+             << w.x;
+          if (!(w.x == w.y && w.y == w.z)) os << ", " << w.y << ", " << w.z;
+          os << " for 'weight' of " << p.label() << " (must be in [0, 1])";
+          throw Error(os.str());
+        }
+      }
     if (p.props.has("alpha_u") != p.props.has("alpha_v"))
       fail(src, node, p.label() + ": 'alpha_u' and 'alpha_v' go together");
     if (p.props.has("material") && (p.props.has("eta") || p.props.has("k")))

@@ -456,6 +456,13 @@ TEST(Material, CasterAndReceiverKinds) {
       {"<bsdf type=\"twosided\">" + normalmap_xml(file, rough) + "</bsdf>", false, true, false},
       {diffuse, false, true, false},
       {"<bsdf type=\"twosided\">" + diffuse + "</bsdf>", false, true, false},
+      // plastic has a delta lobe, roughplastic none; neither is a caster, nor is a sheet.
+      {"<bsdf type=\"plastic\"/>", false, false, false},
+      {"<bsdf type=\"roughplastic\"/>", false, true, false},
+      {"<bsdf type=\"twosided\"><bsdf type=\"roughplastic\"/></bsdf>", false, true, false},
+      {"<bsdf type=\"thindielectric\"/>", false, false, false},
+      {"<bsdf type=\"blendbsdf\">" + diffuse + rough + "</bsdf>", false, true, false},
+      {"<bsdf type=\"blendbsdf\">" + diffuse + mirror + "</bsdf>", false, false, false},
   };
   for (const Case& c : cases) {
     const Material m = build_last(c.xml + "\n", dir);
@@ -697,6 +704,115 @@ TEST(Material, CasterReciprocityAndFurnace) {
     EXPECT_GT(own.mean, 0.9 * bound);
     EXPECT_GT(std::abs(bound - 1.0), 0.05);  // the slope matters here
   }
+}
+
+// ---- plastic, roughplastic, thindielectric, blendbsdf -------------------------------------
+
+TEST(Material, PlasticParametersAndTextures) {
+  const std::string dir = test::scratch_dir("material");
+  const std::string tex = constant_exr(dir, "rho.exr", glm::vec3(0.6f, 0.3f, 0.0f));
+  const ShadingBsdf b = build_last("<bsdf type=\"plastic\"><texture type=\"bitmap\" name=\"diffuse_reflectance\">"
+                                   "<string name=\"filename\" value=\"" + tex + "\"/></texture>"
+                                   "<float name=\"specular_reflectance\" value=\"0.6\"/></bsdf>\n", dir)
+                            .at(hit({0.2f, 0.1f, 1.0f}));
+  const auto* p = std::get_if<Plastic>(&b.bsdf);
+  ASSERT_TRUE(p);
+  expect_vec(p->diffuse, glm::vec3(0.6f, 0.3f, 0.0f));
+  expect_vec(p->specular, glm::vec3(0.6f));
+  expect_vec(b.reflect_scale, glm::vec3(1.0f));               // ks is the plastic's own
+  EXPECT_NEAR(p->eta, 1.49f / 1.00028f, 1e-6f);               // Mitsuba: polypropylene in air
+  EXPECT_NEAR(p->specular_weight, 0.6f / (0.3f + 0.6f), 1e-6f);  // mean ρ 0.3 (the image's), ks 0.6
+  EXPECT_NEAR(p->f_dr, fresnel_diffuse_reflectance(1.00028f / 1.49f), 1e-4f);
+  EXPECT_FALSE(p->nonlinear);
+  EXPECT_FALSE(b.is_delta());
+  // Defaults: ρ 0.5, ks 1; from below, black.
+  const Material m = build_last("<bsdf type=\"plastic\"><boolean name=\"nonlinear\" value=\"true\"/></bsdf>\n");
+  const ShadingBsdf up = m.at(hit(kUp));
+  const auto* d = std::get_if<Plastic>(&up.bsdf);
+  ASSERT_TRUE(d);
+  expect_vec(d->diffuse, glm::vec3(0.5f));
+  expect_vec(d->specular, glm::vec3(1.0f));
+  EXPECT_TRUE(d->nonlinear);
+  EXPECT_TRUE(m.at(hit(-kUp)).black);
+}
+
+TEST(Material, RoughPlasticTablesAndSmoothLimit) {
+  const ShadingBsdf b = build_last("<bsdf type=\"roughplastic\"><float name=\"alpha\" value=\"0.25\"/>"
+                                   "<float name=\"int_ior\" value=\"1.6\"/><float name=\"ext_ior\" value=\"1\"/>"
+                                   "<rgb name=\"diffuse_reflectance\" value=\"0.1, 0.2, 0.3\"/></bsdf>\n")
+                            .at(hit(kUp));
+  const auto* r = std::get_if<RoughPlastic>(&b.bsdf);
+  ASSERT_TRUE(r && r->tables);
+  EXPECT_FLOAT_EQ(r->alpha, 0.25f);
+  EXPECT_FLOAT_EQ(r->eta, 1.6f);
+  EXPECT_FLOAT_EQ(r->tables->alpha, 0.25f);
+  expect_vec(r->diffuse, glm::vec3(0.1f, 0.2f, 0.3f));
+  EXPECT_NEAR(r->tables->transmittance_at(0.5f), RoughPlasticTables::transmittance_of(0.25f, 1.6f, 0.5f), 2e-3);
+  // Mitsuba's default α is 0.1; α = 0 is the smooth plastic.
+  EXPECT_FLOAT_EQ(std::get<RoughPlastic>(build_last("<bsdf type=\"roughplastic\"/>\n").at(hit(kUp)).bsdf).alpha, 0.1f);
+  EXPECT_TRUE(std::holds_alternative<Plastic>(
+      build_last("<bsdf type=\"roughplastic\"><float name=\"alpha\" value=\"0\"/></bsdf>\n").at(hit(kUp)).bsdf));
+}
+
+TEST(Material, ThinDielectricScalesAndBothSides) {
+  const Material m = build_last("<bsdf type=\"thindielectric\"><float name=\"int_ior\" value=\"1.33\"/>"
+                                "<rgb name=\"specular_reflectance\" value=\"0.5, 0.6, 0.7\"/>"
+                                "<float name=\"specular_transmittance\" value=\"0.25\"/></bsdf>\n");
+  for (glm::vec3 wo : {glm::vec3(0.3f, 0.2f, 1.0f), glm::vec3(0.3f, 0.2f, -1.0f)}) {
+    const ShadingBsdf b = m.at(hit(wo));
+    EXPECT_FALSE(b.black);
+    EXPECT_TRUE(b.is_delta());
+    const auto* t = std::get_if<ThinDielectric>(&b.bsdf);
+    ASSERT_TRUE(t);
+    EXPECT_NEAR(t->eta, 1.33f / 1.00028f, 1e-6f);
+    const auto r = b.sample(glm::normalize(wo), 0.0f, {0.5f, 0.5f});
+    const auto p = b.sample(glm::normalize(wo), 0.9999f, {0.5f, 0.5f});
+    ASSERT_TRUE(r && p);
+    EXPECT_NEAR(r->f.x * std::abs(glm::dot(r->wi, b.frame.n)) / r->pdf, 0.5f, 1e-5f);
+    EXPECT_NEAR(p->f.y * std::abs(glm::dot(p->wi, b.frame.n)) / p->pdf, 0.25f, 1e-5f);
+    expect_vec(p->wi, -glm::normalize(wo), 1e-6f);
+  }
+  EXPECT_CONTAINS(build_error("<bsdf type=\"twosided\">\n<bsdf type=\"thindielectric\"/>\n</bsdf>\n"),
+                  "twosided cannot hold the transmitting bsdf 'thindielectric'");
+}
+
+TEST(Material, BlendBsdfWeightsNestingAndErrors) {
+  const std::string dir = test::scratch_dir("material");
+  const std::string diffuse = "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"0.2\"/></bsdf>";
+  const std::string cu = "<bsdf type=\"conductor\"><string name=\"material\" value=\"Cu\"/>"
+                         "<rgb name=\"specular_reflectance\" value=\"0.5, 1, 1\"/></bsdf>";
+  // weight 0.3: 0.7 of the first, 0.3 of the second; the second a blend itself (0.5 / 0.5).
+  const Material m = build_last("<bsdf type=\"blendbsdf\"><float name=\"weight\" value=\"0.3\"/>" + diffuse +
+                                "<bsdf type=\"blendbsdf\">" + cu + "<bsdf type=\"plastic\"/></bsdf></bsdf>\n");
+  const ShadingBsdf b = m.at(hit({0.1f, 0.0f, 1.0f}));
+  const auto* bl = std::get_if<BlendBsdf>(&b.bsdf);
+  ASSERT_TRUE(bl);
+  ASSERT_EQ(bl->count, 3);
+  EXPECT_FLOAT_EQ(bl->lobes[0].weight, 0.7f);
+  EXPECT_FLOAT_EQ(bl->lobes[1].weight, 0.15f);
+  EXPECT_FLOAT_EQ(bl->lobes[2].weight, 0.15f);
+  EXPECT_TRUE(std::holds_alternative<Lambert>(bl->lobes[0].bsdf));
+  EXPECT_TRUE(std::holds_alternative<Conductor>(bl->lobes[1].bsdf));
+  EXPECT_TRUE(std::holds_alternative<Plastic>(bl->lobes[2].bsdf));
+  expect_vec(bl->lobes[1].reflect_scale, glm::vec3(0.5f, 1.0f, 1.0f));  // the conductor's own scale
+  expect_vec(b.reflect_scale, glm::vec3(1.0f));
+  EXPECT_TRUE(m.at(hit(-kUp)).black);  // opaque children: black from below
+  // A weight texture: its luminance (Rec. 709) per hit.
+  const std::string tex = constant_exr(dir, "w.exr", glm::vec3(1.0f, 0.0f, 0.0f));
+  const ShadingBsdf t = build_last("<bsdf type=\"blendbsdf\"><texture type=\"bitmap\" name=\"weight\">"
+                                   "<string name=\"filename\" value=\"" + tex + "\"/></texture>" + diffuse + cu +
+                                   "</bsdf>\n", dir).at(hit(kUp));
+  EXPECT_NEAR(std::get<BlendBsdf>(t.bsdf).lobes[1].weight, 0.2126f, 1e-5f);
+  // Errors: a child that is not a closed-form BSDF; more than kMaxLobes after flattening.
+  EXPECT_CONTAINS(build_error("<bsdf type=\"blendbsdf\">\n" + diffuse + "<bsdf type=\"twosided\">" + diffuse +
+                              "</bsdf></bsdf>\n"),
+                  "blendbsdf cannot blend the bsdf 'twosided'");
+  const std::string two = "<bsdf type=\"blendbsdf\">" + diffuse + diffuse + "</bsdf>";
+  const std::string five = "<bsdf type=\"blendbsdf\">" + two + "<bsdf type=\"blendbsdf\">" + two + diffuse + "</bsdf></bsdf>";
+  EXPECT_CONTAINS(build_error(five + "\n"), "blends 5 bsdfs after flattening nested blends; glint blends at most 4");
+  EXPECT_CONTAINS(build_error("<bsdf type=\"twosided\"><bsdf type=\"blendbsdf\">" + diffuse +
+                              "<bsdf type=\"dielectric\"/></bsdf></bsdf>\n"),
+                  "twosided cannot hold the transmitting bsdf 'blendbsdf'");
 }
 
 }  // namespace

@@ -277,6 +277,76 @@ TEST(SceneParser, GlintBsdf) {
                "needs the parameter 'normalmap'");
 }
 
+// Mitsuba 3's plastic, roughplastic, thindielectric and blendbsdf: their parameters (named
+// IORs stored as numbers), nesting, and the errors for bad values.
+TEST(SceneParser, PlasticsThinDielectricAndBlend) {
+  const SceneDesc s = parse_scene_string(wrap_scene(R"(
+<bsdf type="plastic" id="p">
+  <rgb name="diffuse_reflectance" value="0.1, 0.2, 0.3"/>
+  <float name="specular_reflectance" value="0.8"/>
+  <string name="int_ior" value="polypropylene"/>
+  <string name="ext_ior" value="air"/>
+  <boolean name="nonlinear" value="true"/>
+</bsdf>
+<bsdf type="roughplastic" id="r">
+  <string name="distribution" value="ggx"/>
+  <float name="alpha" value="0.2"/>
+  <float name="int_ior" value="1.6"/>
+  <boolean name="sample_visible" value="true"/>
+</bsdf>
+<bsdf type="thindielectric" id="t">
+  <string name="int_ior" value="bk7"/>
+  <rgb name="specular_transmittance" value="0.5"/>
+</bsdf>
+<bsdf type="twosided" id="b">
+  <bsdf type="blendbsdf">
+    <float name="weight" value="0.25"/>
+    <ref id="p"/>
+    <bsdf type="diffuse"/>
+  </bsdf>
+</bsdf>
+)"), kDir, {});
+  ASSERT_EQ(s.bsdfs.size(), 6u);
+  const Properties& p = s.bsdfs[0].params;
+  EXPECT_EQ(s.bsdfs[0].type, "plastic");
+  EXPECT_DOUBLE_EQ(p.get_float("int_ior", 0), 1.49);
+  EXPECT_DOUBLE_EQ(p.get_float("ext_ior", 0), 1.00028);
+  EXPECT_EQ(p.get_rgb("diffuse_reflectance", glm::vec3(0)), glm::vec3(0.1f, 0.2f, 0.3f));
+  EXPECT_EQ(p.get_rgb("specular_reflectance", glm::vec3(0)), glm::vec3(0.8f));
+  EXPECT_TRUE(p.get_bool("nonlinear", false));
+  EXPECT_DOUBLE_EQ(s.bsdfs[1].params.get_float("alpha", 0), 0.2);
+  EXPECT_DOUBLE_EQ(s.bsdfs[2].params.get_float("int_ior", 0), 1.5046);
+  const BsdfDesc& blend = s.bsdfs[4];
+  EXPECT_EQ(blend.type, "blendbsdf");
+  ASSERT_EQ(blend.children.size(), 2u);
+  EXPECT_EQ(blend.children[0], 0);
+  EXPECT_EQ(s.bsdfs[blend.children[1]].type, "diffuse");
+  EXPECT_DOUBLE_EQ(blend.params.get_rgb("weight", glm::vec3(0)).x, 0.25);
+  EXPECT_EQ(s.bsdfs[5].children, std::vector<int>{4});
+
+  expect_error(wrap_scene("<bsdf type=\"roughplastic\">\n<string name=\"distribution\" value=\"beckmann\"/>\n</bsdf>\n"),
+               "err.xml:3", "distribution 'beckmann' of bsdf 'roughplastic' is not supported: glint implements GGX only");
+  expect_error(wrap_scene("<bsdf type=\"roughconductor\">\n<string name=\"distribution\" value=\"beckmann\"/>\n</bsdf>\n"),
+               "err.xml:3", "glint implements GGX only");
+  expect_error(wrap_scene("<bsdf type=\"roughplastic\">\n<string name=\"distribution\" value=\"phong\"/>\n</bsdf>\n"),
+               "err.xml:3", "expected one of ggx|beckmann");
+  expect_error(wrap_scene("<bsdf type=\"roughplastic\">\n<float name=\"alpha_u\" value=\"0.1\"/>\n</bsdf>\n"),
+               "err.xml:3", "unknown parameter 'alpha_u' of bsdf 'roughplastic'");
+  expect_error(wrap_scene("<bsdf type=\"plastic\">\n<float name=\"int_ior\" value=\"-1.5\"/>\n</bsdf>\n"),
+               "err.xml:3", "bad value -1.5 for 'int_ior' of bsdf 'plastic' (must be > 0)");
+  expect_error(wrap_scene("<bsdf type=\"plastic\">\n<string name=\"int_ior\" value=\"plexiglass\"/>\n</bsdf>\n"),
+               "err.xml:3", "unknown IOR name 'plexiglass'");
+  expect_error(wrap_scene("<bsdf type=\"plastic\">\n<string name=\"nonlinear\" value=\"yes\"/>\n</bsdf>\n"),
+               "err.xml:3", "must be a <boolean>");
+  expect_error(wrap_scene("<bsdf type=\"thindielectric\">\n<float name=\"alpha\" value=\"0.1\"/>\n</bsdf>\n"),
+               "err.xml:3", "unknown parameter 'alpha' of bsdf 'thindielectric'");
+  expect_error(wrap_scene("<bsdf type=\"blendbsdf\">\n<float name=\"weight\" value=\"1.5\"/>\n"
+                          "<bsdf type=\"diffuse\"/><bsdf type=\"diffuse\"/>\n</bsdf>\n"),
+               "err.xml:3", "bad value 1.5 for 'weight' of bsdf 'blendbsdf' (must be in [0, 1])");
+  expect_error(wrap_scene("<bsdf type=\"blendbsdf\">\n<bsdf type=\"diffuse\"/>\n</bsdf>\n"), "err.xml:2",
+               "bsdf 'blendbsdf' takes exactly two nested bsdfs, got 1");
+}
+
 TEST(SceneParser, IncludeFromStringAndInlineIds) {
   const SceneDesc s = parse_scene_string(wrap_scene(R"(<include filename="cornell_materials.xml"/>
 <default name="kind" value="conductor"/>
@@ -314,7 +384,7 @@ TEST(SceneParserErrors, UnknownElementAttributeTypeParameter) {
   expect_error(wrap_scene("<shape type=\"sphere\"\n colour=\"red\"/>\n"), "err.xml:2", "unknown attribute 'colour'");
   expect_error(wrap_scene("<shape type=\"sphere\">\n<float name=\"radius\" value=\"1\" unit=\"m\"/>\n</shape>\n"),
                "err.xml:3", "unknown attribute 'unit'");
-  expect_error(wrap_scene("<bsdf type=\"plastic\"/>\n"), "err.xml:2", "unknown bsdf type 'plastic'");
+  expect_error(wrap_scene("<bsdf type=\"principled\"/>\n"), "err.xml:2", "unknown bsdf type 'principled'");
   expect_error(wrap_scene("<bsdf type=\"diffuse\">\n\n<float name=\"foo\" value=\"1\"/>\n</bsdf>\n"), "err.xml:4",
                "unknown parameter 'foo' of bsdf 'diffuse'");
   expect_error(wrap_scene("<shape type=\"cube\"><transform name=\"to_world\">\n<shear value=\"1\"/>\n</transform></shape>\n"),

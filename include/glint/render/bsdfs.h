@@ -18,9 +18,14 @@
 #include <glint/core/math.h>
 #include <glint/render/bsdf_sample.h>
 #include <glint/render/microfacet.h>
+#include <glint/render/plastic.h>
+#include <glint/render/rough_plastic.h>
 #include <glint/render/slope_lobe.h>
+#include <glint/render/thin_dielectric.h>
 
+#include <array>
 #include <optional>
+#include <type_traits>
 #include <variant>
 
 namespace glint {
@@ -69,26 +74,68 @@ struct RoughDielectric {
   std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
 };
 
+// Plastic (plastic.h), RoughPlastic (rough_plastic.h), ThinDielectric (thin_dielectric.h):
+// Mitsuba's plastic, roughplastic and thindielectric.
+
+// What a blendbsdf mixes: the BSDFs of the scene's plugins.
+using BsdfLobe = std::variant<Lambert, Conductor, RoughConductor, Dielectric, RoughDielectric,
+                              Plastic, RoughPlastic, ThinDielectric>;
+
+// Mitsuba's blendbsdf, nested blends flattened: f = Σ w_k s_k f_k, the weights summing to 1
+// (a blend of weight w gives its first BSDF 1 − w, its second w), s_k the lobe's
+// reflection or transmission scale (its specular_reflectance / _transmittance). A value
+// with a fixed capacity, not a tree of pointers, so that a hit's BSDF stays one allocation-
+// free variant; all lobes share the shading frame. sample picks lobe k with probability
+// w_k, samples it, and returns the mixture's f and pdf at wi (Σ w_j s_j f_j, Σ w_j pdf_j),
+// so MIS sees the same density as pdf(); a delta sample keeps its lobe's f, pdf times w_k.
+struct BlendBsdf {
+  static constexpr int kMaxLobes = 4;
+  struct Lobe {
+    BsdfLobe bsdf = Lambert{};
+    glm::vec3 reflect_scale{1.0f}, transmit_scale{1.0f};
+    float weight = 0.0f;
+  };
+  std::array<Lobe, kMaxLobes> lobes{};
+  int count = 0;
+
+  glm::vec3 eval(glm::vec3 wo, glm::vec3 wi) const;
+  float pdf(glm::vec3 wo, glm::vec3 wi) const;
+  std::optional<BsdfSample> sample(glm::vec3 wo, float u_lobe, glm::vec2 u2) const;
+  bool is_delta() const;  // every lobe of nonzero weight is delta
+};
+
 // SlopeTranslatedConductor, SlopeTranslatedDielectric (slope_lobe.h): the glint materials'
 // plain-normal-mapping baselines (`--glints off`) and the casters' BSDFs.
 using Bsdf = std::variant<Lambert, Conductor, RoughConductor, Dielectric, RoughDielectric,
-                          SlopeTranslatedConductor, SlopeTranslatedDielectric>;
+                          SlopeTranslatedConductor, SlopeTranslatedDielectric, Plastic,
+                          RoughPlastic, ThinDielectric, BlendBsdf>;
 
-inline glm::vec3 bsdf_eval(const Bsdf& b, glm::vec3 wo, glm::vec3 wi) {
+template <class V>
+glm::vec3 bsdf_eval(const V& b, glm::vec3 wo, glm::vec3 wi) {
   return std::visit([&](const auto& x) { return x.eval(wo, wi); }, b);
 }
-inline float bsdf_pdf(const Bsdf& b, glm::vec3 wo, glm::vec3 wi) {
+template <class V>
+float bsdf_pdf(const V& b, glm::vec3 wo, glm::vec3 wi) {
   return std::visit([&](const auto& x) { return x.pdf(wo, wi); }, b);
 }
-inline std::optional<BsdfSample> bsdf_sample(const Bsdf& b, glm::vec3 wo, float u_lobe,
-                                             glm::vec2 u2) {
+template <class V>
+std::optional<BsdfSample> bsdf_sample(const V& b, glm::vec3 wo, float u_lobe, glm::vec2 u2) {
   return std::visit([&](const auto& x) { return x.sample(wo, u_lobe, u2); }, b);
 }
-// True when every lobe is a Dirac delta (no point in light sampling).
-inline bool bsdf_is_delta(const Bsdf& b) {
-  if (const auto* s = std::get_if<SlopeTranslatedConductor>(&b)) return s->is_smooth();
-  if (const auto* s = std::get_if<SlopeTranslatedDielectric>(&b)) return s->is_smooth();
-  return std::holds_alternative<Conductor>(b) || std::holds_alternative<Dielectric>(b);
+// True when every lobe is a Dirac delta (no point in light sampling). Plastic mixes a delta
+// lobe with a diffuse one: not delta (light sampling takes the diffuse lobe, BSDF samples
+// of the delta lobe say so in BsdfSample::is_delta).
+namespace bsdf_detail {
+template <class T>
+bool is_delta(const T& x) {
+  if constexpr (requires { x.is_smooth(); }) return x.is_smooth();  // slope-translated lobes
+  else if constexpr (requires { x.is_delta(); }) return x.is_delta();  // BlendBsdf
+  else return std::is_same_v<T, Conductor> || std::is_same_v<T, Dielectric> || std::is_same_v<T, ThinDielectric>;
+}
+}  // namespace bsdf_detail
+template <class V>
+bool bsdf_is_delta(const V& b) {
+  return std::visit([](const auto& x) { return bsdf_detail::is_delta(x); }, b);
 }
 
 // Mirror reflection of w about the unit normal n.

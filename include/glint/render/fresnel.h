@@ -17,6 +17,14 @@ namespace glint {
 // under total internal reflection.
 float fresnel_dielectric(float cos_theta_i, float eta);
 
+// Diffuse Fresnel reflectance F_dr = 2 ∫0^1 F(μ, eta) μ dμ: the reflectance of the interface
+// for light arriving from above, uniform in projected solid angle (eta = η_below / η_above;
+// eta < 1 includes total internal reflection). Integrated numerically (composite Simpson
+// on each side of the critical angle, error below 1e-6), where Mitsuba uses fits (Egan &
+// Hilgeman 1973 for eta < 1, d'Eon & Irving 2011 for eta > 1; within 0.6% for
+// 1/2 ≤ eta ≤ 2), so that a white plastic conserves energy exactly (plastic.h).
+double fresnel_diffuse_reflectance(float eta);
+
 // Conductor reflectance for complex IOR eta + i k (relative to the outside medium), one
 // channel; cos_theta_i is clamped to [0, 1].
 float fresnel_conductor(float cos_theta_i, float eta, float k);

@@ -1,5 +1,6 @@
 // glint/render/material.h — a scene BSDF (Mitsuba's diffuse, conductor, roughconductor,
-// dielectric, roughdielectric, twosided, normalmap) resolved at a hit into a world-space
+// dielectric, roughdielectric, plastic, roughplastic, thindielectric, blendbsdf, twosided,
+// normalmap) resolved at a hit into a world-space
 // BSDF: the closed-form Bsdf variant in a shading frame, with textures looked up; casters
 // (specular triangle meshes) in the triangle's base frame (render/caster_geometry.h).
 #pragma once
