@@ -69,6 +69,8 @@ TEST(BlendBsdf, EvalAndPdfAreTheMixture) {
   }
   EXPECT_FALSE(bsdf_is_delta(Bsdf{m}));
   EXPECT_TRUE(bsdf_is_delta(Bsdf{blend({{Conductor{}, 0.5f}, {Dielectric{1.5f}, 0.5f}})}));
+  // Delta only when every lobe is: a diffuse part needs light sampling.
+  EXPECT_FALSE(bsdf_is_delta(Bsdf{blend({{Lambert{}, 0.6f}, {Conductor{}, 0.4f}})}));
   // A lobe of weight 0 does not make the blend smooth, nor is it sampled.
   const BlendBsdf d = blend({{Lambert{}, 0.0f}, {Conductor{}, 1.0f}});
   EXPECT_TRUE(bsdf_is_delta(Bsdf{d}));

@@ -98,9 +98,10 @@ TEST(BsdfPlates, RoughPlastic) {
                ref);
 }
 
-// A sheet under uniform light from both sides: R' ks + (1 − R') kt.
+// A sheet under uniform light from both sides: R' ks + (1 − R') kt, R' = R + T²R/(1 − R²).
 TEST(BsdfPlates, ThinDielectric) {
-  const double R = ThinDielectric{kEta}.reflectance(wo_local().z);
+  const double R1 = fresnel_dielectric(wo_local().z, kEta), T1 = 1.0 - R1;
+  const double R = R1 + T1 * T1 * R1 / (1.0 - R1 * R1);
   const glm::dvec3 ref = glm::dvec3(0.8, 0.9, 1.0) * R + glm::dvec3(0.5) * (1.0 - R);
   expect_plate("thindielectric",
                "<bsdf type=\"thindielectric\"><float name=\"int_ior\" value=\"1.5\"/><float name=\"ext_ior\" value=\"1\"/>"
