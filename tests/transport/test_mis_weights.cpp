@@ -59,6 +59,7 @@ struct WeightCounts {
   int paths = 0;  // BSDF-sampled segments that found emission
   int mixed = 0;  // of which both weights lie in (0.01, 0.99)
   int glint = 0;  // of which at glint vertices
+  int delta = 0;  // delta-lobe samples that found emission (light sampling cannot make them)
 };
 
 // For BSDF samples at pixels across the plate — first hits (the camera's PixelSample, the
@@ -107,6 +108,11 @@ WeightCounts expect_weights_sum_to_one(const Scene& scene, const Strategy& strat
           ls.pdf = light_pdf_li(light, LightSampleContext{si.p}, ls.wi, p_light, n_light);
           if (!(ls.pdf > 0.0f)) return;
           const float w_bsdf = strategy.emission_weight(scene, at, light_index, bs->wi, p_light, n_light);
+          if (bs->is_delta) {  // a delta lobe of a BSDF with smooth lobes too (plastic): BSDF sampling's alone
+            ++counts.delta;
+            EXPECT_EQ(w_bsdf, 1.0f) << what << ": pixel " << px << "," << py << ", a delta sample";
+            return;
+          }
           const float w_light = strategy.light_weight(scene, si, bsdf, prev, light_index, ls);
           ++counts.paths;
           counts.glint += bsdf.glint.has_value();
@@ -131,6 +137,7 @@ struct Case {
   std::string name, bsdf, lights;
   bool glint;         // the vertices are glint vertices
   bool expect_mixed;  // MIS mixes the techniques here (else one takes each path alone)
+  bool expect_delta = false;  // delta-lobe samples find emission
 };
 
 void run(const Case& c) {
@@ -148,6 +155,7 @@ void run(const Case& c) {
     if (c.expect_mixed) {
       EXPECT_GE(n.mixed, 20) << what << ": MIS must mix the techniques";
     }
+    EXPECT_EQ(n.delta > 0, c.expect_delta) << what << ": " << n.delta << " delta samples found emission";
   }
 }
 
@@ -157,6 +165,13 @@ TEST(MisWeights, ClosedFormBsdfsSumToOne) {
        kPanel + kSky, false, true});
   run({"rough dielectric", "<bsdf type=\"roughdielectric\"><float name=\"alpha\" value=\"0.3\"/>" + kGlass + "</bsdf>",
        kPanel + sphere_light("x=\"0\" y=\"-2.2\" z=\"-1\"", 1.0), false, true});
+  // Mitsuba's plastics and a blend with a mirror: the smooth lobes shared by MIS, the delta
+  // lobes BSDF sampling's alone.
+  run({"plastic", "<bsdf type=\"plastic\"/>", kPanel + kSky, false, true, true});
+  run({"rough plastic", "<bsdf type=\"roughplastic\"><float name=\"alpha\" value=\"0.2\"/></bsdf>", kPanel + kSky,
+       false, true});
+  run({"blend of diffuse and mirror", "<bsdf type=\"blendbsdf\"><bsdf type=\"diffuse\"/><bsdf type=\"conductor\"/></bsdf>",
+       kPanel + kSky, false, true, true});
 }
 
 TEST(MisWeights, SeveralLightsChosenByPowerSumToOne) {

@@ -117,12 +117,13 @@ struct IntegratorDesc {
   SneeSettings snee;                // caustic NEE (snee_settings.h)
 };
 
-// A BSDF node. Nested BSDFs (twosided, normalmap) are BsdfRef entries named "bsdf" and
-// "bsdf_1", also listed in `children` in file order. Named IORs are stored as numbers,
-// named conductors (material) as their name.
+// A BSDF node. Nested BSDFs (twosided, normalmap, blendbsdf) are BsdfRef entries named
+// "bsdf" and "bsdf_1", also listed in `children` in file order. Named IORs are stored as
+// numbers, named conductors (material) as their name.
 struct BsdfDesc {
   std::string type;                 // diffuse conductor roughconductor dielectric
-                                    // roughdielectric twosided normalmap glint
+                                    // roughdielectric plastic roughplastic thindielectric
+                                    // blendbsdf twosided normalmap glint
   std::string id;                   // empty if anonymous
   Properties params;
   std::vector<int> children;
