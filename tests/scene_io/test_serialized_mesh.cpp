@@ -1,11 +1,9 @@
 // Mitsuba's serialized meshes: both format versions, single and double precision, the
 // shape table and shape_index; corrupt files (header, table, counts, compressed stream)
-// refused naming the file; and a Mitsuba 0.6 scene of serialized shapes rendered as
-// Mitsuba 0.6 renders it.
-#include "support/cli.h"
+// refused naming the file (the Mitsuba 0.6 scene of these files against Mitsuba's render:
+// tests/app/test_mitsuba_scenes.cpp).
 #include "support/scratch.h"
 
-#include <glint/io/image.h>
 #include <glint/scene_io/mesh_io.h>
 
 #include <gtest/gtest.h>
@@ -94,31 +92,6 @@ TEST(SerializedMesh, CorruptFilesAreErrorsNamingTheFile) {
   EXPECT_CONTAINS(error_for(forged_file(3, 1, le(nan) + std::string(32, '\0') + le<uint32_t>(0) +
                                                   le<uint32_t>(1) + le<uint32_t>(2))),
                   "non-finite position");
-}
-
-TEST(SerializedMesh, Mitsuba06SceneRendersAsMitsuba06Does) {
-  const std::string dir = test::scratch_dir("serialized");
-  const std::string exr = dir + "/glint.exr", log = dir + "/log.txt";
-  const std::string scene = GLINT_SOURCE_DIR "/tests/data/scenes/mitsuba06/serialized.xml";
-  ASSERT_EQ(test::run_cli("render '" + scene + "' -q --spp 256 --seed 1 --no-png -o '" + exr + "'", log), 0)
-      << test::read_text(log);
-  const Image ours = read_image(exr);
-  const Image ref = read_image(GLINT_SOURCE_DIR "/tests/data/scenes/mitsuba06/serialized-mitsuba06-4096spp.exr");
-  ASSERT_EQ(ours.width, ref.width);
-  ASSERT_EQ(ours.height, ref.height);
-  // Mitsuba's 4096 spp are close to converged; glint's 256 spp of ambient occlusion-like
-  // light are not: the means agree within 1%, and no pixel is off by more than the noise.
-  double sum_a = 0.0, sum_r = 0.0, worst = 0.0;
-  for (int y = 0; y < ref.height; ++y)
-    for (int x = 0; x < ref.width; ++x)
-      for (int c = 0; c < 3; ++c) {
-        const double a = ours.at(x, y, c), r = ref.at(x, y, c);
-        sum_a += a;
-        sum_r += r;
-        worst = std::max(worst, std::abs(a - r));
-      }
-  EXPECT_NEAR(sum_a / sum_r, 1.0, 0.01);
-  EXPECT_LT(worst, 0.25);
 }
 
 }  // namespace
