@@ -152,12 +152,22 @@ int add_material(SceneDesc& desc, const GltfMaterial& m, bool glints, const std:
     else
       index = add_bsdf(desc, "roughconductor",
                        {{"distribution", std::string("ggx")}, {"eta", Rgb{eta}}, {"k", Rgb{k}}, {"alpha", alpha}}, {}, file);
-  } else if (!m.base_color_texture.empty()) {
-    TextureRef t;
-    t.filename = m.base_color_texture;
-    index = add_bsdf(desc, "diffuse", {{"reflectance", t}}, {}, file);
   } else {
-    index = add_bsdf(desc, "diffuse", {{"reflectance", Rgb{m.base_color}}}, {}, file);
+    // glTF's dielectric: a diffuse base under a specular layer of IOR 1.5 (F0 = 0.04), which
+    // Mitsuba's plastics model with their internal scattering.
+    PropertyValue base = Rgb{m.base_color};
+    if (!m.base_color_texture.empty()) {
+      TextureRef t;
+      t.filename = m.base_color_texture;
+      base = t;
+    }
+    if (alpha < 1e-4)
+      index = add_bsdf(desc, "plastic", {{"diffuse_reflectance", base}, {"int_ior", 1.5}}, {}, file);
+    else
+      index = add_bsdf(desc, "roughplastic",
+                       {{"diffuse_reflectance", base}, {"int_ior", 1.5}, {"distribution", std::string("ggx")},
+                        {"alpha", alpha}},
+                       {}, file);
   }
   if (!m.normal_texture.empty()) {
     TextureRef t;

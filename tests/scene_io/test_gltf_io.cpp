@@ -86,7 +86,7 @@ TEST(Gltf, MaterialsMapOntoGlintsBsdfs) {
     }
     std::string types;
     for (const BsdfDesc& b : d.bsdfs) types += b.type + " ";
-    EXPECT_EQ(types, glints ? "glint diffuse " : "roughconductor normalmap diffuse ") << types;
+    EXPECT_EQ(types, glints ? "glint roughplastic " : "roughconductor normalmap roughplastic ") << types;
     const BsdfDesc& metal = d.bsdfs[0];
     EXPECT_NEAR(metal.params.get_float("alpha", 0.0), 0.01, 1e-7);  // roughness²
   }

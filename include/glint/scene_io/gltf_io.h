@@ -37,7 +37,8 @@ GltfAsset load_gltf(const std::string& path, const glm::mat4& to_world, const st
 // BSDFs of its material added to desc.bsdfs: metals (metallic >= 0.5) are conductors whose
 // η and k give the base colour at normal incidence (Gulbrandsen 2014), rough with
 // α = roughness² (the glTF convention) — glint BSDFs over the normal texture when the shape
-// asks for glints —; others are diffuse with the base colour; a normal texture wraps the
+// asks for glints —; others are rough plastics (GGX, the same α, IOR 1.5: glTF's F0 of
+// 0.04) over the base colour; a normal texture wraps the
 // BSDF in `normalmap`; double-sided materials in `twosided`; emissive ones get an area
 // emitter. Notes (what was approximated) go to desc.notes.
 void expand_gltf_shapes(SceneDesc& desc, const std::string& texture_dir);
