@@ -308,7 +308,14 @@ ColorTexture color_param(const BsdfDesc& d, const std::string& name, glm::vec3 d
   const Properties::Entry* e = d.params.find(name);
   if (!e) return c;
   if (const auto* ref = std::get_if<TextureRef>(&e->value)) {
-    c.bitmap = load_texture(d, *ref, textures);
+    if (ref->type == "checkerboard") {
+      c.checkerboard = true;
+      c.checker = CheckerboardTexture{ref->color0, ref->color1};
+    } else {
+      c.bitmap = load_texture(d, *ref, textures);
+    }
+    c.has_to_uv = ref->to_uv != glm::mat4(1.0f);
+    c.to_uv = ref->to_uv;
     return c;
   }
   c.value = d.params.get_rgb(name, def);  // throws "file:line: ..." on a wrong type
@@ -440,8 +447,7 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     node->reflectance = color_param(d, "specular_reflectance", glm::vec3(1.0f), textures);
     const bool nonlinear = d.params.get_bool("nonlinear", false);
     // Mitsuba's specular sampling weight takes the textures' means.
-    auto mean = [](const ColorTexture& c) { return c.bitmap ? c.bitmap->mean() : c.value; };
-    const glm::vec3 dm = mean(node->diffuse), sm = mean(node->reflectance);
+    const glm::vec3 dm = node->diffuse.mean(), sm = node->reflectance.mean();
     node->bsdf = Plastic::make(dm, sm, eta, nonlinear);
     if (t == "roughplastic") {
       d.params.get_string("distribution", "ggx");  // ggx only (validated by the parser)
@@ -462,7 +468,7 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     node->kind = Node::Kind::Blend;
     if (d.children.size() != 2) throw Error(where(d) + ": blendbsdf takes exactly two nested bsdfs");
     node->weight = color_param(d, "weight", glm::vec3(0.5f), textures);
-    if (!node->weight.bitmap) {
+    if (!node->weight.is_texture()) {
       const glm::vec3 w = node->weight.value;
       if (!(glm::all(glm::greaterThanEqual(w, glm::vec3(0.0f))) && glm::all(glm::lessThanEqual(w, glm::vec3(1.0f)))))
         throw Error(where(d) + ": blendbsdf: 'weight' must lie in [0, 1]");
@@ -497,7 +503,8 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     node->kind = Node::Kind::NormalMap;
     const Properties::Entry* e = d.params.find("normalmap");
     const auto* ref = e ? std::get_if<TextureRef>(&e->value) : nullptr;
-    if (!ref) throw Error(where(d) + ": normalmap needs a bitmap texture 'normalmap'");
+    if (!ref || ref->type != "bitmap") throw Error(where(d) + ": normalmap needs a bitmap texture 'normalmap'");
+    if (ref->to_uv != glm::mat4(1.0f)) throw Error(where(d) + ": normalmap: a to_uv transform is not supported");
     node->normalmap = load_texture(d, *ref, textures);
     if (d.children.size() != 1) throw Error(where(d) + ": normalmap takes exactly one nested bsdf");
     node->front = build_node(scene, d.children[0], ctx, depth + 1);

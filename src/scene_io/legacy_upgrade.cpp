@@ -171,8 +171,7 @@ void upgrade_sensor(Node s, const LegacyUpgradeHooks& h) {
   for (Node c : s.children("sampler")) upgrade_sampler(c, h);
 }
 
-// Mitsuba 0.6's microfacet BSDFs default to Beckmann; glint's are GGX unless its schema
-// lists another distribution for the plugin.
+// Mitsuba 0.6's microfacet BSDFs default to Beckmann; glint's are GGX.
 void upgrade_distribution(Node b, const LegacyUpgradeHooks& h) {
   const std::string t = type_of(b);
   const PluginSpec* spec = find_plugin("bsdf", t);
@@ -183,14 +182,7 @@ void upgrade_distribution(Node b, const LegacyUpgradeHooks& h) {
   if (!choices) return;
   Node d = param(b, "distribution");
   const std::string want = d ? d.attribute("value").value() : "beckmann";
-  if (choice_ok(choices, want)) {
-    if (!d) {  // make 0.6's default explicit: glint's default may differ
-      d = b.prepend_child("string");
-      d.append_attribute("name") = "distribution";
-      d.append_attribute("value") = want.c_str();
-    }
-    return;
-  }
+  if (want == "ggx") return;  // glint's microfacet BSDFs are GGX
   if (want == "as") h.fail(d, "the anisotropic Ashikhmin-Shirley distribution ('as') is not supported (use 'ggx')");
   if (want != "beckmann" && want != "phong")
     h.fail(d ? d : b, "unknown microfacet distribution '" + want + "'");
@@ -207,7 +199,41 @@ void upgrade_bsdf(Node b, const LegacyUpgradeHooks& h) {
   drop(b, {"ext_eta"}, "glint's conductors sit in air", h);
 }
 
+// Mitsuba 0.6's uoffset, voffset, uscale, vscale (its Texture2D: uv' = uv · scale + offset)
+// as the to_uv transform (scale, then translate).
+void uv_transform(Node t, const LegacyUpgradeHooks& h) {
+  double value[4] = {0.0, 0.0, 1.0, 1.0};
+  const char* names[4] = {"uoffset", "voffset", "uscale", "vscale"};
+  bool any = false;
+  for (int i = 0; i < 4; ++i) {
+    Node c = param(t, names[i]);
+    if (!c) continue;
+    char* end = nullptr;
+    value[i] = std::strtod(c.attribute("value").value(), &end);
+    if (!end || *end != '\0' || !std::isfinite(value[i]))
+      h.fail(c, "bad value '" + std::string(c.attribute("value").value()) + "' for " + names[i]);
+    t.remove_child(c);
+    any = true;
+  }
+  if (!any) return;
+  if (param(t, "to_uv")) h.fail(t, "both uoffset/uscale and to_uv");
+  Node tr = t.append_child("transform");
+  tr.append_attribute("name") = "to_uv";
+  char buf[64];
+  Node s = tr.append_child("scale");
+  std::snprintf(buf, sizeof buf, "%.17g", value[2]);
+  s.append_attribute("x") = buf;
+  std::snprintf(buf, sizeof buf, "%.17g", value[3]);
+  s.append_attribute("y") = buf;
+  Node o = tr.append_child("translate");
+  std::snprintf(buf, sizeof buf, "%.17g", value[0]);
+  o.append_attribute("x") = buf;
+  std::snprintf(buf, sizeof buf, "%.17g", value[1]);
+  o.append_attribute("y") = buf;
+}
+
 void upgrade_texture(Node t, const LegacyUpgradeHooks& h) {
+  uv_transform(t, h);
   if (type_of(t) != "bitmap") return;
   Node u = param(t, "wrap_mode_u"), v = param(t, "wrap_mode_v");
   if (u || v) {
@@ -224,13 +250,6 @@ void upgrade_texture(Node t, const LegacyUpgradeHooks& h) {
   if (Node f = param(t, "filter_type")) {
     const std::string_view ft = f.attribute("value").value();
     if (ft == "ewa" || ft == "trilinear") f.attribute("value").set_value("bilinear");
-  }
-  for (const char* n : {"uoffset", "voffset", "uscale", "vscale"}) {
-    Node c = param(t, n);
-    if (!c) continue;
-    const double value = std::strtod(c.attribute("value").value(), nullptr), identity = n[1] == 's' ? 1.0 : 0.0;
-    if (value != identity) h.fail(c, "texture coordinate " + std::string(n) + " is not supported");
-    t.remove_child(c);
   }
   drop(t, {"gamma", "max_anisotropy", "cache", "channel"}, "glint reads the file's own encoding", h);
 }

@@ -130,7 +130,9 @@ const std::vector<PluginSpec>& plugin_table() {
       {"texture", "bitmap",
        {{"filename", K::Path, R::Any, true}, {"raw", K::Bool},
         {"filter_type", K::Choice, R::Any, false, "bilinear|nearest"},
-        {"wrap_mode", K::Choice, R::Any, false, "repeat|mirror|clamp"}}},
+        {"wrap_mode", K::Choice, R::Any, false, "repeat|mirror|clamp"}, {"to_uv", K::Transform}}},
+      {"texture", "checkerboard",
+       {{"color0", K::Color}, {"color1", K::Color}, {"to_uv", K::Transform}}},
   };
   return kPlugins;
 }

@@ -696,7 +696,11 @@ class Parser {
   TextureRef texture(const Source& src, pugi::xml_node node) {
     Plugin p = read_plugin(src, node, "texture", {});
     TextureRef t;
+    t.type = p.type;
     t.filename = p.props.get_string("filename", "");
+    t.color0 = p.props.get_rgb("color0", t.color0);
+    t.color1 = p.props.get_rgb("color1", t.color1);
+    t.to_uv = p.props.get_transform("to_uv", t.to_uv);
     t.raw = p.props.get_bool("raw", false);
     t.filter_type = p.props.get_string("filter_type", "bilinear");
     t.wrap_mode = p.props.get_string("wrap_mode", "repeat");

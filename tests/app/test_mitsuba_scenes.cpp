@@ -61,6 +61,11 @@ TEST(MitsubaScenes, PlasticsSceneMatchesMitsuba06) {
   expect_matches_mitsuba("plastics.xml", "plastics-mitsuba06-16384spp.exr", 256, 0.01, 4e-3, " --snee off");
 }
 
+// Checkerboard textures with Mitsuba 0.6's uscale, vscale, uoffset (its uv · scale + offset).
+TEST(MitsubaScenes, CheckerboardSceneMatchesMitsuba06) {
+  expect_matches_mitsuba("checkerboard.xml", "checkerboard-mitsuba06-4096spp.exr", 256, 0.01, 2e-3);
+}
+
 TEST(MitsubaScenes, SerializedSceneMatchesMitsuba06) {
   expect_matches_mitsuba("serialized.xml", "serialized-mitsuba06-4096spp.exr", 256, 0.01, 2e-3);
 }

@@ -96,11 +96,27 @@ TEST(Mitsuba06, PluginsGlintHasInAnotherFormAreMappedWithANote) {
   EXPECT_TRUE(has_note(vol, "rendered as 'path'"));
 }
 
+TEST(Mitsuba06, UvOffsetsAndScalesBecomeToUvAsMitsuba06AppliesThem) {
+  const SceneDesc d = parse06("<bsdf type=\"diffuse\"><texture type=\"checkerboard\" name=\"reflectance\">"
+                              "<float name=\"uscale\" value=\"4\"/><float name=\"uoffset\" value=\"0.1\"/>"
+                              "<float name=\"vscale\" value=\"3\"/></texture></bsdf>");
+  const Properties::Entry* e = d.bsdfs.at(0).params.find("reflectance");
+  ASSERT_TRUE(e);
+  const auto* t = std::get_if<TextureRef>(&e->value);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->type, "checkerboard");
+  const glm::vec4 uv = t->to_uv * glm::vec4(0.5f, 0.5f, 0.0f, 1.0f);  // uv · scale + offset
+  EXPECT_NEAR(uv.x, 2.1f, 1e-6f);
+  EXPECT_NEAR(uv.y, 1.5f, 1e-6f);
+}
+
 TEST(Mitsuba06, BeckmannIsRenderedAsGgxWithANoteAndAsIsRefused) {
   const SceneDesc d = parse06("<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.1\"/></bsdf>\n"
                               "<bsdf type=\"roughconductor\"><string name=\"distribution\" value=\"ggx\"/></bsdf>");
   EXPECT_TRUE(has_note(d, "old.xml:2: Mitsuba 0.6 bsdf 'roughconductor': the beckmann (0.6's default) distribution"));
   EXPECT_EQ(d.notes.size(), 1u);
+  const SceneDesc p = parse06("<bsdf type=\"roughplastic\"><float name=\"alpha\" value=\"0.1\"/></bsdf>");
+  EXPECT_TRUE(has_note(p, "bsdf 'roughplastic': the beckmann (0.6's default) distribution rendered as GGX"));
   EXPECT_CONTAINS(error06("<bsdf type=\"roughconductor\"><string name=\"distribution\" value=\"as\"/></bsdf>"),
                   "old.xml:2: the anisotropic Ashikhmin-Shirley distribution");
 }
@@ -112,8 +128,9 @@ TEST(Mitsuba06, WhatHasNoEquivalentFailsNamingTheLine) {
                           "<integer name=\"cropOffsetX\" value=\"4\"/></film></sensor>"),
                   "old.xml:3: film crop windows ('crop_offset_x'): use glint render --crop");
   EXPECT_CONTAINS(error06("<bsdf type=\"diffuse\"><texture type=\"bitmap\" name=\"reflectance\">\n"
-                          "<string name=\"filename\" value=\"x.png\"/><float name=\"uscale\" value=\"2\"/></texture></bsdf>"),
-                  "old.xml:3: texture coordinate uscale is not supported");
+                          "<string name=\"wrapModeU\" value=\"clamp\"/><string name=\"wrapModeV\" value=\"repeat\"/>"
+                          "</texture></bsdf>"),
+                  "old.xml:3: different wrap modes along u and v are not supported");
   EXPECT_CONTAINS(error06("<bsdf type=\"diffuse\"><spectrum name=\"reflectance\" value=\"400:0.1, 700:0.5\"/></bsdf>"),
                   "old.xml:2:");
   EXPECT_CONTAINS(test::error_of([] { parse_scene_string("<scene version=\"9.0.0\"/>", ".", {}, "v.xml"); }),

@@ -5,6 +5,7 @@
 #include <glint/core/math.h>
 #include <glint/scene_io/scene_desc.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -33,11 +34,34 @@ class BitmapTexture {
   glm::vec3 m_mean{0.0f};
 };
 
-// A colour parameter: a constant or a shared bitmap.
+// Mitsuba 3's checkerboard: color0 where u and v (mod 1) are in the same half of [0, 1),
+// color1 elsewhere.
+struct CheckerboardTexture {
+  glm::vec3 color0{0.4f}, color1{0.2f};
+  glm::vec3 eval(glm::vec2 uv) const {
+    const float u = uv.x - std::floor(uv.x), v = uv.y - std::floor(uv.y);
+    return (u > 0.5f) == (v > 0.5f) ? color0 : color1;
+  }
+  glm::vec3 mean() const { return 0.5f * (color0 + color1); }
+};
+
+// A colour parameter: a constant, a shared bitmap or a checkerboard, the textures looked up
+// at to_uv (u, v) (Mitsuba's to_uv; the identity unless given).
 struct ColorTexture {
   glm::vec3 value{1.0f};
   std::shared_ptr<const BitmapTexture> bitmap;  // when set, replaces value
-  glm::vec3 eval(glm::vec2 uv) const { return bitmap ? bitmap->eval(uv) : value; }
+  bool checkerboard = false;                    // when set, replaces value
+  CheckerboardTexture checker;
+  bool has_to_uv = false;
+  glm::mat4 to_uv{1.0f};
+
+  glm::vec3 eval(glm::vec2 uv) const {
+    if (!bitmap && !checkerboard) return value;
+    if (has_to_uv) uv = glm::vec2(to_uv * glm::vec4(uv, 0.0f, 1.0f));
+    return bitmap ? bitmap->eval(uv) : checker.eval(uv);
+  }
+  bool is_texture() const { return bitmap || checkerboard; }
+  glm::vec3 mean() const { return bitmap ? bitmap->mean() : checkerboard ? checker.mean() : value; }
 };
 
 }  // namespace glint

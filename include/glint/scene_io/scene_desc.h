@@ -24,10 +24,13 @@ struct Rgb {
 
 // A <texture type="bitmap">, by reference: the file is not opened by the parser.
 struct TextureRef {
-  std::string filename;             // absolute path
+  std::string type = "bitmap";      // bitmap | checkerboard
+  std::string filename;             // bitmap: absolute path
   bool raw = false;                 // true: no sRGB decoding (normal maps)
   std::string filter_type = "bilinear";  // bilinear | nearest
   std::string wrap_mode = "repeat";      // repeat | mirror | clamp
+  glm::vec3 color0{0.4f}, color1{0.2f};  // checkerboard (Mitsuba 3's defaults)
+  glm::mat4 to_uv{1.0f};            // applied to (u, v, 0, 1) before the lookup
 };
 
 // A nested BSDF: an index into SceneDesc::bsdfs.
