@@ -152,6 +152,7 @@ TEST(CliMerge, MergesCropsWithMetadataAndPreview) {
   const Image full = image(4, 3, 3, 0.5f);
   write_part(dir + "/p1.exr", full, 0, 0, 4, 2, 16, 1);
   write_part(dir + "/p2.exr", full, 0, 2, 4, 1, 16, 2);
+  std::filesystem::create_directories(dir + "/out");  // outputs go into existing directories
   ASSERT_EQ(test::run_cli("merge -o " + shell_quoted(dir + "/out/final.exr") + " " + shell_quoted(dir + "/p1.exr") + " " +
                               shell_quoted(dir + "/p2.exr"), log), 0) << test::read_text(log);
   EXPECT_CONTAINS(test::read_text(log), "merged 2 images");

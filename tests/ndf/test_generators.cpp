@@ -321,6 +321,7 @@ using test::run_cli;
 TEST(GeneratorCli, WritesLoadableMapAndPreview) {
   const std::string dir = scratch_dir();
   const std::string exr = dir + "/out/s.exr", png = dir + "/s.png", log = dir + "/log.txt";
+  std::filesystem::create_directories(dir + "/out");  // outputs go into existing directories
   ASSERT_EQ(run_cli("normalmap scratches --size 256 --seed 1 -o '" + exr + "' --png '" + png + "'", log), 0)
       << read_text(log);
   const std::string out = read_text(log);
