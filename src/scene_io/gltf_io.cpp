@@ -196,7 +196,7 @@ GltfAsset load_gltf(const std::string& path, const glm::mat4& to_world, const st
   const std::string what = "cannot load " + quoted(path);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(what + ": no such file");
-  ensure_memory_fits(double(fs::file_size(path, ec)) * 16.0, what + ": reading it");  // as mesh_io.cpp measures
+  ensure_memory_fits(double(fs::file_size(path, ec)) * kAssimpPeakBytesPerFileByte, what + ": reading it");
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);

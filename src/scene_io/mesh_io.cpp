@@ -211,8 +211,6 @@ void transform_mesh(TriangleMesh& mesh, const glm::mat4& to_world, bool flip_nor
   transform_impl(mesh, to_world, flip_normals, mesh.name);
 }
 
-constexpr double kMeshBytesPerFileByte = 16.0;
-
 TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world, bool flip_normals,
                        std::optional<bool> flip_tex_coords) {
   const std::string what = "cannot load mesh " + quoted(path);
@@ -230,10 +228,7 @@ TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world, bool 
   TriangleMesh mesh;
   mesh.name = path;
   if (ext == ".ply") check_ply_structure(path, what);
-  // Assimp's scene, its post-processing copies and our arrays at their peak, per byte of the
-  // file: measured 8.5 for OBJ and 13.3 for binary PLY (the densest bytes) on a 1M-triangle
-  // grid with normals and uvs (docs/results.md "Memory").
-  ensure_memory_fits(double(fs::file_size(path, ec)) * kMeshBytesPerFileByte, what + ": reading it");
+  ensure_memory_fits(double(fs::file_size(path, ec)) * kAssimpPeakBytesPerFileByte, what + ": reading it");
   try {
     Assimp::Importer importer;
     auto assimp_error = [&] {

@@ -4,6 +4,7 @@
 // case: exit code 2, one line "glint: error: ..." naming the file, line or value, and
 // nothing written — the output directory stays as it was (an old output stays intact).
 #include "support/cli.h"
+#include "support/files.h"
 #include "support/scratch.h"
 
 #include <glint/image/exr.h>
@@ -31,13 +32,8 @@ const std::string kCornell = GLINT_SOURCE_DIR "/scenes/cornell-box.xml";
 const std::string kData = GLINT_SOURCE_DIR "/tests/data";
 const std::string kCopperPng = kData + "/normalmaps/copper_brushed_normal.png";
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+using test::read_bytes;
+using test::write_bytes;
 std::string garbage(size_t n) {  // deterministic bytes that are no format's header
   std::string s(n, '\0');
   uint32_t x = 2463534242u;

@@ -2,6 +2,7 @@
 // shape table and shape_index; corrupt files (header, table, counts, compressed stream)
 // refused naming the file (the Mitsuba 0.6 scene of these files against Mitsuba's render:
 // tests/app/test_mitsuba_scenes.cpp).
+#include "support/files.h"
 #include "support/scratch.h"
 
 #include <glint/scene_io/mesh_io.h>
@@ -20,13 +21,8 @@ namespace {
 
 const std::string kMeshes = GLINT_SOURCE_DIR "/tests/data/meshes";
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+using test::read_bytes;
+using test::write_bytes;
 template <class T>
 std::string le(T v) {
   std::string s(sizeof(T), '\0');

@@ -34,6 +34,11 @@ TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world = glm:
                        bool flip_normals = false,
                        std::optional<bool> flip_tex_coords = std::nullopt);
 
+// The peak memory of reading a mesh file through Assimp (its scene, post-processing copies
+// and our arrays), per byte of the file: measured 8.5 for OBJ and 13.3 for binary PLY on a
+// 1M-triangle grid with normals and uvs (docs/results.md "Memory"), with margin.
+inline constexpr double kAssimpPeakBytesPerFileByte = 16.0;
+
 // Loads shape `shape_index` of a Mitsuba `serialized` file (zlib-compressed shapes with a
 // shape table; the layout is described in serialized_mesh.cpp), then transforms it as
 // load_mesh does. Normals are dropped when the file asks for face normals; vertex colours
