@@ -18,6 +18,7 @@ set(GLINT_MARCH "" CACHE STRING "Value for -march (e.g. native, x86-64-v3); empt
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(cmake/sanitizers.cmake)
 
 # ---- dependencies (all Debian 12 packages; see tools/setup.sh) ---------------
 find_package(glm CONFIG REQUIRED)            # vector math, header only (public)
@@ -93,6 +94,10 @@ target_compile_definitions(glint_ndf PUBLIC GLM_FORCE_XYZW_ONLY GLM_FORCE_SIZE_T
 target_link_libraries(glint_ndf
   PUBLIC glm::glm
   PRIVATE TBB::tbb OpenImageIO::OpenImageIO $<BUILD_INTERFACE:glint_options>)
+if(GLINT_SANITIZE)
+  # A sanitized static library needs the sanitizer runtime wherever it is linked.
+  target_link_options(glint_ndf INTERFACE $<INSTALL_INTERFACE:-fsanitize=${GLINT_SANITIZE}>)
+endif()
 
 file(GLOB_RECURSE GLINT_RENDER_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/image/*.cpp ${PROJECT_SOURCE_DIR}/src/scene_io/*.cpp
@@ -151,3 +156,4 @@ endif()
 if(GLINT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+

@@ -7,9 +7,12 @@ file(GLOB_RECURSE GLINT_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/snee/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/transport/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_executable(glint_tests ${GLINT_TEST_SOURCES})
+# The fuzz entry points (tests/fuzz/; with GLINT_FUZZ=ON also the libFuzzer targets), whose
+# kept inputs test_fuzz_regressions.cpp replays.
+add_subdirectory(fuzz)
+add_executable(glint_tests ${GLINT_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/test_fuzz_regressions.cpp)
 target_include_directories(glint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(glint_tests PRIVATE glint_render GTest::gtest_main TBB::tbb glint_options)
+target_link_libraries(glint_tests PRIVATE glint_render glint_fuzz_entries GTest::gtest_main TBB::tbb glint_options)
 target_compile_definitions(glint_tests PRIVATE
   GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GLINT_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"

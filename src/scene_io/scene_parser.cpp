@@ -167,6 +167,17 @@ class Parser {
     return {(*l)[0], (*l)[1], (*l)[2]};
   }
 
+  // Fails the element with `missing` when path names no file, and with the system's reason
+  // when it cannot even be looked up (a name longer than the file system allows, a
+  // symbolic-link loop, ...), which std::filesystem would otherwise throw as its own error.
+  void require_exists(const Source& src, pugi::xml_node node, const fs::path& path,
+                      const std::string& missing) const {
+    std::error_code ec;
+    const bool found = fs::exists(path, ec);
+    if (ec) fail(src, node, "cannot look up '" + path.string() + "': " + ec.message());
+    if (!found) fail(src, node, missing);
+  }
+
   fs::path resolve(const Source& src, const std::string& p) const {
     fs::path path(p);
     if (path.is_relative()) path = src.dir / path;
@@ -215,7 +226,7 @@ class Parser {
     const std::string key = ec ? path.string() : canon.string();
     if (std::find(m_stack.begin(), m_stack.end(), key) != m_stack.end())
       fail(src, c, "include cycle: '" + path.string() + "' is already being read");
-    if (!fs::exists(path)) fail(src, c, "included file not found: '" + path.string() + "'");
+    require_exists(src, c, path, "included file not found: '" + path.string() + "'");
     m_stack.push_back(key);
     parse_file(path, path.string(), &src, c);
     m_stack.pop_back();
@@ -422,7 +433,7 @@ class Parser {
         if (s->empty()) fail(src, c, "empty file name for '" + name + "' of " + p.label());
         if (spec.kind == Kind::MapSpec && is_generator_spec(*s)) break;
         const fs::path path = resolve(src, *s);
-        if (!fs::exists(path)) fail(src, c, p.label() + ": file not found: '" + path.string() + "'");
+        require_exists(src, c, path, p.label() + ": file not found: '" + path.string() + "'");
         v = path.string();
         break;
       }

@@ -660,7 +660,8 @@ TEST(Material, CasterReciprocityAndFurnace) {
       const ShadingBsdf sa = m.at(si);
       si.wo = b;
       const ShadingBsdf sb = m.at(si);
-      const auto side = [&](glm::vec3 w) { return eta > 0.0f && glm::dot(w, si.base.n) < 0.0f ? eta * eta : 1.0f; };
+      // eta by copy: clang before 16 cannot capture a structured binding.
+      const auto side = [&, eta = eta](glm::vec3 w) { return eta > 0.0f && glm::dot(w, si.base.n) < 0.0f ? eta * eta : 1.0f; };
       const glm::vec3 fab = sa.eval(a, b) / side(a), fba = sb.eval(b, a) / side(b);
       for (int c = 0; c < 3; ++c) ASSERT_NEAR(fab[c], fba[c], 1e-3f * std::max(fab[c], fba[c]) + 1e-5f) << xml << " " << i;
       if (fab.x > 0.0f) ++nonzero;

@@ -505,6 +505,16 @@ TEST(SceneParserErrors, Includes) {
   }
 }
 
+// A file name longer than the file system allows (255 bytes per component on Linux) cannot
+// be looked up at all: the element fails with the system's reason, like a missing file.
+TEST(SceneParserErrors, PathsThatCannotBeLookedUp) {
+  const std::string name(300, 'e');
+  expect_error(wrap_scene("<include filename=\"" + name + ".xml\"/>\n"), "err.xml", "cannot look up");
+  expect_error(wrap_scene("<shape type=\"obj\">\n<string name=\"filename\" value=\"" + name +
+                          ".obj\"/>\n</shape>\n"),
+               "err.xml", "cannot look up");
+}
+
 TEST(SceneParserErrors, MalformedXml) {
   expect_error(wrap_scene("<shape type=\"cube\">\n\n<float name=\"x\" value=\"1\">\n</shape>\n"), "err.xml:5",
                "malformed XML");

@@ -58,6 +58,9 @@ struct ReturnedBy {
   F f;
   operator std::invoke_result_t<F&>() { return f(); }
 };
+// Spelled out: clang before 17 does not deduce an aggregate's template arguments (P1816).
+template <class F>
+ReturnedBy(F) -> ReturnedBy<F>;
 
 // Radiance along the camera ray `rd` (world units: W/(m² sr)). *rays is incremented by the
 // number of rays traced (camera + continuation + shadow).
