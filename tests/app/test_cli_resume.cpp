@@ -92,7 +92,11 @@ void expect_resumes_to_reference(const std::string& exr, const std::string& extr
 TEST(CliResume, SigtermSavesThePartialImageAndResumesToTheSameImage) {
   const std::string dir = test::scratch_dir("cli_resume");
   const std::string exr = dir + "/term.exr", log = dir + "/log.txt";
-  EXPECT_EQ(run_and_signal(dir, kArgs + " -o '" + exr + "'", rendering(log), "TERM", log), 128 + 15)
+  // Stopped once a checkpoint shows a whole pass done (on a slow build, say a sanitized one,
+  // 0.4 s may not be one), so the part has samples for merge to weigh (glint:spp >= 1).
+  EXPECT_EQ(run_and_signal(dir, kArgs + " --checkpoint 0.1 -o '" + exr + "'", "[ -e '" + exr + ".checkpoint' ]",
+                           "TERM", log),
+            128 + 15)
       << test::read_text(log);
   expect_partial(exr, log, "SIGTERM");
   // A partial part is refused by merge unless asked.

@@ -15,19 +15,24 @@ if(NOT GLINT_FUZZ)
   return()
 endif()
 
-# Seeds: <build>/tests/fuzz/seeds/<entry>/, rebuilt when the script changes (rerun by hand
-# or by `cmake --build <dir> --target fuzz_seeds` after adding scenes).
+# Seeds: <build>/tests/fuzz/seeds/<entry>/, collected again when the script or a committed
+# seed changes (after adding scenes: `cmake --build <dir> --target fuzz_seeds`, or touch
+# the script).
 set(GLINT_FUZZ_SEED_DIR ${CMAKE_CURRENT_BINARY_DIR}/seeds)
+file(GLOB_RECURSE GLINT_FUZZ_COMMITTED_SEEDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/*)
 add_custom_command(OUTPUT ${GLINT_FUZZ_SEED_DIR}/.stamp
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/collect_seeds.sh ${PROJECT_SOURCE_DIR} ${GLINT_FUZZ_SEED_DIR}
   COMMAND ${CMAKE_COMMAND} -E touch ${GLINT_FUZZ_SEED_DIR}/.stamp
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/collect_seeds.sh
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/collect_seeds.sh ${GLINT_FUZZ_COMMITTED_SEEDS}
   COMMENT "collecting fuzz seeds into ${GLINT_FUZZ_SEED_DIR}")
 add_custom_target(fuzz_seeds ALL DEPENDS ${GLINT_FUZZ_SEED_DIR}/.stamp)
 
 foreach(entry IN LISTS GLINT_FUZZ_ENTRIES)
   add_executable(fuzz_${entry} libfuzzer_main.cpp)
   target_compile_definitions(fuzz_${entry} PRIVATE GLINT_FUZZ_ENTRY=${entry})
+  if(entry MATCHES "^(normal_map|envmap)$")
+    target_compile_definitions(fuzz_${entry} PRIVATE GLINT_FUZZ_FULL_UNWIND)
+  endif()
   target_link_libraries(fuzz_${entry} PRIVATE glint_fuzz_entries glint_options)
   target_link_options(fuzz_${entry} PRIVATE -fsanitize=fuzzer)
   add_dependencies(fuzz_${entry} fuzz_seeds)

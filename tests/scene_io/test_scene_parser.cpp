@@ -509,10 +509,10 @@ TEST(SceneParserErrors, Includes) {
 // be looked up at all: the element fails with the system's reason, like a missing file.
 TEST(SceneParserErrors, PathsThatCannotBeLookedUp) {
   const std::string name(300, 'e');
-  expect_error(wrap_scene("<include filename=\"" + name + ".xml\"/>\n"), "err.xml", "cannot look up");
+  expect_error(wrap_scene("<include filename=\"" + name + ".xml\"/>\n"), "err.xml:2", "cannot look up");
   expect_error(wrap_scene("<shape type=\"obj\">\n<string name=\"filename\" value=\"" + name +
                           ".obj\"/>\n</shape>\n"),
-               "err.xml", "cannot look up");
+               "err.xml:3", "cannot look up");
 }
 
 TEST(SceneParserErrors, MalformedXml) {
