@@ -18,7 +18,12 @@ target_compile_definitions(glint_tests PRIVATE
   GLINT_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
   GLINT_CLI_PATH="$<TARGET_FILE:glint_cli>")
 add_dependencies(glint_tests glint_cli)
-gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# A sanitized build runs the statistical tests several times slower (docs/testing.md).
+set(GLINT_TEST_TIMEOUT 300)
+if(GLINT_SANITIZE)
+  set(GLINT_TEST_TIMEOUT 1500)
+endif()
+gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${GLINT_TEST_TIMEOUT})
 # The equal-time grid script end to end on a tiny film (bench/glint_grid.sh --smoke).
 add_test(NAME bench.glint_grid_smoke
          COMMAND bash ${PROJECT_SOURCE_DIR}/bench/glint_grid.sh --smoke --glint $<TARGET_FILE:glint_cli>
