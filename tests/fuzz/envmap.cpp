@@ -36,7 +36,7 @@ int envmap(const uint8_t* data, size_t size) {
     const LightSampleContext ctx{glm::vec3(0.0f)};
     // A fixed 8 × 8 grid of sample points (the same for every input).
     for (int i = 0; i < 64; ++i) {
-      const glm::vec2 u((i % 8 + 0.5f) / 8.0f, (i / 8 + 0.5f) / 8.0f);
+      const glm::vec2 u((float(i % 8) + 0.5f) / 8.0f, (float(i / 8) + 0.5f) / 8.0f);
       if (const auto s = light_sample_li(light, ctx, u)) {
         GLINT_FUZZ_CHECK(std::isfinite(s->pdf) && s->pdf >= 0.0f, "sample pdf " + std::to_string(s->pdf));
         GLINT_FUZZ_CHECK(finite_nonnegative(s->Li), "sample Li " + str(s->Li));
@@ -49,7 +49,7 @@ int envmap(const uint8_t* data, size_t size) {
     }
     const EnvmapBrightSet bright(std::get<EnvmapLight>(light), 0.05f);
     for (int i = 0; i < 16; ++i) {
-      const glm::vec2 u((i % 4 + 0.5f) / 4.0f, (i / 4 + 0.5f) / 4.0f);
+      const glm::vec2 u((float(i % 4) + 0.5f) / 4.0f, (float(i / 4) + 0.5f) / 4.0f);
       if (const auto s = bright.sample(u)) {
         GLINT_FUZZ_CHECK(std::isfinite(s->pdf) && s->pdf > 0.0f, "bright-set pdf " + std::to_string(s->pdf));
         GLINT_FUZZ_CHECK(bright.contains(s->dir), "a bright-set sample outside the set");

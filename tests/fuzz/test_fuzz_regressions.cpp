@@ -45,7 +45,7 @@ TEST_P(FuzzReplay, KeptInputsEndCleanly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Entries, FuzzReplay, testing::ValuesIn(entry_points()),
-                         [](const testing::TestParamInfo<EntryPoint>& info) { return std::string(info.param.name); });
+                         [](const testing::TestParamInfo<EntryPoint>& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace glint::fuzz
