@@ -70,6 +70,26 @@ std::string image_extension(const uint8_t* data, size_t size) {
   return "";
 }
 
+bool exr_attribute_sizes_fit(const uint8_t* data, size_t size) {
+  size_t pos = 8;  // magic number and version field
+  while (pos < size) {
+    const void* name_end = std::memchr(data + pos, 0, size - pos);
+    if (!name_end) return true;
+    if (name_end == data + pos) return true;  // an empty name ends the header
+    pos = size_t(static_cast<const uint8_t*>(name_end) - data) + 1;
+    const void* type_end = pos < size ? std::memchr(data + pos, 0, size - pos) : nullptr;
+    if (!type_end) return true;
+    pos = size_t(static_cast<const uint8_t*>(type_end) - data) + 1;
+    if (size - pos < 4) return true;
+    const uint32_t claimed = uint32_t(data[pos]) | uint32_t(data[pos + 1]) << 8 |
+                             uint32_t(data[pos + 2]) << 16 | uint32_t(data[pos + 3]) << 24;
+    pos += 4;
+    if (claimed > size - pos) return false;
+    pos += claimed;
+  }
+  return true;
+}
+
 bool image_header_fits(const std::string& path, int64_t max_texels, int max_channels) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) {

@@ -29,6 +29,13 @@ std::string write_scratch_file(const std::string& name, const uint8_t* data, siz
 // (".png", ".jpg", ".tif", ".exr", ".hdr"), or "" for none of these.
 std::string image_extension(const uint8_t* data, size_t size);
 
+// For an OpenEXR file: whether every attribute of its (first) header claims at most the
+// bytes left in the file (OpenEXR 2.0 file layout: magic, version, then name\0 type\0
+// int32 size, value, ... up to an empty name). OpenEXR 3.1 allocates a claimed size before
+// reading it, so a few corrupt bytes can ask for gigabytes (docs/testing.md); such files
+// are skipped. True for a header that ends early: OpenEXR reports that itself.
+bool exr_attribute_sizes_fit(const uint8_t* data, size_t size);
+
 // Whether the image file's header (first subimage) claims at most max_texels texels and
 // max_channels channels. The loaders accept what the machine's memory holds; a fuzz run
 // has a memory limit far below that, so larger claims are skipped, not loaded.

@@ -11,7 +11,8 @@ namespace glint::fuzz {
 
 // Writes the bytes to <scratch>/<stem><ext> with the extension of their magic number
 // (image_extension) and returns the path; nullopt when the bytes start like none of the
-// formats, or the header claims more than 2^20 texels or 16 channels (image_header_fits).
+// formats, an EXR attribute claims more bytes than the file has (exr_attribute_sizes_fit),
+// or the header claims more than 2^20 texels or 16 channels (image_header_fits).
 std::optional<std::string> image_input(const char* stem, const uint8_t* data, size_t size);
 
 }  // namespace glint::fuzz
