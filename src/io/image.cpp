@@ -5,6 +5,7 @@
 #include <glint/core/memory_limit.h>
 #include "core/text.h"
 #include "io/atomic_write.h"
+#include "io/exr_header.h"
 #include "io/stderr_capture.h"
 #include <glint/io/image.h>
 
@@ -143,6 +144,21 @@ Image read_image(const std::string& path, ImageFileInfo* info, double extra_byte
     throw Error("cannot open " + quoted(path) + ": no such file");
   if (fs::is_directory(path, ec)) throw Error("cannot open " + quoted(path) + ": is a directory");
 
+  // A header can claim any size: refuse what the memory limit cannot hold before
+  // allocating. The peak is the float pixels, OpenImageIO's buffer of the file's own
+  // samples (its PNG and JPEG readers decode the whole image first), and the caller's use.
+  const auto ensure_fits = [&](double width, double height, double channels, double file_bytes_per_pixel) {
+    const double bytes = width * height * (channels * sizeof(float) + file_bytes_per_pixel + extra_bytes_per_pixel);
+    ensure_memory_fits(bytes, "cannot read " + quoted(path) + ": a " + std::to_string(int64_t(width)) + "x" +
+                                  std::to_string(int64_t(height)) + "x" + std::to_string(int64_t(channels)) +
+                                  " image");
+  };
+  // OpenEXR allocates what its header claims while OpenImageIO opens the file: the header
+  // is checked against the file, and its data window (which bounds the chunk-offset table
+  // too) against the limit, first.
+  if (const auto exr = check_exr_header(path))
+    ensure_fits(double(exr->width), double(exr->height), exr->channels, exr->bytes_per_pixel);
+
   // Keep alpha as stored: premultiplying would corrupt data images such as normal maps.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
@@ -160,14 +176,7 @@ Image read_image(const std::string& path, ImageFileInfo* info, double extra_byte
                 std::to_string(spec.width) + "x" + std::to_string(spec.height) + "x" +
                 std::to_string(spec.nchannels));
 
-  // A header can claim any size: refuse what the memory limit cannot hold before
-  // allocating. The peak is the float pixels, OpenImageIO's buffer of the file's own
-  // samples (its PNG and JPEG readers decode the whole image first), and the caller's use.
-  const double pixels = double(spec.width) * double(spec.height);
-  const double bytes = pixels * (double(spec.nchannels) * sizeof(float) + double(spec.pixel_bytes(true)) +
-                                 extra_bytes_per_pixel);
-  ensure_memory_fits(bytes, "cannot read " + quoted(path) + ": a " + std::to_string(spec.width) + "x" +
-                                std::to_string(spec.height) + "x" + std::to_string(spec.nchannels) + " image");
+  ensure_fits(spec.width, spec.height, spec.nchannels, double(spec.pixel_bytes(true)));
   Image image;
   image.width = spec.width;
   image.height = spec.height;

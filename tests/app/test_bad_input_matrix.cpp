@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -266,6 +267,27 @@ std::vector<Case> cases() {
          write_bytes(d + "/s.xml", scene_with(glint_plate("m.exr")));
        },
        render("'{d}/s.xml'"), "m.exr"},
+      {"exr_attribute_claims_gigabytes",
+       [](const std::string& d) {
+         const std::string kept =
+             std::string(GLINT_SOURCE_DIR) + "/tests/data/fuzz-regressions/normal_map/exr-attribute-claims-1.7-gb.exr";
+         write_bytes(d + "/m.exr", read_bytes(kept));
+         write_bytes(d + "/s.xml", scene_with(glint_plate("m.exr")));
+       },
+       render("'{d}/s.xml'"), "corrupt EXR header: attribute"},
+      {"exr_claims_2_30_squared",
+       [](const std::string& d) {
+         write_exr(d + "/full.exr", test_image(8, 8, 0.5f), {});
+         std::string b = read_bytes(d + "/full.exr");
+         fs::remove(d + "/full.exr");
+         const std::string key("dataWindow\0box2i\0", 17);
+         const int32_t max = (1 << 30) - 1;  // xmax, ymax
+         std::memcpy(&b[b.find(key) + key.size() + 12], &max, 4);
+         std::memcpy(&b[b.find(key) + key.size() + 16], &max, 4);
+         write_bytes(d + "/m.exr", b);
+         write_bytes(d + "/s.xml", scene_with(glint_plate("m.exr")));
+       },
+       render("'{d}/s.xml'"), "a 1073741824x1073741824x3 image needs"},
       {"map_one_channel",
        [](const std::string& d) {
          Image g = test_image(4, 4, 0.5f);

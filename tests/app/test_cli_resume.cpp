@@ -92,15 +92,12 @@ void expect_resumes_to_reference(const std::string& exr, const std::string& extr
 TEST(CliResume, SigtermSavesThePartialImageAndResumesToTheSameImage) {
   const std::string dir = test::scratch_dir("cli_resume");
   const std::string exr = dir + "/term.exr", log = dir + "/log.txt";
-  // Stopped after at least one whole pass (what merge needs: glint:spp > 0); on a loaded
-  // machine the first pass may take longer than the first wait, so the wait doubles.
-  for (double wait = 0.4;; wait *= 2.0) {
-    ASSERT_EQ(run_and_signal(dir, kArgs + " -o '" + exr + "'", rendering(log, wait), "TERM", log), 128 + 15)
-        << test::read_text(log);
-    ImageFileInfo info;
-    read_image(exr, &info);
-    if (info.metadata["glint:spp"] != "0" || wait > 3.0) break;
-  }
+  // Stopped once a checkpoint shows a whole pass done (on a slow build, say a sanitized one,
+  // 0.4 s may not be one), so the part has samples for merge to weigh (glint:spp >= 1).
+  EXPECT_EQ(run_and_signal(dir, kArgs + " --checkpoint 0.1 -o '" + exr + "'", "[ -e '" + exr + ".checkpoint' ]",
+                           "TERM", log),
+            128 + 15)
+      << test::read_text(log);
   expect_partial(exr, log, "SIGTERM");
   // A partial part is refused by merge unless asked.
   const std::string merged = dir + "/merged.exr", mlog = dir + "/merge.log";
