@@ -17,6 +17,7 @@
 #include <glint/render/glint_map.h>
 #include <glint/render/scene.h>
 #include <glint/scene_io/gltf_io.h>
+#include <glint/scene_io/obj_materials.h>
 #include <glint/snee/caustic_precompute.h>
 #include <glint/transport/renderer.h>
 #include <glint/transport/scene_render.h>
@@ -259,8 +260,8 @@ void run_render(const RenderCliOptions& o) {
   ro.cancel = &g_interrupted;
 
   const auto t_load = std::chrono::steady_clock::now();
-  // A glTF asset alone gets a camera and lights (gltf_io.h); a scene's gltf shapes are
-  // expanded here so that their notes are printed with the scene's.
+  // A glTF asset alone gets a camera and lights (gltf_io.h); a scene's gltf shapes and OBJ
+  // materials are expanded here so that their notes are printed with the scene's.
   const std::string map_cache = o.map_cache.empty() ? default_map_cache_dir() : o.map_cache;
   const std::string ext = lower_extension(o.scene);
   const bool gltf = ext == ".gltf" || ext == ".glb";
@@ -268,6 +269,7 @@ void run_render(const RenderCliOptions& o) {
   SceneDesc desc = gltf ? gltf_scene(o.scene, o.glints_given && o.glints == "on", gltf_texture_dir(map_cache))
                         : parse_scene_file(o.scene, parse_defines(o.defines));
   expand_gltf_shapes(desc, gltf_texture_dir(map_cache));
+  expand_obj_materials(desc);
   set_snee_mode(desc, o.snee, "--snee");
   if (!o.quiet)
     for (const std::string& note : desc.notes) std::fprintf(stderr, "glint: note: %s\n", note.c_str());

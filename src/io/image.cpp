@@ -3,6 +3,7 @@
 // target, so readers never see a partial file.
 #include <glint/core/error.h>
 #include <glint/core/memory_limit.h>
+#include <glint/core/srgb.h>
 #include "core/text.h"
 #include "io/atomic_write.h"
 #include "io/exr_header.h"
@@ -82,7 +83,7 @@ namespace {
 class SrgbEncoder {
  public:
   SrgbEncoder() {
-    for (int k = 0; k < 255; ++k) m_bounds[k] = srgb_to_linear((k + 0.5) / 255.0);
+    for (int k = 0; k < 255; ++k) m_bounds[k] = static_cast<float>(srgb_to_linear((k + 0.5) / 255.0));
   }
   uint8_t encode(float v) const {
     if (!(v > 0.0f)) return 0;  // also NaN
@@ -96,9 +97,6 @@ class SrgbEncoder {
   }
 
  private:
-  static float srgb_to_linear(double e) {
-    return float(e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4));
-  }
   std::array<float, 255> m_bounds{};
 };
 

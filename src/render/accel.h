@@ -17,6 +17,8 @@ struct RTCSceneTy;
 
 namespace glint {
 
+class Cutout;
+
 struct AccelOptions {
   // RTC_SCENE_FLAG_ROBUST: watertight traversal, so rays through an edge shared by two
   // triangles never slip through (light leaks, speckles on tessellated shapes). Costs a few
@@ -41,7 +43,10 @@ class Accel {
   // Throws glint::Error for a malformed mesh (index count not a multiple of 3, index out
   // of range, more than 2^32 − 1 triangles) or an Embree error during the build. Meshes
   // with no triangles are allowed and keep their id.
-  explicit Accel(const std::vector<TriangleMesh>& meshes, const AccelOptions& options = {});
+  // cutouts: per mesh, its holes (cutout.h) or nullptr; shorter than meshes = none for
+  // the rest. Like the meshes, they must outlive the Accel.
+  explicit Accel(const std::vector<TriangleMesh>& meshes, const AccelOptions& options = {},
+                 const std::vector<const Cutout*>& cutouts = {});
   ~Accel();
 
   Accel(Accel&& other) noexcept;

@@ -6,6 +6,7 @@
 #include <glint/core/error.h>
 #include <glint/core/memory_limit.h>
 #include "render/accel.h"
+#include "render/cutout.h"
 
 #include <embree3/rtcore.h>
 
@@ -96,6 +97,22 @@ void fill(const Ray& ray, RTCRay* r) {
   r->flags = 0;     // must be 0 (reserved)
 }
 
+// Embree's filter for the geometry of a mesh with holes, on hits of intersect and occluded
+// alike: a hit the cut-out does not keep is invalidated, and traversal goes on past it.
+void cutout_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* cutout = static_cast<const Cutout*>(args->geometryUserPtr);
+  for (unsigned int i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const float o[3] = {RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                        RTCRayN_org_z(args->ray, args->N, i)};
+    const float d[3] = {RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                        RTCRayN_dir_z(args->ray, args->N, i)};
+    if (!cutout->keeps(RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
+                       RTCHitN_v(args->hit, args->N, i), o, d))
+      args->valid[i] = 0;
+  }
+}
+
 }  // namespace
 
 // Embree reports errors through a callback, possibly from its build threads; the first
@@ -119,7 +136,8 @@ struct Accel::ErrorSink {
   }
 };
 
-Accel::Accel(const std::vector<TriangleMesh>& meshes, const AccelOptions& options)
+Accel::Accel(const std::vector<TriangleMesh>& meshes, const AccelOptions& options,
+             const std::vector<const Cutout*>& cutouts)
     : m_errors(std::make_unique<ErrorSink>()), m_mesh_count(meshes.size()) {
   if (meshes.size() >= std::numeric_limits<unsigned int>::max())
     throw Error("Accel: too many meshes (" + std::to_string(meshes.size()) + ")");
@@ -149,6 +167,9 @@ Accel::Accel(const std::vector<TriangleMesh>& meshes, const AccelOptions& option
   rtcSetSceneFlags(scene.get(), options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
   m_errors->check("scene setup");
 
+  if (std::any_of(cutouts.begin(), cutouts.end(), [](const Cutout* c) { return c != nullptr; }) &&
+      !rtcGetDeviceProperty(device.get(), RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED))
+    throw Error("this Embree library is built without filter functions, which masks (cut-outs) need");
   for (size_t i = 0; i < meshes.size(); ++i) {
     const TriangleMesh& mesh = meshes[i];
     if (mesh.triangle_count() == 0) continue;  // nothing to trace; the id stays reserved
@@ -167,6 +188,12 @@ Accel::Accel(const std::vector<TriangleMesh>& meshes, const AccelOptions& option
                                mesh.indices.data(), 0, 3 * sizeof(uint32_t),
                                mesh.triangle_count());
     m_errors->check("index buffer, " + what);
+    if (i < cutouts.size() && cutouts[i]) {
+      rtcSetGeometryUserData(geometry.get(), const_cast<Cutout*>(cutouts[i]));
+      rtcSetGeometryIntersectFilterFunction(geometry.get(), &cutout_filter);
+      rtcSetGeometryOccludedFilterFunction(geometry.get(), &cutout_filter);
+      m_errors->check("cut-out filter, " + what);
+    }
     // Commit the geometry, then attach it under its index in `meshes`: that is the geomID
     // Embree reports, so Hit::mesh_id needs no lookup table. The scene keeps a reference,
     // so our handle is released at the end of the iteration.

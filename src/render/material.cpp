@@ -33,6 +33,7 @@
 
 #include <string>
 #include <type_traits>
+#include <utility>
 
 namespace glint {
 
@@ -95,7 +96,7 @@ std::optional<BsdfSample> ShadingBsdf::sample(glm::vec3 wo, float u_lobe, glm::v
 // ---- the tree ------------------------------------------------------------------------------
 
 struct Material::Node {
-  enum class Kind { Diffuse, Scatter, Lobe, Blend, TwoSided, NormalMap, Glint };
+  enum class Kind { Diffuse, Scatter, Lobe, Blend, TwoSided, NormalMap, BumpMap, Glint };
   Kind kind = Kind::Diffuse;
   Bsdf bsdf = Lambert{};        // Scatter, Lobe: the closed-form BSDF
   CasterLobeParams caster;      // Scatter: the same BSDF as a caster's lobe
@@ -108,6 +109,8 @@ struct Material::Node {
   bool transmits = false;       // a dielectric (here or below): not allowed in twosided
   std::string type;             // the scene's bsdf type, for messages
   std::shared_ptr<const BitmapTexture> normalmap;
+  ColorTexture height;          // BumpMap: the height texture (its luminance), times bump_scale
+  float bump_scale = 1.0f;
   std::shared_ptr<const Node> front, back;  // twosided: both sides; normalmap: front = nested;
                                             // blendbsdf: front, back = its first, second BSDF
   GlintParams glint;            // Glint: map, tiling, roughness, conductor
@@ -277,6 +280,25 @@ ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame&
       if (is_back) np = -np;
       return resolve(*node.front, si, Frame::from_normal_tangent(np, si.dpdu), frame.n, is_back, u_glint, pixel);
     }
+    case Node::Kind::BumpMap: {
+      // Mitsuba's bumpmap (Blinn 1978, without the normal's derivative): the height
+      // h = scale · H(uv) along the shading normal moves dp/du, dp/dv to
+      // dp/du + n (dh/du − n·dp/du) (the same for v); n' = normalize(dp/du' × dp/dv'), turned
+      // to the geometric normal's side. Decoded in the unflipped frame, as normalmap.
+      const glm::vec2 g = node.bump_scale * node.height.luminance_gradient(si.uv);
+      const Frame tangent = is_back ? flipped(frame) : frame;
+      const glm::vec3 n = tangent.n;
+      const glm::vec3 dpdu = si.dpdu + n * (g.x - glm::dot(n, si.dpdu));
+      const glm::vec3 dpdv = si.dpdv + n * (g.y - glm::dot(n, si.dpdv));
+      glm::vec3 np = glm::cross(dpdu, dpdv);
+      const float len2 = glm::dot(np, np);
+      if (!(len2 > 0.0f) || !std::isfinite(len2))
+        return resolve(*node.front, si, frame, unperturbed_n, is_back, u_glint, pixel);
+      np /= std::sqrt(len2);
+      if (glm::dot(np, si.ng) * glm::dot(n, si.ng) < 0.0f) np = -np;
+      if (is_back) np = -np;
+      return resolve(*node.front, si, Frame::from_normal_tangent(np, dpdu), frame.n, is_back, u_glint, pixel);
+    }
     case Node::Kind::Glint:
       return resolve_glint(node, si, frame, u_glint, pixel);
   }
@@ -359,6 +381,11 @@ struct BuildContext {
   GlintMapCache* glint_maps;  // nullptr: a glint BSDF is an error
   bool glints;
   std::shared_ptr<const LightExtents> lights = nullptr;  // GlintParams::lights
+  // Mitsuba's mask: allowed for the node built next (the top, or an outermost twosided's
+  // child); the mask found, and its opacity, which becomes Material::cutout.
+  bool mask_allowed = false;
+  const BsdfDesc* mask = nullptr;
+  std::optional<ColorTexture> opacity;
 };
 
 GlintParams glint_param(const BsdfDesc& d, BuildContext& ctx) {
@@ -404,9 +431,23 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     throw Error(scene.source + ": bsdf index " + std::to_string(index) + " out of range");
   const BsdfDesc& d = scene.bsdfs[static_cast<size_t>(index)];
   if (depth > 64) throw Error(where(d) + ": bsdfs nested too deeply");
+  const bool mask_allowed = std::exchange(ctx.mask_allowed, false);
+  const std::string& t = d.type;
+  if (t == "mask") {
+    // The cut-out goes to the intersector (Material::cutout); the material is the nested bsdf.
+    if (!mask_allowed)
+      throw Error(where(d) + ": a mask must be a shape's outermost bsdf or the child of its outermost twosided");
+    if (d.children.size() != 1) throw Error(where(d) + ": mask takes exactly one nested bsdf");
+    ColorTexture opacity = color_param(d, "opacity", glm::vec3(0.5f), textures);
+    if (!opacity.is_texture() && !(glm::all(glm::greaterThanEqual(opacity.value, glm::vec3(0.0f))) &&
+                                   glm::all(glm::lessThanEqual(opacity.value, glm::vec3(1.0f)))))
+      throw Error(where(d) + ": mask: 'opacity' must lie in [0, 1]");
+    ctx.mask = &d;
+    ctx.opacity = std::move(opacity);
+    return build_node(scene, d.children[0], ctx, depth + 1);
+  }
   auto node = std::make_shared<Node>();
   node->type = d.type;
-  const std::string& t = d.type;
   if (t == "diffuse") {
     node->kind = Node::Kind::Diffuse;
     node->reflectance = color_param(d, "reflectance", glm::vec3(0.5f), textures);
@@ -493,8 +534,22 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     node->kind = Node::Kind::TwoSided;
     if (d.children.empty() || d.children.size() > 2)
       throw Error(where(d) + ": twosided takes one or two nested bsdfs");
+    ctx.mask_allowed = mask_allowed && depth == 0;
     node->front = build_node(scene, d.children[0], ctx, depth + 1);
-    node->back = d.children.size() == 2 ? build_node(scene, d.children[1], ctx, depth + 1) : node->front;
+    if (d.children.size() == 2) {
+      const BsdfDesc* front_mask = std::exchange(ctx.mask, nullptr);
+      ctx.mask_allowed = mask_allowed && depth == 0;
+      node->back = build_node(scene, d.children[1], ctx, depth + 1);
+      if ((front_mask == nullptr) != (ctx.mask == nullptr))
+        throw Error(where(d) + ": only one side of the twosided carries a mask (a shape has one cut-out: mask both "
+                               "sides with the same mask, or put the mask around the twosided)");
+      if (front_mask && front_mask != ctx.mask)
+        throw Error(where(d) + ": the two sides of the twosided carry different masks (a shape has one cut-out: "
+                               "give both sides the same mask by <ref>, or put the mask around the twosided)");
+    } else {
+      node->back = node->front;
+    }
+    ctx.mask_allowed = false;
     for (const auto* side : {node->front.get(), node->back.get()})
       if (side->transmits)
         throw Error(where(d) + ": twosided cannot hold the transmitting bsdf '" + side->type +
@@ -507,6 +562,15 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     if (ref->to_uv != glm::mat4(1.0f)) throw Error(where(d) + ": normalmap: a to_uv transform is not supported");
     node->normalmap = load_texture(d, *ref, textures);
     if (d.children.size() != 1) throw Error(where(d) + ": normalmap takes exactly one nested bsdf");
+    node->front = build_node(scene, d.children[0], ctx, depth + 1);
+    node->transmits = node->front->transmits;
+  } else if (t == "bumpmap") {
+    node->kind = Node::Kind::BumpMap;
+    const Properties::Entry* e = d.params.find("texture");
+    if (!e || !std::holds_alternative<TextureRef>(e->value)) throw Error(where(d) + ": bumpmap needs a nested texture");
+    node->height = color_param(d, "texture", glm::vec3(0.0f), textures);
+    node->bump_scale = static_cast<float>(d.params.get_float("scale", 1.0));
+    if (d.children.size() != 1) throw Error(where(d) + ": bumpmap takes exactly one nested bsdf");
     node->front = build_node(scene, d.children[0], ctx, depth + 1);
     node->transmits = node->front->transmits;
   } else if (t == "glint") {
@@ -551,7 +615,8 @@ bool has_delta_node(const Node* node) {
     case Node::Kind::Glint: return !node->glints && !(node->glint.alpha.x > 0.0);
     case Node::Kind::Blend:
     case Node::Kind::TwoSided:
-    case Node::Kind::NormalMap: break;
+    case Node::Kind::NormalMap:
+    case Node::Kind::BumpMap: break;
   }
   return has_delta_node(node->front.get()) || has_delta_node(node->back.get());
 }
@@ -577,8 +642,8 @@ Frame base_frame(const SurfaceInteraction& si, glm::vec2* slope) {
 }  // namespace
 
 // Glint materials (rendered as glints) are not receivers: their light stays with glint NEE.
-Material::Material(std::shared_ptr<const Node> root)
-    : m_root(std::move(root)), m_caster(is_caster_node(m_root.get())),
+Material::Material(std::shared_ptr<const Node> root, std::optional<ColorTexture> cutout)
+    : m_root(std::move(root)), m_cutout(std::move(cutout)), m_caster(!m_cutout && is_caster_node(m_root.get())),
       m_receiver(m_root && !m_caster && !has_delta_node(m_root.get()) && !has_glint_node(m_root.get())) {}
 
 bool Material::is_caster() const { return m_caster; }
@@ -627,15 +692,26 @@ std::shared_ptr<const BitmapTexture> TextureCache::get(const TextureRef& ref) {
   return tex;
 }
 
+namespace {
+
+Material build_root(const SceneDesc& scene, int index, BuildContext& ctx) {
+  ctx.mask_allowed = true;
+  std::shared_ptr<const Node> root = build_node(scene, index, ctx, 0);
+  return Material(std::move(root), std::move(ctx.opacity));
+}
+
+}  // namespace
+
 Material build_material(const SceneDesc& scene, int index, TextureCache& textures) {
   GlintMapCache maps(default_map_cache_dir());  // materials keep the maps they use alive
-  BuildContext ctx{textures, &maps, true};
-  return Material(build_node(scene, index, ctx, 0));
+  BuildContext ctx{textures, &maps, true, nullptr, false, nullptr, std::nullopt};
+  return build_root(scene, index, ctx);
 }
 
 Material build_material(const SceneDesc& scene, int index, MaterialResources& resources) {
-  BuildContext ctx{resources.textures, &resources.glint_maps, resources.glints, resources.light_extents};
-  return Material(build_node(scene, index, ctx, 0));
+  BuildContext ctx{resources.textures, &resources.glint_maps, resources.glints, resources.light_extents, false, nullptr,
+                   std::nullopt};
+  return build_root(scene, index, ctx);
 }
 
 Material default_material() {

@@ -2,11 +2,13 @@
 #include <glint/render/scene.h>
 
 #include <glint/scene_io/gltf_io.h>
+#include <glint/scene_io/obj_materials.h>
 
 #include <algorithm>
 
 #include "core/text.h"
 #include "render/accel.h"
+#include "render/cutout.h"
 
 #include <glint/core/error.h>
 #include <glint/io/image.h>
@@ -128,9 +130,14 @@ glm::vec3 offset_ray_origin(glm::vec3 p, glm::vec3 ng, glm::vec3 towards) {
 }
 
 std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions& options) {
-  if (std::any_of(desc.shapes.begin(), desc.shapes.end(), [](const ShapeDesc& s) { return s.type == ShapeType::Gltf; })) {
+  // Assets whose files carry materials become one mesh shape per material first.
+  const auto expands = [](const ShapeDesc& s) {
+    return s.type == ShapeType::Gltf || (s.type == ShapeType::Obj && s.load_materials && s.bsdf < 0);
+  };
+  if (std::any_of(desc.shapes.begin(), desc.shapes.end(), expands)) {
     SceneDesc expanded = desc;
     expand_gltf_shapes(expanded, gltf_texture_dir(options.map_cache_dir));
+    expand_obj_materials(expanded);
     return load(expanded, options);
   }
   std::unique_ptr<Scene> scene(new Scene());
@@ -177,6 +184,14 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
     sc.m_meshes.push_back(std::move(mesh));
   }
   // The meshes are final now: lights may point into the vector.
+  sc.m_cutouts.resize(sc.m_meshes.size());
+  for (size_t i = 0; i < sc.m_meshes.size(); ++i)
+    if (const ColorTexture* opacity = sc.m_materials[sc.m_mesh_material[i]].cutout()) {
+      if (desc.shapes[i].emitter)
+        throw Error(where(desc.shapes[i].file, desc.shapes[i].line) +
+                    "an area emitter on a shape with a mask is not supported (light sampling would not see the holes)");
+      sc.m_cutouts[i] = std::make_unique<const Cutout>(*opacity, sc.m_meshes[i]);
+    }
   for (size_t i = 0; i < desc.shapes.size(); ++i) {
     const ShapeDesc& s = desc.shapes[i];
     if (!s.emitter) continue;
@@ -200,7 +215,9 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
   }
 
   *resources.light_extents = LightExtents::of(sc.m_lights);
-  sc.m_accel = std::make_unique<const Accel>(sc.m_meshes);
+  std::vector<const Cutout*> cutouts;
+  for (const auto& c : sc.m_cutouts) cutouts.push_back(c.get());
+  sc.m_accel = std::make_unique<const Accel>(sc.m_meshes, AccelOptions{}, cutouts);
   const Accel::Bounds b = sc.m_accel->bounds();
   if (!b.empty()) {
     sc.m_sphere.centre = 0.5f * (b.lower + b.upper);

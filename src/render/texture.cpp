@@ -4,6 +4,8 @@
 #include <glint/io/image.h>
 #include <glint/render/texture.h>
 
+#include <glint/core/srgb.h>
+
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -11,12 +13,6 @@
 namespace glint {
 
 namespace {
-
-// The exact sRGB EOTF (IEC 61966-2-1): encoded value in [0,1] to linear.
-float srgb_to_linear(float c) {
-  if (c <= 0.04045f) return c / 12.92f;
-  return static_cast<float>(std::pow((static_cast<double>(c) + 0.055) / 1.055, 2.4));
-}
 
 // Wraps an integer texel coordinate into [0, n) (Mitsuba 3's FilterBoundaryCondition:
 // mirror repeats with period 2n, reflecting the second copy).
@@ -71,7 +67,7 @@ BitmapTexture::BitmapTexture(const TextureRef& ref) {
         if (!std::isfinite(v))
           throw Error("texture '" + ref.filename + "': non-finite value at texel (" +
                       std::to_string(x) + ", " + std::to_string(y) + ")");
-        c[k] = decode ? srgb_to_linear(v) : v;
+        c[k] = decode ? static_cast<float>(srgb_to_linear(v)) : v;
       }
       m_texels[static_cast<size_t>(y) * static_cast<size_t>(m_width) + static_cast<size_t>(x)] = c;
       sum += glm::dvec3(c);
@@ -101,6 +97,22 @@ glm::vec3 BitmapTexture::eval(glm::vec2 uv) const {
   const glm::vec3 a = texel(ix, iy), b = texel(ix + 1, iy);
   const glm::vec3 c = texel(ix, iy + 1), d = texel(ix + 1, iy + 1);
   return (a * (1.0f - fx) + b * fx) * (1.0f - fy) + (c * (1.0f - fx) + d * fx) * fy;
+}
+
+glm::vec2 BitmapTexture::luminance_gradient(glm::vec2 uv) const {
+  if (m_nearest) return glm::vec2(0.0f);
+  const float fw = static_cast<float>(m_width), fh = static_cast<float>(m_height);
+  const float x = safe_coord(uv.x * fw - 0.5f), y = safe_coord(uv.y * fh - 0.5f);
+  const float x0 = std::floor(x), y0 = std::floor(y);
+  const float fx = x - x0, fy = y - y0;
+  const int ix = static_cast<int>(x0), iy = static_cast<int>(y0);
+  const auto lum = [&](int tx, int ty) {
+    const glm::vec3 c = texel(tx, ty);
+    return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+  };
+  const float a = lum(ix, iy), b = lum(ix + 1, iy), c = lum(ix, iy + 1), d = lum(ix + 1, iy + 1);
+  // The derivatives of (a (1 − fx) + b fx)(1 − fy) + (c (1 − fx) + d fx) fy, times texels per uv.
+  return glm::vec2(((b - a) * (1.0f - fy) + (d - c) * fy) * fw, ((c - a) * (1.0f - fx) + (d - b) * fx) * fh);
 }
 
 }  // namespace glint

@@ -1,6 +1,8 @@
 // glTF 2.0 assets through Assimp (gltf_io.h).
 #include <glint/scene_io/gltf_io.h>
 
+#include "scene_io/bsdf_builder.h"
+
 #include <glint/core/error.h>
 #include <glint/core/memory_limit.h>
 #include <glint/scene_io/mesh_io.h>
@@ -124,17 +126,6 @@ void collect(const aiScene& scene, const aiNode& node, const glm::mat4& parent, 
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c)
     if (node.mChildren[c]) collect(scene, *node.mChildren[c], world, path, asset);
-}
-
-int add_bsdf(SceneDesc& desc, const std::string& type, std::vector<std::pair<std::string, PropertyValue>> params,
-             std::vector<int> children, const std::string& file) {
-  BsdfDesc b;
-  b.type = type;
-  b.file = file;
-  for (auto& [name, value] : params) b.params.set(name, std::move(value), file, 0);
-  b.children = std::move(children);
-  desc.bsdfs.push_back(std::move(b));
-  return int(desc.bsdfs.size()) - 1;
 }
 
 // The BSDFs of one glTF material; returns the index of the outermost.

@@ -3,6 +3,8 @@
 
 #include "scene_io/plugin_schema.h"
 
+#include <glint/core/srgb.h>
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -84,10 +86,9 @@ void srgb_to_rgb(Node n, const LegacyUpgradeHooks& h) {
     if (c.size() == 1) c = {c[0], c[0], c[0]};
     if (c.size() != 3) h.fail(n, "bad <srgb> value '" + value + "' (expected #rrggbb or 1 or 3 numbers)");
   }
-  // The sRGB transfer curve inverted (IEC 61966-2-1).
   std::string rgb;
   for (double v : c) {
-    const double lin = v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    const double lin = srgb_to_linear(v);
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.9g", lin);
     rgb += (rgb.empty() ? "" : ", ") + std::string(buf);
@@ -191,6 +192,39 @@ void upgrade_distribution(Node b, const LegacyUpgradeHooks& h) {
   if (d) b.remove_child(d);
 }
 
+// Mitsuba 0.6's bumpmap scales its height by nesting the texture in a `scale` texture;
+// Mitsuba 3's takes a `scale` parameter: the scale textures are folded into it.
+void upgrade_bumpmap(Node b, const LegacyUpgradeHooks& h) {
+  double scale = 1.0;
+  for (;;) {
+    Node t = b.child("texture");
+    if (!t || type_of(t) != "scale") break;
+    Node s = param(t, "scale"), inner = t.child("texture");
+    if (!inner) inner = t.child("ref");
+    if (!inner) h.fail(t, "a scale texture without a nested texture");
+    if (s) {
+      if (std::string_view(s.name()) != "float")
+        h.fail(s, "only a float 'scale' of a bump map's scale texture is supported");
+      char* end = nullptr;
+      const double v = std::strtod(s.attribute("value").value(), &end);
+      if (!end || *end != '\0' || !std::isfinite(v))
+        h.fail(s, "bad value '" + std::string(s.attribute("value").value()) + "' for scale");
+      scale *= v;
+    }
+    h.note(t, "the scale texture of a bumpmap became its 'scale' parameter");
+    b.insert_move_before(inner, t);
+    b.remove_child(t);
+  }
+  if (scale != 1.0) {
+    if (param(b, "scale")) h.fail(param(b, "scale"), "both a scale texture and a 'scale' parameter");
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", scale);
+    Node f = b.append_child("float");
+    f.append_attribute("name") = "scale";
+    f.append_attribute("value") = buf;
+  }
+}
+
 void upgrade_bsdf(Node b, const LegacyUpgradeHooks& h) {
   const std::string t = type_of(b);
   if (t == "diffuse")
@@ -251,6 +285,17 @@ void upgrade_texture(Node t, const LegacyUpgradeHooks& h) {
     const std::string_view ft = f.attribute("value").value();
     if (ft == "ewa" || ft == "trilinear") f.attribute("value").set_value("bilinear");
   }
+  // gamma 1 is Mitsuba 0.6's way to read a file's values as they are (bump and data maps).
+  if (Node g = param(t, "gamma")) {
+    const std::string_view gamma = g.attribute("value").value();
+    if ((gamma == "1" || gamma == "1.0") && !param(t, "raw")) {
+      Node r = t.append_child("boolean");
+      r.append_attribute("name") = "raw";
+      r.append_attribute("value") = "true";
+      t.remove_child(g);
+      h.note(t, "gamma 1 became raw true");
+    }
+  }
   drop(t, {"gamma", "max_anisotropy", "cache", "channel"}, "glint reads the file's own encoding", h);
 }
 
@@ -261,6 +306,12 @@ void upgrade_shape(Node s, const LegacyUpgradeHooks& h) {
   // Mitsuba gives a mesh without normals smooth vertex normals unless faceNormals is set;
   // glint's own default is flat shading (scene-format.md), so a 0.6 mesh says it.
   const std::string t = type_of(s);
+  // Mitsuba 0.6 reads an OBJ's .mtl materials unless told not to (loadMaterials).
+  if (t == "obj" && !param(s, "load_materials")) {
+    Node b = s.prepend_child("boolean");
+    b.append_attribute("name") = "load_materials";
+    b.append_attribute("value") = "true";
+  }
   Node face = param(s, "face_normals");
   if ((t == "obj" || t == "ply" || t == "serialized") && !param(s, "smooth_normals") &&
       !(face && std::string_view(face.attribute("value").value()) == "true")) {
@@ -277,6 +328,8 @@ bool is_legacy_version(const std::string& version) {
 }
 
 void upgrade_legacy_scene(Node root, const LegacyUpgradeHooks& h) {
+  // First, as it removes elements: the bump maps' scale textures.
+  for (pugi::xpath_node x : root.select_nodes("descendant::bsdf[@type='bumpmap']")) upgrade_bumpmap(x.node(), h);
   std::vector<Node> all;
   for (pugi::xpath_node x : root.select_nodes("descendant::*")) all.push_back(x.node());
   for (Node n : all) {

@@ -10,6 +10,8 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/ObjMaterial.h>
+#include <assimp/material.h>
 
 #include <algorithm>
 #include <cctype>
@@ -64,20 +66,23 @@ void check_faces(const aiScene& scene, const std::string& what) {
   }
 }
 
-// Appends Assimp's meshes to `mesh`; the caller validates the result.
-void merge_meshes(const aiScene& scene, const std::string& what, bool flip_v, TriangleMesh& mesh) {
+// Appends Assimp's meshes (those of material `material`, or all for −1) to `mesh`; the
+// caller validates the result.
+void merge_meshes(const aiScene& scene, const std::string& what, bool flip_v, TriangleMesh& mesh,
+                  int material = -1) {
+  const auto wanted = [&](const aiMesh* am) { return material < 0 || am->mMaterialIndex == unsigned(material); };
   bool all_normals = true, all_uvs = true;
   size_t triangles = 0;
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh* am = scene.mMeshes[m];
-    if (!am || !am->HasPositions() || !am->HasFaces()) continue;
+    if (!am || !am->HasPositions() || !am->HasFaces() || !wanted(am)) continue;
     for (unsigned f = 0; f < am->mNumFaces; ++f) triangles += am->mFaces[f].mNumIndices == 3;
   }
   mesh.indices.reserve(3 * triangles);
 
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh* am = scene.mMeshes[m];
-    if (!am || !am->HasPositions()) continue;
+    if (!am || !am->HasPositions() || !wanted(am)) continue;
     const size_t base = mesh.positions.size();
     if (base + am->mNumVertices > std::numeric_limits<uint32_t>::max())
       throw Error(what + ": more than 2^32 - 1 vertices");
@@ -211,9 +216,14 @@ void transform_mesh(TriangleMesh& mesh, const glm::mat4& to_world, bool flip_nor
   transform_impl(mesh, to_world, flip_normals, mesh.name);
 }
 
-TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world, bool flip_normals,
-                       std::optional<bool> flip_tex_coords) {
-  const std::string what = "cannot load mesh " + quoted(path);
+namespace {
+
+// Reads `path` (OBJ or PLY) through Assimp, checked and triangulated, and passes the scene
+// to `use`; *flip_v receives whether v is to be flipped (flip_tex_coords, else the format's
+// default). Errors name the file ("<what>: ...").
+template <class F>
+void read_with_assimp(const std::string& path, const std::string& what, std::optional<bool> flip_tex_coords,
+                      F use) {
   std::error_code ec;
   if (!fs::exists(path, ec)) {
     const fs::path abs = fs::absolute(path, ec);
@@ -224,9 +234,6 @@ TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world, bool 
   if (ext != ".obj" && ext != ".ply")
     throw Error(what + ": unsupported format " + quoted(ext) + " (expected .obj or .ply)");
   const bool flip_v = flip_tex_coords.value_or(ext == ".obj");
-
-  TriangleMesh mesh;
-  mesh.name = path;
   if (ext == ".ply") check_ply_structure(path, what);
   ensure_memory_fits(double(fs::file_size(path, ec)) * kAssimpPeakBytesPerFileByte, what + ": reading it");
   try {
@@ -246,7 +253,7 @@ TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world, bool 
     scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
     if (!scene) throw assimp_error();
     // OBJ and PLY scenes have identity node transforms, so mMeshes is used directly.
-    merge_meshes(*scene, what, flip_v, mesh);
+    use(*scene, flip_v);
   } catch (const Error&) {
     throw;
   } catch (const std::bad_alloc&) {
@@ -254,11 +261,72 @@ TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world, bool 
   } catch (const std::exception& e) {
     throw Error(what + ": " + e.what());
   }
+}
 
+glm::vec3 material_color(const aiMaterial& m, const char* key, unsigned type, unsigned index, glm::vec3 def) {
+  aiColor3D c;
+  return m.Get(key, type, index, c) == AI_SUCCESS ? glm::vec3(c.r, c.g, c.b) : def;
+}
+
+std::string material_texture(const aiMaterial& m, aiTextureType type) {
+  aiString file;
+  return m.GetTextureCount(type) > 0 && m.GetTexture(type, 0, &file) == AI_SUCCESS ? std::string(file.C_Str()) : "";
+}
+
+MeshMaterial read_mesh_material(const aiMaterial& m) {
+  MeshMaterial out;
+  aiString name;
+  if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
+  out.kd = material_color(m, AI_MATKEY_COLOR_DIFFUSE, glm::vec3(0.0f));
+  out.ks = material_color(m, AI_MATKEY_COLOR_SPECULAR, glm::vec3(0.0f));
+  float f = 0.0f;
+  if (m.Get(AI_MATKEY_SHININESS, f) == AI_SUCCESS) out.ns = f;
+  if (m.Get(AI_MATKEY_OPACITY, f) == AI_SUCCESS) out.d = f;
+  int illum = 0;
+  if (m.Get(AI_MATKEY_OBJ_ILLUM, illum) == AI_SUCCESS) out.illum = illum;
+  out.map_kd = material_texture(m, aiTextureType_DIFFUSE);
+  out.map_ks = material_texture(m, aiTextureType_SPECULAR);
+  out.map_d = material_texture(m, aiTextureType_OPACITY);
+  out.bump = material_texture(m, aiTextureType_HEIGHT);
+  return out;
+}
+
+void finish_mesh(TriangleMesh& mesh, const glm::mat4& to_world, bool flip_normals, const std::string& what) {
   validate_mesh(mesh, what);
   transform_impl(mesh, to_world, flip_normals, what);
   validate_mesh(mesh, what);  // a huge to_world can overflow to Inf
+}
+
+}  // namespace
+
+TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world, bool flip_normals,
+                       std::optional<bool> flip_tex_coords) {
+  const std::string what = "cannot load mesh " + quoted(path);
+  TriangleMesh mesh;
+  mesh.name = path;
+  read_with_assimp(path, what, flip_tex_coords,
+                   [&](const aiScene& scene, bool flip_v) { merge_meshes(scene, what, flip_v, mesh); });
+  finish_mesh(mesh, to_world, flip_normals, what);
   return mesh;
+}
+
+std::vector<MeshGroup> load_mesh_groups(const std::string& path, const glm::mat4& to_world, bool flip_normals,
+                                        std::optional<bool> flip_tex_coords) {
+  const std::string what = "cannot load mesh " + quoted(path);
+  std::vector<MeshGroup> groups;
+  read_with_assimp(path, what, flip_tex_coords, [&](const aiScene& scene, bool flip_v) {
+    for (unsigned m = 0; m < std::max(scene.mNumMaterials, 1u); ++m) {
+      MeshGroup g;
+      g.mesh.name = path;
+      merge_meshes(scene, what, flip_v, g.mesh, int(m));
+      if (g.mesh.triangle_count() == 0) continue;
+      if (m < scene.mNumMaterials && scene.mMaterials[m]) g.material = read_mesh_material(*scene.mMaterials[m]);
+      groups.push_back(std::move(g));
+    }
+  });
+  if (groups.empty()) throw Error(what + ": no triangles");
+  for (MeshGroup& g : groups) finish_mesh(g.mesh, to_world, flip_normals, what + " (material '" + g.material.name + "')");
+  return groups;
 }
 
 }  // namespace glint

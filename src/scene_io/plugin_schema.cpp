@@ -48,7 +48,7 @@ const std::vector<PluginSpec>& plugin_table() {
         {"snee_indirect", K::Float, R::Positive}, {"snee_env_fraction", K::Float, R::NonNegative}}},
       {"shape", "obj",
        {{"filename", K::Path, R::Any, true}, {"to_world", K::Transform}, {"flip_normals", K::Bool}, {"caustics", K::Bool},
-        {"face_normals", K::Bool}, {"smooth_normals", K::Bool}}},
+        {"face_normals", K::Bool}, {"smooth_normals", K::Bool}, {"load_materials", K::Bool}}},
       {"shape", "ply",
        {{"filename", K::Path, R::Any, true}, {"to_world", K::Transform}, {"flip_normals", K::Bool}, {"caustics", K::Bool},
         {"face_normals", K::Bool}, {"smooth_normals", K::Bool}}},
@@ -106,7 +106,17 @@ const std::vector<PluginSpec>& plugin_table() {
         {"specular_reflectance", K::ColorOrTexture}, {"specular_transmittance", K::ColorOrTexture}}},
       {"bsdf", "blendbsdf", {{"weight", K::ColorOrTexture}}},
       {"bsdf", "twosided", {}},
+      {"bsdf", "mask", {{"opacity", K::ColorOrTexture}}},
+      // Mitsuba 3's principled: the subset of principled.h; textures for base_color only.
+      {"bsdf", "principled",
+       {{"base_color", K::ColorOrTexture}, {"roughness", K::Float}, {"anisotropic", K::Float}, {"metallic", K::Float},
+        {"spec_trans", K::Float}, {"eta", K::Float, R::Positive}, {"specular", K::Float}, {"spec_tint", K::Float},
+        {"sheen", K::Float}, {"sheen_tint", K::Float}, {"flatness", K::Float}, {"clearcoat", K::Float},
+        {"clearcoat_gloss", K::Float}, {"main_specular_sampling_rate", K::Float},
+        {"clearcoat_sampling_rate", K::Float}, {"diffuse_reflectance_sampling_rate", K::Float}}},
       {"bsdf", "normalmap", {{"normalmap", K::Texture, R::Any, true}}},
+      // Mitsuba 3 names bumpmap's texture freely: any nested <texture> is its "texture".
+      {"bsdf", "bumpmap", {{"texture", K::Texture, R::Any, true}, {"scale", K::Float}}},
       // The glint material (material.cpp, glint_bsdf.h; docs/scene-format.md).
       {"bsdf", "glint",
        {{"normalmap", K::MapSpec, R::Any, true}, {"tiling", K::Float, R::Positive},

@@ -7,6 +7,7 @@
 #include "core/text.h"
 #include "scene_io/legacy_upgrade.h"
 #include "scene_io/plugin_schema.h"
+#include "scene_io/principled.h"
 #include "scene_io/scene_parser_internal.h"
 
 #include <pugixml.hpp>
@@ -290,7 +291,8 @@ class Parser {
         check_attrs(src, c, {"id", "name"});
         const std::string id = attr(src, c, "id", true);
         if (auto t = m_textures.find(id); t != m_textures.end()) {
-          add_param(src, c, p, attr(src, c, "name", true), t->second);
+          add_param(src, c, p, category == "bsdf" && p.type == "bumpmap" ? "texture" : attr(src, c, "name", true),
+                    t->second);
         } else if (auto b = m_bsdf_ids.find(id); b != m_bsdf_ids.end()) {
           if (!allowed_child("bsdf")) fail(src, c, "a bsdf cannot be referenced inside " + p.label());
           p.nested.emplace_back(c, b->second);
@@ -298,8 +300,9 @@ class Parser {
           fail(src, c, "unknown id '" + id + "' in <ref> (bsdfs and textures must be defined before use)");
         }
       } else if (tag == "texture" && category != "texture") {
-        if (!has_attr(c, "name")) fail(src, c, "a nested <texture> needs a 'name'");
-        const std::string name = attr(src, c, "name", true);
+        const bool bump = category == "bsdf" && p.type == "bumpmap";  // Mitsuba 3: any name, or none
+        if (!bump && !has_attr(c, "name")) fail(src, c, "a nested <texture> needs a 'name'");
+        const std::string name = bump ? "texture" : attr(src, c, "name", true);
         add_param(src, c, p, name, texture(src, c));
       } else if (allowed_child(tag)) {
         if (tag == "bsdf")
@@ -731,7 +734,10 @@ class Parser {
     b.file = src.name;
     b.line = line(src, node);
     for (auto& [c, index] : p.nested) b.children.push_back(index >= 0 ? index : bsdf(src, c));
-    const size_t want_min = p.type == "blendbsdf" ? 2 : p.type == "twosided" || p.type == "normalmap" ? 1 : 0;
+    const size_t want_min = p.type == "blendbsdf" ? 2 : p.type == "twosided" || p.type == "normalmap" || p.type == "mask" ||
+                                                                 p.type == "bumpmap"
+                                 ? 1
+                                 : 0;
     const size_t want_max = p.type == "twosided" ? 2 : want_min;
     if (b.children.size() < want_min || b.children.size() > want_max)
       fail(src, node, p.label() + " takes " +
@@ -750,8 +756,9 @@ class Parser {
         e && std::get<std::string>(e->value) == "beckmann")
       throw Error(file_line(e->file, e->line) + ": distribution 'beckmann' of " + p.label() +
                   " is not supported: glint implements GGX only (give 'ggx', the same alpha)");
-    if (p.type == "blendbsdf")
-      if (const Properties::Entry* e = p.props.find("weight"); e && std::holds_alternative<Rgb>(e->value)) {
+    if (p.type == "blendbsdf" || p.type == "mask")
+      if (const Properties::Entry* e = p.props.find(p.type == "mask" ? "opacity" : "weight");
+          e && std::holds_alternative<Rgb>(e->value)) {
         const glm::vec3 w = std::get<Rgb>(e->value).value;
         if (!(glm::all(glm::greaterThanEqual(w, glm::vec3(0.0f))) && glm::all(glm::lessThanEqual(w, glm::vec3(1.0f)))))
         {
@@ -759,7 +766,7 @@ class Parser {
           os << file_line(e->file, e->line) << ": bad value " << (w.x == w.y && w.y == w.z ? "" : "rgb ")
              << w.x;
           if (!(w.x == w.y && w.y == w.z)) os << ", " << w.y << ", " << w.z;
-          os << " for 'weight' of " << p.label() << " (must be in [0, 1])";
+          os << " for '" << (p.type == "mask" ? "opacity" : "weight") << "' of " << p.label() << " (must be in [0, 1])";
           throw Error(os.str());
         }
       }
@@ -854,6 +861,7 @@ class Parser {
     s.face_normals = p.props.get_bool("face_normals", false);
     s.caustics = p.props.get_bool("caustics", true);
     s.smooth_normals = p.props.get_bool("smooth_normals", false);
+    s.load_materials = p.props.get_bool("load_materials", false);
     if (s.face_normals && s.smooth_normals)
       fail(src, node, p.label() + ": give either 'face_normals' or 'smooth_normals'");
     s.centre = p.props.get_vec3("center", glm::vec3(0.0f));
@@ -928,6 +936,7 @@ SceneDesc parse_scene_file(const std::string& path, const std::map<std::string, 
   parser.include_stack().push_back(ec ? p.string() : canon.string());
   parser.parse_file(p, path, nullptr, {});
   parser.scene().source = path;
+  scene_detail::lower_principled(parser.scene());
   return std::move(parser.scene());
 }
 
@@ -936,6 +945,7 @@ SceneDesc parse_scene_string(const std::string& xml, const std::string& base_dir
   Parser parser(defines);
   parser.parse_buffer(xml, fs::absolute(fs::path(base_dir)), name);
   parser.scene().source = name;
+  scene_detail::lower_principled(parser.scene());
   return std::move(parser.scene());
 }
 

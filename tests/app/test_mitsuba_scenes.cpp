@@ -70,5 +70,22 @@ TEST(MitsubaScenes, SerializedSceneMatchesMitsuba06) {
   expect_matches_mitsuba("serialized.xml", "serialized-mitsuba06-4096spp.exr", 256, 0.01, 2e-3);
 }
 
+// Masks: a checkerboard cut-out between an area light and the floor, a pane of opacity 0.4.
+// glint's light through the holes comes from light sampling too, Mitsuba's from BSDF
+// sampling alone: the same image, with far less noise in glint's.
+TEST(MitsubaScenes, MaskSceneMatchesMitsuba06) {
+  expect_matches_mitsuba("mask.xml", "mask-mitsuba06-65536spp.exr", 256, 0.01, 2e-3);
+}
+
+// Bump maps through Mitsuba 0.6's scale textures and a gamma-1 bitmap, on diffuse and rough gold.
+TEST(MitsubaScenes, BumpmapSceneMatchesMitsuba06) {
+  expect_matches_mitsuba("bumpmap.xml", "bumpmap-mitsuba06-16384spp.exr", 256, 0.01, 2e-3);
+}
+
+// An OBJ's .mtl materials, read as Mitsuba 0.6 reads them by default.
+TEST(MitsubaScenes, ObjMaterialsSceneMatchesMitsuba06) {
+  expect_matches_mitsuba("obj-materials.xml", "obj-materials-mitsuba06-65536spp.exr", 256, 0.01, 3e-3);
+}
+
 }  // namespace
 }  // namespace glint

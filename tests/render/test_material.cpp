@@ -432,6 +432,120 @@ TEST(Material, ReciprocityNormalMappedRoughConductor) {
   EXPECT_GT(nonzero, 400);
 }
 
+// A 2×1 grey height texture (0, 1), clamped: between the texel centres, u ∈ [0.25, 0.75],
+// H = 2 (u − 0.25), so dH/du = 2 and dH/dv = 0.
+std::string ramp_height_exr(const std::string& dir) {
+  Image img;
+  img.width = 2;
+  img.height = 1;
+  img.channels = 3;
+  img.pixels = {0.0f, 0.0f, 0.0f, 1.0f, 1.0f, 1.0f};
+  write_exr(dir + "/ramp.exr", img);
+  return "ramp.exr";
+}
+std::string bumpmap_xml(const std::string& file, float scale, const std::string& inner,
+                        const std::string& wrap = "clamp") {
+  return "<bsdf type=\"bumpmap\">\n<texture type=\"bitmap\">\n<string name=\"filename\" value=\"" + file +
+         "\"/>\n<boolean name=\"raw\" value=\"true\"/><string name=\"wrap_mode\" value=\"" + wrap +
+         "\"/>\n</texture>\n<float name=\"scale\" value=\"" + std::to_string(scale) + "\"/>\n" + inner + "</bsdf>\n";
+}
+
+// h = 0.1 H: dp/du = (2, 0, 0) → (2, 0, 0.2), dp/dv = (0, 3, 0); n' ∝ (−0.6, 0, 6).
+TEST(Material, BumpMapTiltsTheFrameByTheHeightsGradient) {
+  const std::string dir = test::scratch_dir("material");
+  const Material m = build_last(bumpmap_xml(ramp_height_exr(dir), 0.1f, "<bsdf type=\"diffuse\"/>"), dir);
+  SurfaceInteraction si = hit(kUp, {0.5f, 0.5f});
+  si.dpdu = glm::vec3(2.0f, 0.0f, 0.0f);
+  si.dpdv = glm::vec3(0.0f, 3.0f, 0.0f);
+  const ShadingBsdf b = m.at(si);
+  const glm::vec3 expected = glm::normalize(glm::vec3(-0.6f, 0.0f, 6.0f));
+  expect_vec(b.frame.n, expected, 1e-5f);
+  expect_vec(b.frame.s, glm::normalize(glm::vec3(2.0f, 0.0f, 0.2f)), 1e-5f);  // along dp/du', as Mitsuba
+  expect_vec(glm::cross(b.frame.s, b.frame.t), b.frame.n, 1e-5f);
+  expect_vec(b.unperturbed_n, kUp);
+  // The slope doubles with the scale, and flips with its sign.
+  const Material m2 = build_last(bumpmap_xml(ramp_height_exr(dir), -0.2f, "<bsdf type=\"diffuse\"/>"), dir);
+  expect_vec(m2.at(si).frame.n, glm::normalize(glm::vec3(1.2f, 0.0f, 6.0f)), 1e-5f);
+  // A flat region (past the last texel centre, clamped) leaves the frame as it is.
+  SurfaceInteraction flat = si;
+  flat.uv = {0.9f, 0.5f};
+  expect_vec(m.at(flat).frame.n, kUp, 1e-6f);
+  // twosided(bumpmap(diffuse)): the back sees the same bumps, n' → −n'.
+  const Material t =
+      build_last("<bsdf type=\"twosided\">" + bumpmap_xml(ramp_height_exr(dir), 0.1f, "<bsdf type=\"diffuse\"/>") + "</bsdf>\n", dir);
+  SurfaceInteraction back = si;
+  back.wo = -kUp;
+  const ShadingBsdf bb = t.at(back);
+  expect_vec(bb.frame.n, -expected, 1e-5f);
+  expect_vec(glm::cross(bb.frame.s, bb.frame.t), bb.frame.n, 1e-5f);
+  expect_vec(bb.eval(-kUp, -kUp), glm::vec3(0.5f * kInvPiF), 1e-6f);
+}
+
+// A 4×4 height noise under repeat: reciprocity of the bumped rough conductor, and a white
+// diffuse whose sampled weights are 1 or 0 (cut below the unperturbed surface).
+std::string noise_height_exr(const std::string& dir) {
+  Image img;
+  img.width = img.height = 4;
+  img.channels = 1;
+  img.pixels = {0.1f, 0.7f, 0.3f, 0.9f, 0.5f, 0.2f, 0.8f, 0.4f, 0.6f, 0.0f, 1.0f, 0.3f, 0.2f, 0.9f, 0.4f, 0.7f};
+  write_exr(dir + "/noise.exr", img);
+  return "noise.exr";
+}
+
+TEST(Material, BumpMapReciprocityAndFurnace) {
+  const std::string dir = test::scratch_dir("material");
+  const std::string file = noise_height_exr(dir);
+  const Material m = build_last(bumpmap_xml(file, 0.05f, "<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.2\"/>"
+                                                          "<float name=\"alpha_v\" value=\"0.4\"/><string name=\"material\" value=\"Au\"/></bsdf>",
+                                            "repeat"),
+                                dir);
+  Rng rng(5);
+  auto sphere = [&] { return test::dir_from(1.0 - 2.0 * rng.next_double(), 2.0 * kPi * rng.next_double()); };
+  int nonzero = 0, tilted = 0;
+  for (int i = 0; i < 4000; ++i) {
+    SurfaceInteraction si = hit(kUp, {rng.next_float(), rng.next_float()});
+    si.ns = glm::normalize(glm::vec3(0.1f, -0.2f, 0.9f));
+    si.dpdu = glm::vec3(0.9f, 0.2f, 0.1f);
+    si.dpdv = glm::vec3(-0.1f, 1.1f, 0.2f);
+    const glm::vec3 a = sphere(), b = sphere();
+    si.wo = a;
+    const ShadingBsdf sa = m.at(si);
+    si.wo = b;
+    const ShadingBsdf sb = m.at(si);
+    const glm::vec3 fab = sa.eval(a, b), fba = sb.eval(b, a);
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(fab[c], fba[c], 1e-4f * std::max(1.0f, fab[c])) << i;
+    nonzero += fab.x > 0.0f;
+    tilted += glm::dot(sa.frame.n, si.ns) < 0.999f;
+  }
+  EXPECT_GT(nonzero, 400);
+  EXPECT_GT(tilted, 3000);
+
+  const Material d =
+      build_last(bumpmap_xml(file, 0.05f, "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"1\"/></bsdf>", "repeat"), dir);
+  for (glm::vec3 wo : {kUp, glm::normalize(glm::vec3(0.5f, 0.2f, 0.8f))}) {
+    std::vector<double> w;
+    const Albedo a = albedo(d.at(hit(wo, {0.31f, 0.62f})), glm::normalize(wo), 100000, 9, &w);
+    EXPECT_LE(a.mean, 1.0 + 3.0 * a.sigma);
+    EXPECT_GT(a.mean, 0.8);
+    for (double x : w) {
+      if (x != 0.0) {
+        ASSERT_NEAR(x, 1.0, 1e-4);
+      }
+    }
+  }
+}
+
+TEST(Material, BumpMapTextureNamesAndErrors) {
+  const std::string dir = test::scratch_dir("material");
+  const std::string file = ramp_height_exr(dir);
+  // Mitsuba 3 names the texture freely; a <ref> to a texture works as well.
+  const std::string named = "<bsdf type=\"bumpmap\"><texture type=\"bitmap\" name=\"arbitrary\"><string name=\"filename\" value=\"" +
+                            file + "\"/></texture><bsdf type=\"diffuse\"/></bsdf>\n";
+  EXPECT_NO_THROW(build_last(named, dir));
+  EXPECT_CONTAINS(build_error("<bsdf type=\"bumpmap\"><bsdf type=\"diffuse\"/></bsdf>\n", dir), "needs the parameter 'texture'");
+  EXPECT_CONTAINS(build_error("<bsdf type=\"bumpmap\"><texture type=\"checkerboard\"/></bsdf>\n", dir), "exactly one nested bsdf");
+}
+
 // ---- casters ---------------------------------------------------------------------------------
 
 TEST(Material, CasterAndReceiverKinds) {
@@ -738,10 +852,11 @@ TEST(Material, PlasticParametersAndTextures) {
 }
 
 TEST(Material, RoughPlasticTablesAndSmoothLimit) {
-  const ShadingBsdf b = build_last("<bsdf type=\"roughplastic\"><float name=\"alpha\" value=\"0.25\"/>"
-                                   "<float name=\"int_ior\" value=\"1.6\"/><float name=\"ext_ior\" value=\"1\"/>"
-                                   "<rgb name=\"diffuse_reflectance\" value=\"0.1, 0.2, 0.3\"/></bsdf>\n")
-                            .at(hit(kUp));
+  // The material owns the tables its hits' lobes point to: it outlives them.
+  const Material m = build_last("<bsdf type=\"roughplastic\"><float name=\"alpha\" value=\"0.25\"/>"
+                                "<float name=\"int_ior\" value=\"1.6\"/><float name=\"ext_ior\" value=\"1\"/>"
+                                "<rgb name=\"diffuse_reflectance\" value=\"0.1, 0.2, 0.3\"/></bsdf>\n");
+  const ShadingBsdf b = m.at(hit(kUp));
   const auto* r = std::get_if<RoughPlastic>(&b.bsdf);
   ASSERT_TRUE(r && r->tables);
   EXPECT_FLOAT_EQ(r->alpha, 0.25f);

@@ -179,6 +179,42 @@ TEST(Texture, GreyExpansionAndAlphaDropped) {
   expect_vec(BitmapTexture(ref_of(dir + "/g.png")).eval({0.5f, 0.5f}), glm::vec3(srgb_eotf(153.0 / 255.0)));
 }
 
+float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+// The bilinear interpolant is smooth inside each cell of four texel centres: there the
+// gradient is its central difference (double-width steps stay inside the cell).
+TEST(Texture, LuminanceGradientIsTheBilinearInterpolantsDerivative) {
+  const std::string dir = test::scratch_dir("texture");
+  write_exr(dir + "/r.exr", ramp(5, 4));
+  for (const char* wrap : {"repeat", "mirror", "clamp"}) {
+    const BitmapTexture tex(ref_of(dir + "/r.exr", "bilinear", wrap));
+    for (int k = 0; k < 60; ++k) {
+      // Cell (cx, cy) spans texel centres cx + 0.5 .. cx + 1.5 (in texels), some past the edges.
+      const float cx = float(k % 7) - 1.0f, cy = float(k / 7 % 6) - 1.0f;
+      const float fx = 0.2f + 0.6f * float((k * 37) % 11) / 10.0f, fy = 0.2f + 0.6f * float((k * 53) % 13) / 12.0f;
+      const glm::vec2 uv((cx + 0.5f + fx) / 5.0f, (cy + 0.5f + fy) / 4.0f);
+      const float h = 1e-3f;
+      const glm::vec2 fd((luminance(tex.eval(uv + glm::vec2(h, 0))) - luminance(tex.eval(uv - glm::vec2(h, 0)))) / (2 * h),
+                         (luminance(tex.eval(uv + glm::vec2(0, h))) - luminance(tex.eval(uv - glm::vec2(0, h)))) / (2 * h));
+      expect_vec(tex.luminance_gradient(uv), fd, 2e-2f);
+    }
+  }
+  EXPECT_EQ(BitmapTexture(ref_of(dir + "/r.exr", "nearest")).luminance_gradient({0.3f, 0.3f}), glm::vec2(0.0f));
+  // Through to_uv, by the chain rule: the gradient of eval(uv) itself.
+  ColorTexture c;
+  c.bitmap = std::make_shared<const BitmapTexture>(ref_of(dir + "/r.exr"));
+  c.has_to_uv = true;
+  c.to_uv = glm::mat4(1.0f);
+  c.to_uv[0][0] = 0.7f, c.to_uv[0][1] = 0.2f, c.to_uv[1][0] = -0.3f, c.to_uv[1][1] = 1.1f, c.to_uv[3][0] = 0.05f;
+  const glm::vec2 uv(0.43f, 0.37f);
+  const float h = 1e-3f;
+  const glm::vec2 fd((luminance(c.eval(uv + glm::vec2(h, 0))) - luminance(c.eval(uv - glm::vec2(h, 0)))) / (2 * h),
+                     (luminance(c.eval(uv + glm::vec2(0, h))) - luminance(c.eval(uv - glm::vec2(0, h)))) / (2 * h));
+  expect_vec(c.luminance_gradient(uv), fd, 2e-2f);
+  ColorTexture constant;
+  EXPECT_EQ(constant.luminance_gradient(uv), glm::vec2(0.0f));
+}
+
 TEST(Texture, Mean) {
   const std::string dir = test::scratch_dir("texture");
   const Image img = ramp(4, 2);

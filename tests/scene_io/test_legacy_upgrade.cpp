@@ -110,6 +110,29 @@ TEST(Mitsuba06, UvOffsetsAndScalesBecomeToUvAsMitsuba06AppliesThem) {
   EXPECT_NEAR(uv.y, 1.5f, 1e-6f);
 }
 
+// 0.6 scales a bump map by nesting its texture in `scale` textures (here two, one through a
+// <ref>), and reads data maps with gamma 1: Mitsuba 3's bumpmap `scale` and `raw`.
+TEST(Mitsuba06, BumpScaleTexturesFoldIntoTheScaleAndGammaOneIsRaw) {
+  const SceneDesc d = parse06(
+      "<texture type=\"bitmap\" id=\"h\"><string name=\"filename\" value=\"" + kDir +
+      "/bumps.png\"/><float name=\"gamma\" value=\"1\"/></texture>\n"
+      "<bsdf type=\"bumpmap\"><texture type=\"scale\"><float name=\"scale\" value=\"0.5\"/>"
+      "<texture type=\"scale\"><float name=\"scale\" value=\"0.2\"/><ref id=\"h\"/></texture></texture>"
+      "<bsdf type=\"diffuse\"/></bsdf>");
+  const BsdfDesc& b = d.bsdfs.back();
+  EXPECT_EQ(b.type, "bumpmap");
+  EXPECT_NEAR(b.params.get_float("scale", 0.0), 0.1, 1e-12);
+  const auto* t = std::get_if<TextureRef>(&b.params.find("texture")->value);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->type, "bitmap");
+  EXPECT_TRUE(t->raw);
+  EXPECT_TRUE(has_note(d, "old.xml:2: gamma 1 became raw true"));
+  EXPECT_TRUE(has_note(d, "the scale texture of a bumpmap became its 'scale' parameter"));
+  EXPECT_CONTAINS(error06("<bsdf type=\"bumpmap\"><texture type=\"scale\"><rgb name=\"scale\" value=\"1, 2, 3\"/>"
+                          "<texture type=\"checkerboard\"/></texture><bsdf type=\"diffuse\"/></bsdf>"),
+                  "old.xml:2: only a float 'scale' of a bump map's scale texture is supported");
+}
+
 TEST(Mitsuba06, BeckmannIsRenderedAsGgxWithANoteAndAsIsRefused) {
   const SceneDesc d = parse06("<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.1\"/></bsdf>\n"
                               "<bsdf type=\"roughconductor\"><string name=\"distribution\" value=\"ggx\"/></bsdf>");

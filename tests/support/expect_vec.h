@@ -13,4 +13,9 @@ inline void expect_vec(glm::vec3 a, glm::vec3 b, float tol = 1e-6f) {
   EXPECT_NEAR(a.z, b.z, tol);
 }
 
+inline void expect_vec(glm::vec2 a, glm::vec2 b, float tol = 1e-6f) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+}
+
 }  // namespace glint::test

@@ -1,8 +1,9 @@
 // glint/render/material.h — a scene BSDF (Mitsuba's diffuse, conductor, roughconductor,
 // dielectric, roughdielectric, plastic, roughplastic, thindielectric, blendbsdf, twosided,
-// normalmap) resolved at a hit into a world-space
-// BSDF: the closed-form Bsdf variant in a shading frame, with textures looked up; casters
-// (specular triangle meshes) in the triangle's base frame (render/caster_geometry.h).
+// normalmap, bumpmap, mask; principled is lowered onto these on reading) resolved at a
+// hit into a world-space BSDF: the closed-form Bsdf variant in a shading frame, with
+// textures looked up; casters (specular triangle meshes) in the triangle's base frame
+// (render/caster_geometry.h).
 #pragma once
 
 #include <glint/core/frame.h>
@@ -99,12 +100,18 @@ class Material {
   // for a non-caster, the back of a one-sided conductor, a twosided's non-conductor back.
   std::optional<CasterLobeParams> caster_params(bool back = false) const;
 
+  // Mitsuba's mask: the opacity of a shape with holes, or nullptr. The holes are cut by the
+  // ray intersector (render/cutout.h), for camera, indirect and shadow rays alike; at() is
+  // the nested BSDF. A masked material is not a caster.
+  const ColorTexture* cutout() const { return m_cutout ? &*m_cutout : nullptr; }
+
   // Building (scene load): see build_material.
   struct Node;  // private representation of the BSDF tree (defined in material.cpp)
-  explicit Material(std::shared_ptr<const Node> root);
+  explicit Material(std::shared_ptr<const Node> root, std::optional<ColorTexture> cutout = std::nullopt);
 
  private:
   std::shared_ptr<const Node> m_root;
+  std::optional<ColorTexture> m_cutout;
   bool m_caster = false;
   bool m_receiver = false;  // is_receiver, decided once (caustic NEE asks it per vertex and ray)
 };
@@ -142,7 +149,9 @@ struct MaterialResources {
 // shading frame it receives (as Mitsuba 3) and flips that frame to (s, −t, −n); normalmap
 // decodes n_t = normalize(2c − 1) in the frame it receives, n' = frame.to_world(n_t), new
 // frame from_normal_tangent(n', dpdu); rough BSDFs whose GGX distribution is
-// effectively_smooth() become the smooth (delta) ones.
+// effectively_smooth() become the smooth (delta) ones; a mask is the outermost bsdf of a
+// shape, or the child of an outermost twosided (both sides the same mask), and becomes
+// Material::cutout.
 Material build_material(const SceneDesc& scene, int index, TextureCache& textures);
 Material build_material(const SceneDesc& scene, int index, MaterialResources& resources);
 

@@ -19,6 +19,7 @@
 namespace glint {
 
 class Accel;
+class Cutout;
 
 struct SceneLoadOptions {
   bool glints = true;            // false: glint BSDFs as plain normal-mapped microfacets
@@ -85,6 +86,7 @@ class Scene {
   SceneSphere m_sphere;
   // Embree's BVH over m_meshes (src/render/accel.h). Declared last: destroyed before the
   // meshes, whose index arrays it shares.
+  std::vector<std::unique_ptr<const Cutout>> m_cutouts;  // per mesh: its holes (a mask bsdf) or null
   std::unique_ptr<const Accel> m_accel;
 };
 

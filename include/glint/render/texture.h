@@ -21,6 +21,9 @@ class BitmapTexture {
   // Throws glint::Error naming the file (missing, unreadable, corrupt, NaN/Inf texels).
   explicit BitmapTexture(const TextureRef& ref);
   glm::vec3 eval(glm::vec2 uv) const;  // filtered (bilinear or nearest) and wrapped
+  // d/du, d/dv of the Rec. 709 luminance of eval (per unit of uv): the bilinear
+  // interpolant's derivative (Mitsuba 0.6's evalGradientBilinear); 0 with nearest filtering.
+  glm::vec2 luminance_gradient(glm::vec2 uv) const;
   int width() const { return m_width; }
   int height() const { return m_height; }
   glm::vec3 mean() const { return m_mean; }
@@ -59,6 +62,14 @@ struct ColorTexture {
     if (!bitmap && !checkerboard) return value;
     if (has_to_uv) uv = glm::vec2(to_uv * glm::vec4(uv, 0.0f, 1.0f));
     return bitmap ? bitmap->eval(uv) : checker.eval(uv);
+  }
+  // d/du, d/dv of eval's Rec. 709 luminance: a bitmap's through to_uv (chain rule); 0 for
+  // constants and the piecewise-constant checkerboard.
+  glm::vec2 luminance_gradient(glm::vec2 uv) const {
+    if (!bitmap) return glm::vec2(0.0f);
+    if (!has_to_uv) return bitmap->luminance_gradient(uv);
+    const glm::vec2 g = bitmap->luminance_gradient(glm::vec2(to_uv * glm::vec4(uv, 0.0f, 1.0f)));
+    return glm::vec2(g.x * to_uv[0][0] + g.y * to_uv[0][1], g.x * to_uv[1][0] + g.y * to_uv[1][1]);
   }
   bool is_texture() const { return bitmap || checkerboard; }
   glm::vec3 mean() const { return bitmap ? bitmap->mean() : checkerboard ? checker.mean() : value; }

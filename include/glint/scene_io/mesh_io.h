@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace glint {
 
@@ -33,6 +34,26 @@ namespace glint {
 TriangleMesh load_mesh(const std::string& path, const glm::mat4& to_world = glm::mat4(1.0f),
                        bool flip_normals = false,
                        std::optional<bool> flip_tex_coords = std::nullopt);
+
+// What a mesh file says of one material (an OBJ's .mtl, as Assimp reads it): the file's
+// values (colours as written, sRGB-encoded by convention), texture file names as written
+// (relative to the .mtl), illum the illumination model (0 when not given).
+struct MeshMaterial {
+  std::string name;
+  glm::vec3 kd{0.0f}, ks{0.0f};
+  float ns = 0.0f, d = 1.0f;
+  int illum = 0;
+  std::string map_kd, map_ks, map_d, bump;
+};
+struct MeshGroup {
+  MeshMaterial material;
+  TriangleMesh mesh;
+};
+// load_mesh split by material: one mesh per material that has triangles, in the file's
+// order of materials; the same checks and conventions.
+std::vector<MeshGroup> load_mesh_groups(const std::string& path, const glm::mat4& to_world = glm::mat4(1.0f),
+                                        bool flip_normals = false,
+                                        std::optional<bool> flip_tex_coords = std::nullopt);
 
 // The peak memory of reading a mesh file through Assimp (its scene, post-processing copies
 // and our arrays), per byte of the file: measured 8.5 for OBJ and 13.3 for binary PLY on a

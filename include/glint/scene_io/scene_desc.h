@@ -128,7 +128,8 @@ struct IntegratorDesc {
 struct BsdfDesc {
   std::string type;                 // diffuse conductor roughconductor dielectric
                                     // roughdielectric plastic roughplastic thindielectric
-                                    // blendbsdf twosided normalmap glint
+                                    // blendbsdf twosided normalmap bumpmap mask glint
+                                    // (principled is lowered onto these on reading)
   std::string id;                   // empty if anonymous
   Properties params;
   std::vector<int> children;
@@ -185,6 +186,7 @@ struct ShapeDesc {
   bool face_normals = false;        // obj, ply: ignore the file's normals
   bool caustics = true;             // a caster mesh casts caustics by caustic NEE
   bool smooth_normals = false;      // obj, ply (glint): compute normals when the file has none
+  bool load_materials = false;      // obj without a bsdf: its .mtl materials (expand_obj_materials)
   glm::vec3 centre{0.0f};           // sphere
   double radius = 1.0;              // sphere, cylinder
   glm::vec3 p0{0.0f};               // cylinder: the axis from p0 to p1
