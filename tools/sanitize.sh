@@ -16,20 +16,9 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 repo_root=$(pwd -P)
 
 # ---- 1. clang, its sanitizer and libFuzzer runtimes, llvm-symbolizer ----------------------
-packages=(clang-14 libclang-rt-14-dev llvm-14)
-missing=()
-for p in "${packages[@]}"; do
-  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
-  [[ "$status" == "install ok installed" ]] || missing+=("$p")
-done
-if ((${#missing[@]} > 0)); then
-  as_root=()
-  [[ $(id -u) -eq 0 ]] || as_root=(sudo)
-  echo "sanitize: installing ${missing[*]}"
-  apt=(env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=300)
-  "${as_root[@]}" "${apt[@]}" update -q >/dev/null || echo "sanitize: warning: apt-get update failed" >&2
-  "${as_root[@]}" "${apt[@]}" install -y -q --no-install-recommends "${missing[@]}" >/dev/null
-fi
+# shellcheck source=lib/packages.sh
+source tools/lib/packages.sh
+ensure_packages sanitize clang-14 libclang-rt-14-dev llvm-14
 
 # ---- 2. configure + build build-san/ ------------------------------------------------------
 build_dir=build-san

@@ -31,54 +31,9 @@ die() {
   exit 1
 }
 
-# Prints the tail of a log file to stderr, preceded by the first error when that lies
-# before the tail (the first error is usually the one to read).
-show_tail() {
-  local total first
-  total=$(wc -l <"$1")
-  first=$(grep -n -m 1 -E 'error|Error|undefined reference|^E: ' "$1" | cut -d: -f1 || true)
-  if [[ -n "$first" ]] && ((first < total - 30)); then
-    echo "---- first error, line $first of $1 ----" >&2
-    sed -n "${first},$((first + 11))p" "$1" >&2
-  fi
-  echo "---- last 30 lines of $1 ----" >&2
-  tail -n 30 "$1" >&2 || true
-  echo "---- (full log: $1) ----" >&2
-}
-
-if command -v dpkg-query >/dev/null 2>&1; then
-  missing=()
-  for p in "${packages[@]}"; do
-    status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
-    [[ "$status" == "install ok installed" ]] || missing+=("$p")
-  done
-
-  if ((${#missing[@]} > 0)); then
-    if [[ $(id -u) -eq 0 ]]; then
-      as_root=()
-    elif command -v sudo >/dev/null 2>&1; then
-      as_root=(sudo)
-    else
-      die "missing packages (${missing[*]}) and not root, no sudo: run as root:
-  apt-get install -y --no-install-recommends ${missing[*]}"
-    fi
-    apt_log=$(mktemp "${TMPDIR:-/tmp}/glint-setup-apt.XXXXXX.log")
-    echo "setup: installing ${#missing[@]} missing package(s): ${missing[*]} (log: $apt_log)"
-    apt=(env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=300)
-    # Offline is tolerated here: the install below may still succeed from the cache.
-    if ! "${as_root[@]}" "${apt[@]}" update -q >>"$apt_log" 2>&1; then
-      echo "setup: warning: apt-get update failed (offline?); trying the install anyway" >&2
-    fi
-    if ! "${as_root[@]}" "${apt[@]}" install -y -q --no-install-recommends \
-        "${missing[@]}" >>"$apt_log" 2>&1; then
-      show_tail "$apt_log"
-      die "apt-get install failed for: ${missing[*]}"
-    fi
-    rm -f "$apt_log"
-  fi
-else
-  echo "setup: dpkg-query not found (not Debian?): skipping the package check" >&2
-fi
+# shellcheck source=lib/packages.sh
+source tools/lib/packages.sh
+ensure_packages setup "${packages[@]}"
 
 # ---- 2. configure + build (Release) into build/ -----------------------------------
 build_dir=build

@@ -7,7 +7,9 @@
 #include "core/text.h"
 #include "scene_io/ply_check.h"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/ObjMaterial.h>
@@ -19,6 +21,8 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <iterator>
+#include <fstream>
 #include <limits>
 #include <new>
 #include <string>
@@ -218,6 +222,26 @@ void transform_mesh(TriangleMesh& mesh, const glm::mat4& to_world, bool flip_nor
 
 namespace {
 
+// Assimp 5.2's OBJ reader parses numbers straight out of a buffer that holds exactly the
+// file, unterminated: a file that ends in a number makes strtol read past the buffer
+// (fuzz_mesh found it). The OBJ file is therefore served from memory with a newline and
+// a NUL appended; every other file (its .mtl) comes from disk as before.
+class TerminatedObjFiles : public Assimp::DefaultIOSystem {
+ public:
+  TerminatedObjFiles(std::string path, std::vector<uint8_t> bytes) : m_path(std::move(path)), m_bytes(std::move(bytes)) {
+    m_bytes.push_back('\n');
+    m_bytes.push_back('\0');
+  }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (m_path == file) return new Assimp::MemoryIOStream(m_bytes.data(), m_bytes.size());
+    return DefaultIOSystem::Open(file, mode);
+  }
+
+ private:
+  std::string m_path;
+  std::vector<uint8_t> m_bytes;
+};
+
 // Reads `path` (OBJ or PLY) through Assimp, checked and triangulated, and passes the scene
 // to `use`; *flip_v receives whether v is to be flipped (flip_tex_coords, else the format's
 // default). Errors name the file ("<what>: ...").
@@ -238,6 +262,12 @@ void read_with_assimp(const std::string& path, const std::string& what, std::opt
   ensure_memory_fits(double(fs::file_size(path, ec)) * kAssimpPeakBytesPerFileByte, what + ": reading it");
   try {
     Assimp::Importer importer;
+    if (ext == ".obj") {
+      std::ifstream in(path, std::ios::binary);
+      std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      if (!in.good() && !in.eof()) throw Error(what + ": cannot read the file");
+      importer.SetIOHandler(new TerminatedObjFiles(path, std::move(bytes)));  // the importer owns it
+    }
     auto assimp_error = [&] {
       std::string msg = importer.GetErrorString();
       while (!msg.empty() && std::isspace(static_cast<unsigned char>(msg.back()))) msg.pop_back();

@@ -13,10 +13,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "support/chi2.h"
 #include "support/directions.h"
 #include "support/estimate.h"
 #include "support/expect_vec.h"
@@ -407,29 +409,44 @@ TEST(Material, WhiteFurnaceNormalMapped) {
   EXPECT_NEAR(am.mean, ap.mean, 0.01);
 }
 
-TEST(Material, ReciprocityNormalMappedRoughConductor) {
-  const std::string dir = test::scratch_dir("material");
-  const std::string file = normal_exr(dir, glm::normalize(glm::vec3(0.3f, -0.4f, 0.8f)));
-  const Material m = build_last(normalmap_xml(file, "<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.2\"/>"
-                                                    "<float name=\"alpha_v\" value=\"0.5\"/><string name=\"material\" value=\"Cu\"/></bsdf>"),
-                                dir);
-  Rng rng(3);
+// f(a, b) = f(b, a) of the material at si (wo set to each direction in turn) over 4000
+// random pairs of directions, at a random uv for each pair when random_uv. Counts the
+// nonzero f and the hits whose shading normal is tilted away from si.ns.
+struct Reciprocity {
+  int nonzero = 0, tilted = 0;
+};
+Reciprocity expect_reciprocal(const Material& m, SurfaceInteraction si, uint64_t seed, bool random_uv) {
+  Rng rng(seed);
   auto sphere = [&] { return test::dir_from(1.0 - 2.0 * rng.next_double(), 2.0 * kPi * rng.next_double()); };
-  SurfaceInteraction si = hit(kUp);
-  si.ns = glm::normalize(glm::vec3(0.1f, 0.2f, 0.9f));
-  si.dpdu = glm::vec3(0.8f, 0.1f, 0.3f);
-  int nonzero = 0;
+  Reciprocity r;
   for (int i = 0; i < 4000; ++i) {
+    if (random_uv) si.uv = glm::vec2(rng.next_float(), rng.next_float());
     const glm::vec3 a = sphere(), b = sphere();
     si.wo = a;
     const ShadingBsdf sa = m.at(si);
     si.wo = b;
     const ShadingBsdf sb = m.at(si);
     const glm::vec3 fab = sa.eval(a, b), fba = sb.eval(b, a);
-    for (int c = 0; c < 3; ++c) ASSERT_NEAR(fab[c], fba[c], 1e-4f * std::max(1.0f, fab[c])) << i;
-    if (fab.x > 0.0f) ++nonzero;
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(fab[c], fba[c], 1e-4f * std::max(1.0f, fab[c])) << i;
+      if (std::abs(fab[c] - fba[c]) > 1e-4f * std::max(1.0f, fab[c])) return r;
+    }
+    r.nonzero += fab.x > 0.0f;
+    r.tilted += glm::dot(sa.frame.n, si.ns) < 0.999f;
   }
-  EXPECT_GT(nonzero, 400);
+  return r;
+}
+
+TEST(Material, ReciprocityNormalMappedRoughConductor) {
+  const std::string dir = test::scratch_dir("material");
+  const std::string file = normal_exr(dir, glm::normalize(glm::vec3(0.3f, -0.4f, 0.8f)));
+  const Material m = build_last(normalmap_xml(file, "<bsdf type=\"roughconductor\"><float name=\"alpha_u\" value=\"0.2\"/>"
+                                                    "<float name=\"alpha_v\" value=\"0.5\"/><string name=\"material\" value=\"Cu\"/></bsdf>"),
+                                dir);
+  SurfaceInteraction si = hit(kUp);
+  si.ns = glm::normalize(glm::vec3(0.1f, 0.2f, 0.9f));
+  si.dpdu = glm::vec3(0.8f, 0.1f, 0.3f);
+  EXPECT_GT(expect_reciprocal(m, si, 3, false).nonzero, 400);
 }
 
 // A 2×1 grey height texture (0, 1), clamped: between the texel centres, u ∈ [0.25, 0.75],
@@ -499,26 +516,13 @@ TEST(Material, BumpMapReciprocityAndFurnace) {
                                                           "<float name=\"alpha_v\" value=\"0.4\"/><string name=\"material\" value=\"Au\"/></bsdf>",
                                             "repeat"),
                                 dir);
-  Rng rng(5);
-  auto sphere = [&] { return test::dir_from(1.0 - 2.0 * rng.next_double(), 2.0 * kPi * rng.next_double()); };
-  int nonzero = 0, tilted = 0;
-  for (int i = 0; i < 4000; ++i) {
-    SurfaceInteraction si = hit(kUp, {rng.next_float(), rng.next_float()});
-    si.ns = glm::normalize(glm::vec3(0.1f, -0.2f, 0.9f));
-    si.dpdu = glm::vec3(0.9f, 0.2f, 0.1f);
-    si.dpdv = glm::vec3(-0.1f, 1.1f, 0.2f);
-    const glm::vec3 a = sphere(), b = sphere();
-    si.wo = a;
-    const ShadingBsdf sa = m.at(si);
-    si.wo = b;
-    const ShadingBsdf sb = m.at(si);
-    const glm::vec3 fab = sa.eval(a, b), fba = sb.eval(b, a);
-    for (int c = 0; c < 3; ++c) ASSERT_NEAR(fab[c], fba[c], 1e-4f * std::max(1.0f, fab[c])) << i;
-    nonzero += fab.x > 0.0f;
-    tilted += glm::dot(sa.frame.n, si.ns) < 0.999f;
-  }
-  EXPECT_GT(nonzero, 400);
-  EXPECT_GT(tilted, 3000);
+  SurfaceInteraction si = hit(kUp);
+  si.ns = glm::normalize(glm::vec3(0.1f, -0.2f, 0.9f));
+  si.dpdu = glm::vec3(0.9f, 0.2f, 0.1f);
+  si.dpdv = glm::vec3(-0.1f, 1.1f, 0.2f);
+  const Reciprocity r = expect_reciprocal(m, si, 5, true);
+  EXPECT_GT(r.nonzero, 400);
+  EXPECT_GT(r.tilted, 3000);
 
   const Material d =
       build_last(bumpmap_xml(file, 0.05f, "<bsdf type=\"diffuse\"><rgb name=\"reflectance\" value=\"1\"/></bsdf>", "repeat"), dir);
@@ -532,6 +536,37 @@ TEST(Material, BumpMapReciprocityAndFurnace) {
         ASSERT_NEAR(x, 1.0, 1e-4);
       }
     }
+  }
+}
+
+// The bumped rough conductor's samples against its density, as world directions: the
+// nested lobe sampled in the bumped frame, directions below the unbumped surface cut from
+// both (they count outside the density, where the test expects N (1 − ∫ pdf)).
+TEST(Material, BumpMapSamplerChi2) {
+  const std::string dir = test::scratch_dir("material");
+  const Material m = build_last(bumpmap_xml(noise_height_exr(dir), 0.08f,
+                                            "<bsdf type=\"roughconductor\"><float name=\"alpha\" value=\"0.3\"/></bsdf>",
+                                            "repeat"),
+                                dir);
+  const std::vector<glm::vec3> wos = {test::dir_theta(0.2, 0.4), test::dir_theta(1.1, 2.5)};
+  for (glm::vec3 wo : wos) {
+    const ShadingBsdf b = m.at(hit(wo, {0.31f, 0.62f}));
+    ASSERT_LT(glm::dot(b.frame.n, kUp), 0.999f);  // the bump tilts this hit's frame
+    Rng rng(21, static_cast<uint64_t>(1e4 * (wo.z + 2.0f)));
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    test::Chi2Options opt;
+    opt.test_count = int(wos.size());
+    opt.resolution = 12;
+    const test::Chi2Result r = test::chi2_test(
+        [&](size_t) {
+          const auto s = b.sample(glm::normalize(wo), rng.next_float(), {rng.next_float(), rng.next_float()});
+          if (!s || s->pdf <= 0.0f || s->is_delta) return glm::dvec2(nan, nan);
+          return glm::dvec2(s->wi.z, test::phi_of(s->wi));
+        },
+        250000, [&](glm::dvec2 p) { return double(b.pdf(glm::normalize(wo), test::dir_from(p.x, p.y))); },
+        test::Chi2Domain{{-1.0, 0.0}, {1.0, 2.0 * kPi}, 40, 40}, opt);
+    EXPECT_TRUE(r.passed) << "wo.z=" << wo.z << "\n" << r.report;
+    EXPECT_GT(r.pdf_integral, 0.5);
   }
 }
 
