@@ -684,7 +684,7 @@ ShadingBsdf Material::at(const SurfaceInteraction& si, glm::vec2 u_glint, const 
 
 std::shared_ptr<const BitmapTexture> TextureCache::get(const TextureRef& ref) {
   const std::string key = ref.filename + '\n' + (ref.raw ? "raw" : "srgb") + '\n' + ref.filter_type +
-                          '\n' + ref.wrap_mode;
+                          '\n' + ref.wrap_mode + '\n' + ref.channel;
   auto it = m_textures.find(key);
   if (it != m_textures.end()) return it->second;
   auto tex = std::make_shared<const BitmapTexture>(ref);

@@ -54,8 +54,21 @@ BitmapTexture::BitmapTexture(const TextureRef& ref) {
 
   m_width = img.width;
   m_height = img.height;
+  // One channel as grey: r, g, b of a colour image (of a grey one: its grey), a its alpha
+  // (the last of 2 or 4 channels; never sRGB-decoded).
+  int channel = -1;
+  if (ref.channel == "a") {
+    if (img.channels != 2 && img.channels != 4)
+      throw Error("texture '" + ref.filename + "': channel 'a' asked, but the image has no alpha (" +
+                  std::to_string(img.channels) + " channels)");
+    channel = img.channels - 1;
+  } else if (ref.channel == "r" || ref.channel == "g" || ref.channel == "b") {
+    channel = img.channels >= 3 ? int(ref.channel == "g") + 2 * int(ref.channel == "b") : 0;
+  } else if (!ref.channel.empty()) {
+    throw Error("texture '" + ref.filename + "': unknown channel '" + ref.channel + "' (r, g, b or a)");
+  }
   // Integer files are sRGB-encoded unless raw; float files are linear (texture.h).
-  const bool decode = !ref.raw && !info.is_float;
+  const bool decode = !ref.raw && !info.is_float && ref.channel != "a";
   const int colour_channels = img.channels >= 3 ? 3 : 1;  // 1–2 channels: grey (+ alpha)
   m_texels.resize(static_cast<size_t>(m_width) * static_cast<size_t>(m_height));
   glm::dvec3 sum(0.0);
@@ -63,7 +76,7 @@ BitmapTexture::BitmapTexture(const TextureRef& ref) {
     for (int x = 0; x < m_width; ++x) {
       glm::vec3 c;
       for (int k = 0; k < 3; ++k) {
-        const float v = img.at(x, y, colour_channels == 3 ? k : 0);
+        const float v = img.at(x, y, channel >= 0 ? channel : colour_channels == 3 ? k : 0);
         if (!std::isfinite(v))
           throw Error("texture '" + ref.filename + "': non-finite value at texel (" +
                       std::to_string(x) + ", " + std::to_string(y) + ")");

@@ -10,6 +10,7 @@
 #include "io/atomic_write.h"
 #include "scene_io/scene_parser_internal.h"
 
+#include <assimp/GltfMaterial.h>
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -70,7 +71,11 @@ GltfMaterial read_material(const aiScene& scene, const aiMaterial& mat, const fs
   if (mat.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) m.name = name.C_Str();
   aiColor4D base(1.0f, 1.0f, 1.0f, 1.0f);
   if (mat.Get(AI_MATKEY_BASE_COLOR, base) == AI_SUCCESS || mat.Get(AI_MATKEY_COLOR_DIFFUSE, base) == AI_SUCCESS)
-    m.base_color = glm::vec3(base.r, base.g, base.b);
+    m.base_color = glm::vec3(base.r, base.g, base.b), m.alpha = base.a;
+  aiString alpha_mode;
+  if (mat.Get(AI_MATKEY_GLTF_ALPHAMODE, alpha_mode) == AI_SUCCESS) m.alpha_mode = alpha_mode.C_Str();
+  ai_real cutoff = 0.5f;
+  if (mat.Get(AI_MATKEY_GLTF_ALPHACUTOFF, cutoff) == AI_SUCCESS) m.alpha_cutoff = float(cutoff);
   ai_real metallic = 1.0f, roughness = 1.0f;
   if (mat.Get(AI_MATKEY_METALLIC_FACTOR, metallic) == AI_SUCCESS) m.metallic = float(metallic);
   if (mat.Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness) == AI_SUCCESS) m.roughness = float(roughness);
@@ -83,11 +88,15 @@ GltfMaterial read_material(const aiScene& scene, const aiMaterial& mat, const fs
     m.base_color_texture = texture_file(scene, mat, aiTextureType_DIFFUSE, dir, stem, texture_dir, what);
   m.normal_texture = texture_file(scene, mat, aiTextureType_NORMALS, dir, stem, texture_dir, what);
   const auto finite = [](glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
-  if (!finite(m.base_color) || !finite(m.emissive) || !std::isfinite(m.metallic) || !std::isfinite(m.roughness))
+  if (!finite(m.base_color) || !finite(m.emissive) || !std::isfinite(m.metallic) || !std::isfinite(m.roughness) ||
+      !std::isfinite(m.alpha) || !std::isfinite(m.alpha_cutoff))
     throw Error(what + ": material '" + m.name + "' has a non-finite factor");
   m.base_color = glm::clamp(m.base_color, 0.0f, 1.0f);
   m.metallic = std::clamp(m.metallic, 0.0f, 1.0f);
   m.roughness = std::clamp(m.roughness, 0.0f, 1.0f);
+  m.alpha = std::clamp(m.alpha, 0.0f, 1.0f);
+  if (m.alpha_mode != "OPAQUE" && m.alpha_mode != "MASK" && m.alpha_mode != "BLEND")
+    throw Error(what + ": material '" + m.name + "' has the unknown alphaMode '" + m.alpha_mode + "'");
   return m;
 }
 
@@ -167,7 +176,19 @@ int add_material(SceneDesc& desc, const GltfMaterial& m, bool glints, const std:
     index = add_bsdf(desc, "normalmap", {{"normalmap", t}}, {index}, file);
   }
   if (m.double_sided) index = add_bsdf(desc, "twosided", {}, {index}, file);
-  return index;
+  // Alpha (glTF 2.0 §3.9.4) as a mask around it all: the base colour texture's alpha, or
+  // without a texture the factor's; MASK cuts a constant alpha at alphaCutoff exactly and
+  // keeps a texture's alpha as the fraction it is (no threshold).
+  if (m.alpha_mode == "OPAQUE") return index;
+  if (!m.base_color_texture.empty()) {
+    TextureRef t;
+    t.filename = m.base_color_texture;
+    t.channel = "a";
+    return add_bsdf(desc, "mask", {{"opacity", t}}, {index}, file);
+  }
+  const float opacity = m.alpha_mode == "MASK" ? (m.alpha >= m.alpha_cutoff ? 1.0f : 0.0f) : m.alpha;
+  if (opacity >= 1.0f) return index;
+  return add_bsdf(desc, "mask", {{"opacity", Rgb{glm::vec3(opacity)}}}, {index}, file);
 }
 
 }  // namespace

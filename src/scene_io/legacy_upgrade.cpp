@@ -296,7 +296,7 @@ void upgrade_texture(Node t, const LegacyUpgradeHooks& h) {
       h.note(t, "gamma 1 became raw true");
     }
   }
-  drop(t, {"gamma", "max_anisotropy", "cache", "channel"}, "glint reads the file's own encoding", h);
+  drop(t, {"gamma", "max_anisotropy", "cache"}, "glint reads the file's own encoding", h);
 }
 
 void upgrade_shape(Node s, const LegacyUpgradeHooks& h) {

@@ -140,7 +140,8 @@ const std::vector<PluginSpec>& plugin_table() {
       {"texture", "bitmap",
        {{"filename", K::Path, R::Any, true}, {"raw", K::Bool},
         {"filter_type", K::Choice, R::Any, false, "bilinear|nearest"},
-        {"wrap_mode", K::Choice, R::Any, false, "repeat|mirror|clamp"}, {"to_uv", K::Transform}}},
+        {"wrap_mode", K::Choice, R::Any, false, "repeat|mirror|clamp"}, {"to_uv", K::Transform},
+        {"channel", K::Choice, R::Any, false, "r|g|b|a"}}},
       {"texture", "checkerboard",
        {{"color0", K::Color}, {"color1", K::Color}, {"to_uv", K::Transform}}},
   };

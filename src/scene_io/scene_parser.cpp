@@ -718,6 +718,7 @@ class Parser {
     t.raw = p.props.get_bool("raw", false);
     t.filter_type = p.props.get_string("filter_type", "bilinear");
     t.wrap_mode = p.props.get_string("wrap_mode", "repeat");
+    t.channel = p.props.get_string("channel", "");
     check_unused(p);
     if (!p.id.empty()) {
       register_id(src, node, p.id);

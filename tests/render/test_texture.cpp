@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "support/expect_vec.h"
 #include "support/scratch.h"
@@ -213,6 +214,27 @@ TEST(Texture, LuminanceGradientIsTheBilinearInterpolantsDerivative) {
   expect_vec(c.luminance_gradient(uv), fd, 2e-2f);
   ColorTexture constant;
   EXPECT_EQ(constant.luminance_gradient(uv), glm::vec2(0.0f));
+}
+
+// `channel`: one channel of the file as grey; alpha never sRGB-decoded.
+TEST(Texture, OneChannelAsGrey) {
+  const std::string dir = test::scratch_dir("texture");
+  Image rgba{1, 1, 4, {0.2f, 0.4f, 0.6f, 0.5f}};
+  write_exr(dir + "/c.exr", rgba);
+  for (const auto& [channel, value] : {std::pair<const char*, float>{"r", 0.2f}, {"g", 0.4f}, {"b", 0.6f}, {"a", 0.5f}}) {
+    TextureRef r = ref_of(dir + "/c.exr");
+    r.channel = channel;
+    expect_vec(BitmapTexture(r).eval({0.5f, 0.5f}), glm::vec3(value), 1e-6f);
+  }
+  write_png_raw(dir + "/a.png", rgba);
+  TextureRef a = ref_of(dir + "/a.png");
+  a.channel = "a";
+  EXPECT_NEAR(BitmapTexture(a).eval({0.5f, 0.5f}).x, 128.0f / 255.0f, 1e-6f);  // as stored
+  Image rgb{1, 1, 3, {0.2f, 0.4f, 0.6f}};
+  write_exr(dir + "/rgb.exr", rgb);
+  TextureRef none = ref_of(dir + "/rgb.exr");
+  none.channel = "a";
+  EXPECT_CONTAINS(test::error_of([&] { BitmapTexture t(none); }), "channel 'a' asked, but the image has no alpha (3 channels)");
 }
 
 TEST(Texture, Mean) {

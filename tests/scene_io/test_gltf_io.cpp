@@ -3,9 +3,11 @@
 // reflectivity; glint BSDFs over the normal texture when asked), embedded textures written
 // out, and `glint render asset.gltf` rendering with glints.
 #include "support/cli.h"
+#include "support/files.h"
 #include "support/scratch.h"
 
 #include <glint/io/image.h>
+#include <glint/render/material.h>
 #include <glint/scene_io/gltf_io.h>
 
 #include <gtest/gtest.h>
@@ -98,6 +100,75 @@ TEST(Gltf, MaterialsMapOntoGlintsBsdfs) {
   s.line = 7;
   bad.shapes.push_back(s);
   EXPECT_CONTAINS(test::error_of([&] { expand_gltf_shapes(bad, dir); }), "scene.xml:7: cannot load '");
+}
+
+// plate.gltf with the floor's material given an alpha mode (and `extra` JSON members),
+// written beside a copy of its texture.
+std::string plate_with_floor(const std::string& dir, const std::string& name, const std::string& members,
+                             float alpha = 1.0f) {
+  std::string json = test::read_bytes(kGltf + "/plate.gltf");
+  const std::string floor = "\"name\": \"floor\",";
+  json.replace(json.find(floor), floor.size(), floor + " " + members);
+  const std::string factor = "0.5,\n     1.0\n";
+  json.replace(json.find(factor), factor.size(), "0.5,\n     " + std::to_string(alpha) + "\n");
+  test::write_bytes(dir + "/scratches.png", test::read_bytes(kGltf + "/scratches.png"));
+  test::write_bytes(dir + "/" + name, json);
+  return dir + "/" + name;
+}
+
+const BsdfDesc& floor_bsdf(SceneDesc& d, const std::string& file, const std::string& dir) {
+  ShapeDesc s;
+  s.type = ShapeType::Gltf;
+  s.filename = file;
+  s.file = "scene.xml";
+  s.line = 3;
+  d.shapes.push_back(s);
+  expand_gltf_shapes(d, dir);
+  return d.bsdfs[size_t(d.shapes.at(1).bsdf)];
+}
+
+// glTF's alpha modes become masks: BLEND of a factor is its opacity, MASK cuts it at
+// alphaCutoff, a base colour texture's alpha is read as the opacity.
+TEST(Gltf, AlphaModesBecomeMasks) {
+  const std::string dir = test::scratch_dir("gltf_alpha");
+  SceneDesc blend;
+  const BsdfDesc& b = floor_bsdf(blend, plate_with_floor(dir, "blend.gltf", "\"alphaMode\": \"BLEND\",", 0.25f), dir);
+  EXPECT_EQ(b.type, "mask");
+  EXPECT_EQ(b.params.get_rgb("opacity", glm::vec3(1.0f)), glm::vec3(0.25f));
+  SceneDesc cut;
+  const BsdfDesc& c = floor_bsdf(cut, plate_with_floor(dir, "cut.gltf", "\"alphaMode\": \"MASK\", \"alphaCutoff\": 0.3,", 0.25f), dir);
+  EXPECT_EQ(c.type, "mask");
+  EXPECT_EQ(c.params.get_rgb("opacity", glm::vec3(1.0f)), glm::vec3(0.0f));
+  SceneDesc kept;
+  EXPECT_EQ(floor_bsdf(kept, plate_with_floor(dir, "kept.gltf", "\"alphaMode\": \"MASK\", \"alphaCutoff\": 0.2,", 0.25f), dir).type,
+            "roughplastic");
+  SceneDesc opaque;
+  EXPECT_EQ(floor_bsdf(opaque, plate_with_floor(dir, "opaque.gltf", "", 0.25f), dir).type, "roughplastic");
+
+  // A base colour texture: its alpha channel is the opacity, read as it is (not decoded).
+  Image rgba{2, 1, 4, {0.2f, 0.4f, 0.6f, 0.0f, 0.2f, 0.4f, 0.6f, 1.0f}};
+  write_png_raw(dir + "/leaf.png", rgba);
+  std::string json = test::read_bytes(plate_with_floor(dir, "tex.gltf", "\"alphaMode\": \"MASK\","));
+  const auto insert_after = [&](const std::string& at, size_t from, const std::string& text) {
+    const size_t i = json.find(at, from);
+    ASSERT_NE(i, std::string::npos) << at;
+    json.insert(i + at.size(), text);
+  };
+  insert_after("\"pbrMetallicRoughness\": {", json.find("\"name\": \"floor\""), "\"baseColorTexture\": {\"index\": 1}, ");
+  insert_after("\"sampler\": 0\n  }", 0, ", {\"source\": 1, \"sampler\": 0}");
+  insert_after("\"uri\": \"scratches.png\"\n  }", 0, ", {\"uri\": \"leaf.png\"}");
+  test::write_bytes(dir + "/tex.gltf", json);
+  SceneDesc tex;
+  const BsdfDesc& t = floor_bsdf(tex, dir + "/tex.gltf", dir);
+  ASSERT_EQ(t.type, "mask");
+  const auto* ref = std::get_if<TextureRef>(&t.params.find("opacity")->value);
+  ASSERT_TRUE(ref);
+  EXPECT_EQ(ref->channel, "a");
+  TextureCache textures;
+  const Material m = build_material(tex, tex.shapes.at(1).bsdf, textures);
+  ASSERT_NE(m.cutout(), nullptr);
+  EXPECT_NEAR(m.cutout()->eval({0.25f, 0.5f}).x, 0.0f, 1e-6f);
+  EXPECT_NEAR(m.cutout()->eval({0.75f, 0.5f}).x, 1.0f, 1e-6f);
 }
 
 TEST(Gltf, RenderAnAssetWithGlintsOnlyWhenAsked) {

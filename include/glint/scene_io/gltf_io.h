@@ -20,6 +20,9 @@ struct GltfMaterial {
   std::string normal_texture;      // "" if none
   bool double_sided = false;
   glm::vec3 emissive{0.0f};
+  std::string alpha_mode = "OPAQUE";  // OPAQUE, MASK or BLEND
+  float alpha = 1.0f;                 // the base colour factor's alpha
+  float alpha_cutoff = 0.5f;          // MASK
 };
 
 struct GltfAsset {

@@ -31,6 +31,7 @@ struct TextureRef {
   std::string wrap_mode = "repeat";      // repeat | mirror | clamp
   glm::vec3 color0{0.4f}, color1{0.2f};  // checkerboard (Mitsuba 3's defaults)
   glm::mat4 to_uv{1.0f};            // applied to (u, v, 0, 1) before the lookup
+  std::string channel;              // bitmap (glint; Mitsuba 0.6's): "" all, or r|g|b|a as grey
 };
 
 // A nested BSDF: an index into SceneDesc::bsdfs.
