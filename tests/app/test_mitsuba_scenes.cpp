@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace glint {
 namespace {
@@ -85,6 +86,21 @@ TEST(MitsubaScenes, BumpmapSceneMatchesMitsuba06) {
 // An OBJ's .mtl materials, read as Mitsuba 0.6 reads them by default.
 TEST(MitsubaScenes, ObjMaterialsSceneMatchesMitsuba06) {
   expect_matches_mitsuba("obj-materials.xml", "obj-materials-mitsuba06-65536spp.exr", 256, 0.01, 3e-3);
+}
+
+// The same scenes written for Mitsuba 3 (twosided around mask; raw, to_uv and bumpmap's
+// own scale for 0.6's gamma, uscale and scale textures) render to the same pixels.
+TEST(MitsubaScenes, Mitsuba3TwinsRenderAsTheir06Files) {
+  const std::string dir = test::scratch_dir("mitsuba_scenes");
+  for (const std::string stem : {"mask", "bumpmap"}) {
+    const std::string a = dir + "/" + stem + "-06.exr", b = dir + "/" + stem + "-3.exr", log = dir + "/log.txt";
+    for (const auto& [file, out] : {std::pair{stem + ".xml", a}, std::pair{stem + "-mitsuba3.xml", b}})
+      ASSERT_EQ(test::run_cli("render '" + kDir + "/" + file + "' -q --no-png --seed 3 --spp 16 -o '" + out + "'", log), 0)
+          << test::read_text(log);
+    const Image x = read_image(a), y = read_image(b);
+    ASSERT_EQ(x.pixels.size(), y.pixels.size());
+    EXPECT_TRUE(x.pixels == y.pixels) << stem;
+  }
 }
 
 }  // namespace
