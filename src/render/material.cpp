@@ -167,6 +167,8 @@ ShadingBsdf resolve_glint(const Node& node, const SurfaceInteraction& si, const 
 }
 
 // A Scatter node as a caster's lobe at slope n~ in `frame` (a base frame or its flip).
+TextureLookup lookup(const SurfaceInteraction& si) { return {si.uv, si.vertex_color}; }
+
 ShadingBsdf resolve_caster_lobe(const Node& node, const SurfaceInteraction& si, const Frame& frame,
                                 glm::vec2 slope) {
   const CasterLobeParams& c = node.caster;
@@ -176,8 +178,8 @@ ShadingBsdf resolve_caster_lobe(const Node& node, const SurfaceInteraction& si, 
     out.bsdf = SlopeTranslatedDielectric{slope, c.alpha.x, c.alpha.y, c.eta};
   else
     out.bsdf = SlopeTranslatedConductor{slope, c.alpha.x, c.alpha.y, c.conductor_eta, c.conductor_k};
-  out.reflect_scale = node.reflectance.eval(si.uv);
-  out.transmit_scale = node.transmittance.eval(si.uv);
+  out.reflect_scale = node.reflectance.eval(lookup(si));
+  out.transmit_scale = node.transmittance.eval(lookup(si));
   out.black = !c.dielectric && !(glm::dot(si.wo, frame.n) > 0.0f);
   return out;
 }
@@ -185,7 +187,7 @@ ShadingBsdf resolve_caster_lobe(const Node& node, const SurfaceInteraction& si, 
 // A Diffuse, Scatter or Lobe node's BSDF at uv, its textures looked up, with the scales
 // ShadingBsdf (or a blend) applies to its reflection and transmission.
 template <class Out>
-Out leaf_at(const Node& node, glm::vec2 uv, glm::vec3* reflect, glm::vec3* transmit) {
+Out leaf_at(const Node& node, const TextureLookup& uv, glm::vec3* reflect, glm::vec3* transmit) {
   *reflect = *transmit = glm::vec3(1.0f);
   if (node.kind == Node::Kind::Diffuse) return Lambert{node.reflectance.eval(uv)};
   if (const auto* p = std::get_if<Plastic>(&node.bsdf)) {
@@ -210,13 +212,13 @@ Out leaf_at(const Node& node, glm::vec2 uv, glm::vec3* reflect, glm::vec3* trans
 
 // Rec. 709 luminance of a blend weight, clamped to [0, 1] (Mitsuba reads a weight texture
 // as a single value).
-float blend_weight(const Node& node, glm::vec2 uv) {
+float blend_weight(const Node& node, const TextureLookup& uv) {
   const glm::vec3 c = node.weight.eval(uv);
   return std::clamp(0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z, 0.0f, 1.0f);
 }
 
 // Appends the closed-form BSDFs of `node` (a blend's flattened tree) with weight w.
-void add_lobes(const Node& node, glm::vec2 uv, float w, BlendBsdf* out) {
+void add_lobes(const Node& node, const TextureLookup& uv, float w, BlendBsdf* out) {
   if (node.kind == Node::Kind::Blend) {
     const float t = blend_weight(node, uv);
     add_lobes(*node.front, uv, w * (1.0f - t), out);
@@ -240,11 +242,11 @@ ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame&
       out.frame = frame;
       out.unperturbed_n = unperturbed_n;
       if (node.kind == Node::Kind::Diffuse) {
-        out.bsdf = Lambert{node.reflectance.eval(si.uv)};
+        out.bsdf = Lambert{node.reflectance.eval(lookup(si))};
       } else {
         out.bsdf = node.bsdf;
-        out.reflect_scale = node.reflectance.eval(si.uv);
-        out.transmit_scale = node.transmittance.eval(si.uv);
+        out.reflect_scale = node.reflectance.eval(lookup(si));
+        out.transmit_scale = node.transmittance.eval(lookup(si));
       }
       // Opaque BSDFs reflect only for wo above the shading normal (bsdfs.h).
       out.black = !node.transmits && !(glm::dot(si.wo, frame.n) > 0.0f);
@@ -256,10 +258,10 @@ ShadingBsdf resolve(const Node& node, const SurfaceInteraction& si, const Frame&
       out.frame = frame;
       out.unperturbed_n = unperturbed_n;
       if (node.kind == Node::Kind::Lobe) {
-        out.bsdf = leaf_at<Bsdf>(node, si.uv, &out.reflect_scale, &out.transmit_scale);
+        out.bsdf = leaf_at<Bsdf>(node, lookup(si), &out.reflect_scale, &out.transmit_scale);
       } else {
         BlendBsdf blend;
-        add_lobes(node, si.uv, 1.0f, &blend);
+        add_lobes(node, lookup(si), 1.0f, &blend);
         out.bsdf = blend;
       }
       out.black = !node.transmits && !(glm::dot(si.wo, frame.n) > 0.0f);
@@ -333,6 +335,10 @@ ColorTexture color_param(const BsdfDesc& d, const std::string& name, glm::vec3 d
     if (ref->type == "checkerboard") {
       c.checkerboard = true;
       c.checker = CheckerboardTexture{ref->color0, ref->color1};
+    } else if (ref->type == "mesh_attribute") {
+      c.vertex_color = true;
+      c.value = glm::vec3(float(ref->scale));
+      return c;
     } else {
       c.bitmap = load_texture(d, *ref, textures);
     }
@@ -439,6 +445,8 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
       throw Error(where(d) + ": a mask must be a shape's outermost bsdf or the child of its outermost twosided");
     if (d.children.size() != 1) throw Error(where(d) + ": mask takes exactly one nested bsdf");
     ColorTexture opacity = color_param(d, "opacity", glm::vec3(0.5f), textures);
+    if (opacity.vertex_color)
+      throw Error(where(d) + ": mask: a mesh_attribute opacity is not supported (the intersector looks up uv only)");
     if (!opacity.is_texture() && !(glm::all(glm::greaterThanEqual(opacity.value, glm::vec3(0.0f))) &&
                                    glm::all(glm::lessThanEqual(opacity.value, glm::vec3(1.0f)))))
       throw Error(where(d) + ": mask: 'opacity' must lie in [0, 1]");
@@ -569,6 +577,7 @@ std::shared_ptr<const Node> build_node(const SceneDesc& scene, int index, BuildC
     const Properties::Entry* e = d.params.find("texture");
     if (!e || !std::holds_alternative<TextureRef>(e->value)) throw Error(where(d) + ": bumpmap needs a nested texture");
     node->height = color_param(d, "texture", glm::vec3(0.0f), textures);
+    if (node->height.vertex_color) throw Error(where(d) + ": bumpmap: a mesh_attribute height is not supported");
     node->bump_scale = static_cast<float>(d.params.get_float("scale", 1.0));
     if (d.children.size() != 1) throw Error(where(d) + ": bumpmap takes exactly one nested bsdf");
     node->front = build_node(scene, d.children[0], ctx, depth + 1);

@@ -255,6 +255,7 @@ SurfaceInteraction Scene::interaction(const RayDifferential& rd, const Hit& hit)
     uv2 = m.uvs[i2];
   }
   si.uv = b0 * uv0 + b1 * uv1 + b2 * uv2;
+  if (m.has_colors()) si.vertex_color = b0 * m.colors[i0] + b1 * m.colors[i1] + b2 * m.colors[i2];
   triangle_dpduv(p0, p1, p2, uv0, uv1, uv2, &si.dpdu, &si.dpdv);
   // Flat faces (all three normals equal: quads, cubes, planes) have dn/du = dn/dv = 0.
   if (m.has_normals() && !(m.normals[i0] == m.normals[i1] && m.normals[i0] == m.normals[i2]))

@@ -75,7 +75,7 @@ void check_faces(const aiScene& scene, const std::string& what) {
 void merge_meshes(const aiScene& scene, const std::string& what, bool flip_v, TriangleMesh& mesh,
                   int material = -1) {
   const auto wanted = [&](const aiMesh* am) { return material < 0 || am->mMaterialIndex == unsigned(material); };
-  bool all_normals = true, all_uvs = true;
+  bool all_normals = true, all_uvs = true, all_colors = true;
   size_t triangles = 0;
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh* am = scene.mMeshes[m];
@@ -90,9 +90,10 @@ void merge_meshes(const aiScene& scene, const std::string& what, bool flip_v, Tr
     const size_t base = mesh.positions.size();
     if (base + am->mNumVertices > std::numeric_limits<uint32_t>::max())
       throw Error(what + ": more than 2^32 - 1 vertices");
-    const bool has_n = am->HasNormals(), has_uv = am->HasTextureCoords(0);
+    const bool has_n = am->HasNormals(), has_uv = am->HasTextureCoords(0), has_c = am->HasVertexColors(0);
     all_normals = all_normals && has_n;
     all_uvs = all_uvs && has_uv;
+    all_colors = all_colors && has_c;
     for (unsigned i = 0; i < am->mNumVertices; ++i) {
       const aiVector3D& p = am->mVertices[i];
       mesh.positions.emplace_back(p.x, p.y, p.z);
@@ -108,6 +109,8 @@ void merge_meshes(const aiScene& scene, const std::string& what, bool flip_v, Tr
       } else {
         mesh.uvs.emplace_back(0.0f);
       }
+      mesh.colors.push_back(has_c ? glm::vec3(am->mColors[0][i].r, am->mColors[0][i].g, am->mColors[0][i].b)
+                                  : glm::vec3(0.0f));
     }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
@@ -123,6 +126,7 @@ void merge_meshes(const aiScene& scene, const std::string& what, bool flip_v, Tr
   }
   if (!all_normals || mesh.positions.empty()) mesh.normals.clear();
   if (!all_uvs || mesh.positions.empty()) mesh.uvs.clear();
+  if (!all_colors || mesh.positions.empty()) mesh.colors.clear();
 }
 
 void transform_impl(TriangleMesh& mesh, const glm::mat4& to_world, bool flip_normals,
@@ -173,6 +177,11 @@ void validate_mesh(const TriangleMesh& mesh, const std::string& what) {
   for (size_t i = 0; i < mesh.uvs.size(); ++i)
     if (!finite(mesh.uvs[i]))
       throw Error(what + ": vertex " + std::to_string(i) + " has a non-finite uv");
+  if (!mesh.colors.empty() && mesh.colors.size() != nv)
+    throw Error(what + ": " + std::to_string(mesh.colors.size()) + " colours for " + std::to_string(nv) + " vertices");
+  for (size_t i = 0; i < mesh.colors.size(); ++i)
+    if (!finite(mesh.colors[i]))
+      throw Error(what + ": vertex " + std::to_string(i) + " has a non-finite colour " + vec_string(mesh.colors[i]));
   for (size_t i = 0; i < mesh.indices.size(); ++i)
     if (mesh.indices[i] >= nv)
       throw Error(what + ": triangle " + std::to_string(i / 3) + " has vertex index " +

@@ -144,6 +144,9 @@ const std::vector<PluginSpec>& plugin_table() {
         {"channel", K::Choice, R::Any, false, "r|g|b|a"}}},
       {"texture", "checkerboard",
        {{"color0", K::Color}, {"color1", K::Color}, {"to_uv", K::Transform}}},
+      // Mitsuba 3's mesh_attribute: per-vertex colours only (face attributes are not stored).
+      {"texture", "mesh_attribute",
+       {{"name", K::Choice, R::Any, true, "vertex_color"}, {"scale", K::Float}}},
   };
   return kPlugins;
 }

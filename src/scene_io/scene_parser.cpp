@@ -719,6 +719,10 @@ class Parser {
     t.filter_type = p.props.get_string("filter_type", "bilinear");
     t.wrap_mode = p.props.get_string("wrap_mode", "repeat");
     t.channel = p.props.get_string("channel", "");
+    if (t.type == "mesh_attribute") {
+      p.props.get_string("name", "vertex_color");  // the one the schema allows
+      t.scale = p.props.get_float("scale", 1.0);
+    }
     check_unused(p);
     if (!p.id.empty()) {
       register_id(src, node, p.id);

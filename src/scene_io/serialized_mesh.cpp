@@ -176,7 +176,11 @@ TriangleMesh load_serialized_mesh(const std::string& path, int shape_index, cons
     mesh.uvs.resize(size_t(nv));
     std::memcpy(mesh.uvs.data(), t.data(), t.size() * sizeof(float));
   }
-  if (flags & kColours) read_reals(in, nv, 3, dbl, "vertex colours");  // not used by glint
+  if (flags & kColours) {
+    const std::vector<float> c = read_reals(in, nv, 3, dbl, "vertex colours");
+    mesh.colors.resize(size_t(nv));
+    std::memcpy(mesh.colors.data(), c.data(), c.size() * sizeof(float));
+  }
   mesh.indices.resize(size_t(nt) * 3);
   if (index == 4.0) {
     in.read(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t), "indices");

@@ -384,7 +384,7 @@ TEST(SceneParserErrors, UnknownElementAttributeTypeParameter) {
   expect_error(wrap_scene("<shape type=\"sphere\"\n colour=\"red\"/>\n"), "err.xml:2", "unknown attribute 'colour'");
   expect_error(wrap_scene("<shape type=\"sphere\">\n<float name=\"radius\" value=\"1\" unit=\"m\"/>\n</shape>\n"),
                "err.xml:3", "unknown attribute 'unit'");
-  expect_error(wrap_scene("<bsdf type=\"principled\"/>\n"), "err.xml:2", "unknown bsdf type 'principled'");
+  expect_error(wrap_scene("<bsdf type=\"hair\"/>\n"), "err.xml:2", "unknown bsdf type 'hair'");
   expect_error(wrap_scene("<bsdf type=\"diffuse\">\n\n<float name=\"foo\" value=\"1\"/>\n</bsdf>\n"), "err.xml:4",
                "unknown parameter 'foo' of bsdf 'diffuse'");
   expect_error(wrap_scene("<shape type=\"cube\"><transform name=\"to_world\">\n<shear value=\"1\"/>\n</transform></shape>\n"),

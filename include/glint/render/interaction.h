@@ -16,6 +16,7 @@ struct SurfaceInteraction {
   glm::vec3 dpdu{1.0f, 0.0f, 0.0f}, dpdv{0.0f, 1.0f, 0.0f};  // tangents w.r.t. uv (never zero)
   glm::vec3 dndu{0.0f}, dndv{0.0f};  // derivatives of ns w.r.t. uv (zero when flat)
   glm::vec2 uv{0.0f};       // texture coordinates (barycentric (u, v) when the mesh has none)
+  glm::vec3 vertex_color{0.0f};  // the mesh's vertex colours interpolated (zero without them)
   glm::vec3 wo{0.0f};       // unit, towards the ray's origin
   float t = 0.0f;           // ray parameter of the hit
   uint32_t mesh_id = 0, prim_id = 0;

@@ -48,17 +48,31 @@ struct CheckerboardTexture {
   glm::vec3 mean() const { return 0.5f * (color0 + color1); }
 };
 
-// A colour parameter: a constant, a shared bitmap or a checkerboard, the textures looked up
-// at to_uv (u, v) (Mitsuba's to_uv; the identity unless given).
+// Where a texture is looked up: the hit's uv and its interpolated vertex colour.
+struct TextureLookup {
+  glm::vec2 uv{0.0f};
+  glm::vec3 vertex_color{0.0f};
+};
+
+// A colour parameter: a constant, a shared bitmap, a checkerboard (looked up at to_uv
+// (u, v): Mitsuba's to_uv, the identity unless given), or Mitsuba 3's mesh_attribute
+// `vertex_color` times its scale (zero on a mesh without colours).
 struct ColorTexture {
   glm::vec3 value{1.0f};
   std::shared_ptr<const BitmapTexture> bitmap;  // when set, replaces value
   bool checkerboard = false;                    // when set, replaces value
   CheckerboardTexture checker;
+  bool vertex_color = false;                    // when set, replaces value: vertex_color · value
   bool has_to_uv = false;
   glm::mat4 to_uv{1.0f};
 
+  glm::vec3 eval(const TextureLookup& at) const {
+    if (vertex_color) return value * at.vertex_color;
+    return eval(at.uv);
+  }
+  // The lookup without a vertex colour (zero for a mesh attribute).
   glm::vec3 eval(glm::vec2 uv) const {
+    if (vertex_color) return glm::vec3(0.0f);
     if (!bitmap && !checkerboard) return value;
     if (has_to_uv) uv = glm::vec2(to_uv * glm::vec4(uv, 0.0f, 1.0f));
     return bitmap ? bitmap->eval(uv) : checker.eval(uv);
@@ -71,7 +85,8 @@ struct ColorTexture {
     const glm::vec2 g = bitmap->luminance_gradient(glm::vec2(to_uv * glm::vec4(uv, 0.0f, 1.0f)));
     return glm::vec2(g.x * to_uv[0][0] + g.y * to_uv[0][1], g.x * to_uv[1][0] + g.y * to_uv[1][1]);
   }
-  bool is_texture() const { return bitmap || checkerboard; }
+  bool is_texture() const { return bitmap || checkerboard || vertex_color; }
+  // The mean over uv (a mesh attribute's is not known here: its scale stands in).
   glm::vec3 mean() const { return bitmap ? bitmap->mean() : checkerboard ? checker.mean() : value; }
 };
 

@@ -24,7 +24,7 @@ struct Rgb {
 
 // A <texture type="bitmap">, by reference: the file is not opened by the parser.
 struct TextureRef {
-  std::string type = "bitmap";      // bitmap | checkerboard
+  std::string type = "bitmap";      // bitmap | checkerboard | mesh_attribute (vertex_color)
   std::string filename;             // bitmap: absolute path
   bool raw = false;                 // true: no sRGB decoding (normal maps)
   std::string filter_type = "bilinear";  // bilinear | nearest
@@ -32,6 +32,7 @@ struct TextureRef {
   glm::vec3 color0{0.4f}, color1{0.2f};  // checkerboard (Mitsuba 3's defaults)
   glm::mat4 to_uv{1.0f};            // applied to (u, v, 0, 1) before the lookup
   std::string channel;              // bitmap (glint; Mitsuba 0.6's): "" all, or r|g|b|a as grey
+  double scale = 1.0;               // mesh_attribute: the attribute's factor
 };
 
 // A nested BSDF: an index into SceneDesc::bsdfs.
