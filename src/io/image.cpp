@@ -7,6 +7,7 @@
 #include "core/text.h"
 #include "io/atomic_write.h"
 #include "io/exr_header.h"
+#include "io/png_chunks.h"
 #include "io/stderr_capture.h"
 #include <glint/io/image.h>
 
@@ -156,6 +157,7 @@ Image read_image(const std::string& path, ImageFileInfo* info, double extra_byte
   // too) against the limit, first.
   if (const auto exr = check_exr_header(path))
     ensure_fits(double(exr->width), double(exr->height), exr->channels, exr->bytes_per_pixel);
+  check_png_chunks(path);  // libpng, likewise, allocates a chunk's claimed length first
 
   // Keep alpha as stored: premultiplying would corrupt data images such as normal maps.
   OIIO::ImageSpec config;
