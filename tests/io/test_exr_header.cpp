@@ -24,13 +24,9 @@ Image ramp(int w, int h, int channels) {
   return im;
 }
 
+// The message read_image throws for `path` (a test failure if it throws none).
 std::string error_of(const std::string& path) {
-  try {
-    read_image(path);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_of([&] { read_image(path); });
 }
 
 TEST(ExrHeader, ValidFilesGiveTheirDataWindowAndChannels) {

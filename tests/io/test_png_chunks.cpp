@@ -14,13 +14,9 @@
 namespace glint {
 namespace {
 
+// The message read_image throws for `path` (a test failure if it throws none).
 std::string error_of(const std::string& path) {
-  try {
-    read_image(path);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_of([&] { read_image(path); });
 }
 
 TEST(PngChunks, ValidFilesPassAndOthersAreLeftToTheirReaders) {

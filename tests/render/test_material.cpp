@@ -452,12 +452,7 @@ TEST(Material, ReciprocityNormalMappedRoughConductor) {
 // A 2×1 grey height texture (0, 1), clamped: between the texel centres, u ∈ [0.25, 0.75],
 // H = 2 (u − 0.25), so dH/du = 2 and dH/dv = 0.
 std::string ramp_height_exr(const std::string& dir) {
-  Image img;
-  img.width = 2;
-  img.height = 1;
-  img.channels = 3;
-  img.pixels = {0.0f, 0.0f, 0.0f, 1.0f, 1.0f, 1.0f};
-  write_exr(dir + "/ramp.exr", img);
+  write_exr(dir + "/ramp.exr", Image{2, 1, 3, {0.0f, 0.0f, 0.0f, 1.0f, 1.0f, 1.0f}});
   return "ramp.exr";
 }
 std::string bumpmap_xml(const std::string& file, float scale, const std::string& inner,
@@ -501,11 +496,8 @@ TEST(Material, BumpMapTiltsTheFrameByTheHeightsGradient) {
 // A 4×4 height noise under repeat: reciprocity of the bumped rough conductor, and a white
 // diffuse whose sampled weights are 1 or 0 (cut below the unperturbed surface).
 std::string noise_height_exr(const std::string& dir) {
-  Image img;
-  img.width = img.height = 4;
-  img.channels = 1;
-  img.pixels = {0.1f, 0.7f, 0.3f, 0.9f, 0.5f, 0.2f, 0.8f, 0.4f, 0.6f, 0.0f, 1.0f, 0.3f, 0.2f, 0.9f, 0.4f, 0.7f};
-  write_exr(dir + "/noise.exr", img);
+  write_exr(dir + "/noise.exr",
+            Image{4, 4, 1, {0.1f, 0.7f, 0.3f, 0.9f, 0.5f, 0.2f, 0.8f, 0.4f, 0.6f, 0.0f, 1.0f, 0.3f, 0.2f, 0.9f, 0.4f, 0.7f}});
   return "noise.exr";
 }
 
