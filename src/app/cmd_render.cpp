@@ -246,22 +246,20 @@ void print_caustic_summary(const CausticMap& map) {
   }
 }
 
-void run_render(const RenderCliOptions& o) {
-  RenderOptions ro = render_options(o);
+// --checkpoint and --resume against the other flags.
+void check_checkpoint_flags(const RenderCliOptions& o) {
   if (o.checkpoint < 0.0 || !std::isfinite(o.checkpoint))
     throw Error("--checkpoint must be > 0 seconds, got " + format_number(o.checkpoint));
   if (o.time > 0.0 && (o.checkpoint > 0.0 || o.resume))
     throw Error(std::string(o.resume ? "--resume" : "--checkpoint") +
                 ": not with --time (how many samples a timed render takes depends on the machine); "
                 "give --spp");
-  const std::string output = o.output.empty() ? stem(o.scene) + ".exr" : o.output;
-  check_output_path(output, ".exr", "-o");
-  const StopSignals stop_signals;
-  ro.cancel = &g_interrupted;
+}
 
-  const auto t_load = std::chrono::steady_clock::now();
-  // A glTF asset alone gets a camera and lights (gltf_io.h); a scene's gltf shapes and OBJ
-  // materials are expanded here so that their notes are printed with the scene's.
+// The scene description of an XML file or a glTF asset (a glTF asset alone gets a camera and
+// lights: gltf_io.h). A scene's glTF shapes and OBJ materials are expanded here so that their
+// notes are printed with the scene's.
+SceneDesc read_scene_desc(const RenderCliOptions& o) {
   const std::string map_cache = o.map_cache.empty() ? default_map_cache_dir() : o.map_cache;
   const std::string ext = lower_extension(o.scene);
   const bool gltf = ext == ".gltf" || ext == ".glb";
@@ -273,12 +271,15 @@ void run_render(const RenderCliOptions& o) {
   set_snee_mode(desc, o.snee, "--snee");
   if (!o.quiet)
     for (const std::string& note : desc.notes) std::fprintf(stderr, "glint: note: %s\n", note.c_str());
-  // The film is allocated after the scene loads: refuse one that cannot fit before that.
+  return desc;
+}
+
+// The runtime scene, once the film it renders into is known to fit.
+std::unique_ptr<Scene> load_scene(const RenderCliOptions& o, const SceneDesc& desc) {
   const int film_w = o.crop.empty() ? desc.sensor.width : o.crop[2];
   const int film_h = o.crop.empty() ? desc.sensor.height : o.crop[3];
   ensure_memory_fits(Film::peak_bytes(film_w, film_h),
                      "a " + std::to_string(film_w) + "x" + std::to_string(film_h) + " film");
-  ro.seed = o.seed_given ? o.seed : static_cast<uint64_t>(desc.sensor.seed);
   if (!o.quiet && o.spp == 0 && desc.sensor.sample_count != desc.sensor.requested_sample_count)
     std::fprintf(stderr, "glint: note: sample_count %lld rounded to %lld for this sampler type\n",
                  static_cast<long long>(desc.sensor.requested_sample_count),
@@ -288,29 +289,108 @@ void run_render(const RenderCliOptions& o) {
   else if (o.glints == "off") load_options.glints = false;
   else throw Error("--glints: expected on or off, got '" + o.glints + "'");
   if (!o.map_cache.empty()) load_options.map_cache_dir = o.map_cache;
-  const std::unique_ptr<Scene> scene = Scene::load(desc, load_options);
-  const double load_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
-  // The resume state: continued with --resume, written when stopped or by --checkpoint.
-  const std::string state_path = checkpoint_path(output);
-  const bool resumable = o.time <= 0.0;
-  const std::map<std::string, std::string> fields =
-      resumable ? resume_fields(o, desc, ro) : std::map<std::string, std::string>{};
+  return Scene::load(desc, load_options);
+}
+
+// The resume state of a render: what a checkpoint must match, and (with --resume) the one
+// it continues from.
+struct ResumeState {
+  std::string path;  // <output>.checkpoint
+  bool resumable = false;  // not a --time render
+  std::map<std::string, std::string> fields;
   Checkpoint resumed;
-  double seconds_before = 0.0;
-  if (o.resume) {
-    resumed = read_checkpoint(state_path);
-    check_checkpoint_matches(state_path, resumed, fields);
-    seconds_before = std::atof(resumed.fields["seconds"].c_str());
-    ro.resume = &resumed.film;
-    if (!o.quiet)
-      std::fprintf(stderr, "glint: resuming %s at %u spp\n", state_path.c_str(), resumed.film.min_count());
-  }
-  auto state_fields = [&](double seconds) {
+  double seconds_before = 0.0;  // render time of the runs before this one
+
+  // The fields to write with a film rendered for `seconds` in this run.
+  std::map<std::string, std::string> fields_after(double seconds) const {
     std::map<std::string, std::string> f = fields;
     f["seconds"] = format_number(seconds_before + seconds);
     return f;
+  }
+};
+
+ResumeState open_resume_state(const RenderCliOptions& o, const SceneDesc& desc, const RenderOptions& ro,
+                              const std::string& output) {
+  ResumeState state;
+  state.path = checkpoint_path(output);
+  state.resumable = o.time <= 0.0;
+  if (state.resumable) state.fields = resume_fields(o, desc, ro);
+  if (o.resume) {
+    state.resumed = read_checkpoint(state.path);
+    check_checkpoint_matches(state.path, state.resumed, state.fields);
+    state.seconds_before = std::atof(state.resumed.fields["seconds"].c_str());
+    if (!o.quiet)
+      std::fprintf(stderr, "glint: resuming %s at %u spp\n", state.path.c_str(), state.resumed.film.min_count());
+  }
+  return state;
+}
+
+// The --checkpoint callback: the state first, then the image it came from, each atomic
+// (--resume reads only the state). A checkpoint that cannot be written (disk full) is a
+// warning: the render goes on and the next one tries again.
+std::function<void(const Film&, int64_t)> checkpoint_writer(const RenderCliOptions& o, const SceneDesc& desc,
+                                                            const RenderOptions& ro, const ResumeState& state,
+                                                            const std::string& output,
+                                                            std::chrono::steady_clock::time_point t_render) {
+  return [&o, &desc, &ro, &state, output, t_render](const Film& film, int64_t spp_done) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_render).count();
+    try {
+      write_checkpoint(state.path, state.fields_after(t), film);
+      RenderStats st;
+      st.spp = spp_done;
+      st.seconds = state.seconds_before + t;
+      st.interrupted = true;
+      std::map<std::string, std::string> meta = render_metadata(o, desc, ro, st);
+      meta["glint:checkpoint"] = state.path;
+      write_exr(output, film.develop(), meta);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "glint: warning: checkpoint not saved: %s\n", e.what());
+    }
   };
+}
+
+// The outputs of a finished or stopped render: a stopped one's resume state first (the film
+// is whole again: no worker runs), then the EXR and its preview; a finished render's resume
+// state is spent. Returns the image written.
+Image write_render_outputs(const RenderCliOptions& o, const SceneDesc& desc, const RenderOptions& ro,
+                           const ResumeState& state, const RenderResult& result, const std::string& output,
+                           bool* saved_state) {
+  const RenderStats& st = result.stats;
+  RenderStats total = st;  // glint:render_time: the runs' seconds together
+  total.seconds += state.seconds_before;
+  std::map<std::string, std::string> meta = render_metadata(o, desc, ro, total);
+  *saved_state = st.interrupted && state.resumable;
+  if (*saved_state) {
+    write_checkpoint(state.path, state.fields_after(st.seconds), result.film);
+    meta["glint:checkpoint"] = state.path;
+  }
+  if (o.resume) meta["glint:resumed_at_spp"] = std::to_string(state.resumed.film.min_count());
+  Image image = result.film.develop();
+  write_exr(output, image, meta);
+  if (!o.no_png) write_png_preview(replace_extension(output, ".png"), image, o.exposure);
+  if (!st.interrupted && state.resumable) {
+    std::error_code ec;
+    std::filesystem::remove(state.path, ec);
+  }
+  return image;
+}
+
+void run_render(const RenderCliOptions& o) {
+  RenderOptions ro = render_options(o);
+  check_checkpoint_flags(o);
+  const std::string output = o.output.empty() ? stem(o.scene) + ".exr" : o.output;
+  check_output_path(output, ".exr", "-o");
+  const StopSignals stop_signals;
+  ro.cancel = &g_interrupted;
+
+  const auto t_load = std::chrono::steady_clock::now();
+  const SceneDesc desc = read_scene_desc(o);
+  ro.seed = o.seed_given ? o.seed : static_cast<uint64_t>(desc.sensor.seed);
+  const std::unique_ptr<Scene> scene = load_scene(o, desc);
+  const double load_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_load).count();
+  const ResumeState state = open_resume_state(o, desc, ro, output);
+  if (o.resume) ro.resume = &state.resumed.film;
   if (!o.quiet)
     std::fprintf(stderr, "glint: %s: %zu triangles, %zu lights, %dx%d, loaded in %.2f s\n",
                  o.scene.c_str(), scene->triangle_count(), scene->lights().size(),
@@ -331,54 +411,18 @@ void run_render(const RenderCliOptions& o) {
   const auto t_render = std::chrono::steady_clock::now();
   if (o.checkpoint > 0.0) {
     ro.checkpoint_interval = o.checkpoint;
-    // The state first, then the image it came from, each atomic (--resume reads only the
-    // state). A checkpoint that cannot be written (disk full) is a warning: the render
-    // goes on and the next one tries again.
-    ro.checkpoint = [&](const Film& film, int64_t spp_done) {
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_render).count();
-      try {
-        write_checkpoint(state_path, state_fields(t), film);
-        RenderStats st;
-        st.spp = spp_done;
-        st.seconds = seconds_before + t;
-        st.interrupted = true;
-        std::map<std::string, std::string> meta = render_metadata(o, desc, ro, st);
-        meta["glint:checkpoint"] = state_path;
-        write_exr(output, film.develop(), meta);
-      } catch (const Error& e) {
-        std::fprintf(stderr, "glint: warning: checkpoint not saved: %s\n", e.what());
-      }
-    };
+    ro.checkpoint = checkpoint_writer(o, desc, ro, state, output, t_render);
   }
   const NdfCounters ndf_before = ndf_counters_total();
   const RenderResult result = render(*scene, ro);
   const NdfCounters ndf = ndf_counters_total() - ndf_before;
   if (!o.quiet) progress.finish();
-  const RenderStats& st = result.stats;  // this run's (the summary's rates)
-  const double run_seconds = st.seconds;
-  RenderStats total = st;  // glint:render_time: the runs' seconds together
-  total.seconds += seconds_before;
 
-  // Stopped: the resume state (the film is whole again: no worker runs), then the image.
-  std::map<std::string, std::string> meta = render_metadata(o, desc, ro, total);
-  const bool save_state = st.interrupted && resumable;
-  if (save_state) {
-    write_checkpoint(state_path, state_fields(run_seconds), result.film);
-    meta["glint:checkpoint"] = state_path;
-  }
-  if (o.resume) meta["glint:resumed_at_spp"] = std::to_string(resumed.film.min_count());
-  const Image image = result.film.develop();
-  write_exr(output, image, meta);
-  if (!o.no_png) write_png_preview(replace_extension(output, ".png"), image, o.exposure);
-  // Finished: a resume state left by a checkpoint or an earlier stop is spent.
-  if (!st.interrupted && resumable) {
-    std::error_code ec;
-    std::filesystem::remove(state_path, ec);
-  }
-
+  bool saved_state = false;
+  const Image image = write_render_outputs(o, desc, ro, state, result, output, &saved_state);
   const int sig = g_signal.load();
-  print_render_summary(output, image, st, ndf, sig, save_state ? state_path : std::string());
-  if (st.interrupted) throw Interrupted{sig != 0 ? sig : SIGINT};
+  print_render_summary(output, image, result.stats, ndf, sig, saved_state ? state.path : std::string());
+  if (result.stats.interrupted) throw Interrupted{sig != 0 ? sig : SIGINT};
 }
 
 }  // namespace

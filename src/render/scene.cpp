@@ -141,19 +141,28 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
     return load(expanded, options);
   }
   std::unique_ptr<Scene> scene(new Scene());
-  Scene& sc = *scene;
-  sc.m_desc = desc;
-  sc.m_camera = PerspectiveCamera::from_desc(desc.sensor);
-
-  // Materials: one per scene BSDF, built once, plus the default diffuse at the end.
+  scene->m_desc = desc;
+  scene->m_camera = PerspectiveCamera::from_desc(desc.sensor);
   MaterialResources resources(options.map_cache_dir);
   resources.glints = options.glints;
+  scene->load_meshes(options, resources);
+  scene->load_cutouts();
+  scene->load_lights();
+  *resources.light_extents = LightExtents::of(scene->m_lights);
+  scene->build_accel();
+  return scene;
+}
+
+// One mesh per shape with its material (one per scene BSDF, built when first used, plus the
+// default diffuse at the end) and, for caustic casters, its triangles' slope frames.
+void Scene::load_meshes(const SceneLoadOptions& options, MaterialResources& resources) {
+  const SceneDesc& desc = m_desc;
   std::vector<bool> built(desc.bsdfs.size(), false);
   const int default_index = static_cast<int>(desc.bsdfs.size());
-  sc.m_materials.resize(desc.bsdfs.size() + 1);
-  sc.m_materials[default_index] = default_material();
+  m_materials.resize(desc.bsdfs.size() + 1);
+  m_materials[default_index] = default_material();
 
-  sc.m_meshes.reserve(desc.shapes.size());
+  m_meshes.reserve(desc.shapes.size());
   for (const ShapeDesc& s : desc.shapes) {
     TriangleMesh mesh;
     try {
@@ -168,63 +177,72 @@ std::unique_ptr<Scene> Scene::load(const SceneDesc& desc, const SceneLoadOptions
     int mat = default_index;
     if (s.bsdf >= 0) {
       if (!built[s.bsdf]) {
-        sc.m_materials[s.bsdf] = build_material(desc, s.bsdf, resources);
+        m_materials[s.bsdf] = build_material(desc, s.bsdf, resources);
         built[s.bsdf] = true;
       }
       mat = s.bsdf;
     }
-    sc.m_mesh_material.push_back(mat);
-    sc.m_mesh_light.push_back(-1);
+    m_mesh_material.push_back(mat);
+    m_mesh_light.push_back(-1);
     std::vector<TriangleSlopeFrame> frames;
-    if (sc.m_materials[mat].is_caster()) {
+    if (m_materials[mat].is_caster()) {
       frames.resize(mesh.triangle_count());
       for (size_t t = 0; t < frames.size(); ++t) frames[t] = triangle_slope_frame(mesh, static_cast<uint32_t>(t));
     }
-    sc.m_caster_frames.push_back(std::move(frames));
-    sc.m_meshes.push_back(std::move(mesh));
+    m_caster_frames.push_back(std::move(frames));
+    m_meshes.push_back(std::move(mesh));
   }
-  // The meshes are final now: lights may point into the vector.
-  sc.m_cutouts.resize(sc.m_meshes.size());
-  for (size_t i = 0; i < sc.m_meshes.size(); ++i)
-    if (const ColorTexture* opacity = sc.m_materials[sc.m_mesh_material[i]].cutout()) {
-      if (desc.shapes[i].emitter)
-        throw Error(where(desc.shapes[i].file, desc.shapes[i].line) +
+}
+
+// The holes of every mesh whose material has a mask.
+void Scene::load_cutouts() {
+  m_cutouts.resize(m_meshes.size());
+  for (size_t i = 0; i < m_meshes.size(); ++i)
+    if (const ColorTexture* opacity = m_materials[m_mesh_material[i]].cutout()) {
+      const ShapeDesc& s = m_desc.shapes[i];
+      if (s.emitter)
+        throw Error(where(s.file, s.line) +
                     "an area emitter on a shape with a mask is not supported (light sampling would not see the holes)");
-      sc.m_cutouts[i] = std::make_unique<const Cutout>(*opacity, sc.m_meshes[i]);
+      m_cutouts[i] = std::make_unique<const Cutout>(*opacity, m_meshes[i]);
     }
-  for (size_t i = 0; i < desc.shapes.size(); ++i) {
-    const ShapeDesc& s = desc.shapes[i];
+}
+
+// Area lights (pointing into m_meshes) first, then the scene's emitters.
+void Scene::load_lights() {
+  for (size_t i = 0; i < m_desc.shapes.size(); ++i) {
+    const ShapeDesc& s = m_desc.shapes[i];
     if (!s.emitter) continue;
     AreaLight light;
     try {
-      light = make_area_light(&sc.m_meshes[i], static_cast<uint32_t>(i), s.emitter->radiance);
+      light = make_area_light(&m_meshes[i], static_cast<uint32_t>(i), s.emitter->radiance);
     } catch (const Error& err) {
       throw Error(where(s.file, s.line) + err.what());
     }
     if (s.type == ShapeType::Sphere && !s.flip_normals) {
       light.sphere = analytic_sphere(s, &light.sphere_centre, &light.sphere_radius);
     }
-    sc.m_mesh_light[i] = static_cast<int>(sc.m_lights.size());
-    sc.m_lights.push_back(std::move(light));
-    sc.m_has_area_lights = true;
+    m_mesh_light[i] = static_cast<int>(m_lights.size());
+    m_lights.push_back(std::move(light));
+    m_has_area_lights = true;
   }
-  for (const EmitterDesc& e : desc.emitters) {
-    sc.m_lights.push_back(build_emitter(e));
-    if (light_is_infinite(sc.m_lights.back()))
-      sc.m_infinite_lights.push_back(static_cast<uint32_t>(sc.m_lights.size() - 1));
+  for (const EmitterDesc& e : m_desc.emitters) {
+    m_lights.push_back(build_emitter(e));
+    if (light_is_infinite(m_lights.back()))
+      m_infinite_lights.push_back(static_cast<uint32_t>(m_lights.size() - 1));
   }
+}
 
-  *resources.light_extents = LightExtents::of(sc.m_lights);
+// The BVH (cut-outs in its filter), the bounding sphere and the light sampler over it.
+void Scene::build_accel() {
   std::vector<const Cutout*> cutouts;
-  for (const auto& c : sc.m_cutouts) cutouts.push_back(c.get());
-  sc.m_accel = std::make_unique<const Accel>(sc.m_meshes, AccelOptions{}, cutouts);
-  const Accel::Bounds b = sc.m_accel->bounds();
+  for (const auto& c : m_cutouts) cutouts.push_back(c.get());
+  m_accel = std::make_unique<const Accel>(m_meshes, AccelOptions{}, cutouts);
+  const Accel::Bounds b = m_accel->bounds();
   if (!b.empty()) {
-    sc.m_sphere.centre = 0.5f * (b.lower + b.upper);
-    sc.m_sphere.radius = std::max(0.5f * glm::length(b.upper - b.lower), 1e-3f);
+    m_sphere.centre = 0.5f * (b.lower + b.upper);
+    m_sphere.radius = std::max(0.5f * glm::length(b.upper - b.lower), 1e-3f);
   }
-  sc.m_light_sampler = LightSampler(sc.m_lights, sc.m_sphere);
-  return scene;
+  m_light_sampler = LightSampler(m_lights, m_sphere);
 }
 
 SurfaceInteraction Scene::interaction(const RayDifferential& rd, const Hit& hit) const {

@@ -36,9 +36,9 @@ void box_corners(glm::dvec3 lower, glm::dvec3 upper, glm::dvec3 corners[8]) {
 
 // The directions from a box (or a triangle) to the light end.
 DirectionCone light_directions(glm::dvec3 p_l, glm::dvec3 dir, bool at_infinity, const glm::dvec3* corners,
-                               int count, glm::dvec3 center, double radius) {
+                               int count, glm::dvec3 centre, double radius) {
   if (at_infinity) return {dir, 0.0};
-  return directions_towards(p_l, corners, count, center, radius);
+  return directions_towards(p_l, corners, count, centre, radius);
 }
 
 // What the lobe tests need of a node or a triangle.
@@ -88,9 +88,9 @@ constexpr int kBins = 12;
 
 }  // namespace
 
-DirectionCone directions_towards(glm::dvec3 p, const glm::dvec3* corners, int count, glm::dvec3 center,
+DirectionCone directions_towards(glm::dvec3 p, const glm::dvec3* corners, int count, glm::dvec3 centre,
                                  double radius) {
-  const glm::dvec3 w = p - center;
+  const glm::dvec3 w = p - centre;
   const double d = glm::length(w);
   if (!(d > 0.0)) return kAllDirections;
   const glm::dvec3 axis = w / d;
@@ -285,10 +285,10 @@ uint32_t WalterBvh::node_lobes(const Node& node, const Ends& ends, uint32_t mask
   b.upper = glm::dvec3(node.upper);
   glm::dvec3 corners[8];
   box_corners(b.lower, b.upper, corners);
-  const glm::dvec3 center = 0.5 * (b.lower + b.upper);
+  const glm::dvec3 centre = 0.5 * (b.lower + b.upper);
   const double radius = 0.5 * glm::length(b.upper - b.lower);
-  b.v = directions_towards(ends.p_v, corners, 8, center, radius);
-  b.l = light_directions(ends.p_l, ends.dir, ends.at_infinity, corners, 8, center, radius);
+  b.v = directions_towards(ends.p_v, corners, 8, centre, radius);
+  b.l = light_directions(ends.p_l, ends.dir, ends.at_infinity, corners, 8, centre, radius);
   b.normals = {unit(node.cone_axis), double(node.cone_angle)};
   uint32_t out = 0;
   if ((mask & kReflect) && reflection_may_hold(b)) out |= kReflect;
@@ -321,11 +321,11 @@ uint32_t WalterBvh::prim_lobes(const Prim& prim, const Ends& ends, uint32_t mask
   b.lower = glm::dvec3(prim.lower);
   b.upper = glm::dvec3(prim.upper);
   const glm::dvec3 corners[3] = {glm::dvec3(prim.p[0]), glm::dvec3(prim.p[1]), glm::dvec3(prim.p[2])};
-  const glm::dvec3 center = (corners[0] + corners[1] + corners[2]) / 3.0;
+  const glm::dvec3 centre = (corners[0] + corners[1] + corners[2]) / 3.0;
   double radius = 0.0;
-  for (const glm::dvec3& c : corners) radius = std::max(radius, glm::length(c - center));
-  b.v = directions_towards(ends.p_v, corners, 3, center, radius);
-  b.l = light_directions(ends.p_l, ends.dir, ends.at_infinity, corners, 3, center, radius);
+  for (const glm::dvec3& c : corners) radius = std::max(radius, glm::length(c - centre));
+  b.v = directions_towards(ends.p_v, corners, 3, centre, radius);
+  b.l = light_directions(ends.p_l, ends.dir, ends.at_infinity, corners, 3, centre, radius);
   b.normals = {unit(prim.cone_axis), double(prim.cone_angle)};
   uint32_t out = 0;
   if ((mask & kReflect) && reflection_may_hold(b)) out |= kReflect;

@@ -72,6 +72,13 @@ class Scene {
 
  private:
   Scene() = default;
+  // The steps of load(), in order: meshes are final after the first, so that the cut-outs,
+  // area lights and the BVH may point into them.
+  void load_meshes(const SceneLoadOptions& options, MaterialResources& resources);
+  void load_cutouts();
+  void load_lights();
+  void build_accel();
+
   SceneDesc m_desc;
   PerspectiveCamera m_camera{39.5978, FovAxis::X, 1, 1, 0.01, 1e4, glm::mat4(1.0f)};
   std::vector<TriangleMesh> m_meshes;   // Embree shares their index arrays: never resized after build

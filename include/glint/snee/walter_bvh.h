@@ -73,11 +73,11 @@ struct DirectionCone {
 };
 
 // The unit directions unit(p − x) over the convex hull of `corners` (the 8 corners of a box,
-// or the 3 of a triangle); center, radius: a ball holding them. Conservative: the cap of the
+// or the 3 of a triangle); centre, radius: a ball holding them. Conservative: the cap of the
 // corner directions when it is narrower than π/2 (a convex cap holds their spherical hull,
-// the hull's projection), else asin(radius / |p − center|), else every direction.
+// the hull's projection), else asin(radius / |p − centre|), else every direction.
 DirectionCone directions_towards(glm::dvec3 p, const glm::dvec3* corners, int count,
-                                 glm::dvec3 center, double radius);
+                                 glm::dvec3 centre, double radius);
 
 // The unit directions unit(v + k l) over v ∈ V, l ∈ L, k ∈ [k_lo, k_hi] (k = η_l / η_v;
 // reflection: k = 1, the half vector). v + k l stays in the ball of radius
