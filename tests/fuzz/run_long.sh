@@ -28,7 +28,7 @@ nice -n 19 "$fuzz_dir/fuzz_$entry" -max_total_time="$seconds" -runs="$runs" -tim
   -print_final_stats=1 "${dict[@]}" -artifact_prefix="$out/artifacts/" \
   "$out/corpus" "$fuzz_dir/seeds/$entry" >"$out/log.txt" 2>&1 || status=$?
 echo "fuzz_$entry: started $start, ended $(date -u +%FT%TZ), status $status, corpus $(ls "$out/corpus" | wc -l) files"
-grep -E '^#[0-9]+ +(DONE|pulse|NEW|REDUCE)' "$out/log.txt" | tail -n 1
-grep -E '^stat::|SUMMARY|ERROR|fuzz check' "$out/log.txt" || true
+grep -aE '^#[0-9]+[[:space:]]+(DONE|pulse|NEW|REDUCE)' "$out/log.txt" | tail -n 1 || true
+grep -aE '^stat::|SUMMARY|ERROR|fuzz check' "$out/log.txt" || true
 ls "$out/artifacts"
 exit "$status"
