@@ -127,7 +127,8 @@ std::string format_number(double x) {
   return buf;
 }
 
-// The flags' RenderOptions (seed, cancel flag and progress are set by run_render).
+// The flags' RenderOptions, each flag it reads checked, and --checkpoint/--resume against
+// --time (seed, cancel flag and progress are set by run_render).
 RenderOptions render_options(const RenderCliOptions& o) {
   RenderOptions ro;
   ro.spp = o.spp;
@@ -147,6 +148,12 @@ RenderOptions render_options(const RenderCliOptions& o) {
   if (o.heuristic == "power") ro.heuristic = MisHeuristic::Power;
   else if (o.heuristic == "balance") ro.heuristic = MisHeuristic::Balance;
   else throw Error("--mis: unknown '" + o.heuristic + "' (power, balance)");
+  if (o.checkpoint < 0.0 || !std::isfinite(o.checkpoint))
+    throw Error("--checkpoint must be > 0 seconds, got " + format_number(o.checkpoint));
+  if (o.time > 0.0 && (o.checkpoint > 0.0 || o.resume))
+    throw Error(std::string(o.resume ? "--resume" : "--checkpoint") +
+                ": not with --time (how many samples a timed render takes depends on the machine); "
+                "give --spp");
   return ro;
 }
 
@@ -246,16 +253,6 @@ void print_caustic_summary(const CausticMap& map) {
   }
 }
 
-// --checkpoint and --resume against the other flags.
-void check_checkpoint_flags(const RenderCliOptions& o) {
-  if (o.checkpoint < 0.0 || !std::isfinite(o.checkpoint))
-    throw Error("--checkpoint must be > 0 seconds, got " + format_number(o.checkpoint));
-  if (o.time > 0.0 && (o.checkpoint > 0.0 || o.resume))
-    throw Error(std::string(o.resume ? "--resume" : "--checkpoint") +
-                ": not with --time (how many samples a timed render takes depends on the machine); "
-                "give --spp");
-}
-
 // The scene description of an XML file or a glTF asset (a glTF asset alone gets a camera and
 // lights: gltf_io.h). A scene's glTF shapes and OBJ materials are expanded here so that their
 // notes are printed with the scene's.
@@ -353,14 +350,12 @@ std::function<void(const Film&, int64_t)> checkpoint_writer(const RenderCliOptio
 // is whole again: no worker runs), then the EXR and its preview; a finished render's resume
 // state is spent. Returns the image written.
 Image write_render_outputs(const RenderCliOptions& o, const SceneDesc& desc, const RenderOptions& ro,
-                           const ResumeState& state, const RenderResult& result, const std::string& output,
-                           bool* saved_state) {
+                           const ResumeState& state, const RenderResult& result, const std::string& output) {
   const RenderStats& st = result.stats;
   RenderStats total = st;  // glint:render_time: the runs' seconds together
   total.seconds += state.seconds_before;
   std::map<std::string, std::string> meta = render_metadata(o, desc, ro, total);
-  *saved_state = st.interrupted && state.resumable;
-  if (*saved_state) {
+  if (st.interrupted && state.resumable) {
     write_checkpoint(state.path, state.fields_after(st.seconds), result.film);
     meta["glint:checkpoint"] = state.path;
   }
@@ -377,7 +372,6 @@ Image write_render_outputs(const RenderCliOptions& o, const SceneDesc& desc, con
 
 void run_render(const RenderCliOptions& o) {
   RenderOptions ro = render_options(o);
-  check_checkpoint_flags(o);
   const std::string output = o.output.empty() ? stem(o.scene) + ".exr" : o.output;
   check_output_path(output, ".exr", "-o");
   const StopSignals stop_signals;
@@ -418,8 +412,8 @@ void run_render(const RenderCliOptions& o) {
   const NdfCounters ndf = ndf_counters_total() - ndf_before;
   if (!o.quiet) progress.finish();
 
-  bool saved_state = false;
-  const Image image = write_render_outputs(o, desc, ro, state, result, output, &saved_state);
+  const Image image = write_render_outputs(o, desc, ro, state, result, output);
+  const bool saved_state = result.stats.interrupted && state.resumable;
   const int sig = g_signal.load();
   print_render_summary(output, image, result.stats, ndf, sig, saved_state ? state.path : std::string());
   if (result.stats.interrupted) throw Interrupted{sig != 0 ? sig : SIGINT};
